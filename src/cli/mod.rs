@@ -1,0 +1,61 @@
+//! Subcommands of `coplan`. Exit codes: 0 ok, 1 error (message on stderr), 2 a stage ran but
+//! is not OK.
+
+mod check;
+mod show;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use coplan::Scenario;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Cooperative trajectory planning for teams of unmanned air vehicles.
+#[derive(Parser)]
+#[command(name = "coplan", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Validate a scenario and print a short summary.
+    Check {
+        /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+        scenario: Option<PathBuf>,
+    },
+    /// Draw the battlefield as SVG.
+    Show {
+        /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+        scenario: Option<PathBuf>,
+        /// Output SVG file.
+        #[arg(short, long, default_value = "map.svg")]
+        output: PathBuf,
+    },
+}
+
+/// Parses the command line and runs the subcommand.
+pub fn run() -> Result<ExitCode> {
+    match Cli::parse().command {
+        Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
+        Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
+    }
+}
+
+/// Loads the scenario at `path`, or the built-in paper scenario.
+fn load(path: Option<&Path>) -> Result<Scenario> {
+    Ok(match path {
+        Some(p) => Scenario::load(p)?,
+        None => Scenario::paper()?,
+    })
+}
+
+/// Writes `text` to `path`, creating parent folders.
+fn write_file(path: &Path, text: &str) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create folder {}", dir.display()))?;
+    }
+    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+}

@@ -1,0 +1,15 @@
+//! # coplan — cooperative trajectory planning for teams of unmanned air vehicles
+//!
+//! A team must reach defended targets at the same time while staying out of radar threat
+//! areas (Eun & Bang, AIAA 2004-6529). Data flows one way:
+//! [`scenario`] → candidate paths → [`cost`] → assignment → timing → reports ([`report`]).
+//! [`geom`], [`scenario`] and [`error`] are the floor everything stands on.
+
+pub mod cost;
+pub mod error;
+pub mod geom;
+pub mod report;
+pub mod scenario;
+
+pub use error::{Error, Issue, Result, Rule};
+pub use scenario::Scenario;

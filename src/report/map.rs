@@ -1,0 +1,117 @@
+//! The battlefield map (`coplan show`): area with km axes, threats with critical and danger
+//! rings (pop-ups dashed), targets with detection circles, vehicles with headings, obstacles,
+//! and a legend. Every item is a `<g>` whose id is `<kind>-<id>`.
+
+use super::svg::{Canvas, Style};
+use crate::scenario::{Scenario, Threat, Vehicle};
+
+const CRITICAL: Style = Style::line("#b00020", 1.0).filled("#d32f2f", 0.45);
+const DANGER: Style = Style::line("#ef6c00", 1.2).filled("#ffb74d", 0.15);
+const POPUP_CRITICAL: Style = CRITICAL.dashed("6 4");
+const POPUP_DANGER: Style = DANGER.dashed("6 4");
+const DETECTION: Style = Style::line("#1565c0", 1.5).dashed("3 3");
+const TARGET: Style = Style::line("#0d47a1", 1.5).filled("#1e88e5", 1.0);
+const VEHICLE: Style = Style::line("#1b5e20", 1.0).filled("#43a047", 1.0);
+const OBSTACLE: Style = Style::line("#424242", 1.0).filled("#9e9e9e", 0.7);
+
+/// Draws the scenario's battlefield as a standalone SVG document.
+pub fn map_svg(scenario: &Scenario) -> String {
+    let mut c = Canvas::new(*scenario.area(), 230.0);
+    c.axes();
+    for o in scenario.obstacles() {
+        c.open_group(
+            &format!("obstacle-{}", o.id),
+            "obstacle",
+            &format!("obstacle {}", o.id),
+        );
+        c.polygon(o.polygon.vertices(), OBSTACLE);
+        c.close_group();
+    }
+    scenario
+        .threats()
+        .iter()
+        .for_each(|t| draw_threat(&mut c, t));
+    for t in scenario.targets() {
+        c.open_group(
+            &format!("target-{}", t.id),
+            "target",
+            &format!(
+                "target {} (detection radius {} m)",
+                t.id, t.detection_radius_m
+            ),
+        );
+        c.circle(t.position_m, t.detection_radius_m, DETECTION);
+        c.dot(t.position_m, 6.0, TARGET);
+        c.label(t.position_m, 9.0, -9.0, &t.id.0);
+        c.close_group();
+    }
+    for v in scenario.vehicles() {
+        draw_vehicle(&mut c, v, initial_heading_rad(scenario, v));
+    }
+    c.legend(&[
+        (CRITICAL, true, "critical area (keep out)"),
+        (DANGER, true, "danger area"),
+        (POPUP_DANGER, true, "pop-up threat (unknown)"),
+        (DETECTION, false, "target detection circle"),
+        (TARGET, true, "target"),
+        (VEHICLE, true, "vehicle start, heading"),
+        (OBSTACLE, true, "obstacle"),
+    ]);
+    c.finish(&format!("coplan: scenario {}", scenario.name()))
+}
+
+fn draw_threat(c: &mut Canvas, t: &Threat) {
+    let kind = if t.known { "threat" } else { "threat popup" };
+    let title = format!(
+        "{} {} (critical {} m, danger {} m{})",
+        if t.known { "threat" } else { "pop-up threat" },
+        t.id,
+        t.critical_radius_m,
+        t.danger_radius_m,
+        if t.known {
+            String::new()
+        } else {
+            format!(", appears at {} s", t.appears_s)
+        }
+    );
+    c.open_group(&format!("threat-{}", t.id), kind, &title);
+    let (danger, critical) = if t.known {
+        (DANGER, CRITICAL)
+    } else {
+        (POPUP_DANGER, POPUP_CRITICAL)
+    };
+    c.circle(t.center_m, t.danger_radius_m, danger);
+    c.circle(t.center_m, t.critical_radius_m, critical);
+    c.label(t.center_m, -8.0, 4.0, &t.id.0);
+    c.close_group();
+}
+
+fn draw_vehicle(c: &mut Canvas, v: &Vehicle, heading_rad: f64) {
+    c.open_group(
+        &format!("vehicle-{}", v.id),
+        "vehicle",
+        &format!(
+            "vehicle {} ({}–{} m/s)",
+            v.id, v.speed_mps.min, v.speed_mps.max
+        ),
+    );
+    c.arrow(v.start_m, heading_rad, 16.0, VEHICLE);
+    c.label(v.start_m, 10.0, 14.0, &v.id.0);
+    c.close_group();
+}
+
+/// The vehicle's heading, or (when the file gives none) the bearing of the nearest target.
+fn initial_heading_rad(scenario: &Scenario, v: &Vehicle) -> f64 {
+    if let Some(deg) = v.heading_deg {
+        return deg.to_radians();
+    }
+    let nearest = scenario.targets().iter().min_by(|a, b| {
+        a.position_m
+            .distance(v.start_m)
+            .total_cmp(&b.position_m.distance(v.start_m))
+    });
+    nearest.map_or(0.0, |t| {
+        let d = t.position_m - v.start_m;
+        d.y.atan2(d.x)
+    })
+}

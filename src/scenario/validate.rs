@@ -1,0 +1,399 @@
+//! Validation rules of the file contract. Every broken rule is collected (not just the first),
+//! each naming the item, the field, the value and the fix.
+
+use super::Obstacle;
+use super::model::{Area, ScenarioFile, Target, Threat, Vehicle};
+use crate::error::{Error, Issue, Result, Rule};
+use crate::geom::{Point, Polygon};
+use std::collections::BTreeMap;
+
+/// Largest side of the area, m (10 000 km). Past this, f64 metre coordinates lose the
+/// millimetre precision the geometry relies on, and the area is no longer a flat battlefield.
+pub const MAX_AREA_EXTENT_M: f64 = 1.0e7;
+
+/// Most cells of a diffusion grid (4096²). The field solver keeps about a dozen f64 arrays of
+/// this size (~1.6 GB at the limit).
+pub const MAX_GRID_CELLS: f64 = 16_777_216.0;
+
+/// Checks every rule; on success returns the obstacles as validated polygons.
+pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
+    let mut v = Validator::default();
+    v.area(&file.area);
+    v.counts(file);
+    v.ids(file);
+    file.vehicles.iter().for_each(|x| v.vehicle(x, &file.area));
+    file.targets.iter().for_each(|x| v.target(x, &file.area));
+    file.threats.iter().for_each(|x| v.threat(x, &file.area));
+    let obstacles = v.obstacles(file);
+    v.planner(file);
+    v.keep_out(file, &obstacles);
+    if v.issues.is_empty() {
+        Ok(obstacles)
+    } else {
+        Err(Error::Invalid {
+            origin: origin.to_owned(),
+            issues: v.issues,
+        })
+    }
+}
+
+#[derive(Default)]
+struct Validator {
+    issues: Vec<Issue>,
+}
+
+impl Validator {
+    fn push(
+        &mut self,
+        rule: Rule,
+        item: &str,
+        field: &str,
+        value: String,
+        problem: &str,
+        fix: &str,
+    ) {
+        self.issues.push(Issue {
+            rule,
+            item: item.to_owned(),
+            field: field.to_owned(),
+            value,
+            problem: problem.to_owned(),
+            fix: fix.to_owned(),
+        });
+    }
+
+    fn positive(&mut self, item: &str, field: &str, value: f64) {
+        if value <= 0.0 {
+            self.push(
+                Rule::NonPositive,
+                item,
+                field,
+                value.to_string(),
+                "must be positive",
+                "give a length in metres greater than zero",
+            );
+        }
+    }
+
+    fn inside_area(&mut self, item: &str, field: &str, p: Point, area: &Area) {
+        if !area.contains(p) {
+            let problem = format!("lies outside the area {} – {}", area.min_m, area.max_m);
+            self.push(
+                Rule::OutsideArea,
+                item,
+                field,
+                p.to_string(),
+                &problem,
+                "move the point inside [area] or enlarge the area",
+            );
+        }
+    }
+
+    fn area(&mut self, area: &Area) {
+        if !(area.min_m.x < area.max_m.x && area.min_m.y < area.max_m.y) {
+            let value = format!("min {} max {}", area.min_m, area.max_m);
+            self.push(
+                Rule::AreaOrder,
+                "area",
+                "min_m/max_m",
+                value,
+                "is empty: min must be below max on both axes",
+                "swap or correct the corners",
+            );
+        } else if area.width().max(area.height()) > MAX_AREA_EXTENT_M || !area.width().is_finite() {
+            let value = format!("{} m × {} m", area.width(), area.height());
+            let problem = format!("is larger than {MAX_AREA_EXTENT_M} m on a side");
+            self.push(
+                Rule::AreaTooLarge,
+                "area",
+                "min_m/max_m",
+                value,
+                &problem,
+                "use metres and a battlefield of at most 10 000 km",
+            );
+        }
+    }
+
+    fn counts(&mut self, file: &ScenarioFile) {
+        if file.vehicles.is_empty() {
+            self.push(
+                Rule::NoVehicle,
+                "scenario",
+                "vehicle",
+                "[]".into(),
+                "has no vehicle",
+                "add at least one [[vehicle]] table",
+            );
+        }
+        if file.targets.is_empty() {
+            self.push(
+                Rule::NoTarget,
+                "scenario",
+                "target",
+                "[]".into(),
+                "has no target",
+                "add at least one [[target]] table",
+            );
+        }
+    }
+
+    fn ids(&mut self, file: &ScenarioFile) {
+        let mut seen: BTreeMap<&str, &str> = BTreeMap::new();
+        let all = file
+            .vehicles
+            .iter()
+            .map(|x| ("vehicle", x.id.0.as_str()))
+            .chain(file.targets.iter().map(|x| ("target", x.id.0.as_str())))
+            .chain(file.threats.iter().map(|x| ("threat", x.id.0.as_str())))
+            .chain(file.obstacles.iter().map(|x| ("obstacle", x.id.0.as_str())));
+        for (kind, id) in all {
+            if id.trim().is_empty() {
+                self.push(
+                    Rule::DuplicateId,
+                    kind,
+                    "id",
+                    format!("{id:?}"),
+                    "is empty",
+                    "give every item a short unique id such as \"U1\"",
+                );
+            } else if let Some(first) = seen.insert(id, kind) {
+                let problem = format!("is already the id of a {first}");
+                self.push(
+                    Rule::DuplicateId,
+                    &format!("{kind} {id}"),
+                    "id",
+                    format!("{id:?}"),
+                    &problem,
+                    "ids must be unique across vehicles, targets, threats and obstacles",
+                );
+            }
+        }
+    }
+
+    fn vehicle(&mut self, x: &Vehicle, area: &Area) {
+        let item = format!("vehicle {}", x.id);
+        self.inside_area(&item, "start_m", x.start_m, area);
+        let s = x.speed_mps;
+        if s.min <= 0.0 {
+            self.push(
+                Rule::SpeedRange,
+                &item,
+                "speed_mps.min",
+                s.min.to_string(),
+                "must be positive",
+                "give the slowest sustainable speed in m/s",
+            );
+        } else if s.min > s.max {
+            self.push(
+                Rule::SpeedRange,
+                &item,
+                "speed_mps",
+                format!("{{ min = {}, max = {} }}", s.min, s.max),
+                "has min above max",
+                "swap min and max",
+            );
+        }
+        self.positive(&item, "min_turn_radius_m", x.min_turn_radius_m);
+        self.positive(&item, "sensor_range_m", x.sensor_range_m);
+        if x.start_s < 0.0 {
+            self.push(
+                Rule::OutOfRange,
+                &item,
+                "start_s",
+                x.start_s.to_string(),
+                "is negative",
+                "give the departure time in seconds from the common epoch, ≥ 0",
+            );
+        }
+    }
+
+    fn target(&mut self, x: &Target, area: &Area) {
+        let item = format!("target {}", x.id);
+        self.inside_area(&item, "position_m", x.position_m, area);
+        self.positive(&item, "detection_radius_m", x.detection_radius_m);
+        if x.priority < 0.0 {
+            self.push(
+                Rule::OutOfRange,
+                &item,
+                "priority",
+                x.priority.to_string(),
+                "is negative",
+                "give a relative value ≥ 0",
+            );
+        }
+        if x.team_min == 0 {
+            self.push(
+                Rule::OutOfRange,
+                &item,
+                "team_min",
+                "0".into(),
+                "must be at least 1",
+                "set team_min = 1 or more",
+            );
+        }
+        if let Some(max) = x.team_max.filter(|&m| m < x.team_min) {
+            let problem = format!("is below team_min = {}", x.team_min);
+            self.push(
+                Rule::OutOfRange,
+                &item,
+                "team_max",
+                max.to_string(),
+                &problem,
+                "raise team_max or lower team_min",
+            );
+        }
+    }
+
+    fn threat(&mut self, x: &Threat, area: &Area) {
+        let item = format!("threat {}", x.id);
+        self.inside_area(&item, "center_m", x.center_m, area);
+        self.positive(&item, "critical_radius_m", x.critical_radius_m);
+        if x.danger_radius_m < x.critical_radius_m {
+            let problem = format!("is below critical_radius_m = {}", x.critical_radius_m);
+            self.push(
+                Rule::DangerBelowCritical,
+                &item,
+                "danger_radius_m",
+                x.danger_radius_m.to_string(),
+                &problem,
+                "the danger ring surrounds the critical area: make it at least as large",
+            );
+        }
+        if x.power <= 0.0 {
+            self.push(
+                Rule::NonPositive,
+                &item,
+                "power",
+                x.power.to_string(),
+                "must be positive",
+                "give a relative radar power > 0 (1 = nominal)",
+            );
+        }
+        if x.appears_s < 0.0 {
+            self.push(
+                Rule::OutOfRange,
+                &item,
+                "appears_s",
+                x.appears_s.to_string(),
+                "is negative",
+                "give the earliest detection time in seconds, ≥ 0",
+            );
+        }
+    }
+
+    fn obstacles(&mut self, file: &ScenarioFile) -> Vec<Obstacle> {
+        let mut out = Vec::new();
+        for spec in &file.obstacles {
+            let item = format!("obstacle {}", spec.id);
+            for p in &spec.polygon_m {
+                self.inside_area(&item, "polygon_m", *p, &file.area);
+            }
+            match Polygon::new(spec.polygon_m.clone()) {
+                Ok(polygon) => out.push(Obstacle {
+                    id: spec.id.clone(),
+                    polygon,
+                }),
+                Err(e) => self.push(
+                    Rule::BadPolygon,
+                    &item,
+                    "polygon_m",
+                    format!("{} vertices", spec.polygon_m.len()),
+                    &e.to_string(),
+                    "list the vertices of a simple polygon in order around its boundary",
+                ),
+            }
+        }
+        out
+    }
+
+    fn planner(&mut self, file: &ScenarioFile) {
+        let p = &file.planner;
+        if !(0.0..=1.0).contains(&p.lambda) {
+            self.push(
+                Rule::OutOfRange,
+                "planner",
+                "lambda",
+                p.lambda.to_string(),
+                "is outside [0, 1]",
+                "λ weighs length against exposure: pick a value from 0 to 1",
+            );
+        }
+        if p.k_paths > 1000 {
+            self.push(
+                Rule::OutOfRange,
+                "planner",
+                "k_paths",
+                p.k_paths.to_string(),
+                "is above 1000",
+                "ask for at most 1000 paths per vehicle and target",
+            );
+        }
+        if p.grid_cell_m <= 0.0 {
+            self.positive("planner", "grid_cell_m", p.grid_cell_m);
+            return;
+        }
+        let (a, h) = (&file.area, p.grid_cell_m);
+        let cells = (a.width() / h).ceil() * (a.height() / h).ceil();
+        if cells > MAX_GRID_CELLS {
+            let min_cell = (a.width() * a.height() / MAX_GRID_CELLS).sqrt().ceil();
+            let problem = format!(
+                "gives a grid of {cells:.3e} cells, more than the {MAX_GRID_CELLS} that fit in memory"
+            );
+            let fix = format!("use grid_cell_m = {min_cell} or more");
+            self.push(
+                Rule::GridTooLarge,
+                "planner",
+                "grid_cell_m",
+                h.to_string(),
+                &problem,
+                &fix,
+            );
+        }
+    }
+
+    /// Starts and targets must lie outside critical areas and obstacles.
+    fn keep_out(&mut self, file: &ScenarioFile, obstacles: &[Obstacle]) {
+        let points = file
+            .vehicles
+            .iter()
+            .map(|v| (format!("vehicle {}", v.id), "start_m", v.start_m, true))
+            .chain(file.targets.iter().map(|t| {
+                (
+                    format!("target {}", t.id),
+                    "position_m",
+                    t.position_m,
+                    false,
+                )
+            }));
+        for (item, field, p, is_start) in points {
+            // A start inside any critical area is impossible; a target only meets known ones.
+            for t in file.threats.iter().filter(|t| is_start || t.known) {
+                if t.critical_circle().contains(p) {
+                    let problem = format!(
+                        "lies inside the critical area of threat {} (radius {} m)",
+                        t.id, t.critical_radius_m
+                    );
+                    self.push(
+                        Rule::InsideCritical,
+                        &item,
+                        field,
+                        p.to_string(),
+                        &problem,
+                        "move the point or shrink the radius",
+                    );
+                }
+            }
+            for o in obstacles.iter().filter(|o| o.polygon.contains(p)) {
+                let problem = format!("lies inside obstacle {}", o.id);
+                self.push(
+                    Rule::InsideObstacle,
+                    &item,
+                    field,
+                    p.to_string(),
+                    &problem,
+                    "move the point out of the polygon or reshape the obstacle",
+                );
+            }
+        }
+    }
+}
