@@ -11,7 +11,7 @@ mod polygon;
 mod polyline;
 
 pub use circle::Circle;
-pub use point::Point;
+pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
 pub use polyline::Polyline;
 

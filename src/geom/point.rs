@@ -62,7 +62,7 @@ impl From<Point> for [f64; 2] {
 
 impl std::fmt::Display for Point {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "({}, {})", self.x, self.y)
+        write!(f, "({}, {})", num(self.x), num(self.y))
     }
 }
 
@@ -91,5 +91,15 @@ impl Neg for Point {
     type Output = Point;
     fn neg(self) -> Point {
         Point::new(-self.x, -self.y)
+    }
+}
+
+/// A number for messages: plain when moderate, scientific when huge or tiny (1e308 would
+/// otherwise print 309 digits).
+pub fn num(v: f64) -> String {
+    if v == 0.0 || (1e-4..1e15).contains(&v.abs()) || !v.is_finite() {
+        v.to_string()
+    } else {
+        format!("{v:e}")
     }
 }

@@ -54,11 +54,11 @@ impl Polygon {
             return Err(PolygonError::NonFinite);
         }
         let ring: Vec<Vector> = vertices.iter().map(|p| Vector::new(p.x, p.y)).collect();
-        if signed_area(&vertices) == 0.0 {
-            return Err(PolygonError::ZeroArea);
-        }
         if let Some((i, j)) = first_self_intersection(&ring) {
             return Err(PolygonError::SelfIntersecting(i, j));
+        }
+        if signed_area(&vertices) == 0.0 {
+            return Err(PolygonError::ZeroArea);
         }
         let n = ring.len() as u32;
         let indices = (0..n).map(|i| [i, (i + 1) % n]).collect();

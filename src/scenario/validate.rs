@@ -4,7 +4,7 @@
 use super::Obstacle;
 use super::model::{Area, ScenarioFile, Target, Threat, Vehicle};
 use crate::error::{Error, Issue, Result, Rule};
-use crate::geom::{Point, Polygon};
+use crate::geom::{Point, Polygon, num};
 use std::collections::BTreeMap;
 
 /// Largest side of the area, m (10 000 km). Past this, f64 metre coordinates lose the
@@ -40,6 +40,8 @@ pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
 #[derive(Default)]
 struct Validator {
     issues: Vec<Issue>,
+    /// The area itself is broken, so "outside the area" would only repeat that.
+    area_broken: bool,
 }
 
 impl Validator {
@@ -68,7 +70,7 @@ impl Validator {
                 Rule::NonPositive,
                 item,
                 field,
-                value.to_string(),
+                num(value),
                 "must be positive",
                 "give a length in metres greater than zero",
             );
@@ -76,7 +78,7 @@ impl Validator {
     }
 
     fn inside_area(&mut self, item: &str, field: &str, p: Point, area: &Area) {
-        if !area.contains(p) {
+        if !self.area_broken && !area.contains(p) {
             let problem = format!("lies outside the area {} – {}", area.min_m, area.max_m);
             self.push(
                 Rule::OutsideArea,
@@ -101,7 +103,7 @@ impl Validator {
                 "swap or correct the corners",
             );
         } else if area.width().max(area.height()) > MAX_AREA_EXTENT_M || !area.width().is_finite() {
-            let value = format!("{} m × {} m", area.width(), area.height());
+            let value = format!("{} m × {} m", num(area.width()), num(area.height()));
             let problem = format!("is larger than {MAX_AREA_EXTENT_M} m on a side");
             self.push(
                 Rule::AreaTooLarge,
@@ -112,6 +114,7 @@ impl Validator {
                 "use metres and a battlefield of at most 10 000 km",
             );
         }
+        self.area_broken = !self.issues.is_empty(); // the area is checked first
     }
 
     fn counts(&mut self, file: &ScenarioFile) {
@@ -179,7 +182,7 @@ impl Validator {
                 Rule::SpeedRange,
                 &item,
                 "speed_mps.min",
-                s.min.to_string(),
+                num(s.min),
                 "must be positive",
                 "give the slowest sustainable speed in m/s",
             );
@@ -200,7 +203,7 @@ impl Validator {
                 Rule::OutOfRange,
                 &item,
                 "start_s",
-                x.start_s.to_string(),
+                num(x.start_s),
                 "is negative",
                 "give the departure time in seconds from the common epoch, ≥ 0",
             );
@@ -216,7 +219,7 @@ impl Validator {
                 Rule::OutOfRange,
                 &item,
                 "priority",
-                x.priority.to_string(),
+                num(x.priority),
                 "is negative",
                 "give a relative value ≥ 0",
             );
@@ -254,7 +257,7 @@ impl Validator {
                 Rule::DangerBelowCritical,
                 &item,
                 "danger_radius_m",
-                x.danger_radius_m.to_string(),
+                num(x.danger_radius_m),
                 &problem,
                 "the danger ring surrounds the critical area: make it at least as large",
             );
@@ -264,7 +267,7 @@ impl Validator {
                 Rule::NonPositive,
                 &item,
                 "power",
-                x.power.to_string(),
+                num(x.power),
                 "must be positive",
                 "give a relative radar power > 0 (1 = nominal)",
             );
@@ -274,7 +277,7 @@ impl Validator {
                 Rule::OutOfRange,
                 &item,
                 "appears_s",
-                x.appears_s.to_string(),
+                num(x.appears_s),
                 "is negative",
                 "give the earliest detection time in seconds, ≥ 0",
             );
@@ -313,7 +316,7 @@ impl Validator {
                 Rule::OutOfRange,
                 "planner",
                 "lambda",
-                p.lambda.to_string(),
+                num(p.lambda),
                 "is outside [0, 1]",
                 "λ weighs length against exposure: pick a value from 0 to 1",
             );
@@ -327,6 +330,9 @@ impl Validator {
                 "is above 1000",
                 "ask for at most 1000 paths per vehicle and target",
             );
+        }
+        if self.area_broken {
+            return; // no meaningful grid size without an area
         }
         if p.grid_cell_m <= 0.0 {
             self.positive("planner", "grid_cell_m", p.grid_cell_m);
@@ -344,7 +350,7 @@ impl Validator {
                 Rule::GridTooLarge,
                 "planner",
                 "grid_cell_m",
-                h.to_string(),
+                num(h),
                 &problem,
                 &fix,
             );

@@ -1,1 +1,8 @@
+//! The one integration-test binary (links once on two cores). One module per stage.
 
+mod cli;
+mod cost;
+mod docs;
+mod geom;
+mod support;
+mod validation;

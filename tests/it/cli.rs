@@ -1,0 +1,160 @@
+//! The binary: exit codes, messages naming the field, no panics, well-formed SVG.
+
+use crate::support::{BASE, all_problems};
+use assert_cmd::cargo::cargo_bin_cmd;
+use coplan::Scenario;
+use std::collections::BTreeSet;
+use std::path::Path;
+
+fn coplan() -> assert_cmd::Command {
+    cargo_bin_cmd!("coplan")
+}
+
+/// Runs `coplan check` on a file with these bytes; returns (exit code, stderr).
+fn check_bytes(dir: &Path, name: &str, bytes: &[u8]) -> (i32, String) {
+    let path = dir.join(name);
+    std::fs::write(&path, bytes).unwrap();
+    let out = coplan().arg("check").arg(&path).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn check_accepts_every_problem_file_and_the_default() {
+    for p in all_problems() {
+        coplan().arg("check").arg(&p).assert().success();
+    }
+    let out = coplan().arg("check").output().unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("scenario paper: valid"));
+}
+
+#[test]
+fn bad_input_exits_1_naming_the_field_without_panicking() {
+    let dir = tempdir();
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("empty.toml", Vec::new(), "empty"),
+        (
+            "garbage.toml",
+            b"}{ this is not toml ][".to_vec(),
+            "garbage.toml",
+        ),
+        (
+            "binary.toml",
+            vec![0u8, 159, 146, 150, 255, 0, 1, 2],
+            "not UTF-8",
+        ),
+        (
+            "nan.toml",
+            BASE.replace("danger_radius_m = 1500.0", "danger_radius_m = nan")
+                .into_bytes(),
+            "threat[0].danger_radius_m",
+        ),
+        (
+            "inf.toml",
+            BASE.replace("max_m = [10000.0, 10000.0]", "max_m = [inf, 10000.0]")
+                .into_bytes(),
+            "area.max_m[0]",
+        ),
+        (
+            "huge.toml",
+            BASE.replace("start_m = [1000.0, 1000.0]", "start_m = [1e308, 1e308]")
+                .into_bytes(),
+            "start_m",
+        ),
+        (
+            "grid.toml",
+            BASE.replace(
+                "max_m = [10000.0, 10000.0]",
+                "max_m = [1000000.0, 1000000.0]",
+            )
+            .replace(
+                "name = \"base\"",
+                "name = \"base\"\n[planner]\ngrid_cell_m = 1.0",
+            )
+            .into_bytes(),
+            "grid_cell_m",
+        ),
+        (
+            "typo.toml",
+            BASE.replace("sensor_range_m", "sensor_rang_m").into_bytes(),
+            "sensor_rang_m",
+        ),
+        ("missing.json", b"{\"name\": \"x\"}".to_vec(), "area"),
+    ];
+    for (name, bytes, needle) in cases {
+        let (code, stderr) = check_bytes(&dir, name, &bytes);
+        assert_eq!(code, 1, "{name}: {stderr}");
+        assert!(
+            stderr.contains(needle),
+            "{name}: expected {needle:?} in {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{name}: {stderr}");
+    }
+    let out = coplan()
+        .args(["check", "/nonexistent/file.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+}
+
+#[test]
+fn show_draws_every_item_in_well_formed_svg() {
+    let dir = tempdir();
+    for p in all_problems() {
+        let svg_path = dir.join(format!("{}.svg", p.file_stem().unwrap().to_string_lossy()));
+        coplan()
+            .arg("show")
+            .arg(&p)
+            .arg("-o")
+            .arg(&svg_path)
+            .assert()
+            .success();
+        let text = std::fs::read_to_string(&svg_path).unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+        let ids: BTreeSet<&str> = doc
+            .descendants()
+            .filter_map(|n| n.attribute("id"))
+            .collect();
+        let s = Scenario::load(&p).unwrap();
+        let mut expected: Vec<String> = Vec::new();
+        expected.extend(s.vehicles().iter().map(|v| format!("vehicle-{}", v.id)));
+        expected.extend(s.targets().iter().map(|t| format!("target-{}", t.id)));
+        expected.extend(s.threats().iter().map(|t| format!("threat-{}", t.id)));
+        expected.extend(s.obstacles().iter().map(|o| format!("obstacle-{}", o.id)));
+        for id in &expected {
+            assert!(
+                ids.contains(id.as_str()),
+                "{}: {id} missing from the map",
+                p.display()
+            );
+        }
+        // Pop-up threats are drawn dashed.
+        for t in s.popup_threats() {
+            let g = doc
+                .descendants()
+                .find(|n| n.attribute("id") == Some(&format!("threat-{}", t.id)))
+                .unwrap();
+            assert!(
+                g.descendants()
+                    .any(|n| n.attribute("stroke-dasharray").is_some())
+            );
+        }
+    }
+}
+
+/// A fresh empty folder under the target dir (no extra dependency needed).
+pub fn tempdir() -> std::path::PathBuf {
+    use std::sync::atomic::{AtomicU32, Ordering};
+    static N: AtomicU32 = AtomicU32::new(0);
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
+        "it-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::Relaxed)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}

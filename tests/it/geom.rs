@@ -1,0 +1,138 @@
+//! Geometry cross-checked against independent closed forms and dense sampling.
+
+use coplan::geom::{Circle, Point, Polygon, Polyline, point_segment_distance};
+use proptest::prelude::*;
+
+fn pt() -> impl Strategy<Value = Point> {
+    (-1000.0..1000.0f64, -1000.0..1000.0f64).prop_map(|(x, y)| Point::new(x, y))
+}
+
+/// Independent segment–segment test by orientation signs (proper crossings and touching).
+fn segments_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o = |p: Point, q: Point, r: Point| (q - p).cross(r - p);
+    let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
+    (d1 * d2 <= 0.0) && (d3 * d4 <= 0.0)
+}
+
+/// Independent even–odd ray cast.
+fn ray_cast_contains(poly: &[Point], p: Point) -> bool {
+    let mut inside = false;
+    for i in 0..poly.len() {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+/// A random star-shaped (hence simple) polygon around `c`.
+fn star_polygon() -> impl Strategy<Value = Vec<Point>> {
+    (pt(), prop::collection::vec(50.0..400.0f64, 3..12)).prop_map(|(c, radii)| {
+        let n = radii.len();
+        radii
+            .iter()
+            .enumerate()
+            .map(|(i, r)| c + Point::from_angle(std::f64::consts::TAU * i as f64 / n as f64) * *r)
+            .collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(500))]
+
+    #[test]
+    fn polygon_containment_matches_ray_cast(poly in star_polygon(), p in pt()) {
+        let polygon = Polygon::new(poly.clone()).unwrap();
+        prop_assert_eq!(polygon.contains(p), ray_cast_contains(&poly, p));
+    }
+
+    #[test]
+    fn segment_polygon_matches_closed_form(poly in star_polygon(), a in pt(), b in pt()) {
+        let polygon = Polygon::new(poly.clone()).unwrap();
+        let n = poly.len();
+        let expected = ray_cast_contains(&poly, a) || ray_cast_contains(&poly, b)
+            || (0..n).any(|i| segments_cross(a, b, poly[i], poly[(i + 1) % n]));
+        prop_assert_eq!(polygon.segment_hits(a, b), expected);
+    }
+
+    #[test]
+    fn circle_clearance_matches_sampling(c in pt(), r in 1.0..500.0f64, a in pt(), b in pt()) {
+        let circle = Circle::new(c, r);
+        let n = 20_000;
+        let sampled = (0..=n).map(|i| (a + (b - a) * (i as f64 / n as f64)).distance(c))
+            .fold(f64::INFINITY, f64::min) - r;
+        let exact = circle.segment_clearance(a, b);
+        // Sampling can only overestimate the true minimum, by at most half a step.
+        prop_assert!(exact <= sampled + 1e-9);
+        prop_assert!(sampled - exact <= a.distance(b) / n as f64);
+    }
+
+    #[test]
+    fn circle_crossings_lie_on_the_circle(c in pt(), r in 1.0..500.0f64, a in pt(), b in pt()) {
+        let circle = Circle::new(c, r);
+        for t in circle.segment_crossings(a, b) {
+            let p = a + (b - a) * t;
+            prop_assert!((p.distance(c) - r).abs() < 1e-6 * r.max(1.0));
+        }
+        // The segment reaches inside iff its clearance is negative; then it crosses unless
+        // both endpoints are inside.
+        let ends_inside = circle.contains(a) && circle.contains(b);
+        if circle.segment_hits(a, b) && !ends_inside {
+            prop_assert!(!circle.segment_crossings(a, b).is_empty());
+        }
+    }
+}
+
+#[test]
+fn bow_tie_is_rejected_square_is_accepted() {
+    let sq: Vec<Point> = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+        .map(Point::from)
+        .to_vec();
+    assert!((Polygon::new(sq).unwrap().area() - 1.0).abs() < 1e-12);
+    let bow: Vec<Point> = [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]
+        .map(Point::from)
+        .to_vec();
+    assert!(Polygon::new(bow).is_err());
+    // A spike folding back along its own edge.
+    let fold: Vec<Point> = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [1.0, 1.0]]
+        .map(Point::from)
+        .to_vec();
+    assert!(Polygon::new(fold).is_err());
+}
+
+#[test]
+fn polygon_boundary_distance_closed_form() {
+    let sq: Vec<Point> = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]]
+        .map(Point::from)
+        .to_vec();
+    let p = Polygon::new(sq).unwrap();
+    assert!((p.boundary_distance(Point::new(3.0, 4.0)) - 3.0).abs() < 1e-12);
+    assert!((p.boundary_distance(Point::new(13.0, 14.0)) - 5.0).abs() < 1e-12);
+}
+
+#[test]
+fn polyline_length_and_first_entry() {
+    let path = Polyline::new(vec![
+        Point::new(0.0, 0.0),
+        Point::new(30.0, 0.0),
+        Point::new(30.0, 40.0),
+    ]);
+    assert_eq!(path.length(), 70.0);
+    let (p, s) = path
+        .first_entry(&Circle::new(Point::new(30.0, 40.0), 10.0))
+        .unwrap();
+    assert!((p.distance(Point::new(30.0, 30.0))) < 1e-9 && (s - 60.0).abs() < 1e-9);
+    assert!(
+        path.first_entry(&Circle::new(Point::new(100.0, 100.0), 5.0))
+            .is_none()
+    );
+    assert_eq!(
+        point_segment_distance(
+            Point::new(15.0, 5.0),
+            Point::new(0.0, 0.0),
+            Point::new(30.0, 0.0)
+        ),
+        5.0
+    );
+}

@@ -1,0 +1,85 @@
+//! Shared fixtures for the integration tests.
+
+use coplan::scenario::{Format, ScenarioFile};
+use coplan::{Error, Issue, Rule, Scenario};
+use std::path::PathBuf;
+
+/// A small valid scenario every validation test mutates: one rule broken at a time.
+pub const BASE: &str = r#"
+name = "base"
+[area]
+min_m = [0.0, 0.0]
+max_m = [10000.0, 10000.0]
+
+[[vehicle]]
+id = "U1"
+start_m = [1000.0, 1000.0]
+speed_mps = { min = 40.0, max = 60.0 }
+min_turn_radius_m = 300.0
+sensor_range_m = 1500.0
+
+[[target]]
+id = "T1"
+position_m = [9000.0, 9000.0]
+detection_radius_m = 1000.0
+
+[[threat]]
+id = "R1"
+center_m = [5000.0, 5000.0]
+critical_radius_m = 800.0
+danger_radius_m = 1500.0
+
+[[obstacle]]
+id = "O1"
+polygon_m = [[2000.0, 6000.0], [3000.0, 6000.0], [3000.0, 7000.0], [2000.0, 7000.0]]
+"#;
+
+/// The base scenario as a file model, to be mutated.
+pub fn base_file() -> ScenarioFile {
+    coplan::scenario::Scenario::from_str_as(BASE, Format::Toml, "base")
+        .expect("base scenario is valid")
+        .file()
+        .clone()
+}
+
+/// The validation issues of a (mutated) file model; panics if it is valid.
+pub fn issues(file: ScenarioFile) -> Vec<Issue> {
+    match Scenario::new(file, "test") {
+        Err(Error::Invalid { issues, .. }) => issues,
+        Err(e) => panic!("expected validation issues, got {e}"),
+        Ok(_) => panic!("expected validation issues, scenario was accepted"),
+    }
+}
+
+/// Asserts that exactly one rule is broken, by the given field, and the message names it.
+pub fn assert_single(file: ScenarioFile, rule: Rule, field: &str) -> Issue {
+    let found = issues(file);
+    assert_eq!(found.len(), 1, "expected one issue, got {found:#?}");
+    let issue = found.into_iter().next().unwrap();
+    assert_eq!(issue.rule, rule, "{issue}");
+    assert_eq!(issue.field, field, "{issue}");
+    let text = issue.to_string();
+    assert!(
+        text.contains(field) && !issue.fix.is_empty(),
+        "message must name the field and the fix: {text}"
+    );
+    issue
+}
+
+/// Path of a file in problems/.
+pub fn problem(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("problems")
+        .join(name)
+}
+
+/// Every scenario file in problems/, sorted.
+pub fn all_problems() -> Vec<PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir(problem(""))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    v.sort();
+    v
+}

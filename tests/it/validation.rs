@@ -1,0 +1,310 @@
+//! One test per validation rule of the file contract: each rejected with the field named.
+
+use crate::support::{BASE, assert_single, base_file, issues};
+use coplan::geom::Point;
+use coplan::scenario::{Format, ObstacleSpec, Scenario};
+use coplan::{Error, Rule};
+
+fn parse_err(text: &str) -> String {
+    match Scenario::from_str_as(text, Format::Toml, "t") {
+        Ok(_) => panic!("accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn base_is_valid() {
+    Scenario::from_str_as(BASE, Format::Toml, "base").unwrap();
+}
+
+#[test]
+fn area_min_not_below_max() {
+    let mut f = base_file();
+    f.area.max_m.y = f.area.min_m.y;
+    assert_single(f, Rule::AreaOrder, "min_m/max_m");
+}
+
+#[test]
+fn area_too_large() {
+    let mut f = base_file();
+    f.area.max_m.x = 1e308;
+    assert_single(f, Rule::AreaTooLarge, "min_m/max_m");
+}
+
+#[test]
+fn no_vehicle() {
+    let mut f = base_file();
+    f.vehicles.clear();
+    assert_single(f, Rule::NoVehicle, "vehicle");
+}
+
+#[test]
+fn no_target() {
+    let mut f = base_file();
+    f.targets.clear();
+    assert_single(f, Rule::NoTarget, "target");
+}
+
+#[test]
+fn non_finite_numbers_named_by_path() {
+    for bad in ["nan", "inf", "-inf", "+nan"] {
+        let text = BASE.replace(
+            "critical_radius_m = 800.0",
+            &format!("critical_radius_m = {bad}"),
+        );
+        let Err(Error::Invalid { issues, .. }) = Scenario::from_str_as(&text, Format::Toml, "t")
+        else {
+            panic!("{bad} accepted");
+        };
+        assert_eq!(issues.len(), 1);
+        assert_eq!(issues[0].rule, Rule::NonFinite);
+        assert_eq!(issues[0].field, "threat[0].critical_radius_m");
+    }
+    let text = BASE.replace("start_m = [1000.0, 1000.0]", "start_m = [1000.0, nan]");
+    let msg = parse_err(&text);
+    assert!(msg.contains("vehicle[0].start_m[1]"), "{msg}");
+}
+
+type Mutation = fn(&mut coplan::scenario::ScenarioFile);
+
+#[test]
+fn zero_or_negative_radii() {
+    let cases: [(Mutation, &str); 4] = [
+        (
+            |f| f.threats[0].critical_radius_m = 0.0,
+            "critical_radius_m",
+        ),
+        (
+            |f| f.targets[0].detection_radius_m = -5.0,
+            "detection_radius_m",
+        ),
+        (
+            |f| f.vehicles[0].min_turn_radius_m = 0.0,
+            "min_turn_radius_m",
+        ),
+        (|f| f.vehicles[0].sensor_range_m = -1.0, "sensor_range_m"),
+    ];
+    for (mutate, field) in cases {
+        let mut f = base_file();
+        mutate(&mut f);
+        let found = issues(f);
+        assert!(
+            found
+                .iter()
+                .any(|i| i.rule == Rule::NonPositive && i.field == field),
+            "{field}: {found:#?}"
+        );
+    }
+}
+
+#[test]
+fn danger_below_critical() {
+    let mut f = base_file();
+    f.threats[0].danger_radius_m = 500.0;
+    assert_single(f, Rule::DangerBelowCritical, "danger_radius_m");
+}
+
+#[test]
+fn speed_min_above_max() {
+    let mut f = base_file();
+    f.vehicles[0].speed_mps.min = 70.0;
+    assert_single(f, Rule::SpeedRange, "speed_mps");
+}
+
+#[test]
+fn speed_min_not_positive() {
+    let mut f = base_file();
+    f.vehicles[0].speed_mps.min = 0.0;
+    assert_single(f, Rule::SpeedRange, "speed_mps.min");
+}
+
+#[test]
+fn duplicate_ids() {
+    let mut f = base_file();
+    f.threats[0].id = "U1".into();
+    let i = assert_single(f, Rule::DuplicateId, "id");
+    assert!(i.problem.contains("vehicle"), "{i}");
+}
+
+#[test]
+fn empty_id() {
+    let mut f = base_file();
+    f.targets[0].id = "".into();
+    assert_single(f, Rule::DuplicateId, "id");
+}
+
+#[test]
+fn point_outside_area() {
+    let mut f = base_file();
+    f.targets[0].position_m = Point::new(12000.0, 9000.0);
+    assert_single(f, Rule::OutsideArea, "position_m");
+}
+
+#[test]
+fn huge_coordinates_outside_area() {
+    let mut f = base_file();
+    f.vehicles[0].start_m = Point::new(1e308, 1e308);
+    assert_single(f, Rule::OutsideArea, "start_m");
+}
+
+#[test]
+fn start_inside_critical_area() {
+    let mut f = base_file();
+    f.vehicles[0].start_m = Point::new(5200.0, 5100.0);
+    let i = assert_single(f, Rule::InsideCritical, "start_m");
+    assert!(i.problem.contains("R1"), "{i}");
+}
+
+#[test]
+fn target_inside_critical_area() {
+    let mut f = base_file();
+    f.targets[0].position_m = Point::new(4500.0, 5000.0);
+    assert_single(f, Rule::InsideCritical, "position_m");
+}
+
+#[test]
+fn start_inside_obstacle() {
+    let mut f = base_file();
+    f.vehicles[0].start_m = Point::new(2500.0, 6500.0);
+    let i = assert_single(f, Rule::InsideObstacle, "start_m");
+    assert!(i.problem.contains("O1"), "{i}");
+}
+
+#[test]
+fn self_intersecting_polygon() {
+    let mut f = base_file();
+    // A bow tie: edges 0 and 2 cross.
+    f.obstacles[0].polygon_m = vec![
+        [2000.0, 6000.0],
+        [3000.0, 7000.0],
+        [3000.0, 6000.0],
+        [2000.0, 7000.0],
+    ]
+    .into_iter()
+    .map(Point::from)
+    .collect();
+    let i = assert_single(f, Rule::BadPolygon, "polygon_m");
+    assert!(i.problem.contains("self-intersecting"), "{i}");
+}
+
+#[test]
+fn degenerate_polygons() {
+    for poly in [
+        vec![[1.0, 1.0], [2.0, 2.0]],
+        vec![[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]],
+    ] {
+        let mut f = base_file();
+        f.obstacles = vec![ObstacleSpec {
+            id: "O2".into(),
+            polygon_m: poly.into_iter().map(Point::from).collect(),
+        }];
+        assert_single(f, Rule::BadPolygon, "polygon_m");
+    }
+}
+
+#[test]
+fn grid_too_large_names_the_cell_to_use() {
+    let mut f = base_file();
+    f.area.max_m = Point::new(1e6, 1e6);
+    f.targets[0].position_m = Point::new(9000.0, 9000.0);
+    f.planner.grid_cell_m = 1.0; // 10⁶ × 10⁶ cells
+    let i = assert_single(f, Rule::GridTooLarge, "grid_cell_m");
+    assert!(i.fix.contains("grid_cell_m = 245"), "{i}");
+}
+
+#[test]
+fn grid_cell_not_positive() {
+    let mut f = base_file();
+    f.planner.grid_cell_m = 0.0;
+    assert_single(f, Rule::NonPositive, "grid_cell_m");
+}
+
+#[test]
+fn lambda_outside_unit_interval() {
+    let mut f = base_file();
+    f.planner.lambda = 1.5;
+    assert_single(f, Rule::OutOfRange, "lambda");
+}
+
+#[test]
+fn team_bounds() {
+    let mut f = base_file();
+    f.targets[0].team_min = 3;
+    f.targets[0].team_max = Some(2);
+    assert_single(f, Rule::OutOfRange, "team_max");
+    let mut f = base_file();
+    f.targets[0].team_min = 0;
+    assert_single(f, Rule::OutOfRange, "team_min");
+}
+
+#[test]
+fn negative_priority_power_and_times() {
+    let mut f = base_file();
+    f.targets[0].priority = -1.0;
+    assert_single(f, Rule::OutOfRange, "priority");
+    let mut f = base_file();
+    f.threats[0].power = 0.0;
+    assert_single(f, Rule::NonPositive, "power");
+    let mut f = base_file();
+    f.threats[0].appears_s = -3.0;
+    assert_single(f, Rule::OutOfRange, "appears_s");
+    let mut f = base_file();
+    f.vehicles[0].start_s = -3.0;
+    assert_single(f, Rule::OutOfRange, "start_s");
+}
+
+#[test]
+fn k_paths_too_many() {
+    let mut f = base_file();
+    f.planner.k_paths = 5000;
+    assert_single(f, Rule::OutOfRange, "k_paths");
+}
+
+#[test]
+fn unknown_keys_are_rejected() {
+    let msg = parse_err(&BASE.replace("critical_radius_m = 800.0", "critical_radius = 800.0"));
+    assert!(msg.contains("critical_radius"), "{msg}");
+    let msg = parse_err(&format!("{BASE}\n[planner]\nlamda = 0.3\n"));
+    assert!(msg.contains("lamda"), "{msg}");
+}
+
+#[test]
+fn every_problem_is_reported_at_once() {
+    let mut f = base_file();
+    f.vehicles[0].speed_mps.min = -1.0;
+    f.threats[0].danger_radius_m = 1.0;
+    f.planner.lambda = -0.1;
+    assert_eq!(issues(f).len(), 3);
+}
+
+#[test]
+fn garbage_and_empty_text_are_parse_errors() {
+    for text in [
+        "",
+        "   \n",
+        "this is = = not toml",
+        "[area\nmin_m = 3",
+        "name = 1",
+    ] {
+        match Scenario::from_str_as(text, Format::Toml, "t") {
+            Err(Error::Parse { message, .. }) => assert!(!message.is_empty()),
+            other => panic!("{text:?}: {other:?}"),
+        }
+    }
+    match Scenario::from_str_as(
+        "{\"name\": \"x\", \"area\": {\"min_m\": [0, 0], \"max_m\": [1e400, 1]}}",
+        Format::Json,
+        "t",
+    ) {
+        Err(Error::Parse { .. }) => {}
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn json_is_the_same_structure() {
+    let s = Scenario::from_str_as(BASE, Format::Toml, "t").unwrap();
+    let json = serde_json::to_string(s.file()).unwrap();
+    let back = Scenario::from_str_as(&json, Format::Json, "t").unwrap();
+    assert_eq!(back.file(), s.file());
+}
