@@ -5,8 +5,10 @@
 //! [`scenario`] → candidate paths → [`cost`] → assignment → timing → reports ([`report`]).
 //! [`geom`], [`scenario`] and [`error`] are the floor everything stands on.
 
+pub mod candidates;
 pub mod cost;
 pub mod error;
+pub mod field;
 pub mod geom;
 pub mod report;
 pub mod scenario;

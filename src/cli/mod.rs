@@ -2,6 +2,7 @@
 //! is not OK.
 
 mod check;
+mod field;
 mod show;
 
 use anyhow::{Context, Result};
@@ -33,6 +34,8 @@ enum Command {
         #[arg(short, long, default_value = "map.svg")]
         output: PathBuf,
     },
+    /// Compute the diffusion potential field and its candidate streamlines; draw and export them.
+    Field(field::FieldArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -40,6 +43,7 @@ pub fn run() -> Result<ExitCode> {
     match Cli::parse().command {
         Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
         Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
+        Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
     }
 }
 

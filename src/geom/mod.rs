@@ -6,11 +6,13 @@
 //! Entry points: [`Point`], [`Circle`], [`Polygon`], [`Polyline`].
 
 mod circle;
+mod keepout;
 mod point;
 mod polygon;
 mod polyline;
 
 pub use circle::Circle;
+pub use keepout::KeepOut;
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
 pub use polyline::Polyline;

@@ -2,8 +2,12 @@
 //!
 //! Entry points: [`map_svg`], [`Canvas`].
 
+mod field_map;
 mod map;
+mod raster;
 mod svg;
 
+pub use field_map::{field_svg, source_style};
 pub use map::map_svg;
+pub use raster::{field_json, field_png};
 pub use svg::{Canvas, Style};

@@ -137,6 +137,21 @@ impl Canvas {
         );
     }
 
+    /// A raster image (PNG bytes) stretched over the whole area.
+    pub fn image_over_area(&mut self, png: &[u8]) {
+        use base64::Engine;
+        let (x0, y0) = self.px(Point::new(self.area.min_m.x, self.area.max_m.y));
+        let (w, h) = (
+            self.area.width() * self.scale,
+            self.area.height() * self.scale,
+        );
+        let data = base64::engine::general_purpose::STANDARD.encode(png);
+        let _ = write!(
+            self.body,
+            r#"<image x="{x0:.2}" y="{y0:.2}" width="{w:.2}" height="{h:.2}" preserveAspectRatio="none" style="image-rendering:pixelated" href="data:image/png;base64,{data}"/>"#
+        );
+    }
+
     /// An open polyline through battlefield points.
     pub fn polyline(&mut self, pts: &[Point], style: Style) {
         let _ = write!(

@@ -13,7 +13,7 @@ mod validate;
 pub use ids::{ObstacleId, TargetId, ThreatId, VehicleId};
 pub use load::Format;
 pub use model::{Area, ObstacleSpec, ScenarioFile, SpeedRange, Target, Threat, Vehicle};
-pub use options::{Method, PlannerOptions};
+pub use options::{FieldOptions, Method, PlannerOptions};
 pub use validate::{MAX_AREA_EXTENT_M, MAX_GRID_CELLS};
 
 use crate::error::Result;
@@ -110,6 +110,14 @@ impl Scenario {
     /// Planner options.
     pub fn planner(&self) -> &PlannerOptions {
         &self.file.planner
+    }
+
+    /// The hard keep-out of the initial plan: critical areas of the known threats, obstacles.
+    pub fn known_keep_out(&self) -> crate::geom::KeepOut {
+        crate::geom::KeepOut {
+            circles: self.known_threats().map(Threat::critical_circle).collect(),
+            polygons: self.obstacles.iter().map(|o| o.polygon.clone()).collect(),
+        }
     }
 
     /// Radars of the known threats, as exposure sees them.

@@ -3,6 +3,7 @@
 
 use super::Obstacle;
 use super::model::{Area, ScenarioFile, Target, Threat, Vehicle};
+use super::options::FieldOptions;
 use crate::error::{Error, Issue, Result, Rule};
 use crate::geom::{Point, Polygon, num};
 use std::collections::BTreeMap;
@@ -309,8 +310,105 @@ impl Validator {
         out
     }
 
+    fn field_options(&mut self, f: &FieldOptions) {
+        let item = "planner.field";
+        let checks: [(&str, f64, bool, &str); 8] = [
+            (
+                "diffusivity_m2ps",
+                f.diffusivity_m2ps,
+                f.diffusivity_m2ps > 0.0,
+                "give a diffusivity > 0 in m²/s",
+            ),
+            (
+                "decay_per_s",
+                f.decay_per_s,
+                f.decay_per_s >= 0.0,
+                "give a decay rate ≥ 0 in 1/s",
+            ),
+            (
+                "goal_value",
+                f.goal_value,
+                f.goal_value > 0.0,
+                "the goal must hold a positive value (paper: 1000)",
+            ),
+            (
+                "sink_strength",
+                f.sink_strength,
+                f.sink_strength > 0.0,
+                "give a sink strength > 0 (10 is a good start)",
+            ),
+            (
+                "time_step_fraction",
+                f.time_step_fraction,
+                f.time_step_fraction > 0.0 && f.time_step_fraction <= 1.0,
+                "pick a fraction in (0, 1]; above 1 the explicit scheme diverges",
+            ),
+            (
+                "repulsion_gain",
+                f.repulsion_gain,
+                f.repulsion_gain >= 0.0,
+                "give a gain ≥ 0 (0.25 is a good start)",
+            ),
+            (
+                "tolerance",
+                f.tolerance,
+                f.tolerance > 0.0 && f.tolerance <= 1e-2,
+                "pick a relative residual in (0, 0.01]",
+            ),
+            (
+                "step_cells",
+                f.step_cells,
+                f.step_cells > 0.0 && f.step_cells <= 2.0,
+                "pick a step of 0.1 to 2 cells",
+            ),
+        ];
+        for (field, value, ok, fix) in checks {
+            if !ok {
+                self.push(
+                    Rule::OutOfRange,
+                    item,
+                    field,
+                    num(value),
+                    "is out of range",
+                    fix,
+                );
+            }
+        }
+        if f.simplify_m < 0.0 {
+            self.push(
+                Rule::OutOfRange,
+                item,
+                "simplify_m",
+                num(f.simplify_m),
+                "is negative",
+                "give a tolerance ≥ 0 in metres",
+            );
+        }
+        if f.sink_directions > 360 {
+            self.push(
+                Rule::OutOfRange,
+                item,
+                "sink_directions",
+                f.sink_directions.to_string(),
+                "is above 360",
+                "ask for at most 360 directions",
+            );
+        }
+        if let Some(&big) = f.snapshot_steps.iter().find(|&&s| s > 10_000_000) {
+            self.push(
+                Rule::OutOfRange,
+                item,
+                "snapshot_steps",
+                big.to_string(),
+                "is above 10 000 000 steps",
+                "the steady field is the limit of long runs: ask for fewer steps",
+            );
+        }
+    }
+
     fn planner(&mut self, file: &ScenarioFile) {
         let p = &file.planner;
+        self.field_options(&p.field);
         if !(0.0..=1.0).contains(&p.lambda) {
             self.push(
                 Rule::OutOfRange,

@@ -3,6 +3,7 @@
 mod cli;
 mod cost;
 mod docs;
+mod field;
 mod geom;
 mod support;
 mod validation;

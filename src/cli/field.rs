@@ -1,0 +1,142 @@
+//! `coplan field`: the potential field, its candidate streamlines, an SVG and a JSON export.
+
+use anyhow::{Result, bail};
+use coplan::Scenario;
+use coplan::field::{self, Field, FieldCandidates, PairStatus};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// Arguments of `coplan field`.
+#[derive(clap::Args)]
+pub struct FieldArgs {
+    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    pub scenario: Option<PathBuf>,
+    /// Output SVG of the field and every candidate streamline.
+    #[arg(short, long, default_value = "field.svg")]
+    pub output: PathBuf,
+    /// Also write the field as JSON (file contract: nx, ny, cell_m, origin_m, kind, u, fixed).
+    #[arg(long)]
+    pub export: Option<PathBuf>,
+    /// Draw and export the unsteady field after this many explicit steps instead of the steady one.
+    #[arg(long)]
+    pub snapshot: Option<u32>,
+    /// Target whose field is drawn (default: the first).
+    #[arg(long)]
+    pub target: Option<String>,
+    /// Print where the time went.
+    #[arg(long)]
+    pub timings: bool,
+}
+
+pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
+    let t0 = Instant::now();
+    let result = field::generate(s);
+    let total_ms = t0.elapsed().as_secs_f64() * 1e3;
+    print_pairs(&result);
+    let shown = shown_field(s, args)?;
+    let cands: Vec<_> = result
+        .pairs
+        .iter()
+        .filter(|p| p.target == shown.1)
+        .flat_map(|p| p.candidates.clone())
+        .collect();
+    super::write_file(
+        &args.output,
+        &coplan::report::field_svg(s, &shown.0, &cands),
+    )?;
+    println!("wrote {}", args.output.display());
+    if let Some(path) = &args.export {
+        super::write_file(path, &coplan::report::field_json(&shown.0))?;
+        println!("wrote {}", path.display());
+    }
+    if args.timings {
+        print_timings(s, &result, total_ms);
+    }
+    let no_path = result
+        .pairs
+        .iter()
+        .filter(|p| p.status == PairStatus::NoPath)
+        .count();
+    Ok(if no_path == result.pairs.len() {
+        ExitCode::from(2)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+fn shown_field(s: &Scenario, args: &FieldArgs) -> Result<(Field, coplan::scenario::TargetId)> {
+    let target = match &args.target {
+        None => &s.targets()[0],
+        Some(id) => match s.targets().iter().find(|t| t.id.0 == *id) {
+            Some(t) => t,
+            None => bail!(
+                "--target {id}: no such target; the scenario has {}",
+                s.targets()
+                    .iter()
+                    .map(|t| t.id.0.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        },
+    };
+    let grid = field::goal_grid(s, target);
+    let f = match args.snapshot {
+        Some(step) => field::snapshot_fields(&grid, &s.planner().field, &[step]).remove(0),
+        None => field::steady_field(&grid, &s.planner().field).0,
+    };
+    Ok((f, target.id.clone()))
+}
+
+fn print_pairs(result: &FieldCandidates) {
+    for p in &result.pairs {
+        let status = match p.status {
+            PairStatus::Ok => "ok",
+            PairStatus::NoPath => "NO PATH",
+        };
+        println!(
+            "{} → {}: {} candidate(s), {status}; sink field: {} of {} directions reached, {} near-duplicates dropped",
+            p.vehicle,
+            p.target,
+            p.candidates.len(),
+            p.sink_reached,
+            p.sink_reached + p.sink_stopped,
+            p.duplicates
+        );
+        for c in &p.candidates {
+            println!(
+                "    {:<16} {:>7.2} km  exposure {:>10.4}  cost {:.3}  window [{:.1}, {:.1}] s",
+                c.source.to_string(),
+                c.length_m / 1000.0,
+                c.exposure,
+                c.cost,
+                c.window.earliest_s,
+                c.window.latest_s
+            );
+        }
+    }
+}
+
+fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
+    let t = &r.timings;
+    let g = field::goal_grid(s, &s.targets()[0]);
+    println!(
+        "timings (grid {} × {}, {} target(s), {} vehicle(s)):",
+        g.nx,
+        g.ny,
+        s.targets().len(),
+        s.vehicles().len()
+    );
+    println!(
+        "  steady solve     {:8.2} ms  (CG iterations {:?})",
+        t.steady_ms, r.steady_iterations
+    );
+    println!(
+        "  snapshots        {:8.2} ms  (steps {:?})",
+        t.snapshots_ms,
+        s.planner().field.snapshot_steps
+    );
+    println!("  sink solves      {:8.2} ms", t.sink_solve_ms);
+    println!("  tracing          {:8.2} ms", t.trace_ms);
+    println!("  total            {:8.2} ms", total_ms);
+}

@@ -1,0 +1,294 @@
+//! Candidate paths from the field for every (vehicle, target) pair (paper §III.B): the steady
+//! streamline, the same with repulsion, one per unsteady snapshot, and the surviving
+//! streamlines of the sink-at-start field.
+
+use super::{
+    Field, Repulsor, TraceEnd, TraceParams, Tracer, goal_grid, simplify, sink_grid,
+    snapshot_fields, steady_field,
+};
+use crate::candidates::{Candidate, Source, near_duplicate, normalise_costs};
+use crate::cost::Radar;
+use crate::geom::{KeepOut, Point, Polyline};
+use crate::scenario::{Scenario, Target, TargetId, Vehicle, VehicleId};
+use std::time::Instant;
+
+/// Whether a pair got any candidate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PairStatus {
+    /// At least one candidate reaches the target.
+    Ok,
+    /// No streamline reaches the target (e.g. it is walled in by critical areas).
+    NoPath,
+}
+
+/// The candidates of one (vehicle, target) pair and what happened to the rest.
+#[derive(Debug, Clone)]
+pub struct PairResult {
+    /// The vehicle.
+    pub vehicle: VehicleId,
+    /// The target.
+    pub target: TargetId,
+    /// Distinct candidates, costed and normalised within the pair.
+    pub candidates: Vec<Candidate>,
+    /// `NoPath` when `candidates` is empty.
+    pub status: PairStatus,
+    /// Sink-field directions that reached the target (before removing duplicates).
+    pub sink_reached: usize,
+    /// Sink-field directions that stopped at a local maximum or were blocked (Fig. 8).
+    pub sink_stopped: usize,
+    /// Streamlines dropped as near-duplicates of an earlier candidate.
+    pub duplicates: usize,
+}
+
+/// Time of each part, ms (summed over threads for the per-pair parts).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FieldTimings {
+    /// Steady solves (one per target).
+    pub steady_ms: f64,
+    /// Unsteady snapshots (one run per target).
+    pub snapshots_ms: f64,
+    /// Sink-at-start solves (one per pair).
+    pub sink_solve_ms: f64,
+    /// Streamline tracing, simplification and costing.
+    pub trace_ms: f64,
+}
+
+/// Every pair's result, in scenario order (targets outer, vehicles inner).
+#[derive(Debug, Clone)]
+pub struct FieldCandidates {
+    /// One entry per (vehicle, target).
+    pub pairs: Vec<PairResult>,
+    /// Where the time went.
+    pub timings: FieldTimings,
+    /// CG iterations of each target's steady solve.
+    pub steady_iterations: Vec<usize>,
+}
+
+/// Generates the field candidates of every (vehicle, target) pair.
+pub fn generate(scenario: &Scenario) -> FieldCandidates {
+    let mut out = FieldCandidates {
+        pairs: Vec::new(),
+        timings: FieldTimings::default(),
+        steady_iterations: Vec::new(),
+    };
+    let ctx = Context::new(scenario);
+    for target in scenario.targets() {
+        let t0 = Instant::now();
+        let grid = goal_grid(scenario, target);
+        let (steady, stats) = steady_field(&grid, ctx.opts());
+        out.steady_iterations.push(stats.iterations);
+        let t1 = Instant::now();
+        let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
+        let t2 = Instant::now();
+        out.timings.steady_ms += ms(t1 - t0);
+        out.timings.snapshots_ms += ms(t2 - t1);
+        // Pairs are independent: trace them on all cores, collected in scenario order.
+        let threads = std::thread::available_parallelism()
+            .map_or(1, |n| n.get())
+            .min(scenario.vehicles().len().max(1));
+        let chunk = scenario.vehicles().len().div_ceil(threads).max(1);
+        let results: Vec<Vec<(PairResult, FieldTimings)>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = scenario
+                .vehicles()
+                .chunks(chunk)
+                .map(|vs| {
+                    let (ctx, steady, snaps) = (&ctx, &steady, &snaps);
+                    scope.spawn(move || {
+                        vs.iter()
+                            .map(|v| {
+                                let mut t = FieldTimings::default();
+                                (ctx.pair(v, target, steady, snaps, &mut t), t)
+                            })
+                            .collect()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().unwrap_or_default())
+                .collect()
+        });
+        for (pair, t) in results.into_iter().flatten() {
+            out.pairs.push(pair);
+            out.timings.sink_solve_ms += t.sink_solve_ms;
+            out.timings.trace_ms += t.trace_ms;
+        }
+    }
+    out
+}
+
+/// What every trace of one scenario shares.
+struct Context<'a> {
+    scenario: &'a Scenario,
+    keep_out: KeepOut,
+    repulsors: Vec<Repulsor>,
+    radars: Vec<Radar>,
+    params: TraceParams,
+}
+
+impl<'a> Context<'a> {
+    fn new(scenario: &'a Scenario) -> Self {
+        let h = scenario.planner().grid_cell_m;
+        let opts = &scenario.planner().field;
+        let repulsors = scenario
+            .known_threats()
+            .map(|t| Repulsor {
+                center: t.center_m,
+                danger_radius_m: t.danger_radius_m,
+                power: t.power,
+            })
+            .collect();
+        let params = TraceParams {
+            step_m: opts.step_cells * h,
+            repulsion_gain: 0.0,
+            arrive_m: h,
+        };
+        Self {
+            scenario,
+            keep_out: scenario.known_keep_out(),
+            repulsors,
+            radars: scenario.known_radars(),
+            params,
+        }
+    }
+
+    fn opts(&self) -> &crate::scenario::FieldOptions {
+        &self.scenario.planner().field
+    }
+
+    fn pair(
+        &self,
+        v: &Vehicle,
+        target: &Target,
+        steady: &Field,
+        snaps: &[Field],
+        timings: &mut FieldTimings,
+    ) -> PairResult {
+        let t0 = Instant::now();
+        let (start, goal) = (v.start_m, target.position_m);
+        let mut paths: Vec<(Source, Polyline)> = Vec::new();
+        let plain = Tracer::new(&steady.grid, &steady.u, &self.keep_out, &[]);
+        paths.extend(
+            self.reached(plain.trace(start, start, goal, &self.params))
+                .map(|p| (Source::FieldSteady, p)),
+        );
+        if self.opts().repulsion_gain > 0.0 {
+            let repulsed = Tracer::new(&steady.grid, &steady.u, &self.keep_out, &self.repulsors);
+            let params = TraceParams {
+                repulsion_gain: self.opts().repulsion_gain,
+                ..self.params
+            };
+            paths.extend(
+                self.reached(repulsed.trace(start, start, goal, &params))
+                    .map(|p| (Source::FieldRepulse, p)),
+            );
+        }
+        for snap in snaps {
+            let super::FieldKind::Snapshot { step, .. } = snap.kind else {
+                continue;
+            };
+            let tracer = Tracer::new(&snap.grid, &snap.u, &self.keep_out, &[]);
+            paths.extend(
+                self.reached(tracer.trace(start, start, goal, &self.params))
+                    .map(|p| (Source::FieldSnapshot(step), p)),
+            );
+        }
+        timings.trace_ms += ms(t0.elapsed());
+        let (sink_paths, stopped) = self.sink_paths(v, target, steady, timings);
+        let sink_reached = sink_paths.len();
+        paths.extend(sink_paths);
+        let t1 = Instant::now();
+        let result = self.finish(v, target, paths, sink_reached, stopped);
+        timings.trace_ms += ms(t1.elapsed());
+        result
+    }
+
+    /// Streamlines of the sink-at-start field along `sink_directions` initial directions.
+    fn sink_paths(
+        &self,
+        v: &Vehicle,
+        target: &Target,
+        steady: &Field,
+        timings: &mut FieldTimings,
+    ) -> (Vec<(Source, Polyline)>, usize) {
+        let n = self.opts().sink_directions;
+        let grid = &steady.grid;
+        let Some(sink_grid) = sink_grid(grid, &steady.u, v.start_m, self.opts()).filter(|_| n > 0)
+        else {
+            return (Vec::new(), n as usize);
+        };
+        let t0 = Instant::now();
+        let (sink, _) = steady_field(&sink_grid, self.opts());
+        let t1 = Instant::now();
+        timings.sink_solve_ms += ms(t1 - t0);
+        let tracer = Tracer::new(&sink.grid, &sink.u, &self.keep_out, &[]);
+        let radius = 1.5 * grid.cell_m;
+        let mut reached = Vec::new();
+        for d in 0..n {
+            let dir = Point::from_angle(std::f64::consts::TAU * f64::from(d) / f64::from(n));
+            let first = v.start_m + dir * radius;
+            if let Some(p) =
+                self.reached(tracer.trace(v.start_m, first, target.position_m, &self.params))
+            {
+                reached.push((Source::FieldSink(d), p));
+            }
+        }
+        timings.trace_ms += ms(t1.elapsed());
+        let stopped = n as usize - reached.len();
+        (reached, stopped)
+    }
+
+    /// A reached streamline, simplified within tolerance and verified clear.
+    fn reached(&self, end: TraceEnd) -> Option<Polyline> {
+        let TraceEnd::Reached(path) = end else {
+            return None;
+        };
+        let simple = simplify(&path, self.opts().simplify_m, &self.keep_out);
+        self.keep_out.path_is_clear(&simple).then_some(simple)
+    }
+
+    fn finish(
+        &self,
+        v: &Vehicle,
+        target: &Target,
+        paths: Vec<(Source, Polyline)>,
+        sink_reached: usize,
+        sink_stopped: usize,
+    ) -> PairResult {
+        let tol = 2.0 * self.scenario.planner().grid_cell_m;
+        let mut kept: Vec<Candidate> = Vec::new();
+        let mut duplicates = 0;
+        for (source, path) in paths {
+            if kept.iter().any(|c| near_duplicate(&c.path, &path, tol)) {
+                duplicates += 1;
+                continue;
+            }
+            kept.push(Candidate::new(
+                v,
+                target.id.clone(),
+                source,
+                path,
+                &self.radars,
+            ));
+        }
+        normalise_costs(&mut kept, self.scenario.planner().lambda);
+        let status = if kept.is_empty() {
+            PairStatus::NoPath
+        } else {
+            PairStatus::Ok
+        };
+        PairResult {
+            vehicle: v.id.clone(),
+            target: target.id.clone(),
+            candidates: kept,
+            status,
+            sink_reached,
+            sink_stopped,
+            duplicates,
+        }
+    }
+}
+
+fn ms(d: std::time::Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}

@@ -1,0 +1,136 @@
+//! The diffusion potential field (paper §III.A–B): the scenario rasterised onto a grid, the
+//! steady field by multigrid-preconditioned CG, the unsteady explicit scheme (Eq. 6) with
+//! snapshots, streamlines with the repulsive term (Eq. 7), the sink-at-start field, and the
+//! candidate paths they give.
+//!
+//! Entry points: [`generate`] (all candidates of a scenario), [`goal_grid`],
+//! [`steady_field`], [`snapshot_fields`], [`Tracer`].
+
+mod candidates;
+mod explicit;
+mod grid;
+mod multigrid;
+mod simplify;
+mod steady;
+mod trace;
+
+pub use candidates::{FieldCandidates, FieldTimings, PairResult, PairStatus, generate};
+pub use explicit::Explicit;
+pub use grid::Grid;
+pub use simplify::simplify;
+pub use steady::{SolveStats, relative_residual, solve_steady};
+pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer};
+
+use crate::geom::Point;
+use crate::scenario::{FieldOptions, Scenario, Target};
+
+/// Which field a set of values is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FieldKind {
+    /// The steady state.
+    Steady,
+    /// The unsteady field after `step` explicit steps (physical time `time_s`).
+    Snapshot {
+        /// Explicit steps from u = 0.
+        step: u32,
+        /// step·τ, s.
+        time_s: f64,
+    },
+    /// The steady field with a sink at a vehicle's start.
+    Sink,
+}
+
+impl FieldKind {
+    /// The name used in exports: `steady`, `step:5000`, `sink`.
+    pub fn label(&self) -> String {
+        match self {
+            Self::Steady => "steady".into(),
+            Self::Snapshot { step, .. } => format!("step:{step}"),
+            Self::Sink => "sink".into(),
+        }
+    }
+}
+
+/// A field on its grid.
+#[derive(Debug, Clone)]
+pub struct Field {
+    /// The grid (fixed cells and their values).
+    pub grid: Grid,
+    /// One value per cell, row-major.
+    pub u: Vec<f64>,
+    /// What it is.
+    pub kind: FieldKind,
+}
+
+/// The grid of a scenario for one target: border and known keep-out fixed at 0, the goal cell
+/// at `goal_value`.
+pub fn goal_grid(scenario: &Scenario, target: &Target) -> Grid {
+    let area = scenario.area();
+    let h = scenario.planner().grid_cell_m;
+    let nx = ((area.width() / h).ceil() as usize).max(3);
+    let ny = ((area.height() / h).ceil() as usize).max(3);
+    let mut grid = Grid::with_border(nx, ny, h, area.min_m);
+    grid.fix_keep_out(&scenario.known_keep_out());
+    if let Some((i, j)) = grid.cell_of(target.position_m) {
+        grid.set(i, j, scenario.planner().field.goal_value);
+    }
+    grid
+}
+
+/// The steady field of `grid`.
+pub fn steady_field(grid: &Grid, opts: &FieldOptions) -> (Field, SolveStats) {
+    let gamma = opts.gamma(grid.cell_m);
+    let max_iter = 50 + grid.nx.max(grid.ny);
+    let (u, stats) = solve_steady(grid, gamma, opts.tolerance, max_iter);
+    (
+        Field {
+            grid: grid.clone(),
+            u,
+            kind: FieldKind::Steady,
+        },
+        stats,
+    )
+}
+
+/// Unsteady fields of `grid` after each of `steps` explicit steps from u = 0 (one run).
+pub fn snapshot_fields(grid: &Grid, opts: &FieldOptions, steps: &[u32]) -> Vec<Field> {
+    let mut sorted = steps.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    let tau = opts.time_step_s(grid.cell_m);
+    let zeros = vec![0.0; grid.len()];
+    let mut scheme = Explicit::new(
+        grid,
+        opts.gamma(grid.cell_m),
+        opts.time_step_fraction,
+        &zeros,
+    );
+    sorted
+        .into_iter()
+        .map(|step| {
+            scheme.run(step as usize - scheme.steps().min(step as usize));
+            let kind = FieldKind::Snapshot {
+                step,
+                time_s: f64::from(step) * tau,
+            };
+            Field {
+                grid: grid.clone(),
+                u: scheme.field().to_vec(),
+                kind,
+            }
+        })
+        .collect()
+}
+
+/// `grid` with the cell of `start` held at −k·u(start), u the steady field of `grid` (see
+/// [`FieldOptions::sink_strength`]). `None` when the steady field is 0 at the start.
+pub fn sink_grid(grid: &Grid, steady_u: &[f64], start: Point, opts: &FieldOptions) -> Option<Grid> {
+    let (i, j) = grid.cell_of(start)?;
+    let u_start = steady_u[grid.index(i, j)];
+    if u_start <= 0.0 || grid.fixed[grid.index(i, j)] {
+        return None;
+    }
+    let mut g = grid.clone();
+    g.set(i, j, -opts.sink_strength * u_start);
+    Some(g)
+}

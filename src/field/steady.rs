@@ -1,0 +1,196 @@
+//! The steady field: the discrete equation a∇²u − g·u = 0 with the grid's fixed values,
+//! solved by conjugate gradients preconditioned with one multigrid V-cycle per iteration.
+//!
+//! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
+
+use super::grid::Grid;
+use super::multigrid::{Level, Multigrid, interior};
+
+/// How the steady solve went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveStats {
+    /// CG iterations, all rounds.
+    pub iterations: usize,
+    /// Defect-correction rounds (one CG solve each).
+    pub rounds: usize,
+    /// Final ‖b − A·u‖ / ‖b‖ over the free cells.
+    pub relative_residual: f64,
+    /// Final max over free cells of |r_k| / (|A|·|u| + |b|)_k, the componentwise backward error.
+    pub componentwise_residual: f64,
+    /// Multigrid levels.
+    pub levels: usize,
+}
+
+/// Most defect-correction rounds; each gains about eight digits where the field is small.
+const MAX_ROUNDS: usize = 16;
+
+/// Solves for the free cells of `grid` (outer ring fixed) until every cell's equation holds to
+/// relative accuracy `tol` (componentwise backward error); returns the whole field.
+///
+/// A single CG solve to a normwise residual leaves absolute errors of about tol·‖b‖, which
+/// swamp the field where it is small: on the paper scenario u is ~10⁻⁷ at the starts, and with
+/// g > 0 it falls to 10⁻³⁰ and below. So the solve is repeated on the exactly recomputed
+/// residual (defect correction); since that residual is accurate relative to the local values,
+/// each round gains digits in the far field until every cell is accurate.
+pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<f64>, SolveStats) {
+    let free: Vec<bool> = grid.fixed.iter().map(|f| !f).collect();
+    let mut mg = Multigrid::new(Level::fine(grid.nx, grid.ny, &free, gamma), 2);
+    let b = rhs(grid, &free);
+    let n = grid.len();
+    let b_norm = norm(&b);
+    let mut stats = SolveStats {
+        iterations: 0,
+        rounds: 0,
+        relative_residual: 0.0,
+        componentwise_residual: 0.0,
+        levels: mg.depth(),
+    };
+    let (mut x, mut r, mut delta) = (vec![0.0; n], b.clone(), vec![0.0; n]);
+    let mut work = CgWork::new(n);
+    loop {
+        if b_norm == 0.0 {
+            break; // nothing drives the field: it is 0 everywhere
+        }
+        stats.relative_residual = norm(&r) / b_norm;
+        stats.componentwise_residual = componentwise(mg.fine(), &r, &x, &b);
+        if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
+            break;
+        }
+        stats.rounds += 1;
+        stats.iterations += pcg(&mut mg, &r, &mut delta, &mut work, tol, max_iter);
+        axpy(1.0, &delta, &mut x);
+        mg.fine().residual(&b, &x, &mut r);
+    }
+    for ((xk, &fixed), &v) in x.iter_mut().zip(&grid.fixed).zip(&grid.value) {
+        if fixed {
+            *xk = v;
+        }
+    }
+    (x, stats)
+}
+
+/// Scratch vectors of one CG solve.
+struct CgWork {
+    z: Vec<f64>,
+    p: Vec<f64>,
+    q: Vec<f64>,
+    r: Vec<f64>,
+}
+
+impl CgWork {
+    fn new(n: usize) -> Self {
+        Self {
+            z: vec![0.0; n],
+            p: vec![0.0; n],
+            q: vec![0.0; n],
+            r: vec![0.0; n],
+        }
+    }
+}
+
+/// x ≈ A⁻¹·b by multigrid-preconditioned CG from x = 0 to ‖r‖ ≤ tol·‖b‖; returns iterations.
+fn pcg(
+    mg: &mut Multigrid,
+    b: &[f64],
+    x: &mut [f64],
+    w: &mut CgWork,
+    tol: f64,
+    max_iter: usize,
+) -> usize {
+    x.fill(0.0);
+    w.r.copy_from_slice(b);
+    let target = tol * norm(b);
+    mg.precondition(&w.r, &mut w.z);
+    w.p.copy_from_slice(&w.z);
+    let mut rz = dot(&w.r, &w.z);
+    for it in 1..=max_iter {
+        mg.fine().apply(&w.p, &mut w.q);
+        let alpha = rz / dot(&w.p, &w.q);
+        axpy(alpha, &w.p, x);
+        axpy(-alpha, &w.q, &mut w.r);
+        if norm(&w.r) <= target || !alpha.is_finite() {
+            return it;
+        }
+        mg.precondition(&w.r, &mut w.z);
+        let rz_next = dot(&w.r, &w.z);
+        let beta = rz_next / rz;
+        rz = rz_next;
+        w.p.iter_mut()
+            .zip(&w.z)
+            .for_each(|(p, z)| *p = z + beta * *p);
+    }
+    max_iter
+}
+
+/// max_k |r_k| / ((|A|·|x|)_k + |b_k|) over the active cells (0/0 counts as 0).
+fn componentwise(a: &Level, r: &[f64], x: &[f64], b: &[f64]) -> f64 {
+    let nx = a.nx;
+    let mut worst: f64 = 0.0;
+    for k in interior(a.nx, a.ny) {
+        if a.diag[k] == 0.0 || r[k] == 0.0 {
+            continue;
+        }
+        let scale = a.diag[k] * x[k].abs()
+            + a.west[k] * x[k - 1].abs()
+            + a.west[k + 1] * x[k + 1].abs()
+            + a.south[k] * x[k - nx].abs()
+            + a.south[k + nx] * x[k + nx].abs()
+            + b[k].abs();
+        worst = worst.max(r[k].abs() / scale);
+    }
+    worst
+}
+
+/// ‖b − A·u‖ / ‖b‖ of a whole field `u` against the discrete equation (an independent check
+/// that does not reuse the solver's own residual).
+pub fn relative_residual(grid: &Grid, u: &[f64], gamma: f64) -> f64 {
+    let nx = grid.nx;
+    let (mut res2, mut b2) = (0.0, 0.0);
+    for k in interior(grid.nx, grid.ny) {
+        if grid.fixed[k] {
+            continue;
+        }
+        let nbrs = [k - 1, k + 1, k - nx, k + nx];
+        let fixed_sum: f64 = nbrs
+            .iter()
+            .filter(|&&m| grid.fixed[m])
+            .map(|&m| grid.value[m])
+            .sum();
+        let r = (4.0 + gamma) * u[k] - nbrs.iter().map(|&m| u[m]).sum::<f64>();
+        res2 += r * r;
+        b2 += fixed_sum * fixed_sum;
+    }
+    if b2 > 0.0 {
+        (res2 / b2).sqrt()
+    } else {
+        res2.sqrt()
+    }
+}
+
+/// Right-hand side: the fixed neighbours' values.
+fn rhs(grid: &Grid, free: &[bool]) -> Vec<f64> {
+    let nx = grid.nx;
+    let mut b = vec![0.0; grid.len()];
+    for k in interior(grid.nx, grid.ny) {
+        if free[k] {
+            b[k] = [k - 1, k + 1, k - nx, k + nx]
+                .iter()
+                .filter(|&&m| !free[m])
+                .map(|&m| grid.value[m])
+                .sum();
+        }
+    }
+    b
+}
+
+fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    y.iter_mut().zip(x).for_each(|(y, x)| *y += alpha * x);
+}

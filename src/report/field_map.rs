@@ -1,0 +1,101 @@
+//! The field figure (`coplan field`): the potential on a log colour scale, critical and danger
+//! areas, and every candidate streamline coloured by its source (paper Fig. 7, 8 and 12(b)).
+
+use super::raster::{LOG_DECADES, field_png};
+use super::svg::{Canvas, Style};
+use crate::candidates::{Candidate, Source};
+use crate::field::Field;
+use crate::scenario::Scenario;
+
+const CRITICAL: Style = Style::line("#ffffff", 1.0);
+const DANGER: Style = Style::line("#ffb74d", 1.0).dashed("4 3");
+const STEADY: Style = Style::line("#ffffff", 2.2);
+const REPULSE: Style = Style::line("#00e5ff", 2.0);
+const SNAPSHOT: Style = Style::line("#ff9100", 1.8).dashed("8 4");
+const SINK: Style = Style::line("#ff4081", 1.0);
+const VOR: Style = Style::line("#c6ff00", 1.4);
+
+/// The style of a candidate's source.
+pub fn source_style(s: Source) -> Style {
+    match s {
+        Source::FieldSteady => STEADY,
+        Source::FieldRepulse => REPULSE,
+        Source::FieldSnapshot(_) => SNAPSHOT,
+        Source::FieldSink(_) => SINK,
+        Source::Voronoi(_) => VOR,
+    }
+}
+
+/// Draws `field` with the scenario's threats and the `candidates` over it.
+pub fn field_svg(scenario: &Scenario, field: &Field, candidates: &[Candidate]) -> String {
+    let mut c = Canvas::new(*scenario.area(), 260.0);
+    c.axes();
+    c.image_over_area(&field_png(field));
+    for t in scenario.known_threats() {
+        c.open_group(
+            &format!("threat-{}", t.id),
+            "threat",
+            &format!("threat {}", t.id),
+        );
+        c.circle(t.center_m, t.danger_radius_m, DANGER);
+        c.circle(t.center_m, t.critical_radius_m, CRITICAL);
+        c.close_group();
+    }
+    for o in scenario.obstacles() {
+        c.polygon(o.polygon.vertices(), Style::line("#ffffff", 1.0));
+    }
+    for cand in candidates {
+        let id = format!("candidate-{}-{}-{}", cand.vehicle, cand.target, cand.source);
+        let title = format!(
+            "{} {} → {}: {:.2} km, exposure {:.4}",
+            cand.source,
+            cand.vehicle,
+            cand.target,
+            cand.length_m / 1000.0,
+            cand.exposure
+        );
+        c.open_group(&id, "candidate", &title);
+        c.polyline(&cand.path.points, source_style(cand.source));
+        c.close_group();
+    }
+    for v in scenario.vehicles() {
+        c.dot(
+            v.start_m,
+            5.0,
+            Style::line("#000000", 1.0).filled("#43a047", 1.0),
+        );
+        c.label(v.start_m, 8.0, 14.0, &v.id.0);
+    }
+    for t in scenario.targets() {
+        c.dot(
+            t.position_m,
+            6.0,
+            Style::line("#000000", 1.0).filled("#1e88e5", 1.0),
+        );
+        c.label(t.position_m, 8.0, -8.0, &t.id.0);
+    }
+    let scale = format!("colour: log₁₀ u over {LOG_DECADES} decades");
+    c.legend(&[
+        (STEADY, false, "steady streamline"),
+        (REPULSE, false, "with repulsion (Eq. 7)"),
+        (SNAPSHOT, false, "unsteady snapshot"),
+        (SINK, false, "sink-at-start field"),
+        (CRITICAL, true, "critical area"),
+        (DANGER, true, "danger area"),
+        (
+            Style::line("#464646", 1.0).filled("#464646", 1.0),
+            true,
+            "held at 0 (with √2·h margin)",
+        ),
+        (
+            Style::line("#fde725", 1.0).filled("#fde725", 1.0),
+            true,
+            &scale,
+        ),
+    ]);
+    c.finish(&format!(
+        "coplan: potential field, scenario {} ({})",
+        scenario.name(),
+        field.kind.label()
+    ))
+}

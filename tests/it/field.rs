@@ -1,0 +1,269 @@
+//! The diffusion field against independent checks: the maximum principle, the discrete
+//! equation, the explicit scheme run to convergence, second-order convergence on a closed-form
+//! annulus, and every candidate verified with exact geometry.
+
+use crate::support::{all_problems, problem};
+use coplan::Scenario;
+use coplan::candidates::Source;
+use coplan::field::{
+    self, Explicit, Grid, PairStatus, TraceEnd, TraceParams, Tracer, relative_residual,
+    solve_steady,
+};
+use coplan::geom::{KeepOut, Point};
+use coplan::scenario::Format;
+
+#[test]
+fn steady_field_obeys_the_maximum_principle_and_the_discrete_equation() {
+    let s = Scenario::paper().unwrap();
+    let opts = &s.planner().field;
+    let grid = field::goal_grid(&s, &s.targets()[0]);
+    let (f, stats) = field::steady_field(&grid, opts);
+    assert!(
+        relative_residual(&grid, &f.u, opts.gamma(grid.cell_m)) <= 1e-8,
+        "{stats:?}"
+    );
+    let goal = opts.goal_value;
+    assert!(
+        f.u.iter().all(|&u| (0.0..=goal).contains(&u)),
+        "values outside [0, {goal}]"
+    );
+    // No interior maximum: every free cell is at most its largest neighbour.
+    let nx = grid.nx;
+    for j in 1..grid.ny - 1 {
+        for i in 1..nx - 1 {
+            let k = j * nx + i;
+            if !grid.fixed[k] {
+                let top = [k - 1, k + 1, k - nx, k + nx]
+                    .iter()
+                    .map(|&m| f.u[m])
+                    .fold(f64::MIN, f64::max);
+                assert!(
+                    f.u[k] <= top * (1.0 + 1e-12),
+                    "interior maximum at ({i}, {j})"
+                );
+            }
+        }
+    }
+}
+
+/// A small grid with one absorbing disc and a goal cell.
+fn small_grid(n: usize) -> Grid {
+    let mut g = Grid::with_border(n, n, 1.0, Point::new(0.0, 0.0));
+    let c = Point::new(n as f64 * 0.45, n as f64 * 0.5);
+    for j in 0..n {
+        for i in 0..n {
+            if g.center(i, j).distance(c) < n as f64 * 0.15 {
+                g.set(i, j, 0.0);
+            }
+        }
+    }
+    g.set(n * 3 / 4, n / 2, 1000.0);
+    g
+}
+
+#[test]
+fn explicit_scheme_run_long_converges_to_the_steady_field() {
+    for gamma in [0.0, 0.3] {
+        let g = small_grid(24);
+        let (steady, _) = solve_steady(&g, gamma, 1e-12, 500);
+        let mut scheme = Explicit::new(&g, gamma, 1.0, &vec![0.0; g.len()]);
+        scheme.run(20_000);
+        let worst = steady
+            .iter()
+            .zip(scheme.field())
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "γ = {gamma}: max difference {worst}");
+    }
+}
+
+#[test]
+fn explicit_step_fraction_below_one_converges_too_and_g_does_not_diverge() {
+    let g = small_grid(16);
+    let mut scheme = Explicit::new(&g, 2.0, 0.5, &vec![0.0; g.len()]);
+    scheme.run(5000);
+    assert!(scheme.field().iter().all(|u| (0.0..=1000.0).contains(u)));
+}
+
+#[test]
+fn second_order_convergence_on_the_annulus() {
+    // u = 1000·ln(r/r2)/ln(r1/r2) between r1 = 0.2 and r2 = 0.9, harmonic, Dirichlet data
+    // taken from the closed form at the held cells.
+    let (r1, r2) = (0.2f64, 0.9f64);
+    let exact = |p: Point| 1000.0 * (p.norm() / r2).ln() / (r1 / r2).ln();
+    let error = |n: usize| {
+        let h = 2.0 / n as f64;
+        let mut g = Grid::with_border(n, n, h, Point::new(-1.0, -1.0));
+        for j in 0..n {
+            for i in 0..n {
+                let p = g.center(i, j);
+                if p.norm() < r1 || p.norm() > r2 {
+                    g.set(i, j, exact(p));
+                }
+            }
+        }
+        let (u, _) = solve_steady(&g, 0.0, 1e-13, 2000);
+        (0..g.len())
+            .filter(|&k| !g.fixed[k])
+            .map(|k| (u[k] - exact(g.center(k % n, k / n))).abs())
+            .fold(0.0, f64::max)
+    };
+    let (e1, e2, e3) = (error(40), error(80), error(160));
+    let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
+    assert!(
+        (1.7..2.4).contains(&p1) && (1.7..2.4).contains(&p2),
+        "orders {p1:.2}, {p2:.2} (errors {e1:.3e} {e2:.3e} {e3:.3e})"
+    );
+}
+
+#[test]
+fn every_candidate_reaches_its_goal_and_never_enters_a_keep_out() {
+    for path in all_problems() {
+        let s = Scenario::load(&path).unwrap();
+        let keep_out = s.known_keep_out();
+        let result = field::generate(&s);
+        assert_eq!(result.pairs.len(), s.vehicles().len() * s.targets().len());
+        for pair in &result.pairs {
+            let v = s.vehicles().iter().find(|v| v.id == pair.vehicle).unwrap();
+            let t = s.targets().iter().find(|t| t.id == pair.target).unwrap();
+            let walled = path.ends_with("walled.toml");
+            assert_eq!(
+                pair.status == PairStatus::NoPath,
+                walled,
+                "{}: {} → {}",
+                path.display(),
+                v.id,
+                t.id
+            );
+            for c in &pair.candidates {
+                let pts = &c.path.points;
+                assert_eq!(pts[0], v.start_m);
+                assert_eq!(*pts.last().unwrap(), t.position_m);
+                for circle in &keep_out.circles {
+                    assert!(
+                        c.path.clearance(circle) >= 0.0,
+                        "{} {}: enters a critical area",
+                        path.display(),
+                        c.source
+                    );
+                }
+                for o in &keep_out.polygons {
+                    assert!(
+                        !c.path.hits_polygon(o),
+                        "{} {}: enters an obstacle",
+                        path.display(),
+                        c.source
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn snapshots_give_paths_different_from_the_steady_one() {
+    let s = Scenario::paper().unwrap();
+    let result = field::generate(&s);
+    let with_snapshot = result.pairs.iter().filter(|p| {
+        p.candidates.iter().any(|c| c.source == Source::FieldSteady)
+            && p.candidates
+                .iter()
+                .any(|c| matches!(c.source, Source::FieldSnapshot(_)))
+    });
+    // Candidates are already de-duplicated, so a snapshot candidate beside the steady one is
+    // a different path.
+    assert!(
+        with_snapshot.count() >= 1,
+        "no vehicle has a distinct snapshot path"
+    );
+}
+
+#[test]
+fn a_far_start_with_decay_still_gets_a_path() {
+    // 50 km field, 250 m cells, start 30 km from the goal, γ = g·h²/a = 0.5: u(start) ≈ 1e-30.
+    let text = r#"
+name = "far"
+[area]
+min_m = [0.0, 0.0]
+max_m = [50000.0, 50000.0]
+[[vehicle]]
+id = "U1"
+start_m = [10000.0, 25000.0]
+speed_mps = { min = 50.0, max = 80.0 }
+min_turn_radius_m = 400.0
+sensor_range_m = 1500.0
+[[target]]
+id = "T1"
+position_m = [40000.0, 25000.0]
+detection_radius_m = 2000.0
+[[threat]]
+id = "R1"
+center_m = [25000.0, 26000.0]
+critical_radius_m = 2000.0
+danger_radius_m = 3000.0
+[planner]
+grid_cell_m = 250.0
+[planner.field]
+decay_per_s = 8e-6
+"#;
+    let s = Scenario::from_str_as(text, Format::Toml, "far").unwrap();
+    let grid = field::goal_grid(&s, &s.targets()[0]);
+    let (f, _) = field::steady_field(&grid, &s.planner().field);
+    let (i, j) = grid.cell_of(s.vehicles()[0].start_m).unwrap();
+    let u_start = f.u[grid.index(i, j)];
+    assert!(u_start > 0.0 && u_start < 1e-20, "u(start) = {u_start:e}");
+    let keep_out = s.known_keep_out();
+    let tracer = Tracer::new(&grid, &f.u, &keep_out, &[]);
+    let params = TraceParams {
+        step_m: 125.0,
+        repulsion_gain: 0.0,
+        arrive_m: 250.0,
+    };
+    let start = s.vehicles()[0].start_m;
+    match tracer.trace(start, start, s.targets()[0].position_m, &params) {
+        TraceEnd::Reached(p) => assert!(keep_out.path_is_clear(&p)),
+        other => panic!("no path: {other:?}"),
+    }
+}
+
+#[test]
+fn walled_target_is_a_status_not_an_error() {
+    let s = Scenario::load(&problem("walled.toml")).unwrap();
+    let r = field::generate(&s);
+    assert!(
+        r.pairs
+            .iter()
+            .all(|p| p.status == PairStatus::NoPath && p.candidates.is_empty())
+    );
+}
+
+#[test]
+fn simplified_streamlines_stay_within_tolerance_and_clear() {
+    let s = Scenario::paper().unwrap();
+    let grid = field::goal_grid(&s, &s.targets()[0]);
+    let (f, _) = field::steady_field(&grid, &s.planner().field);
+    let keep_out: KeepOut = s.known_keep_out();
+    let tracer = Tracer::new(&grid, &f.u, &keep_out, &[]);
+    let params = TraceParams {
+        step_m: 50.0,
+        repulsion_gain: 0.0,
+        arrive_m: 100.0,
+    };
+    let v = &s.vehicles()[0];
+    let TraceEnd::Reached(raw) =
+        tracer.trace(v.start_m, v.start_m, s.targets()[0].position_m, &params)
+    else {
+        panic!()
+    };
+    let tol = 10.0;
+    let simple = field::simplify(&raw, tol, &keep_out);
+    assert!(simple.points.len() < raw.points.len() / 4);
+    for p in &raw.points {
+        let d = simple
+            .segments()
+            .map(|(a, b)| coplan::geom::point_segment_distance(*p, a, b))
+            .fold(f64::INFINITY, f64::min);
+        assert!(d <= tol + 1e-9);
+    }
+    assert!(keep_out.path_is_clear(&simple));
+}
