@@ -11,6 +11,7 @@ pub mod error;
 pub mod field;
 pub mod geom;
 pub mod report;
+pub mod roadmap;
 pub mod scenario;
 
 pub use error::{Error, Issue, Result, Rule};

@@ -8,33 +8,33 @@ pub fn run(s: &Scenario) -> Result<ExitCode> {
     let a = s.area();
     let p = s.planner();
     let popups = s.popup_threats().count();
-    println!("scenario {}: valid", s.name());
-    println!(
+    outln!("scenario {}: valid", s.name());
+    outln!(
         "  area        {:.1} km × {:.1} km",
         a.width() / 1000.0,
         a.height() / 1000.0
     );
-    println!(
+    outln!(
         "  vehicles    {} ({})",
         s.vehicles().len(),
         join(s.vehicles().iter().map(|v| v.id.0.as_str()))
     );
-    println!(
+    outln!(
         "  targets     {} ({})",
         s.targets().len(),
         join(s.targets().iter().map(|t| t.id.0.as_str()))
     );
-    println!(
+    outln!(
         "  threats     {} known, {} pop-up",
         s.threats().len() - popups,
         popups
     );
-    println!("  obstacles   {}", s.obstacles().len());
+    outln!("  obstacles   {}", s.obstacles().len());
     let (nx, ny) = (
         (a.width() / p.grid_cell_m).ceil(),
         (a.height() / p.grid_cell_m).ceil(),
     );
-    println!(
+    outln!(
         "  planner     method {}, grid {nx} × {ny} cells of {} m, λ = {}, k = {}",
         p.method.as_str(),
         p.grid_cell_m,

@@ -45,10 +45,10 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
         &args.output,
         &coplan::report::field_svg(s, &shown.0, &cands),
     )?;
-    println!("wrote {}", args.output.display());
+    outln!("wrote {}", args.output.display());
     if let Some(path) = &args.export {
         super::write_file(path, &coplan::report::field_json(&shown.0))?;
-        println!("wrote {}", path.display());
+        outln!("wrote {}", path.display());
     }
     if args.timings {
         print_timings(s, &result, total_ms);
@@ -94,7 +94,7 @@ fn print_pairs(result: &FieldCandidates) {
             PairStatus::Ok => "ok",
             PairStatus::NoPath => "NO PATH",
         };
-        println!(
+        outln!(
             "{} → {}: {} candidate(s), {status}; sink field: {} of {} directions reached, {} near-duplicates dropped",
             p.vehicle,
             p.target,
@@ -104,7 +104,7 @@ fn print_pairs(result: &FieldCandidates) {
             p.duplicates
         );
         for c in &p.candidates {
-            println!(
+            outln!(
                 "    {:<16} {:>7.2} km  exposure {:>10.4}  cost {:.3}  window [{:.1}, {:.1}] s",
                 c.source.to_string(),
                 c.length_m / 1000.0,
@@ -120,23 +120,24 @@ fn print_pairs(result: &FieldCandidates) {
 fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
     let t = &r.timings;
     let g = field::goal_grid(s, &s.targets()[0]);
-    println!(
+    outln!(
         "timings (grid {} × {}, {} target(s), {} vehicle(s)):",
         g.nx,
         g.ny,
         s.targets().len(),
         s.vehicles().len()
     );
-    println!(
+    outln!(
         "  steady solve     {:8.2} ms  (CG iterations {:?})",
-        t.steady_ms, r.steady_iterations
+        t.steady_ms,
+        r.steady_iterations
     );
-    println!(
+    outln!(
         "  snapshots        {:8.2} ms  (steps {:?})",
         t.snapshots_ms,
         s.planner().field.snapshot_steps
     );
-    println!("  sink solves      {:8.2} ms", t.sink_solve_ms);
-    println!("  tracing          {:8.2} ms", t.trace_ms);
-    println!("  total            {:8.2} ms", total_ms);
+    outln!("  sink solves      {:8.2} ms", t.sink_solve_ms);
+    outln!("  tracing          {:8.2} ms", t.trace_ms);
+    outln!("  total            {:8.2} ms", total_ms);
 }

@@ -1,8 +1,18 @@
 //! Subcommands of `coplan`. Exit codes: 0 ok, 1 error (message on stderr), 2 a stage ran but
 //! is not OK.
 
+/// `println!` that ignores a closed stdout (`coplan … | head` must not panic on the broken
+/// pipe), as command-line tools usually do.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod check;
 mod field;
+mod roadmap;
 mod show;
 
 use anyhow::{Context, Result};
@@ -36,6 +46,14 @@ enum Command {
     },
     /// Compute the diffusion potential field and its candidate streamlines; draw and export them.
     Field(field::FieldArgs),
+    /// Build the Voronoi roadmap and its k-shortest paths; draw them.
+    Roadmap {
+        /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+        scenario: Option<PathBuf>,
+        /// Output SVG.
+        #[arg(short, long, default_value = "roadmap.svg")]
+        output: PathBuf,
+    },
 }
 
 /// Parses the command line and runs the subcommand.
@@ -44,6 +62,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
         Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
+        Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
     }
 }
 

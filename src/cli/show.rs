@@ -7,6 +7,6 @@ use std::process::ExitCode;
 
 pub fn run(s: &Scenario, output: &Path) -> Result<ExitCode> {
     super::write_file(output, &coplan::report::map_svg(s))?;
-    println!("wrote {}", output.display());
+    outln!("wrote {}", output.display());
     Ok(ExitCode::SUCCESS)
 }

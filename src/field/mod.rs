@@ -18,7 +18,7 @@ pub use candidates::{FieldCandidates, FieldTimings, PairResult, PairStatus, gene
 pub use explicit::Explicit;
 pub use grid::Grid;
 pub use simplify::simplify;
-pub use steady::{SolveStats, relative_residual, solve_steady};
+pub use steady::{SolveStats, componentwise_residual, relative_residual, solve_steady};
 pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer};
 
 use crate::geom::Point;

@@ -218,11 +218,14 @@ impl Multigrid {
             let next = last.coarsen();
             levels.push(next);
         }
+        // Level 0 solves into the caller's vectors and needs only a residual.
         let scratch = levels
             .iter()
-            .map(|l| {
+            .enumerate()
+            .map(|(i, l)| {
                 let n = l.nx * l.ny;
-                [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
+                let m = if i == 0 { 0 } else { n };
+                [vec![0.0; m], vec![0.0; m], vec![0.0; n]]
             })
             .collect();
         Self {
@@ -245,14 +248,22 @@ impl Multigrid {
 
     /// z ≈ A⁻¹·r by one symmetric V-cycle.
     pub fn precondition(&mut self, r: &[f64], z: &mut [f64]) {
-        self.scratch[0][0].copy_from_slice(r);
-        self.vcycle(0);
-        z.copy_from_slice(&self.scratch[0][1]);
+        self.cycle(0, r, z);
     }
 
+    /// Level `l + 1` onwards, on the scratch right-hand side and solution of that level.
     fn vcycle(&mut self, l: usize) {
+        let [b, x, _] = &mut self.scratch[l];
+        let (b, mut x) = (std::mem::take(b), std::mem::take(x));
+        self.cycle(l, &b, &mut x);
+        self.scratch[l][0] = b;
+        self.scratch[l][1] = x;
+    }
+
+    /// One V-cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
+    /// caller's vectors, so CG needs no copies.
+    fn cycle(&mut self, l: usize, b: &[f64], x: &mut [f64]) {
         let level = &self.levels[l];
-        let [b, x, res] = &mut self.scratch[l];
         x.fill(0.0);
         if l + 1 == self.levels.len() {
             for _ in 0..COARSEST_SWEEPS {
@@ -264,19 +275,19 @@ impl Multigrid {
             level.relax_colour(b, x, 0);
             level.relax_colour(b, x, 1);
         }
-        level.residual(b, x, res);
         let (nx, ny, cnx) = (level.nx, level.ny, self.levels[l + 1].nx);
-        let (fine, coarse) = self.scratch.split_at_mut(l + 1);
-        let (res, coarse_b) = (&fine[l][2], &mut coarse[0][0]);
-        coarse_b.fill(0.0);
-        for_each_parent(nx, ny, cnx, |k, p| coarse_b[p] += res[k]);
+        {
+            let (fine, coarse) = self.scratch.split_at_mut(l + 1);
+            let res = &mut fine[l][2];
+            level.residual(b, x, res);
+            let coarse_b = &mut coarse[0][0];
+            coarse_b.fill(0.0);
+            for_each_parent(nx, ny, cnx, |k, p| coarse_b[p] += res[k]);
+        }
         self.vcycle(l + 1);
         let level = &self.levels[l];
-        let (fine, coarse) = self.scratch.split_at_mut(l + 1);
-        let [b, x, _] = &mut fine[l];
-        let coarse_x = &coarse[0][1];
-        let diag = &level.diag;
-        let alpha = self.over_correction;
+        let coarse_x = &self.scratch[l + 1][1];
+        let (diag, alpha) = (&level.diag, self.over_correction);
         for_each_parent(nx, ny, cnx, |k, p| {
             if diag[k] > 0.0 {
                 x[k] += alpha * coarse_x[p];

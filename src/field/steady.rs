@@ -45,7 +45,7 @@ pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<
         componentwise_residual: 0.0,
         levels: mg.depth(),
     };
-    let (mut x, mut r, mut delta) = (vec![0.0; n], b.clone(), vec![0.0; n]);
+    let (mut x, mut r) = (vec![0.0; n], b.clone());
     let mut work = CgWork::new(n);
     loop {
         if b_norm == 0.0 {
@@ -57,8 +57,8 @@ pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<
             break;
         }
         stats.rounds += 1;
-        stats.iterations += pcg(&mut mg, &r, &mut delta, &mut work, tol, max_iter);
-        axpy(1.0, &delta, &mut x);
+        // CG restarted from x on the exact residual; it updates x and consumes r.
+        stats.iterations += pcg(&mut mg, &mut r, &mut x, &mut work, tol, max_iter);
         mg.fine().residual(&b, &x, &mut r);
     }
     for ((xk, &fixed), &v) in x.iter_mut().zip(&grid.fixed).zip(&grid.value) {
@@ -74,7 +74,6 @@ struct CgWork {
     z: Vec<f64>,
     p: Vec<f64>,
     q: Vec<f64>,
-    r: Vec<f64>,
 }
 
 impl CgWork {
@@ -83,36 +82,34 @@ impl CgWork {
             z: vec![0.0; n],
             p: vec![0.0; n],
             q: vec![0.0; n],
-            r: vec![0.0; n],
         }
     }
 }
 
-/// x ≈ A⁻¹·b by multigrid-preconditioned CG from x = 0 to ‖r‖ ≤ tol·‖b‖; returns iterations.
+/// Multigrid-preconditioned CG on A·x = b, started from `x` with its residual `r` = b − A·x,
+/// until ‖r‖ drops by `tol`; updates both in place and returns the iterations.
 fn pcg(
     mg: &mut Multigrid,
-    b: &[f64],
+    r: &mut [f64],
     x: &mut [f64],
     w: &mut CgWork,
     tol: f64,
     max_iter: usize,
 ) -> usize {
-    x.fill(0.0);
-    w.r.copy_from_slice(b);
-    let target = tol * norm(b);
-    mg.precondition(&w.r, &mut w.z);
+    let target = tol * norm(r);
+    mg.precondition(r, &mut w.z);
     w.p.copy_from_slice(&w.z);
-    let mut rz = dot(&w.r, &w.z);
+    let mut rz = dot(r, &w.z);
     for it in 1..=max_iter {
         mg.fine().apply(&w.p, &mut w.q);
         let alpha = rz / dot(&w.p, &w.q);
         axpy(alpha, &w.p, x);
-        axpy(-alpha, &w.q, &mut w.r);
-        if norm(&w.r) <= target || !alpha.is_finite() {
+        axpy(-alpha, &w.q, r);
+        if norm(r) <= target || !alpha.is_finite() {
             return it;
         }
-        mg.precondition(&w.r, &mut w.z);
-        let rz_next = dot(&w.r, &w.z);
+        mg.precondition(r, &mut w.z);
+        let rz_next = dot(r, &w.z);
         let beta = rz_next / rz;
         rz = rz_next;
         w.p.iter_mut()
@@ -165,6 +162,26 @@ pub fn relative_residual(grid: &Grid, u: &[f64], gamma: f64) -> f64 {
     } else {
         res2.sqrt()
     }
+}
+
+/// max over free cells of |r_k| / ((4+γ)|u_k| + Σ|u_m| + |b_k|), the componentwise backward
+/// error of a whole field (independent of the solver's own bookkeeping). Small means every
+/// cell's equation holds to that relative accuracy, however small the field is there.
+pub fn componentwise_residual(grid: &Grid, u: &[f64], gamma: f64) -> f64 {
+    let nx = grid.nx;
+    let mut worst: f64 = 0.0;
+    for k in interior(grid.nx, grid.ny) {
+        if grid.fixed[k] {
+            continue;
+        }
+        let nbrs = [k - 1, k + 1, k - nx, k + nx];
+        let r = (4.0 + gamma) * u[k] - nbrs.iter().map(|&m| u[m]).sum::<f64>();
+        let scale = (4.0 + gamma) * u[k].abs() + nbrs.iter().map(|&m| u[m].abs()).sum::<f64>();
+        if r != 0.0 {
+            worst = worst.max(r.abs() / scale);
+        }
+    }
+    worst
 }
 
 /// Right-hand side: the fixed neighbours' values.

@@ -5,9 +5,11 @@
 mod field_map;
 mod map;
 mod raster;
+mod roadmap_map;
 mod svg;
 
 pub use field_map::{field_svg, source_style};
 pub use map::map_svg;
 pub use raster::{field_json, field_png};
+pub use roadmap_map::roadmap_svg;
 pub use svg::{Canvas, Style};

@@ -158,3 +158,76 @@ pub fn tempdir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+#[test]
+fn field_writes_svg_and_a_contract_export() {
+    let dir = tempdir();
+    let (svg, json) = (dir.join("field.svg"), dir.join("field.json"));
+    let out = coplan()
+        .args(["field", "problems/corridor.toml", "--timings", "-o"])
+        .arg(&svg)
+        .arg("--export")
+        .arg(&json)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("steady solve") && stdout.contains("field:steady"),
+        "{stdout}"
+    );
+    let doc = std::fs::read_to_string(&svg).unwrap();
+    let parsed = roxmltree::Document::parse(&doc).expect("well-formed SVG");
+    let drawn = parsed
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("candidate"))
+        .count();
+    assert!(drawn >= 1);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let (nx, ny) = (
+        v["nx"].as_u64().unwrap() as usize,
+        v["ny"].as_u64().unwrap() as usize,
+    );
+    assert_eq!((nx, ny), (150, 100));
+    assert_eq!(v["kind"], "steady");
+    assert_eq!(v["cell_m"], 100.0);
+    let (u, fixed) = (v["u"].as_array().unwrap(), v["fixed"].as_array().unwrap());
+    assert_eq!((u.len(), fixed.len()), (nx * ny, nx * ny));
+    // Row-major: the target (14000, 5000) lies in cell (140, 50), held at 1000.
+    assert_eq!(u[50 * nx + 140], 1000.0);
+    assert_eq!(fixed[50 * nx + 140], 1);
+    // The outer ring is held at 0.
+    assert!((0..nx).all(|i| fixed[i] == 1 && u[i] == 0.0));
+}
+
+#[test]
+fn field_snapshot_export_and_walled_exit_code() {
+    let dir = tempdir();
+    let json = dir.join("snap.json");
+    coplan()
+        .args(["field", "problems/open.toml", "--snapshot", "200", "-o"])
+        .arg(dir.join("s.svg"))
+        .arg("--export")
+        .arg(&json)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .assert()
+        .success();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["kind"], "step:200");
+    // No path anywhere: exit 2 with the reason on stdout.
+    let out = coplan()
+        .args(["field", "problems/walled.toml", "-o"])
+        .arg(dir.join("w.svg"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("NO PATH"));
+}

@@ -5,5 +5,6 @@ mod cost;
 mod docs;
 mod field;
 mod geom;
+mod roadmap;
 mod support;
 mod validation;

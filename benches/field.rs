@@ -1,0 +1,174 @@
+//! The diffusion field on the paper scenario: explicit step throughput, steady solves at
+//! 250², 1000² and 2000² (time per unknown), the explicit scheme run to the same residual
+//! (the speed-up ratio), candidate generation, and peak memory.
+//!
+//! `cargo bench --bench field` prints the ratios besides criterion's own figures.
+
+use coplan::Scenario;
+use coplan::field::{self, Explicit, Grid, componentwise_residual, relative_residual};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// The paper scenario with cells of `cell_m` metres (25 km / cell_m cells a side).
+fn paper_with_cell(cell_m: f64) -> Scenario {
+    let mut file = Scenario::paper().expect("built-in scenario").file().clone();
+    file.planner.grid_cell_m = cell_m;
+    Scenario::new(file, "bench").expect("valid")
+}
+
+fn paper_grid(cell_m: f64) -> (Scenario, Grid) {
+    let s = paper_with_cell(cell_m);
+    let g = field::goal_grid(&s, &s.targets()[0]);
+    (s, g)
+}
+
+fn explicit_step(c: &mut Criterion) {
+    let (_, grid) = paper_grid(100.0);
+    let mut scheme = Explicit::new(&grid, 0.0, 1.0, &vec![0.0; grid.len()]);
+    let mut g = c.benchmark_group("explicit_step");
+    g.throughput(Throughput::Elements((100 * grid.len()) as u64));
+    g.bench_function("250x250 x100 steps", |b| {
+        b.iter(|| scheme.run(black_box(100)))
+    });
+    g.finish();
+}
+
+fn steady(c: &mut Criterion) {
+    let mut g = c.benchmark_group("steady_solve");
+    g.sample_size(10);
+    for cell in [100.0, 25.0, 12.5] {
+        let (s, grid) = paper_grid(cell);
+        let n = grid.nx;
+        g.throughput(Throughput::Elements(grid.len() as u64));
+        g.bench_with_input(
+            BenchmarkId::from_parameter(format!("{n}x{n}")),
+            &grid,
+            |b, grid| b.iter(|| field::steady_field(grid, &s.planner().field)),
+        );
+        let (f, stats) = field::steady_field(&grid, &s.planner().field);
+        let check = relative_residual(&grid, &f.u, 0.0);
+        println!(
+            "steady {n}²: {stats:?}; independent relative residual {check:.2e}; peak RSS so far {:.0} MB",
+            peak_rss_mb()
+        );
+    }
+    g.finish();
+}
+
+fn candidates(c: &mut Criterion) {
+    let mut s = paper_with_cell(100.0).file().clone();
+    s.planner.field.snapshot_steps.clear();
+    let s = Scenario::new(s, "bench").expect("valid");
+    let mut g = c.benchmark_group("field_candidates");
+    g.sample_size(10);
+    g.bench_function("paper, all vehicles, snapshots aside", |b| {
+        b.iter(|| field::generate(black_box(&s)))
+    });
+    g.finish();
+    let full = paper_with_cell(100.0);
+    g = c.benchmark_group("field_candidates_with_snapshots");
+    g.sample_size(10);
+    g.bench_function("paper, all vehicles, 2 snapshots", |b| {
+        b.iter(|| field::generate(black_box(&full)))
+    });
+    g.finish();
+}
+
+/// Runs the explicit scheme (Jacobi at f = 1) toward the steady solver's accuracy and
+/// compares times. Two yardsticks: the normwise residual ‖b − Au‖/‖b‖, dominated by the cells
+/// near the goal, and the componentwise one the steady solver guarantees, which also asks for
+/// accuracy where the field is 10⁻⁹ (the vehicle starts). The explicit run is capped.
+fn speedup_ratio(_: &mut Criterion) {
+    let (s, grid) = paper_grid(100.0);
+    let tol = s.planner().field.tolerance;
+    let t0 = Instant::now();
+    let _ = field::steady_field(&grid, &s.planner().field);
+    let steady_s = t0.elapsed().as_secs_f64();
+    let mut scheme = Explicit::new(&grid, 0.0, 1.0, &vec![0.0; grid.len()]);
+    let t1 = Instant::now();
+    let (chunk, cap) = (10_000, 600_000);
+    let mut normwise_at = None;
+    while scheme.steps() < cap {
+        scheme.run(chunk);
+        if normwise_at.is_none() && relative_residual(&grid, scheme.field(), 0.0) <= tol {
+            normwise_at = Some((scheme.steps(), t1.elapsed().as_secs_f64()));
+        }
+        if componentwise_residual(&grid, scheme.field(), 0.0) <= tol {
+            break;
+        }
+    }
+    let explicit_s = t1.elapsed().as_secs_f64();
+    let cw = componentwise_residual(&grid, scheme.field(), 0.0);
+    println!(
+        "steady solve: {:.2} ms to componentwise {tol:e}",
+        steady_s * 1e3
+    );
+    if let Some((steps, secs)) = normwise_at {
+        println!(
+            "explicit, normwise {tol:e}: {steps} steps, {secs:.2} s ({:.0}x the steady solve)",
+            secs / steady_s
+        );
+    }
+    println!(
+        "explicit, componentwise: {} steps, {explicit_s:.2} s, reached {cw:.2e} ({}; {:.0}x the steady solve)",
+        scheme.steps(),
+        if cw <= tol {
+            "converged"
+        } else {
+            "capped, not converged"
+        },
+        explicit_s / steady_s
+    );
+    error_at_starts(&s, &grid, steady_s);
+}
+
+/// A residual hides smooth error: so also run the explicit scheme until u at every vehicle
+/// start (where the field is ~10⁻⁹) is within 1e-6 of the steady value, capped at 10⁶ steps.
+fn error_at_starts(s: &Scenario, grid: &Grid, steady_s: f64) {
+    let (steady, _) = field::steady_field(grid, &s.planner().field);
+    let starts: Vec<usize> = s
+        .vehicles()
+        .iter()
+        .filter_map(|v| grid.cell_of(v.start_m))
+        .map(|(i, j)| grid.index(i, j))
+        .collect();
+    let mut scheme = Explicit::new(grid, 0.0, 1.0, &vec![0.0; grid.len()]);
+    let t = Instant::now();
+    let worst = |u: &[f64]| {
+        starts
+            .iter()
+            .map(|&k| ((u[k] - steady.u[k]) / steady.u[k]).abs())
+            .fold(0.0, f64::max)
+    };
+    while worst(scheme.field()) > 1e-6 && scheme.steps() < 1_000_000 {
+        scheme.run(20_000);
+    }
+    let secs = t.elapsed().as_secs_f64();
+    println!(
+        "explicit, u at the starts within 1e-6 of steady: {} steps, {secs:.1} s, error {:.2e} ({:.0}x the steady solve{})",
+        scheme.steps(),
+        worst(scheme.field()),
+        secs / steady_s,
+        if scheme.steps() >= 1_000_000 {
+            ", capped"
+        } else {
+            ""
+        }
+    );
+}
+
+/// Peak resident memory of this process, MB (Linux; 0 elsewhere).
+fn peak_rss_mb() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or(0.0, |kb| kb / 1024.0)
+}
+
+criterion_group!(benches, explicit_step, steady, candidates, speedup_ratio);
+criterion_main!(benches);

@@ -1,0 +1,67 @@
+//! `coplan roadmap`: the Voronoi roadmap, its k-shortest paths, and a figure.
+
+use anyhow::Result;
+use coplan::Scenario;
+use coplan::roadmap::Roadmap;
+use std::path::Path;
+use std::process::ExitCode;
+use std::time::Instant;
+
+pub fn run(s: &Scenario, output: &Path) -> Result<ExitCode> {
+    let t0 = Instant::now();
+    let roadmap = Roadmap::build(s);
+    let pairs = roadmap.candidates(s);
+    let ms = t0.elapsed().as_secs_f64() * 1e3;
+    let voronoi = roadmap
+        .edges
+        .iter()
+        .filter(|e| e.2 == coplan::roadmap::EdgeKind::Voronoi)
+        .count();
+    outln!(
+        "roadmap: {} nodes, {voronoi} Voronoi edges kept, {} pruned, built and searched in {ms:.2} ms",
+        roadmap.nodes.len(),
+        roadmap.pruned.len()
+    );
+    for e in &roadmap.pruned {
+        outln!(
+            "  pruned ({:.0}, {:.0})–({:.0}, {:.0}): enters the {}",
+            e.ends[0].x,
+            e.ends[0].y,
+            e.ends[1].x,
+            e.ends[1].y,
+            e.reason
+        );
+    }
+    for p in &pairs {
+        let status = if p.candidates.is_empty() {
+            "NO PATH"
+        } else {
+            "ok"
+        };
+        outln!(
+            "{} → {}: {} path(s), {status}",
+            p.vehicle,
+            p.target,
+            p.candidates.len()
+        );
+        for c in &p.candidates {
+            outln!(
+                "    {:<12} {:>7.2} km  exposure {:>10.4}  cost {:.3}  window [{:.1}, {:.1}] s",
+                c.source.to_string(),
+                c.length_m / 1000.0,
+                c.exposure,
+                c.cost,
+                c.window.earliest_s,
+                c.window.latest_s
+            );
+        }
+    }
+    super::write_file(output, &coplan::report::roadmap_svg(s, &roadmap, &pairs))?;
+    outln!("wrote {}", output.display());
+    let none = pairs.iter().all(|p| p.candidates.is_empty());
+    Ok(if none {
+        ExitCode::from(2)
+    } else {
+        ExitCode::SUCCESS
+    })
+}

@@ -1,0 +1,112 @@
+//! The roadmap figure (`coplan roadmap`): the Voronoi diagram (pruned edges faint, dashed and
+//! titled with the reason), hook-ups, and the k paths of every vehicle in distinct colours
+//! (paper Fig. 3 and 11(a)).
+
+use super::svg::{Canvas, Style};
+use crate::roadmap::{EdgeKind, Roadmap, RoadmapPair};
+use crate::scenario::Scenario;
+
+const VORONOI: Style = Style::line("#546e7a", 1.0);
+const PRUNED: Style = Style::line("#e53935", 1.0).dashed("3 3");
+const CORNER: Style = Style::line("#5d4037", 1.0).dashed("6 2");
+const HOOK: Style = Style::line("#90a4ae", 0.8).dashed("2 2");
+const CRITICAL: Style = Style::line("#b00020", 1.0).filled("#d32f2f", 0.35);
+const DANGER: Style = Style::line("#ef6c00", 0.8).filled("#ffb74d", 0.10);
+/// One colour per vehicle, cycled.
+const PALETTE: [&str; 8] = [
+    "#1e88e5", "#43a047", "#8e24aa", "#fb8c00", "#00acc1", "#6d4c41", "#d81b60", "#3949ab",
+];
+
+/// Draws the roadmap of `scenario` with the candidate paths of `pairs`.
+pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]) -> String {
+    let mut c = Canvas::new(*scenario.area(), 240.0);
+    c.axes();
+    for t in scenario.known_threats() {
+        c.open_group(
+            &format!("threat-{}", t.id),
+            "threat",
+            &format!("threat {}", t.id),
+        );
+        c.circle(t.center_m, t.danger_radius_m, DANGER);
+        c.circle(t.center_m, t.critical_radius_m, CRITICAL);
+        c.close_group();
+    }
+    for o in scenario.obstacles() {
+        c.polygon(
+            o.polygon.vertices(),
+            Style::line("#424242", 1.0).filled("#9e9e9e", 0.7),
+        );
+    }
+    for (i, e) in roadmap.pruned.iter().enumerate() {
+        c.open_group(
+            &format!("pruned-{i}"),
+            "pruned",
+            &format!("pruned: enters the {}", e.reason),
+        );
+        c.polyline(&e.ends, PRUNED);
+        c.close_group();
+    }
+    c.open_group("roadmap-edges", "roadmap", "Voronoi edges and hook-ups");
+    for &(a, b, kind) in &roadmap.edges {
+        let style = match kind {
+            EdgeKind::Voronoi => VORONOI,
+            EdgeKind::Corner => CORNER,
+            EdgeKind::HookUp => HOOK,
+        };
+        c.polyline(&[roadmap.nodes[a], roadmap.nodes[b]], style);
+    }
+    c.close_group();
+    let mut legend: Vec<(Style, bool, String)> = vec![
+        (VORONOI, false, "Voronoi edge".into()),
+        (PRUNED, false, "pruned (crosses keep-out)".into()),
+        (HOOK, false, "hook-up".into()),
+        (CORNER, false, "around an obstacle".into()),
+    ];
+    for (vi, v) in scenario.vehicles().iter().enumerate() {
+        let colour = PALETTE[vi % PALETTE.len()];
+        for pair in pairs.iter().filter(|p| p.vehicle == v.id) {
+            for (rank, cand) in pair.candidates.iter().enumerate() {
+                let width = if rank == 0 { 2.6 } else { 1.3 };
+                let id = format!("candidate-{}-{}-{}", cand.vehicle, cand.target, cand.source);
+                let title = format!(
+                    "{} {} → {}: {:.2} km",
+                    cand.source,
+                    cand.vehicle,
+                    cand.target,
+                    cand.length_m / 1000.0
+                );
+                c.open_group(&id, "candidate", &title);
+                c.polyline(&cand.path.points, Style::line(colour, width));
+                c.close_group();
+            }
+        }
+        c.dot(
+            v.start_m,
+            5.0,
+            Style::line("#000000", 1.0).filled(colour, 1.0),
+        );
+        c.label(v.start_m, 8.0, 14.0, &v.id.0);
+        legend.push((
+            Style::line(colour, 2.0),
+            false,
+            format!("{} paths (k1 bold)", v.id),
+        ));
+    }
+    for t in scenario.targets() {
+        c.dot(
+            t.position_m,
+            6.0,
+            Style::line("#000000", 1.0).filled("#1e88e5", 1.0),
+        );
+        c.label(t.position_m, 8.0, -8.0, &t.id.0);
+    }
+    let rows: Vec<(Style, bool, &str)> = legend
+        .iter()
+        .map(|(s, m, t)| (*s, *m, t.as_str()))
+        .collect();
+    c.legend(&rows);
+    c.finish(&format!(
+        "coplan: Voronoi roadmap, scenario {}",
+        scenario.name()
+    ))
+}

@@ -1,0 +1,341 @@
+//! The roadmap graph: Voronoi edges pruned by the keep-out, hook-up arcs from every start and
+//! into every target, edge costs (paper Eq. 1–3), and Yen per (vehicle, target).
+
+use super::voronoi::voronoi_diagram;
+use super::yen::yen;
+use crate::candidates::{Candidate, Source, normalise_costs};
+use crate::cost::segment_exposure_exact;
+use crate::geom::{KeepOut, Point, Polyline};
+use crate::scenario::{Scenario, TargetId, VehicleId};
+use petgraph::graph::{DiGraph, NodeIndex};
+
+/// Most Voronoi nodes a start or target is hooked to (the nearest visible ones).
+const HOOK_COUNT: usize = 4;
+/// Nearest nodes examined for visibility when hooking up.
+const HOOK_SEARCH: usize = 24;
+
+/// What an edge of the roadmap is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EdgeKind {
+    /// A Voronoi edge.
+    Voronoi,
+    /// A straight edge to or between obstacle corners (the "modified edges" of paper
+    /// Fig. 15(a), so a path can go around a real obstacle).
+    Corner,
+    /// A straight hook-up from a start or to a target.
+    HookUp,
+}
+
+/// A Voronoi edge removed because it enters a keep-out region.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrunedEdge {
+    /// Endpoints, m.
+    pub ends: [Point; 2],
+    /// Why, e.g. `critical area of R7` or `obstacle ridge`.
+    pub reason: String,
+}
+
+/// One undirected edge with its costs.
+#[derive(Debug, Clone, Copy)]
+struct Edge {
+    a: usize,
+    b: usize,
+    kind: EdgeKind,
+    length_m: f64,
+    exposure: f64,
+}
+
+/// The k-shortest paths of one (vehicle, target) pair.
+#[derive(Debug, Clone)]
+pub struct RoadmapPair {
+    /// The vehicle.
+    pub vehicle: VehicleId,
+    /// The target.
+    pub target: TargetId,
+    /// Candidates `voronoi:k1`, `voronoi:k2`, … in Yen's order, costed within the pair.
+    pub candidates: Vec<Candidate>,
+}
+
+/// The pruned, hooked-up, costed roadmap of a scenario.
+#[derive(Debug, Clone)]
+pub struct Roadmap {
+    /// Node positions: Voronoi vertices and border cuts, then starts, then targets.
+    pub nodes: Vec<Point>,
+    /// Kept edges (Voronoi and hook-ups) as node index pairs, with their kind.
+    pub edges: Vec<(usize, usize, EdgeKind)>,
+    /// Voronoi edges removed by the keep-out, with the reason.
+    pub pruned: Vec<PrunedEdge>,
+    /// Node of each vehicle's start (scenario order).
+    pub starts: Vec<usize>,
+    /// Node of each target (scenario order).
+    pub goals: Vec<usize>,
+    graph: DiGraph<Point, f64>,
+}
+
+impl Roadmap {
+    /// Builds the roadmap of the known threats, pruned by the known keep-out.
+    pub fn build(scenario: &Scenario) -> Self {
+        let keep_out = scenario.known_keep_out();
+        let sites: Vec<Point> = scenario.known_threats().map(|t| t.center_m).collect();
+        let names: Vec<String> = scenario.known_threats().map(|t| t.id.0.clone()).collect();
+        let diagram = voronoi_diagram(&sites, scenario.area());
+        let mut b = Builder::default();
+        for e in &diagram.edges {
+            let (p, q) = (e.ends[0], e.ends[1]);
+            match blocker(&keep_out, p, q, &names, scenario) {
+                Some(reason) => b.pruned.push(PrunedEdge {
+                    ends: [p, q],
+                    reason,
+                }),
+                None => {
+                    let (i, j) = (b.node(p), b.node(q));
+                    b.edges.push((i, j, EdgeKind::Voronoi));
+                }
+            }
+        }
+        b.add_obstacle_corners(scenario, &keep_out);
+        let voronoi_nodes = b.nodes.len();
+        let starts: Vec<usize> = scenario
+            .vehicles()
+            .iter()
+            .map(|v| b.hook(v.start_m, voronoi_nodes, &keep_out))
+            .collect();
+        let goals: Vec<usize> = scenario
+            .targets()
+            .iter()
+            .map(|t| b.hook(t.position_m, voronoi_nodes, &keep_out))
+            .collect();
+        // A start that sees a target directly gets that arc too: the only path in an open
+        // field, and a short (if exposed) candidate elsewhere.
+        for &s in &starts {
+            for &g in &goals {
+                if !keep_out.segment_hits(b.nodes[s], b.nodes[g]) {
+                    b.edges.push((s, g, EdgeKind::HookUp));
+                }
+            }
+        }
+        let graph = b.costed_graph(scenario, &starts, &goals);
+        Self {
+            nodes: b.nodes,
+            edges: b.edges,
+            pruned: b.pruned,
+            starts,
+            goals,
+            graph,
+        }
+    }
+
+    /// Yen's k-shortest paths for every (vehicle, target) pair, as candidates
+    /// (`planner.k_paths` each; targets outer, vehicles inner).
+    pub fn candidates(&self, scenario: &Scenario) -> Vec<RoadmapPair> {
+        let k = scenario.planner().k_paths as usize;
+        let radars = scenario.known_radars();
+        let mut out = Vec::new();
+        for (t, target) in scenario.targets().iter().enumerate() {
+            for (v, vehicle) in scenario.vehicles().iter().enumerate() {
+                let paths = yen(
+                    &self.graph,
+                    NodeIndex::new(self.starts[v]),
+                    NodeIndex::new(self.goals[t]),
+                    k,
+                );
+                let mut candidates: Vec<Candidate> = paths
+                    .iter()
+                    .enumerate()
+                    .map(|(rank, (_, nodes))| {
+                        let path =
+                            Polyline::new(nodes.iter().map(|n| self.nodes[n.index()]).collect());
+                        Candidate::new(
+                            vehicle,
+                            target.id.clone(),
+                            Source::Voronoi(rank as u32 + 1),
+                            path,
+                            &radars,
+                        )
+                    })
+                    .collect();
+                normalise_costs(&mut candidates, scenario.planner().lambda);
+                out.push(RoadmapPair {
+                    vehicle: vehicle.id.clone(),
+                    target: target.id.clone(),
+                    candidates,
+                });
+            }
+        }
+        out
+    }
+}
+
+fn unit(p: Point) -> Point {
+    let n = p.norm();
+    if n > 0.0 { p * (1.0 / n) } else { p }
+}
+
+/// Why segment p–q may not be used, naming the threat or obstacle; `None` if it is clear.
+fn blocker(
+    keep_out: &KeepOut,
+    p: Point,
+    q: Point,
+    names: &[String],
+    scenario: &Scenario,
+) -> Option<String> {
+    if let Some(i) = keep_out.circles.iter().position(|c| c.segment_hits(p, q)) {
+        return Some(format!("critical area of {}", names[i]));
+    }
+    let o = keep_out
+        .polygons
+        .iter()
+        .position(|o| o.segment_hits(p, q))?;
+    Some(format!("obstacle {}", scenario.obstacles()[o].id))
+}
+
+#[derive(Default)]
+struct Builder {
+    nodes: Vec<Point>,
+    edges: Vec<(usize, usize, EdgeKind)>,
+    pruned: Vec<PrunedEdge>,
+}
+
+impl Builder {
+    /// The node at `p`, created if no node is within 1 mm (shared Voronoi vertices).
+    fn node(&mut self, p: Point) -> usize {
+        if let Some(i) = self.nodes.iter().position(|n| n.distance(p) < 1e-3) {
+            return i;
+        }
+        self.nodes.push(p);
+        self.nodes.len() - 1
+    }
+
+    /// Adds every obstacle corner, pushed outward by 1 % of the area's size, as a node joined
+    /// (both ways) to its nearest visible nodes. Pruning alone would leave the far side of a
+    /// ridge unreachable (obstacle.toml has no Voronoi path without this).
+    fn add_obstacle_corners(&mut self, scenario: &Scenario, keep_out: &KeepOut) {
+        let area = scenario.area();
+        let margin = 0.01 * area.width().max(area.height());
+        let mut corners = Vec::new();
+        for o in scenario.obstacles() {
+            let v = o.polygon.vertices();
+            for i in 0..v.len() {
+                let (prev, here, next) =
+                    (v[(i + v.len() - 1) % v.len()], v[i], v[(i + 1) % v.len()]);
+                let out = unit(here - prev) + unit(here - next);
+                let q = here + unit(out) * margin;
+                if out.norm() > 1e-9 && area.contains(q) && !keep_out.contains(q) {
+                    corners.push(self.node(q));
+                }
+            }
+        }
+        let voronoi_nodes = corners.iter().min().copied().unwrap_or(self.nodes.len());
+        for (k, &c) in corners.iter().enumerate() {
+            let p = self.nodes[c];
+            for j in self.visible_nearest(p, voronoi_nodes, keep_out, None) {
+                self.edges.push((c, j, EdgeKind::Corner));
+            }
+            // Every visible pair of corners once (no parallel arcs: Yen bans arcs one by one).
+            for &d in &corners[k + 1..] {
+                if d != c && !keep_out.segment_hits(p, self.nodes[d]) {
+                    self.edges.push((c, d, EdgeKind::Corner));
+                }
+            }
+        }
+    }
+
+    /// The nearest `HOOK_COUNT` nodes among the first `limit` that `p` can see.
+    fn visible_nearest(
+        &self,
+        p: Point,
+        limit: usize,
+        keep_out: &KeepOut,
+        skip: Option<usize>,
+    ) -> Vec<usize> {
+        let mut near: Vec<usize> = (0..limit).filter(|&i| Some(i) != skip).collect();
+        near.sort_by(|&a, &b| {
+            self.nodes[a]
+                .distance(p)
+                .total_cmp(&self.nodes[b].distance(p))
+                .then(a.cmp(&b))
+        });
+        near.into_iter()
+            .take(HOOK_SEARCH)
+            .filter(|&i| !keep_out.segment_hits(p, self.nodes[i]))
+            .take(HOOK_COUNT)
+            .collect()
+    }
+
+    /// A new terminal node at `p` joined to its nearest visible Voronoi nodes.
+    fn hook(&mut self, p: Point, voronoi_nodes: usize, keep_out: &KeepOut) -> usize {
+        let visible = self.visible_nearest(p, voronoi_nodes, keep_out, None);
+        self.nodes.push(p);
+        let me = self.nodes.len() - 1;
+        self.edges
+            .extend(visible.into_iter().map(|i| (me, i, EdgeKind::HookUp)));
+        me
+    }
+
+    /// Arcs with cost λ·L/ΔL + (1 − λ)·E/ΔE (paper Eq. 2–3 over all edges; see
+    /// docs/algorithms.md for why the range scales but no minimum is subtracted). Voronoi
+    /// edges get both directions; hook-ups only leave a start and only enter a target, so no
+    /// path can pass through another vehicle's start or another target.
+    fn costed_graph(
+        &self,
+        scenario: &Scenario,
+        starts: &[usize],
+        goals: &[usize],
+    ) -> DiGraph<Point, f64> {
+        let radars = scenario.known_radars();
+        let edges: Vec<Edge> = self
+            .edges
+            .iter()
+            .map(|&(a, b, kind)| {
+                let (p, q) = (self.nodes[a], self.nodes[b]);
+                let exposure = radars
+                    .iter()
+                    .map(|r| r.power * segment_exposure_exact(p, q, r.center))
+                    .sum();
+                Edge {
+                    a,
+                    b,
+                    kind,
+                    length_m: p.distance(q),
+                    exposure,
+                }
+            })
+            .collect();
+        let range = |f: fn(&Edge) -> f64| {
+            let (lo, hi) = edges
+                .iter()
+                .map(f)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(v), h.max(v))
+                });
+            if hi > lo { hi - lo } else { hi.abs().max(1.0) }
+        };
+        let (dl, de) = (range(|e| e.length_m), range(|e| e.exposure));
+        let lambda = scenario.planner().lambda;
+        let mut g = DiGraph::with_capacity(self.nodes.len(), 2 * edges.len());
+        for p in &self.nodes {
+            g.add_node(*p);
+        }
+        let is_start = |i: usize| starts.contains(&i);
+        let is_goal = |i: usize| goals.contains(&i);
+        for e in &edges {
+            let w = lambda * e.length_m / dl + (1.0 - lambda) * e.exposure / de;
+            let (a, b) = (NodeIndex::new(e.a), NodeIndex::new(e.b));
+            match e.kind {
+                EdgeKind::Voronoi | EdgeKind::Corner => {
+                    g.add_edge(a, b, w);
+                    g.add_edge(b, a, w);
+                }
+                // Hook-ups are stored (terminal, voronoi node).
+                EdgeKind::HookUp if is_start(e.a) => {
+                    g.add_edge(a, b, w);
+                }
+                EdgeKind::HookUp if is_goal(e.a) => {
+                    g.add_edge(b, a, w);
+                }
+                EdgeKind::HookUp => {}
+            }
+        }
+        g
+    }
+}

@@ -1,0 +1,100 @@
+//! Yen's k-shortest loopless paths (Yen 1971) on a petgraph directed graph with non-negative
+//! f64 arc costs. petgraph's own `k_shortest_path` returns only the costs of walks, not
+//! loopless paths, so this is written here; each spur search is petgraph's A* (with a zero
+//! heuristic, i.e. Dijkstra) over an edge-filtered *view* of the graph, never a copy.
+//!
+//! Contract: at most `k` paths, fewer if fewer exist, none for `k = 0`; sorted by cost, then
+//! number of arcs, then node sequence, so the order is deterministic.
+
+use petgraph::graph::{DiGraph, EdgeIndex, NodeIndex};
+use petgraph::visit::{EdgeFiltered, EdgeRef};
+use std::collections::BTreeSet;
+
+/// A path: its total cost and its nodes from source to target.
+pub type CostedPath = (f64, Vec<NodeIndex>);
+
+/// The `k` cheapest loopless paths from `source` to `target`.
+///
+/// Complexity: O(k·n·(m + n log n)) for n nodes and m arcs (a Dijkstra per spur node).
+pub fn yen<N>(
+    graph: &DiGraph<N, f64>,
+    source: NodeIndex,
+    target: NodeIndex,
+    k: usize,
+) -> Vec<CostedPath> {
+    let mut found: Vec<CostedPath> = Vec::new();
+    if k == 0 {
+        return found;
+    }
+    let Some(first) = shortest(graph, source, target, &BTreeSet::new(), &BTreeSet::new()) else {
+        return found;
+    };
+    found.push(first);
+    let mut pending: Vec<CostedPath> = Vec::new();
+    while found.len() < k {
+        let last = found.last().map(|p| p.1.clone()).unwrap_or_default();
+        for i in 0..last.len().saturating_sub(1) {
+            let (spur, root) = (last[i], &last[..=i]);
+            // Arcs leaving the spur node along any found path sharing this root are banned;
+            // so are the root's other nodes (loopless).
+            let banned_arcs: BTreeSet<EdgeIndex> = found
+                .iter()
+                .filter(|p| p.1.len() > i + 1 && p.1[..=i] == *root)
+                .filter_map(|p| graph.find_edge(p.1[i], p.1[i + 1]))
+                .collect();
+            let banned_nodes: BTreeSet<NodeIndex> = root[..i].iter().copied().collect();
+            let Some((spur_cost, spur_path)) =
+                shortest(graph, spur, target, &banned_arcs, &banned_nodes)
+            else {
+                continue;
+            };
+            let mut nodes = root[..i].to_vec();
+            nodes.extend(spur_path);
+            let cost = path_cost(graph, &nodes).unwrap_or(spur_cost);
+            if !found.iter().chain(&pending).any(|p| p.1 == nodes) {
+                pending.push((cost, nodes));
+            }
+        }
+        let Some(best) = (0..pending.len()).min_by(|&a, &b| order(&pending[a], &pending[b])) else {
+            break;
+        };
+        found.push(pending.swap_remove(best));
+    }
+    found
+}
+
+/// Deterministic order: cost, then number of arcs, then node sequence.
+fn order(a: &CostedPath, b: &CostedPath) -> std::cmp::Ordering {
+    a.0.total_cmp(&b.0)
+        .then(a.1.len().cmp(&b.1.len()))
+        .then_with(|| a.1.cmp(&b.1))
+}
+
+/// Sum of arc costs along `nodes` (the cheapest arc between each consecutive pair).
+fn path_cost<N>(graph: &DiGraph<N, f64>, nodes: &[NodeIndex]) -> Option<f64> {
+    nodes
+        .windows(2)
+        .map(|w| {
+            graph
+                .edges_connecting(w[0], w[1])
+                .map(|e| *e.weight())
+                .min_by(f64::total_cmp)
+        })
+        .sum()
+}
+
+/// Dijkstra (A* with a zero heuristic) on the view without the banned arcs and nodes.
+fn shortest<N>(
+    graph: &DiGraph<N, f64>,
+    from: NodeIndex,
+    to: NodeIndex,
+    banned_arcs: &BTreeSet<EdgeIndex>,
+    banned_nodes: &BTreeSet<NodeIndex>,
+) -> Option<CostedPath> {
+    let view = EdgeFiltered::from_fn(graph, |e: petgraph::graph::EdgeReference<'_, f64>| {
+        !banned_arcs.contains(&e.id())
+            && !banned_nodes.contains(&e.source())
+            && !banned_nodes.contains(&e.target())
+    });
+    petgraph::algo::astar(&view, from, |n| n == to, |e| *e.weight(), |_| 0.0)
+}
