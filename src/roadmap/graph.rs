@@ -129,6 +129,8 @@ impl Roadmap {
     /// (`planner.k_paths` each; targets outer, vehicles inner).
     pub fn candidates(&self, scenario: &Scenario) -> Vec<RoadmapPair> {
         let k = scenario.planner().k_paths as usize;
+        let share = scenario.planner().roadmap.max_shared_fraction;
+        let asked = if share < 1.0 { 4 * k } else { k };
         let radars = scenario.known_radars();
         let mut out = Vec::new();
         for (t, target) in scenario.targets().iter().enumerate() {
@@ -137,8 +139,9 @@ impl Roadmap {
                     &self.graph,
                     NodeIndex::new(self.starts[v]),
                     NodeIndex::new(self.goals[t]),
-                    k,
+                    asked,
                 );
+                let paths = self.diverse(paths, share, k);
                 let mut candidates: Vec<Candidate> = paths
                     .iter()
                     .enumerate()
@@ -169,6 +172,47 @@ impl Roadmap {
 fn unit(p: Point) -> Point {
     let n = p.norm();
     if n > 0.0 { p * (1.0 / n) } else { p }
+}
+
+impl Roadmap {
+    /// The first `k` of `paths` (cheapest first) none of which shares more than `share` of its
+    /// length with a cheaper kept one.
+    fn diverse(
+        &self,
+        paths: Vec<(f64, Vec<NodeIndex>)>,
+        share: f64,
+        k: usize,
+    ) -> Vec<(f64, Vec<NodeIndex>)> {
+        let mut kept: Vec<(f64, Vec<NodeIndex>)> = Vec::new();
+        for p in paths {
+            if kept.len() == k {
+                break;
+            }
+            let length = self.length(&p.1, |_| true);
+            let too_close = kept.iter().any(|q| {
+                let shared: std::collections::BTreeSet<(usize, usize)> =
+                    q.1.windows(2).map(|w| ordered(w[0], w[1])).collect();
+                self.length(&p.1, |e| shared.contains(&e)) > share * length
+            });
+            if share >= 1.0 || !too_close {
+                kept.push(p);
+            }
+        }
+        kept
+    }
+
+    /// Length of the edges of `nodes` that satisfy `keep`, m.
+    fn length(&self, nodes: &[NodeIndex], keep: impl Fn((usize, usize)) -> bool) -> f64 {
+        nodes
+            .windows(2)
+            .filter(|w| keep(ordered(w[0], w[1])))
+            .map(|w| self.nodes[w[0].index()].distance(self.nodes[w[1].index()]))
+            .sum()
+    }
+}
+
+fn ordered(a: NodeIndex, b: NodeIndex) -> (usize, usize) {
+    (a.index().min(b.index()), a.index().max(b.index()))
 }
 
 /// Why segment p–q may not be used, naming the threat or obstacle; `None` if it is clear.

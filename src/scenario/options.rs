@@ -42,6 +42,26 @@ pub struct PlannerOptions {
     pub k_paths: u32,
     /// Options of the diffusion potential field (`[planner.field]`).
     pub field: FieldOptions,
+    /// Options of the Voronoi roadmap (`[planner.roadmap]`).
+    pub roadmap: RoadmapOptions,
+}
+
+/// Options of the Voronoi roadmap, `[planner.roadmap]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RoadmapOptions {
+    /// Diversity filter: a path sharing more than this fraction of its length with a cheaper
+    /// kept path is dropped (Yen is then asked for more paths, up to 4k). In (0, 1]; default 1,
+    /// which keeps every path.
+    pub max_shared_fraction: f64,
+}
+
+impl Default for RoadmapOptions {
+    fn default() -> Self {
+        Self {
+            max_shared_fraction: 1.0,
+        }
+    }
 }
 
 /// Options of the diffusion potential field (paper Eq. 4–7), `[planner.field]`.
@@ -119,6 +139,7 @@ impl Default for PlannerOptions {
             lambda: 0.5,
             k_paths: 5,
             field: FieldOptions::default(),
+            roadmap: RoadmapOptions::default(),
         }
     }
 }

@@ -409,6 +409,11 @@ impl Validator {
     fn planner(&mut self, file: &ScenarioFile) {
         let p = &file.planner;
         self.field_options(&p.field);
+        let share = p.roadmap.max_shared_fraction;
+        if !(share > 0.0 && share <= 1.0) {
+            self.push(Rule::OutOfRange, "planner.roadmap", "max_shared_fraction", num(share), "is outside (0, 1]",
+                "give the largest fraction of a path's length it may share with a cheaper one (1 keeps all)");
+        }
         if !(0.0..=1.0).contains(&p.lambda) {
             self.push(
                 Rule::OutOfRange,

@@ -231,3 +231,38 @@ fn field_snapshot_export_and_walled_exit_code() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stdout).contains("NO PATH"));
 }
+
+#[test]
+fn roadmap_draws_pruned_edges_and_paths() {
+    let dir = tempdir();
+    let svg = dir.join("roadmap.svg");
+    let out = coplan()
+        .args(["roadmap", "problems/corridor.toml", "-o"])
+        .arg(&svg)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("pruned") && stdout.contains("voronoi:k1"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+    assert!(
+        doc.descendants()
+            .any(|n| n.attribute("class") == Some("pruned"))
+    );
+    assert!(
+        doc.descendants()
+            .any(|n| n.attribute("id") == Some("candidate-U1-T1-voronoi:k1"))
+    );
+    let walled = coplan()
+        .args(["roadmap", "problems/walled.toml", "-o"])
+        .arg(dir.join("w.svg"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(walled.status.code(), Some(2));
+}

@@ -325,3 +325,50 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn the_diversity_filter_drops_paths_that_share_most_of_their_length() {
+    let s = Scenario::paper().unwrap();
+    let all = Roadmap::build(&s).candidates(&s);
+    let mut file = s.file().clone();
+    file.planner.roadmap.max_shared_fraction = 0.5;
+    let s2 = Scenario::new(file, "diverse").unwrap();
+    let roadmap = Roadmap::build(&s2);
+    let diverse = roadmap.candidates(&s2);
+    let changed = diverse.iter().zip(&all).any(|(d, p)| {
+        d.candidates
+            .iter()
+            .map(|c| &c.path)
+            .ne(p.candidates.iter().map(|c| &c.path))
+    });
+    assert!(changed, "the filter dropped nothing on the paper scenario");
+    for (pair, plain) in diverse.iter().zip(&all) {
+        assert_eq!(
+            pair.candidates[0].path, plain.candidates[0].path,
+            "the best path is always kept"
+        );
+        // Every later path shares at most half its length with each earlier one.
+        for (i, c) in pair.candidates.iter().enumerate() {
+            for earlier in &pair.candidates[..i] {
+                let same = |(a, b): (Point, Point)| {
+                    earlier
+                        .path
+                        .segments()
+                        .any(|(p, q)| (p == a && q == b) || (p == b && q == a))
+                };
+                let shared: f64 = c
+                    .path
+                    .segments()
+                    .filter(|&s| same(s))
+                    .map(|(a, b)| a.distance(b))
+                    .sum();
+                assert!(
+                    shared <= 0.5 * c.length_m + 1e-6,
+                    "{}: shares {shared} of {}",
+                    c.source,
+                    c.length_m
+                );
+            }
+        }
+    }
+}

@@ -308,3 +308,19 @@ fn json_is_the_same_structure() {
     let back = Scenario::from_str_as(&json, Format::Json, "t").unwrap();
     assert_eq!(back.file(), s.file());
 }
+
+#[test]
+fn field_and_roadmap_options_out_of_range() {
+    let mut f = base_file();
+    f.planner.field.time_step_fraction = 1.5;
+    assert_single(f, Rule::OutOfRange, "time_step_fraction");
+    let mut f = base_file();
+    f.planner.field.decay_per_s = -1.0;
+    assert_single(f, Rule::OutOfRange, "decay_per_s");
+    let mut f = base_file();
+    f.planner.field.sink_strength = 0.0;
+    assert_single(f, Rule::OutOfRange, "sink_strength");
+    let mut f = base_file();
+    f.planner.roadmap.max_shared_fraction = 0.0;
+    assert_single(f, Rule::OutOfRange, "max_shared_fraction");
+}
