@@ -78,8 +78,20 @@ impl Candidate {
         path: Polyline,
         radars: &[Radar],
     ) -> Self {
-        let length_m = path.length();
         let spatial_exposure = cost::spatial_exposure(&path, radars, ExposureRule::Exact);
+        Self::with_exposure(vehicle, target, source, path, spatial_exposure)
+    }
+
+    /// Like [`Candidate::new`], with the spatial exposure (m·km⁻⁴) already known (the roadmap
+    /// sums it over its edges).
+    pub fn with_exposure(
+        vehicle: &Vehicle,
+        target: TargetId,
+        source: Source,
+        path: Polyline,
+        spatial_exposure: f64,
+    ) -> Self {
+        let length_m = path.length();
         let v = vehicle.speed_mps;
         Self {
             vehicle: vehicle.id.clone(),

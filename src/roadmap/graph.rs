@@ -70,6 +70,8 @@ pub struct Roadmap {
     /// Node of each target (scenario order).
     pub goals: Vec<usize>,
     graph: DiGraph<Point, f64>,
+    /// Spatial exposure of each arc (m·km⁻⁴), by arc index of `graph`.
+    arc_exposure: Vec<f64>,
 }
 
 impl Roadmap {
@@ -114,8 +116,9 @@ impl Roadmap {
                 }
             }
         }
-        let graph = b.costed_graph(scenario, &starts, &goals);
+        let (graph, arc_exposure) = b.costed_graph(scenario, &starts, &goals);
         Self {
+            arc_exposure,
             nodes: b.nodes,
             edges: b.edges,
             pruned: b.pruned,
@@ -131,7 +134,6 @@ impl Roadmap {
         let k = scenario.planner().k_paths as usize;
         let share = scenario.planner().roadmap.max_shared_fraction;
         let asked = if share < 1.0 { 4 * k } else { k };
-        let radars = scenario.known_radars();
         let mut out = Vec::new();
         for (t, target) in scenario.targets().iter().enumerate() {
             for (v, vehicle) in scenario.vehicles().iter().enumerate() {
@@ -148,12 +150,12 @@ impl Roadmap {
                     .map(|(rank, (_, nodes))| {
                         let path =
                             Polyline::new(nodes.iter().map(|n| self.nodes[n.index()]).collect());
-                        Candidate::new(
+                        Candidate::with_exposure(
                             vehicle,
                             target.id.clone(),
                             Source::Voronoi(rank as u32 + 1),
                             path,
-                            &radars,
+                            self.path_exposure(nodes),
                         )
                     })
                     .collect();
@@ -199,6 +201,15 @@ impl Roadmap {
             }
         }
         kept
+    }
+
+    /// Spatial exposure of a node path: the sum of its arcs' (the same exact integrals).
+    fn path_exposure(&self, nodes: &[NodeIndex]) -> f64 {
+        nodes
+            .windows(2)
+            .filter_map(|w| self.graph.find_edge(w[0], w[1]))
+            .map(|e| self.arc_exposure[e.index()])
+            .sum()
     }
 
     /// Length of the edges of `nodes` that satisfy `keep`, m.
@@ -325,7 +336,7 @@ impl Builder {
         scenario: &Scenario,
         starts: &[usize],
         goals: &[usize],
-    ) -> DiGraph<Point, f64> {
+    ) -> (DiGraph<Point, f64>, Vec<f64>) {
         let radars = scenario.known_radars();
         let edges: Vec<Edge> = self
             .edges
@@ -362,24 +373,22 @@ impl Builder {
         }
         let is_start = |i: usize| starts.contains(&i);
         let is_goal = |i: usize| goals.contains(&i);
+        let mut arc_exposure = Vec::with_capacity(2 * edges.len());
         for e in &edges {
             let w = lambda * e.length_m / dl + (1.0 - lambda) * e.exposure / de;
             let (a, b) = (NodeIndex::new(e.a), NodeIndex::new(e.b));
-            match e.kind {
-                EdgeKind::Voronoi | EdgeKind::Corner => {
-                    g.add_edge(a, b, w);
-                    g.add_edge(b, a, w);
-                }
-                // Hook-ups are stored (terminal, voronoi node).
-                EdgeKind::HookUp if is_start(e.a) => {
-                    g.add_edge(a, b, w);
-                }
-                EdgeKind::HookUp if is_goal(e.a) => {
-                    g.add_edge(b, a, w);
-                }
-                EdgeKind::HookUp => {}
+            let arcs: &[(NodeIndex, NodeIndex)] = match e.kind {
+                EdgeKind::Voronoi | EdgeKind::Corner => &[(a, b), (b, a)],
+                // Hook-ups are stored (terminal, other node).
+                EdgeKind::HookUp if is_start(e.a) => &[(a, b)],
+                EdgeKind::HookUp if is_goal(e.a) => &[(b, a)],
+                EdgeKind::HookUp => &[],
+            };
+            for &(from, to) in arcs {
+                g.add_edge(from, to, w);
+                arc_exposure.push(e.exposure);
             }
         }
-        g
+        (g, arc_exposure)
     }
 }

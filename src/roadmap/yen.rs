@@ -1,21 +1,36 @@
 //! Yen's k-shortest loopless paths (Yen 1971) on a petgraph directed graph with non-negative
 //! f64 arc costs. petgraph's own `k_shortest_path` returns only the costs of walks, not
-//! loopless paths, so this is written here; each spur search is petgraph's A* (with a zero
-//! heuristic, i.e. Dijkstra) over an edge-filtered *view* of the graph, never a copy.
+//! loopless paths, so this is written here; each spur search is petgraph's A* over an
+//! edge-filtered *view* of the graph, never a copy, guided by the exact distances to the
+//! target in the unfiltered graph (one reverse Dijkstra per call).
 //!
 //! Contract: at most `k` paths, fewer if fewer exist, none for `k = 0`; sorted by cost, then
 //! number of arcs, then node sequence, so the order is deterministic.
 
-use petgraph::graph::{DiGraph, EdgeIndex, NodeIndex};
-use petgraph::visit::{EdgeFiltered, EdgeRef};
-use std::collections::BTreeSet;
+use petgraph::graph::{DiGraph, EdgeReference, NodeIndex};
+use petgraph::visit::{EdgeFiltered, EdgeRef, Reversed};
 
 /// A path: its total cost and its nodes from source to target.
 pub type CostedPath = (f64, Vec<NodeIndex>);
 
+/// Arcs and nodes a spur search may not use (masks by index, set and cleared per spur).
+struct Bans {
+    arcs: Vec<bool>,
+    nodes: Vec<bool>,
+}
+
+impl Bans {
+    fn allows(&self, e: EdgeReference<'_, f64>) -> bool {
+        !self.arcs[e.id().index()]
+            && !self.nodes[e.source().index()]
+            && !self.nodes[e.target().index()]
+    }
+}
+
 /// The `k` cheapest loopless paths from `source` to `target`.
 ///
-/// Complexity: O(k·n·(m + n log n)) for n nodes and m arcs (a Dijkstra per spur node).
+/// Complexity: O(k·n·(m + n log n)) for n nodes and m arcs in the worst case (an A* per spur
+/// node); the exact heuristic makes each spur search expand little more than its own path.
 pub fn yen<N>(
     graph: &DiGraph<N, f64>,
     source: NodeIndex,
@@ -26,7 +41,17 @@ pub fn yen<N>(
     if k == 0 {
         return found;
     }
-    let Some(first) = shortest(graph, source, target, &BTreeSet::new(), &BTreeSet::new()) else {
+    // Removing arcs only lengthens paths, so the whole graph's distances to the target are an
+    // admissible, consistent heuristic for every filtered view.
+    let mut to_target = vec![f64::INFINITY; graph.node_count()];
+    for (n, d) in petgraph::algo::dijkstra(Reversed(graph), target, None, |e| *e.weight()) {
+        to_target[n.index()] = d;
+    }
+    let mut bans = Bans {
+        arcs: vec![false; graph.edge_count()],
+        nodes: vec![false; graph.node_count()],
+    };
+    let Some(first) = shortest(graph, source, target, &bans, &to_target) else {
         return found;
     };
     found.push(first);
@@ -37,15 +62,16 @@ pub fn yen<N>(
             let (spur, root) = (last[i], &last[..=i]);
             // Arcs leaving the spur node along any found path sharing this root are banned;
             // so are the root's other nodes (loopless).
-            let banned_arcs: BTreeSet<EdgeIndex> = found
+            let arcs: Vec<usize> = found
                 .iter()
                 .filter(|p| p.1.len() > i + 1 && p.1[..=i] == *root)
                 .filter_map(|p| graph.find_edge(p.1[i], p.1[i + 1]))
+                .map(|e| e.index())
                 .collect();
-            let banned_nodes: BTreeSet<NodeIndex> = root[..i].iter().copied().collect();
-            let Some((spur_cost, spur_path)) =
-                shortest(graph, spur, target, &banned_arcs, &banned_nodes)
-            else {
+            set(&mut bans, &arcs, &root[..i], true);
+            let spur_path = shortest(graph, spur, target, &bans, &to_target);
+            set(&mut bans, &arcs, &root[..i], false);
+            let Some((spur_cost, spur_path)) = spur_path else {
                 continue;
             };
             let mut nodes = root[..i].to_vec();
@@ -61,6 +87,11 @@ pub fn yen<N>(
         found.push(pending.swap_remove(best));
     }
     found
+}
+
+fn set(bans: &mut Bans, arcs: &[usize], nodes: &[NodeIndex], on: bool) {
+    arcs.iter().for_each(|&a| bans.arcs[a] = on);
+    nodes.iter().for_each(|n| bans.nodes[n.index()] = on);
 }
 
 /// Deterministic order: cost, then number of arcs, then node sequence.
@@ -83,18 +114,20 @@ fn path_cost<N>(graph: &DiGraph<N, f64>, nodes: &[NodeIndex]) -> Option<f64> {
         .sum()
 }
 
-/// Dijkstra (A* with a zero heuristic) on the view without the banned arcs and nodes.
+/// A* guided by `to_target` on the view without the banned arcs and nodes.
 fn shortest<N>(
     graph: &DiGraph<N, f64>,
     from: NodeIndex,
     to: NodeIndex,
-    banned_arcs: &BTreeSet<EdgeIndex>,
-    banned_nodes: &BTreeSet<NodeIndex>,
+    bans: &Bans,
+    to_target: &[f64],
 ) -> Option<CostedPath> {
-    let view = EdgeFiltered::from_fn(graph, |e: petgraph::graph::EdgeReference<'_, f64>| {
-        !banned_arcs.contains(&e.id())
-            && !banned_nodes.contains(&e.source())
-            && !banned_nodes.contains(&e.target())
-    });
-    petgraph::algo::astar(&view, from, |n| n == to, |e| *e.weight(), |_| 0.0)
+    let view = EdgeFiltered::from_fn(graph, |e: EdgeReference<'_, f64>| bans.allows(e));
+    petgraph::algo::astar(
+        &view,
+        from,
+        |n| n == to,
+        |e| *e.weight(),
+        |n| to_target[n.index()],
+    )
 }

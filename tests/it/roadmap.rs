@@ -257,6 +257,17 @@ fn no_candidate_enters_a_keep_out_and_walled_has_no_path() {
                     (c.path.points[0], *c.path.points.last().unwrap()),
                     (v.start_m, t.position_m)
                 );
+                // The exposure summed over roadmap arcs equals the exact integral over the path.
+                let exact = coplan::cost::spatial_exposure(
+                    &c.path,
+                    &s.known_radars(),
+                    coplan::cost::ExposureRule::Exact,
+                );
+                assert!(
+                    (c.spatial_exposure - exact).abs() <= 1e-9 * exact.max(1e-300),
+                    "{} vs {exact}",
+                    c.spatial_exposure
+                );
             }
             let costs: Vec<f64> = pair.candidates.iter().map(|c| c.length_m).collect();
             assert!(costs.iter().all(|l| l.is_finite()));
