@@ -5,6 +5,7 @@
 //! [`scenario`] → candidate paths → [`cost`] → assignment → timing → reports ([`report`]).
 //! [`geom`], [`scenario`] and [`error`] are the floor everything stands on.
 
+pub mod assign;
 pub mod candidates;
 pub mod cost;
 pub mod error;

@@ -10,6 +10,7 @@ macro_rules! outln {
     }};
 }
 
+mod assign;
 mod check;
 mod field;
 mod roadmap;
@@ -46,6 +47,8 @@ enum Command {
     },
     /// Compute the diffusion potential field and its candidate streamlines; draw and export them.
     Field(field::FieldArgs),
+    /// Assign vehicles to targets (MILP, branch and bound over clarabel LPs); export the model.
+    Assign(assign::AssignArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
     Roadmap {
         /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
@@ -62,6 +65,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
         Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
+        Command::Assign(args) => assign::run(&load(args.scenario.as_deref())?, &args),
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
     }
 }
@@ -72,6 +76,28 @@ fn load(path: Option<&Path>) -> Result<Scenario> {
         Some(p) => Scenario::load(p)?,
         None => Scenario::paper()?,
     })
+}
+
+/// The candidate table of `method`: field and/or Voronoi candidates of every pair.
+fn candidates_of(
+    s: &Scenario,
+    method: coplan::scenario::Method,
+) -> Vec<coplan::candidates::Candidate> {
+    use coplan::scenario::Method;
+    let mut out = Vec::new();
+    if matches!(method, Method::Field | Method::Both) {
+        out.extend(
+            coplan::field::generate(s)
+                .pairs
+                .into_iter()
+                .flat_map(|p| p.candidates),
+        );
+    }
+    if matches!(method, Method::Voronoi | Method::Both) {
+        let r = coplan::roadmap::Roadmap::build(s);
+        out.extend(r.candidates(s).into_iter().flat_map(|p| p.candidates));
+    }
+    out
 }
 
 /// Writes `text` to `path`, creating parent folders.

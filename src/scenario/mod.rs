@@ -13,7 +13,9 @@ mod validate;
 pub use ids::{ObstacleId, TargetId, ThreatId, VehicleId};
 pub use load::Format;
 pub use model::{Area, ObstacleSpec, ScenarioFile, SpeedRange, Target, Threat, Vehicle};
-pub use options::{FieldOptions, Method, PlannerOptions, RoadmapOptions};
+pub use options::{
+    AssignOptions, AssignWeights, FieldOptions, Method, Objective, PlannerOptions, RoadmapOptions,
+};
 pub use validate::{MAX_AREA_EXTENT_M, MAX_GRID_CELLS};
 
 use crate::error::Result;

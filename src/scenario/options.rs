@@ -44,6 +44,84 @@ pub struct PlannerOptions {
     pub field: FieldOptions,
     /// Options of the Voronoi roadmap (`[planner.roadmap]`).
     pub roadmap: RoadmapOptions,
+    /// Options of the target assignment (`[planner.assign]`).
+    pub assign: AssignOptions,
+}
+
+/// The assignment objective (`[planner.assign] objective`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Objective {
+    /// Beard & McLain's four weighted terms: group length, group exposure, vehicles per
+    /// target, targets attacked (default).
+    #[default]
+    Weighted,
+    /// The group-length term replaced by the longest member path (bottleneck).
+    MinmaxLength,
+    /// The group-length term replaced by the latest earliest-arrival (bottleneck).
+    MinmaxArrival,
+}
+
+/// Weights of the four objective terms (dimensionless; each term is normalised).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AssignWeights {
+    /// Group path length Σ L / L̄ (L̄ the longest candidate). Default 1.
+    pub length: f64,
+    /// Group exposure Σ E / Ē (Ē the largest candidate exposure). Default 1.
+    pub exposure: f64,
+    /// Vehicles per target: reward Σ_m Σ_{r ≤ n_m} 1/r (diminishing). Default 1.
+    pub vehicles: f64,
+    /// Targets attacked: reward Σ priority·y / Σ priority. Default 10.
+    pub targets: f64,
+}
+
+impl Default for AssignWeights {
+    fn default() -> Self {
+        Self {
+            length: 1.0,
+            exposure: 1.0,
+            vehicles: 1.0,
+            targets: 10.0,
+        }
+    }
+}
+
+/// Options of the target assignment, `[planner.assign]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AssignOptions {
+    /// The objective. Default `weighted`.
+    pub objective: Objective,
+    /// The term weights.
+    pub weights: AssignWeights,
+    /// Every target must be attacked (a SEAD mission strikes all its targets). Default true;
+    /// false lets the targets-attacked term decide.
+    pub attack_all: bool,
+    /// Timing compatibility: a team's time over target must lie in every member's arrival
+    /// window. Default true.
+    pub timing: bool,
+    /// Satisficing: acceptability ≥ q·rejectability (Beard & McLain). Default none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub satisficing: Option<f64>,
+    /// Branch-and-bound node limit. Default 20 000.
+    pub node_limit: u32,
+    /// Branch-and-bound time limit, s. Default 30.
+    pub time_limit_s: f64,
+}
+
+impl Default for AssignOptions {
+    fn default() -> Self {
+        Self {
+            objective: Objective::Weighted,
+            weights: AssignWeights::default(),
+            attack_all: true,
+            timing: true,
+            satisficing: None,
+            node_limit: 20_000,
+            time_limit_s: 30.0,
+        }
+    }
 }
 
 /// Options of the Voronoi roadmap, `[planner.roadmap]`.
@@ -140,6 +218,7 @@ impl Default for PlannerOptions {
             k_paths: 5,
             field: FieldOptions::default(),
             roadmap: RoadmapOptions::default(),
+            assign: AssignOptions::default(),
         }
     }
 }

@@ -406,9 +406,51 @@ impl Validator {
         }
     }
 
+    fn assign_options(&mut self, a: &super::options::AssignOptions) {
+        let w = &a.weights;
+        for (field, v) in [
+            ("weights.length", w.length),
+            ("weights.exposure", w.exposure),
+            ("weights.vehicles", w.vehicles),
+            ("weights.targets", w.targets),
+        ] {
+            if v < 0.0 {
+                self.push(
+                    Rule::OutOfRange,
+                    "planner.assign",
+                    field,
+                    num(v),
+                    "is negative",
+                    "give a weight ≥ 0",
+                );
+            }
+        }
+        if let Some(q) = a.satisficing.filter(|q| *q < 0.0) {
+            self.push(
+                Rule::OutOfRange,
+                "planner.assign",
+                "satisficing",
+                num(q),
+                "is negative",
+                "give q ≥ 0 (acceptability ≥ q·rejectability)",
+            );
+        }
+        if a.time_limit_s <= 0.0 {
+            self.push(
+                Rule::OutOfRange,
+                "planner.assign",
+                "time_limit_s",
+                num(a.time_limit_s),
+                "must be positive",
+                "give a time limit in seconds",
+            );
+        }
+    }
+
     fn planner(&mut self, file: &ScenarioFile) {
         let p = &file.planner;
         self.field_options(&p.field);
+        self.assign_options(&p.assign);
         let share = p.roadmap.max_shared_fraction;
         if !(share > 0.0 && share <= 1.0) {
             self.push(Rule::OutOfRange, "planner.roadmap", "max_shared_fraction", num(share), "is outside (0, 1]",

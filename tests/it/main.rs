@@ -1,5 +1,6 @@
 //! The one integration-test binary (links once on two cores). One module per stage.
 
+mod assign;
 mod cli;
 mod cost;
 mod docs;

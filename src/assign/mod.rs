@@ -1,0 +1,152 @@
+//! Target assignment (who attacks what) as a MILP over the candidate table: LP relaxations in
+//! clarabel, exact branch and bound, Beard & McLain's four objectives, bottleneck and
+//! satisficing variants, and export to MPS and clarabel's JSON for other solvers.
+//!
+//! Entry points: [`AssignProblem::from_candidates`], [`assign`], [`to_mps`].
+
+mod bnb;
+mod export;
+mod lp;
+mod milp;
+mod model;
+
+pub use bnb::{BnbSettings, BnbStatus};
+pub use export::to_mps;
+pub use lp::{LpOutcome, save_clarabel_json, solve_lp};
+pub use milp::{Milp, Row, Sense};
+pub use model::{AssignModel, AssignOption, AssignProblem, AssignTarget, Scales, build};
+
+use crate::candidates::Candidate;
+use crate::scenario::{AssignOptions, Scenario};
+use std::time::{Duration, Instant};
+
+/// How the assignment went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AssignStatus {
+    /// Proven optimal.
+    Optimal,
+    /// A feasible assignment, stopped at a limit with this relative gap to the bound.
+    Feasible {
+        /// (objective − bound) / max(|objective|, 1).
+        gap: f64,
+    },
+    /// No assignment satisfies the constraints (team sizes, windows, attack-all).
+    Infeasible,
+    /// Stopped at a limit without any feasible assignment.
+    Limit,
+    /// The LP relaxation failed numerically.
+    NumericalFailure,
+}
+
+impl AssignStatus {
+    /// The name used in files: `optimal`, `feasible`, `infeasible`, `limit`, `numerical`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Optimal => "optimal",
+            Self::Feasible { .. } => "feasible",
+            Self::Infeasible => "infeasible",
+            Self::Limit => "limit",
+            Self::NumericalFailure => "numerical",
+        }
+    }
+}
+
+/// The assignment and the solver's statistics.
+#[derive(Debug, Clone)]
+pub struct Assignment {
+    /// How it went.
+    pub status: AssignStatus,
+    /// For each vehicle, the index of its option in the problem (None: not sent).
+    pub chosen: Vec<Option<usize>>,
+    /// Objective value (true costs).
+    pub objective: f64,
+    /// Best lower bound.
+    pub bound: f64,
+    /// Relative gap.
+    pub gap: f64,
+    /// Branch-and-bound nodes.
+    pub nodes: usize,
+    /// Clarabel iterations, all LPs.
+    pub lp_iterations: u64,
+    /// Wall time, ms (not deterministic).
+    pub wall_ms: f64,
+}
+
+impl AssignProblem {
+    /// The problem of a scenario's candidate table: one option per candidate, windows shifted
+    /// by each vehicle's departure time.
+    pub fn from_candidates(scenario: &Scenario, candidates: &[Candidate]) -> Self {
+        let v_index = |c: &Candidate| scenario.vehicles().iter().position(|v| v.id == c.vehicle);
+        let t_index = |c: &Candidate| scenario.targets().iter().position(|t| t.id == c.target);
+        let options = candidates
+            .iter()
+            .filter_map(|c| {
+                let (vi, ti) = (v_index(c)?, t_index(c)?);
+                let depart = scenario.vehicles()[vi].start_s;
+                Some(AssignOption {
+                    vehicle: vi,
+                    target: ti,
+                    length_m: c.length_m,
+                    exposure: c.exposure,
+                    window_s: [depart + c.window.earliest_s, depart + c.window.latest_s],
+                })
+            })
+            .collect();
+        let n = scenario.vehicles().len();
+        let targets = scenario
+            .targets()
+            .iter()
+            .map(|t| AssignTarget {
+                priority: t.priority,
+                team_min: t.team_min,
+                team_max: t.team_max.unwrap_or(n as u32),
+            })
+            .collect();
+        Self {
+            vehicles: n,
+            targets,
+            options,
+        }
+    }
+}
+
+/// Solves the assignment of `problem` under `opts`.
+pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
+    let t0 = Instant::now();
+    let model = build(problem, opts);
+    let settings = BnbSettings {
+        node_limit: opts.node_limit as usize,
+        time_limit: Duration::from_secs_f64(opts.time_limit_s),
+        ..BnbSettings::default()
+    };
+    let r = bnb::branch_and_bound(&model.milp, &settings);
+    let chosen = (0..problem.vehicles)
+        .map(|v| {
+            let x = r.x.as_ref()?;
+            (0..problem.options.len())
+                .find(|&i| problem.options[i].vehicle == v && x[model.x[i]] > 0.5)
+        })
+        .collect();
+    let gap = if r.x.is_some() {
+        (r.objective - r.bound).max(0.0) / r.objective.abs().max(1.0)
+    } else {
+        f64::INFINITY
+    };
+    let status = match r.status {
+        BnbStatus::Optimal => AssignStatus::Optimal,
+        BnbStatus::Infeasible => AssignStatus::Infeasible,
+        BnbStatus::FeasibleAtLimit => AssignStatus::Feasible { gap },
+        BnbStatus::LimitNoSolution => AssignStatus::Limit,
+        BnbStatus::NumericalFailure => AssignStatus::NumericalFailure,
+    };
+    Assignment {
+        status,
+        chosen,
+        objective: r.objective,
+        bound: r.bound,
+        gap,
+        nodes: r.nodes,
+        lp_iterations: r.lp_iterations,
+        wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+    }
+}

@@ -1,0 +1,280 @@
+//! The assignment MILP over a candidate table (any generator), after Beard & McLain's four
+//! objectives (docs/algorithms.md §4).
+//!
+//! Variables: x_o ∈ {0,1} (vehicle flies option o), y_m ∈ {0,1} (target m attacked), slot
+//! variables z_{m,r} ∈ [0,1] with diminishing rewards 1/r, time-over-target breakpoints
+//! w_{m,k} ∈ {0,1} and, for bottleneck objectives, B.
+
+use super::milp::{Milp, Sense};
+use crate::scenario::{AssignOptions, Objective};
+
+/// One option: a candidate path of a vehicle to a target, with what the model needs of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AssignOption {
+    /// Vehicle index.
+    pub vehicle: usize,
+    /// Target index.
+    pub target: usize,
+    /// Path length, m.
+    pub length_m: f64,
+    /// Exposure at nominal speed, s·km⁻⁴.
+    pub exposure: f64,
+    /// Arrival window at the detection circle from the common epoch, s: [earliest, latest].
+    pub window_s: [f64; 2],
+}
+
+/// A target as the model needs it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AssignTarget {
+    /// Priority (≥ 0).
+    pub priority: f64,
+    /// Smallest team.
+    pub team_min: u32,
+    /// Largest team.
+    pub team_max: u32,
+}
+
+/// The assignment problem in plain data (tests and other tools build it directly).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AssignProblem {
+    /// Number of vehicles.
+    pub vehicles: usize,
+    /// The targets.
+    pub targets: Vec<AssignTarget>,
+    /// Every option.
+    pub options: Vec<AssignOption>,
+}
+
+/// Reference scales of the normalised objective terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// Longest option, m.
+    pub length: f64,
+    /// Largest option exposure.
+    pub exposure: f64,
+    /// Latest earliest-arrival, s.
+    pub arrival: f64,
+    /// Sum of target priorities.
+    pub priority: f64,
+}
+
+impl AssignProblem {
+    /// The scales: maxima over the options (1 where the maximum is 0).
+    pub fn scales(&self) -> Scales {
+        let max = |f: &dyn Fn(&AssignOption) -> f64| {
+            let m = self.options.iter().map(f).fold(0.0, f64::max);
+            if m > 0.0 { m } else { 1.0 }
+        };
+        let p: f64 = self.targets.iter().map(|t| t.priority).sum();
+        Scales {
+            length: max(&|o| o.length_m),
+            exposure: max(&|o| o.exposure),
+            arrival: max(&|o| o.window_s[0]),
+            priority: if p > 0.0 { p } else { 1.0 },
+        }
+    }
+}
+
+/// The MILP and where each variable of interest sits in it.
+#[derive(Debug, Clone)]
+pub struct AssignModel {
+    /// The program.
+    pub milp: Milp,
+    /// Variable of each option (same order as the problem's options).
+    pub x: Vec<usize>,
+    /// Variable y of each target.
+    pub y: Vec<usize>,
+    /// Per target (when timing is on): the time-over-target breakpoint variables and their
+    /// times, s; the chosen one is the team's earliest common arrival.
+    pub tot: Vec<Vec<(usize, f64)>>,
+}
+
+/// Builds the MILP of `p` under `opts`.
+pub fn build(p: &AssignProblem, opts: &AssignOptions) -> AssignModel {
+    let (sc, w) = (p.scales(), &opts.weights);
+    let bottleneck = !matches!(opts.objective, Objective::Weighted);
+    let mut m = Milp::default();
+    let x: Vec<usize> = p
+        .options
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            let length = if bottleneck {
+                0.0
+            } else {
+                w.length * o.length_m / sc.length
+            };
+            m.var(
+                format!("x{i}_v{}_t{}", o.vehicle, o.target),
+                length + w.exposure * o.exposure / sc.exposure,
+                0.0,
+                1.0,
+                true,
+            )
+        })
+        .collect();
+    let y: Vec<usize> = p
+        .targets
+        .iter()
+        .enumerate()
+        .map(|(j, t)| {
+            let reachable = p.options.iter().any(|o| o.target == j);
+            let lower = if opts.attack_all { 1.0 } else { 0.0 };
+            m.var(
+                format!("y{j}"),
+                -w.targets * t.priority / sc.priority,
+                lower,
+                if reachable { 1.0 } else { 0.0 },
+                true,
+            )
+        })
+        .collect();
+    for v in 0..p.vehicles {
+        let row: Vec<(usize, f64)> = options_of(p, |o| o.vehicle == v)
+            .map(|i| (x[i], 1.0))
+            .collect();
+        if !row.is_empty() {
+            m.row(format!("one_v{v}"), row, Sense::Le, 1.0);
+        }
+    }
+    let mut tot = Vec::new();
+    for (j, target) in p.targets.iter().enumerate() {
+        team_rows(&mut m, p, &x, y[j], j, target, w.vehicles);
+        tot.push(if opts.timing {
+            timing_rows(&mut m, p, &x, y[j], j)
+        } else {
+            Vec::new()
+        });
+    }
+    if bottleneck {
+        bottleneck_rows(&mut m, p, &x, opts, &sc);
+    }
+    if let Some(q) = opts.satisficing {
+        satisficing_row(&mut m, q, &x, &y);
+    }
+    AssignModel { milp: m, x, y, tot }
+}
+
+fn options_of<'a>(
+    p: &'a AssignProblem,
+    f: impl Fn(&AssignOption) -> bool + 'a,
+) -> impl Iterator<Item = usize> + 'a {
+    p.options
+        .iter()
+        .enumerate()
+        .filter(move |(_, o)| f(o))
+        .map(|(i, _)| i)
+}
+
+/// team_min·y ≤ n ≤ team_max·y and the diminishing-reward slots Σ_r z_r = n.
+fn team_rows(
+    m: &mut Milp,
+    p: &AssignProblem,
+    x: &[usize],
+    y: usize,
+    j: usize,
+    target: &AssignTarget,
+    w_vehicles: f64,
+) {
+    let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
+    let mut distinct: Vec<usize> = members.iter().map(|&i| p.options[i].vehicle).collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    let n: Vec<(usize, f64)> = members.iter().map(|&i| (x[i], 1.0)).collect();
+    let team_max = target.team_max.min(distinct.len() as u32);
+    let mut up = n.clone();
+    up.push((y, -f64::from(target.team_max)));
+    m.row(format!("teammax_t{j}"), up, Sense::Le, 0.0);
+    let mut low: Vec<(usize, f64)> = n.iter().map(|&(v, a)| (v, -a)).collect();
+    low.push((y, f64::from(target.team_min)));
+    m.row(format!("teammin_t{j}"), low, Sense::Le, 0.0);
+    let mut slots: Vec<(usize, f64)> = n.iter().map(|&(v, a)| (v, -a)).collect();
+    for r in 1..=team_max {
+        let z = m.var(
+            format!("z_t{j}_{r}"),
+            -w_vehicles / f64::from(r),
+            0.0,
+            1.0,
+            false,
+        );
+        slots.push((z, 1.0));
+    }
+    m.row(format!("slots_t{j}"), slots, Sense::Eq, 0.0);
+}
+
+/// Timing compatibility without big-M: the team's time over target is one of the members'
+/// earliest arrivals. A set of windows has a common point iff the latest earliest-arrival lies
+/// in all of them, so choosing a breakpoint θ_k (binary w_k, Σ w_k = y) and allowing option o
+/// only when θ_k is in its window (x_o ≤ Σ_{k: θ_k ∈ window_o} w_k) is exact — and its LP
+/// relaxation is far tighter than t ≥ a·x, t ≤ b + M(1 − x), under which the paper-style
+/// two-target instance ran 16 000 nodes without an incumbent. Returns (variable, θ_k) pairs.
+fn timing_rows(
+    m: &mut Milp,
+    p: &AssignProblem,
+    x: &[usize],
+    y: usize,
+    j: usize,
+) -> Vec<(usize, f64)> {
+    let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
+    let mut thetas: Vec<f64> = members.iter().map(|&i| p.options[i].window_s[0]).collect();
+    thetas.sort_by(f64::total_cmp);
+    thetas.dedup();
+    let w: Vec<(usize, f64)> = thetas
+        .iter()
+        .enumerate()
+        .map(|(k, &th)| (m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true), th))
+        .collect();
+    let mut choose: Vec<(usize, f64)> = w.iter().map(|&(v, _)| (v, 1.0)).collect();
+    choose.push((y, -1.0));
+    m.row(format!("tot_t{j}"), choose, Sense::Eq, 0.0);
+    for &i in &members {
+        let [a, b] = p.options[i].window_s;
+        let mut row = vec![(x[i], 1.0)];
+        row.extend(
+            w.iter()
+                .filter(|&&(_, th)| th >= a && th <= b)
+                .map(|&(v, _)| (v, -1.0)),
+        );
+        m.row(format!("window_x{i}"), row, Sense::Le, 0.0);
+    }
+    w
+}
+
+/// B ≥ (normalised length or earliest arrival)·x for every option; B costs w_length.
+fn bottleneck_rows(
+    m: &mut Milp,
+    p: &AssignProblem,
+    x: &[usize],
+    opts: &AssignOptions,
+    sc: &super::model::Scales,
+) {
+    let b = m.var(
+        "bottleneck".into(),
+        opts.weights.length,
+        0.0,
+        f64::INFINITY,
+        false,
+    );
+    for (i, o) in p.options.iter().enumerate() {
+        let value = match opts.objective {
+            Objective::MinmaxArrival => o.window_s[0] / sc.arrival,
+            _ => o.length_m / sc.length,
+        };
+        m.row(
+            format!("bottleneck_x{i}"),
+            vec![(x[i], value), (b, -1.0)],
+            Sense::Le,
+            0.0,
+        );
+    }
+}
+
+/// Satisficing (Beard & McLain): acceptability ≥ q·rejectability, with acceptability the
+/// reward terms (−cost of y and z) and rejectability the cost terms (cost of x).
+fn satisficing_row(m: &mut Milp, q: f64, x: &[usize], y: &[usize]) {
+    let mut row: Vec<(usize, f64)> = x.iter().map(|&v| (v, q * m.cost[v])).collect();
+    let rewards =
+        (0..m.len()).filter(|v| !x.contains(v) && (y.contains(v) || m.names[*v].starts_with("z_")));
+    row.extend(rewards.map(|v| (v, m.cost[v])).collect::<Vec<_>>());
+    m.row("satisficing".into(), row, Sense::Le, 0.0);
+}

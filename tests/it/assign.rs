@@ -1,0 +1,410 @@
+//! The assignment MILP against brute-force enumeration and the Hungarian algorithm; statuses;
+//! weights moving the answer the way the objective says; the MPS export.
+
+use coplan::assign::{
+    AssignOption, AssignProblem, AssignStatus, AssignTarget, assign, build, to_mps,
+};
+use coplan::scenario::{AssignOptions, AssignWeights};
+
+fn rng(mut seed: u64) -> impl FnMut() -> u64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    }
+}
+
+/// A random instance: 2–6 vehicles, 1–3 targets, 1–3 candidates per pair; lengths drawn from
+/// a small set so exact ties are common.
+fn random_problem(next: &mut impl FnMut() -> u64) -> AssignProblem {
+    let vehicles = 2 + (next() % 5) as usize;
+    let n_targets = 1 + (next() % 3) as usize;
+    let targets = (0..n_targets)
+        .map(|_| {
+            let team_min = 1 + (next() % 2) as u32;
+            AssignTarget {
+                priority: 1.0 + (next() % 3) as f64,
+                team_min,
+                team_max: team_min + (next() % 3) as u32,
+            }
+        })
+        .collect();
+    let mut options = Vec::new();
+    for v in 0..vehicles {
+        for t in 0..n_targets {
+            for _ in 0..(next() % 4) {
+                let length_m = 1000.0 * (10 + next() % 6) as f64;
+                let depart = 20.0 * (next() % 3) as f64;
+                options.push(AssignOption {
+                    vehicle: v,
+                    target: t,
+                    length_m,
+                    exposure: (next() % 4) as f64,
+                    window_s: [depart + length_m / 80.0, depart + length_m / 50.0],
+                });
+            }
+        }
+    }
+    AssignProblem {
+        vehicles,
+        targets,
+        options,
+    }
+}
+
+/// The objective of one choice per vehicle (None: not sent), or None when infeasible —
+/// written from the model's definition, independently of the MILP.
+fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> Option<f64> {
+    let (w, sc) = (&o.weights, p.scales());
+    let mut total = 0.0;
+    for (j, t) in p.targets.iter().enumerate() {
+        let members: Vec<&AssignOption> = choice
+            .iter()
+            .flatten()
+            .map(|&i| &p.options[i])
+            .filter(|op| op.target == j)
+            .collect();
+        let n = members.len() as u32;
+        if n == 0 {
+            if o.attack_all {
+                return None;
+            }
+            continue;
+        }
+        if n < t.team_min || n > t.team_max {
+            return None;
+        }
+        let (lo, hi) = members.iter().fold((f64::MIN, f64::MAX), |(l, h), m| {
+            (l.max(m.window_s[0]), h.min(m.window_s[1]))
+        });
+        if o.timing && lo > hi {
+            return None;
+        }
+        total -= w.vehicles * (1..=n).map(|r| 1.0 / f64::from(r)).sum::<f64>();
+        total -= w.targets * t.priority / sc.priority;
+    }
+    for &i in choice.iter().flatten() {
+        total += w.length * p.options[i].length_m / sc.length
+            + w.exposure * p.options[i].exposure / sc.exposure;
+    }
+    Some(total)
+}
+
+/// The best objective over every choice, by enumeration.
+fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
+    let per_vehicle: Vec<Vec<Option<usize>>> = (0..p.vehicles)
+        .map(|v| {
+            std::iter::once(None)
+                .chain(
+                    (0..p.options.len())
+                        .filter(|&i| p.options[i].vehicle == v)
+                        .map(Some),
+                )
+                .collect()
+        })
+        .collect();
+    let mut best: Option<f64> = None;
+    let mut idx = vec![0usize; p.vehicles];
+    loop {
+        let choice: Vec<Option<usize>> = idx
+            .iter()
+            .enumerate()
+            .map(|(v, &k)| per_vehicle[v][k])
+            .collect();
+        if let Some(val) = evaluate(p, o, &choice) {
+            best = Some(best.map_or(val, |b: f64| b.min(val)));
+        }
+        let mut v = 0;
+        loop {
+            if v == p.vehicles {
+                return best;
+            }
+            idx[v] += 1;
+            if idx[v] < per_vehicle[v].len() {
+                break;
+            }
+            idx[v] = 0;
+            v += 1;
+        }
+    }
+}
+
+#[test]
+fn equals_brute_force_on_300_random_instances() {
+    let mut next = rng(0x5eed_0001);
+    let mut infeasible = 0;
+    for case in 0..300 {
+        let p = random_problem(&mut next);
+        let opts = AssignOptions {
+            attack_all: case % 3 != 0,
+            timing: case % 4 != 0,
+            ..AssignOptions::default()
+        };
+        let a = assign(&p, &opts);
+        match brute_force(&p, &opts) {
+            None => {
+                infeasible += 1;
+                assert_eq!(a.status, AssignStatus::Infeasible, "case {case}: {p:?}");
+            }
+            Some(best) => {
+                assert_eq!(a.status, AssignStatus::Optimal, "case {case}");
+                assert!(
+                    (a.objective - best).abs() <= 1e-3,
+                    "case {case}: MILP {} vs brute force {best}",
+                    a.objective
+                );
+                let chosen_value =
+                    evaluate(&p, &opts, &a.chosen).expect("the MILP's choice is feasible");
+                assert!(
+                    (chosen_value - a.objective).abs() <= 1e-6,
+                    "case {case}: reported {} vs its own choice {chosen_value}",
+                    a.objective
+                );
+            }
+        }
+    }
+    assert!(
+        infeasible > 10 && infeasible < 200,
+        "{infeasible} infeasible cases: the generator lost its variety"
+    );
+}
+
+#[test]
+fn equals_kuhn_munkres_on_200_one_to_one_instances() {
+    let mut next = rng(0x5eed_0002);
+    for case in 0..200 {
+        let n = 2 + (next() % 5) as usize;
+        let costs: Vec<Vec<i64>> = (0..n)
+            .map(|_| (0..n).map(|_| 100 + (next() % 900) as i64).collect())
+            .collect();
+        let options = (0..n)
+            .flat_map(|v| (0..n).map(move |t| (v, t)))
+            .map(|(v, t)| AssignOption {
+                vehicle: v,
+                target: t,
+                length_m: costs[v][t] as f64,
+                exposure: 0.0,
+                window_s: [0.0, 1.0],
+            })
+            .collect();
+        let targets = (0..n)
+            .map(|_| AssignTarget {
+                priority: 1.0,
+                team_min: 1,
+                team_max: 1,
+            })
+            .collect();
+        let p = AssignProblem {
+            vehicles: n,
+            targets,
+            options,
+        };
+        let opts = AssignOptions {
+            weights: AssignWeights {
+                length: 1.0,
+                exposure: 0.0,
+                vehicles: 0.0,
+                targets: 10.0,
+            },
+            timing: false,
+            ..AssignOptions::default()
+        };
+        let a = assign(&p, &opts);
+        assert_eq!(a.status, AssignStatus::Optimal);
+        let ours: i64 = a
+            .chosen
+            .iter()
+            .map(|c| p.options[c.unwrap()].length_m as i64)
+            .sum();
+        let m = pathfinding::matrix::Matrix::from_rows(costs.clone()).unwrap();
+        let (hungarian, _) = pathfinding::kuhn_munkres::kuhn_munkres_min(&m);
+        assert_eq!(ours, hungarian, "case {case}: {costs:?}");
+    }
+}
+
+fn option(
+    vehicle: usize,
+    target: usize,
+    length_m: f64,
+    exposure: f64,
+    window_s: [f64; 2],
+) -> AssignOption {
+    AssignOption {
+        vehicle,
+        target,
+        length_m,
+        exposure,
+        window_s,
+    }
+}
+
+#[test]
+fn infeasible_instances_are_a_status() {
+    // team_min larger than the fleet.
+    let p = AssignProblem {
+        vehicles: 3,
+        targets: vec![AssignTarget {
+            priority: 1.0,
+            team_min: 4,
+            team_max: 5,
+        }],
+        options: (0..3)
+            .map(|v| option(v, 0, 10_000.0, 1.0, [125.0, 200.0]))
+            .collect(),
+    };
+    assert_eq!(
+        assign(&p, &AssignOptions::default()).status,
+        AssignStatus::Infeasible
+    );
+    // Windows that cannot meet.
+    let p = AssignProblem {
+        vehicles: 2,
+        targets: vec![AssignTarget {
+            priority: 1.0,
+            team_min: 2,
+            team_max: 2,
+        }],
+        options: vec![
+            option(0, 0, 8000.0, 1.0, [100.0, 120.0]),
+            option(1, 0, 16_000.0, 1.0, [200.0, 220.0]),
+        ],
+    };
+    assert_eq!(
+        assign(&p, &AssignOptions::default()).status,
+        AssignStatus::Infeasible
+    );
+    // The same without timing is feasible.
+    let no_timing = AssignOptions {
+        timing: false,
+        ..AssignOptions::default()
+    };
+    assert_eq!(assign(&p, &no_timing).status, AssignStatus::Optimal);
+}
+
+fn totals(p: &AssignProblem, a: &coplan::assign::Assignment) -> (f64, usize) {
+    let exposure = a
+        .chosen
+        .iter()
+        .flatten()
+        .map(|&i| p.options[i].exposure)
+        .sum();
+    let mut attacked: Vec<usize> = a
+        .chosen
+        .iter()
+        .flatten()
+        .map(|&i| p.options[i].target)
+        .collect();
+    attacked.sort_unstable();
+    attacked.dedup();
+    (exposure, attacked.len())
+}
+
+#[test]
+fn weights_move_the_answer_the_way_the_objective_says() {
+    let mut next = rng(0x5eed_0003);
+    for case in 0..100 {
+        let p = random_problem(&mut next);
+        let base = AssignOptions {
+            attack_all: false,
+            ..AssignOptions::default()
+        };
+        let with = |w: AssignWeights| {
+            assign(
+                &p,
+                &AssignOptions {
+                    weights: w,
+                    ..base.clone()
+                },
+            )
+        };
+        let (lo, hi) = (
+            with(AssignWeights {
+                exposure: 0.5,
+                ..base.weights
+            }),
+            with(AssignWeights {
+                exposure: 5.0,
+                ..base.weights
+            }),
+        );
+        assert!(
+            totals(&p, &hi).0 <= totals(&p, &lo).0 + 1e-9,
+            "case {case}: more exposure weight raised exposure"
+        );
+        let (few, many) = (
+            with(AssignWeights {
+                targets: 0.1,
+                ..base.weights
+            }),
+            with(AssignWeights {
+                targets: 20.0,
+                ..base.weights
+            }),
+        );
+        assert!(
+            totals(&p, &many).1 >= totals(&p, &few).1,
+            "case {case}: more target weight lowered targets attacked"
+        );
+    }
+}
+
+#[test]
+fn symmetric_fleet_ties_give_an_integral_optimum() {
+    // Three identical vehicles, three identical targets: an interior-point LP returns 1/3
+    // everywhere; the perturbation and branching must still give a one-to-one assignment.
+    let options = (0..3)
+        .flat_map(|v| (0..3).map(move |t| option(v, t, 10_000.0, 1.0, [125.0, 200.0])))
+        .collect();
+    let targets = (0..3)
+        .map(|_| AssignTarget {
+            priority: 1.0,
+            team_min: 1,
+            team_max: 1,
+        })
+        .collect();
+    let p = AssignProblem {
+        vehicles: 3,
+        targets,
+        options,
+    };
+    let a = assign(&p, &AssignOptions::default());
+    assert_eq!(a.status, AssignStatus::Optimal);
+    let mut t: Vec<usize> = a
+        .chosen
+        .iter()
+        .map(|c| p.options[c.unwrap()].target)
+        .collect();
+    t.sort_unstable();
+    assert_eq!(t, vec![0, 1, 2]);
+}
+
+#[test]
+fn mps_export_is_well_formed() {
+    let mut next = rng(0x5eed_0004);
+    let p = random_problem(&mut next);
+    let model = build(&p, &AssignOptions::default());
+    let mps = to_mps(&model.milp, "test");
+    assert!(mps.starts_with("NAME test\nROWS\n N obj\n") && mps.ends_with("ENDATA\n"));
+    let rows = mps
+        .lines()
+        .skip_while(|l| *l != "ROWS")
+        .skip(2)
+        .take_while(|l| *l != "COLUMNS")
+        .count();
+    assert_eq!(rows, model.milp.rows.len());
+    let binaries = mps.lines().filter(|l| l.starts_with(" BV ")).count();
+    let m = &model.milp;
+    let zero_one = (0..m.len())
+        .filter(|&j| m.integer[j] && m.lower[j] == 0.0 && m.upper[j] == 1.0)
+        .count();
+    assert_eq!(binaries, zero_one);
+    // Integer variables held at 1 (attack_all) keep both bounds.
+    let held = (0..m.len())
+        .filter(|&j| m.integer[j] && m.lower[j] == 1.0)
+        .count();
+    assert_eq!(
+        mps.lines().filter(|l| l.starts_with(" LO bnd y")).count(),
+        held
+    );
+}
