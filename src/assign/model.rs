@@ -3,7 +3,7 @@
 //!
 //! Variables: x_o ∈ {0,1} (vehicle flies option o), y_m ∈ {0,1} (target m attacked), slot
 //! variables z_{m,r} ∈ [0,1] with diminishing rewards 1/r, time-over-target breakpoints
-//! w_{m,k} ∈ {0,1} and, for bottleneck objectives, B.
+//! W_{m,k} ∈ {0,1} and, for bottleneck objectives, B.
 
 use super::milp::{Milp, Sense};
 use crate::scenario::{AssignOptions, Objective};
@@ -84,8 +84,8 @@ pub struct AssignModel {
     pub x: Vec<usize>,
     /// Variable y of each target.
     pub y: Vec<usize>,
-    /// Per target (when timing is on): the time-over-target breakpoint variables and their
-    /// times, s; the chosen one is the team's earliest common arrival.
+    /// Per target (when timing is on): the breakpoint variables W_k ("TOT ≥ θ_k") and θ_k, s;
+    /// the first W_k at 1 gives the team's earliest common arrival.
     pub tot: Vec<Vec<(usize, f64)>>,
 }
 
@@ -204,40 +204,38 @@ fn team_rows(
 
 /// Timing compatibility without big-M: the team's time over target is one of the members'
 /// earliest arrivals. A set of windows has a common point iff the latest earliest-arrival lies
-/// in all of them, so choosing a breakpoint θ_k (binary w_k, Σ w_k = y) and allowing option o
-/// only when θ_k is in its window (x_o ≤ Σ_{k: θ_k ∈ window_o} w_k) is exact — and its LP
-/// relaxation is far tighter than t ≥ a·x, t ≤ b + M(1 − x), under which the paper-style
-/// two-target instance ran 16 000 nodes without an incumbent. Returns (variable, θ_k) pairs.
-fn timing_rows(
-    m: &mut Milp,
-    p: &AssignProblem,
-    x: &[usize],
-    y: usize,
-    j: usize,
-) -> Vec<(usize, f64)> {
+/// in all of them, so the model picks a breakpoint θ_k and allows option o only when θ_k is in
+/// its window. The choice is written with monotone binaries W_k ("TOT ≥ θ_k", W_{k−1} ≤ W_k,
+/// W_last = y): the breakpoints inside a window are a contiguous range lo..=hi, so the row is
+/// x_o ≤ W_hi − W_{lo−1}, two nonzeros however many breakpoints there are. Exact, and far
+/// tighter than t ≥ a·x, t ≤ b + M(1 − x), under which a two-target instance ran 16 000 nodes
+/// without an incumbent. Returns the (W_k, θ_k) pairs.
+fn timing_rows(m: &mut Milp, p: &AssignProblem, x: &[usize], y: usize, j: usize) -> Vec<(usize, f64)> {
     let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
     let mut thetas: Vec<f64> = members.iter().map(|&i| p.options[i].window_s[0]).collect();
     thetas.sort_by(f64::total_cmp);
     thetas.dedup();
-    let w: Vec<(usize, f64)> = thetas
-        .iter()
-        .enumerate()
-        .map(|(k, &th)| (m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true), th))
-        .collect();
-    let mut choose: Vec<(usize, f64)> = w.iter().map(|&(v, _)| (v, 1.0)).collect();
-    choose.push((y, -1.0));
-    m.row(format!("tot_t{j}"), choose, Sense::Eq, 0.0);
+    let w: Vec<usize> = (0..thetas.len()).map(|k| m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true)).collect();
+    for k in 1..w.len() {
+        m.row(format!("tot_t{j}_mono{k}"), vec![(w[k - 1], 1.0), (w[k], -1.0)], Sense::Le, 0.0);
+    }
+    if let Some(&last) = w.last() {
+        m.row(format!("tot_t{j}"), vec![(last, 1.0), (y, -1.0)], Sense::Eq, 0.0);
+    }
     for &i in &members {
         let [a, b] = p.options[i].window_s;
+        let lo = thetas.partition_point(|&th| th < a);
+        let hi = thetas.partition_point(|&th| th <= b); // one past the last θ ≤ b
         let mut row = vec![(x[i], 1.0)];
-        row.extend(
-            w.iter()
-                .filter(|&&(_, th)| th >= a && th <= b)
-                .map(|&(v, _)| (v, -1.0)),
-        );
+        if hi > lo {
+            row.push((w[hi - 1], -1.0));
+            if lo > 0 {
+                row.push((w[lo - 1], 1.0));
+            }
+        }
         m.row(format!("window_x{i}"), row, Sense::Le, 0.0);
     }
-    w
+    w.into_iter().zip(thetas).collect()
 }
 
 /// B ≥ (normalised length or earliest arrival)·x for every option; B costs w_length.

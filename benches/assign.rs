@@ -1,0 +1,88 @@
+//! The assignment MILP: 3 vehicles × 1 target × 10 candidates, 20 × 5 × 10 with team sizes and
+//! timing (1000 binaries), and the growth to 50 × 10 × 10. Prints nodes and LP iterations.
+
+use coplan::assign::{AssignOption, AssignProblem, AssignStatus, AssignTarget, assign};
+use coplan::scenario::AssignOptions;
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+/// `vehicles` along the south edge of a 100 km field, `targets` along the north edge, `k`
+/// candidates per pair 0–30 % longer than the straight line, with exposure growing with the
+/// detour, and teams of 2–4 per target.
+fn instance(vehicles: usize, targets: usize, k: usize) -> AssignProblem {
+    let mut seed = 0x1234_5678u64;
+    let mut rnd = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut options = Vec::new();
+    for v in 0..vehicles {
+        let start = 100_000.0 * (v as f64 + 0.5) / vehicles as f64;
+        for t in 0..targets {
+            let goal = 100_000.0 * (t as f64 + 0.5) / targets as f64;
+            let straight = (start - goal).hypot(90_000.0);
+            for _ in 0..k {
+                let stretch = 1.0 + 0.3 * rnd();
+                let length_m = straight * stretch;
+                options.push(AssignOption {
+                    vehicle: v,
+                    target: t,
+                    length_m,
+                    exposure: 10.0 * (1.4 - stretch) + rnd(),
+                    window_s: [length_m / 80.0, length_m / 50.0],
+                });
+            }
+        }
+    }
+    let targets = (0..targets)
+        .map(|_| AssignTarget {
+            priority: 1.0,
+            team_min: 2,
+            team_max: 4,
+        })
+        .collect();
+    AssignProblem {
+        vehicles,
+        targets,
+        options,
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("assign");
+    g.sample_size(10);
+    for (v, t, k) in [
+        (3, 1, 10),
+        (20, 5, 10),
+        (30, 6, 10),
+        (40, 8, 10),
+        (50, 10, 10),
+    ] {
+        let p = instance(v, t, k);
+        let opts = AssignOptions::default();
+        let a = assign(&p, &opts);
+        println!(
+            "{v} vehicles × {t} targets × {k} candidates ({} binaries): {:?}, {} nodes, {} LP iterations, {:.1} ms",
+            p.options.len() + t,
+            a.status,
+            a.nodes,
+            a.lp_iterations,
+            a.wall_ms
+        );
+        assert!(matches!(
+            a.status,
+            AssignStatus::Optimal | AssignStatus::Feasible { .. }
+        ));
+        g.bench_with_input(
+            BenchmarkId::from_parameter(format!("{v}x{t}x{k}")),
+            &p,
+            |b, p| b.iter(|| assign(black_box(p), &opts)),
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
