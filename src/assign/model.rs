@@ -210,17 +210,35 @@ fn team_rows(
 /// x_o ≤ W_hi − W_{lo−1}, two nonzeros however many breakpoints there are. Exact, and far
 /// tighter than t ≥ a·x, t ≤ b + M(1 − x), under which a two-target instance ran 16 000 nodes
 /// without an incumbent. Returns the (W_k, θ_k) pairs.
-fn timing_rows(m: &mut Milp, p: &AssignProblem, x: &[usize], y: usize, j: usize) -> Vec<(usize, f64)> {
+fn timing_rows(
+    m: &mut Milp,
+    p: &AssignProblem,
+    x: &[usize],
+    y: usize,
+    j: usize,
+) -> Vec<(usize, f64)> {
     let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
     let mut thetas: Vec<f64> = members.iter().map(|&i| p.options[i].window_s[0]).collect();
     thetas.sort_by(f64::total_cmp);
     thetas.dedup();
-    let w: Vec<usize> = (0..thetas.len()).map(|k| m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true)).collect();
+    let w: Vec<usize> = (0..thetas.len())
+        .map(|k| m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true))
+        .collect();
     for k in 1..w.len() {
-        m.row(format!("tot_t{j}_mono{k}"), vec![(w[k - 1], 1.0), (w[k], -1.0)], Sense::Le, 0.0);
+        m.row(
+            format!("tot_t{j}_mono{k}"),
+            vec![(w[k - 1], 1.0), (w[k], -1.0)],
+            Sense::Le,
+            0.0,
+        );
     }
     if let Some(&last) = w.last() {
-        m.row(format!("tot_t{j}"), vec![(last, 1.0), (y, -1.0)], Sense::Eq, 0.0);
+        m.row(
+            format!("tot_t{j}"),
+            vec![(last, 1.0), (y, -1.0)],
+            Sense::Eq,
+            0.0,
+        );
     }
     for &i in &members {
         let [a, b] = p.options[i].window_s;

@@ -266,3 +266,72 @@ fn roadmap_draws_pruned_edges_and_paths() {
         .unwrap();
     assert_eq!(walled.status.code(), Some(2));
 }
+
+#[test]
+fn assign_prints_the_choice_and_exports_mps_and_json() {
+    let dir = tempdir();
+    let (mps, json) = (dir.join("a.mps"), dir.join("a.json"));
+    let out = coplan()
+        .args([
+            "assign",
+            "problems/two_targets.toml",
+            "--method",
+            "voronoi",
+            "--weights",
+            "1,1,1,10",
+            "--export-mps",
+        ])
+        .arg(&mps)
+        .arg("--export-json")
+        .arg(&json)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(
+        stdout.contains("optimal") && stdout.contains("U1"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&mps).unwrap();
+    assert!(
+        text.starts_with("NAME two_targets")
+            && text.contains("INTORG")
+            && text.ends_with("ENDATA\n")
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).expect("clarabel JSON");
+    assert!(
+        v.get("A").is_some() && v.get("q").is_some(),
+        "clarabel's problem format has A and q"
+    );
+    // Bad weights are an error naming the flag, not a panic.
+    let bad = coplan()
+        .args(["assign", "--weights", "1,nan,1"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--weights"));
+}
+
+#[test]
+fn assign_reports_infeasible_with_exit_2() {
+    let dir = tempdir();
+    let path = dir.join("big_team.toml");
+    std::fs::write(
+        &path,
+        BASE.replace(
+            "detection_radius_m = 1000.0",
+            "detection_radius_m = 1000.0\nteam_min = 3",
+        ),
+    )
+    .unwrap();
+    let out = coplan().arg("assign").arg(&path).output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("infeasible"));
+}
