@@ -103,17 +103,7 @@ fn print_pairs(result: &FieldCandidates) {
             p.sink_reached + p.sink_stopped,
             p.duplicates
         );
-        for c in &p.candidates {
-            outln!(
-                "    {:<16} {:>7.2} km  exposure {:>10.4}  cost {:.3}  window [{:.1}, {:.1}] s",
-                c.source.to_string(),
-                c.length_m / 1000.0,
-                c.exposure,
-                c.cost,
-                c.window.earliest_s,
-                c.window.latest_s
-            );
-        }
+        super::print_candidates(&p.candidates);
     }
 }
 

@@ -100,6 +100,21 @@ fn candidates_of(
     out
 }
 
+/// One line per candidate: source, length, exposure, cost, arrival window.
+fn print_candidates(candidates: &[coplan::candidates::Candidate]) {
+    for c in candidates {
+        outln!(
+            "    {:<16} {:>7.2} km  exposure {:>10.4}  cost {:.3}  window [{:.1}, {:.1}] s",
+            c.source.to_string(),
+            c.length_m / 1000.0,
+            c.exposure,
+            c.cost,
+            c.window.earliest_s,
+            c.window.latest_s
+        );
+    }
+}
+
 /// Writes `text` to `path`, creating parent folders.
 fn write_file(path: &Path, text: &str) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {

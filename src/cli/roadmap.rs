@@ -44,17 +44,7 @@ pub fn run(s: &Scenario, output: &Path) -> Result<ExitCode> {
             p.target,
             p.candidates.len()
         );
-        for c in &p.candidates {
-            outln!(
-                "    {:<12} {:>7.2} km  exposure {:>10.4}  cost {:.3}  window [{:.1}, {:.1}] s",
-                c.source.to_string(),
-                c.length_m / 1000.0,
-                c.exposure,
-                c.cost,
-                c.window.earliest_s,
-                c.window.latest_s
-            );
-        }
+        super::print_candidates(&p.candidates);
     }
     super::write_file(output, &coplan::report::roadmap_svg(s, &roadmap, &pairs))?;
     outln!("wrote {}", output.display());

@@ -32,14 +32,7 @@ pub fn field_svg(scenario: &Scenario, field: &Field, candidates: &[Candidate]) -
     c.axes();
     c.image_over_area(&field_png(field));
     for t in scenario.known_threats() {
-        c.open_group(
-            &format!("threat-{}", t.id),
-            "threat",
-            &format!("threat {}", t.id),
-        );
-        c.circle(t.center_m, t.danger_radius_m, DANGER);
-        c.circle(t.center_m, t.critical_radius_m, CRITICAL);
-        c.close_group();
+        super::map::threat_rings(&mut c, t, DANGER, CRITICAL, &format!("threat {}", t.id));
     }
     for o in scenario.obstacles() {
         c.polygon(o.polygon.vertices(), Style::line("#ffffff", 1.0));

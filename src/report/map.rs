@@ -61,28 +61,38 @@ pub fn map_svg(scenario: &Scenario) -> String {
 }
 
 fn draw_threat(c: &mut Canvas, t: &Threat) {
-    let kind = if t.known { "threat" } else { "threat popup" };
-    let title = format!(
-        "{} {} (critical {} m, danger {} m{})",
-        if t.known { "threat" } else { "pop-up threat" },
-        t.id,
-        t.critical_radius_m,
-        t.danger_radius_m,
-        if t.known {
-            String::new()
-        } else {
-            format!(", appears at {} s", t.appears_s)
-        }
-    );
-    c.open_group(&format!("threat-{}", t.id), kind, &title);
+    let title = if t.known {
+        format!(
+            "threat {} (critical {} m, danger {} m)",
+            t.id, t.critical_radius_m, t.danger_radius_m
+        )
+    } else {
+        format!(
+            "pop-up threat {} (critical {} m, danger {} m, appears at {} s)",
+            t.id, t.critical_radius_m, t.danger_radius_m, t.appears_s
+        )
+    };
     let (danger, critical) = if t.known {
         (DANGER, CRITICAL)
     } else {
         (POPUP_DANGER, POPUP_CRITICAL)
     };
+    threat_rings(c, t, danger, critical, &title);
+    c.label(t.center_m, -8.0, 4.0, &t.id.0);
+}
+
+/// A threat's danger and critical rings in a `<g id="threat-ID">` (shared by every figure).
+pub(super) fn threat_rings(
+    c: &mut Canvas,
+    t: &Threat,
+    danger: Style,
+    critical: Style,
+    title: &str,
+) {
+    let class = if t.known { "threat" } else { "threat popup" };
+    c.open_group(&format!("threat-{}", t.id), class, title);
     c.circle(t.center_m, t.danger_radius_m, danger);
     c.circle(t.center_m, t.critical_radius_m, critical);
-    c.label(t.center_m, -8.0, 4.0, &t.id.0);
     c.close_group();
 }
 

@@ -22,14 +22,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
     let mut c = Canvas::new(*scenario.area(), 240.0);
     c.axes();
     for t in scenario.known_threats() {
-        c.open_group(
-            &format!("threat-{}", t.id),
-            "threat",
-            &format!("threat {}", t.id),
-        );
-        c.circle(t.center_m, t.danger_radius_m, DANGER);
-        c.circle(t.center_m, t.critical_radius_m, CRITICAL);
-        c.close_group();
+        super::map::threat_rings(&mut c, t, DANGER, CRITICAL, &format!("threat {}", t.id));
     }
     for o in scenario.obstacles() {
         c.polygon(

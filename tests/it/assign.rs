@@ -1,19 +1,11 @@
 //! The assignment MILP against brute-force enumeration and the Hungarian algorithm; statuses;
 //! weights moving the answer the way the objective says; the MPS export.
 
+use crate::support::xorshift;
 use coplan::assign::{
     AssignOption, AssignProblem, AssignStatus, AssignTarget, assign, build, to_mps,
 };
 use coplan::scenario::{AssignOptions, AssignWeights};
-
-fn rng(mut seed: u64) -> impl FnMut() -> u64 {
-    move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        seed
-    }
-}
 
 /// A random instance: 2–6 vehicles, 1–3 targets, 1–3 candidates per pair; lengths drawn from
 /// a small set so exact ties are common.
@@ -132,7 +124,7 @@ fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
 
 #[test]
 fn equals_brute_force_on_300_random_instances() {
-    let mut next = rng(0x5eed_0001);
+    let mut next = xorshift(0x5eed_0001);
     let mut infeasible = 0;
     for case in 0..300 {
         let p = random_problem(&mut next);
@@ -172,7 +164,7 @@ fn equals_brute_force_on_300_random_instances() {
 
 #[test]
 fn equals_kuhn_munkres_on_200_one_to_one_instances() {
-    let mut next = rng(0x5eed_0002);
+    let mut next = xorshift(0x5eed_0002);
     for case in 0..200 {
         let n = 2 + (next() % 5) as usize;
         let costs: Vec<Vec<i64>> = (0..n)
@@ -302,7 +294,7 @@ fn totals(p: &AssignProblem, a: &coplan::assign::Assignment) -> (f64, usize) {
 
 #[test]
 fn weights_move_the_answer_the_way_the_objective_says() {
-    let mut next = rng(0x5eed_0003);
+    let mut next = xorshift(0x5eed_0003);
     for case in 0..100 {
         let p = random_problem(&mut next);
         let base = AssignOptions {
@@ -381,7 +373,7 @@ fn symmetric_fleet_ties_give_an_integral_optimum() {
 
 #[test]
 fn mps_export_is_well_formed() {
-    let mut next = rng(0x5eed_0004);
+    let mut next = xorshift(0x5eed_0004);
     let p = random_problem(&mut next);
     let model = build(&p, &AssignOptions::default());
     let mps = to_mps(&model.milp, "test");

@@ -1,7 +1,7 @@
 //! The Voronoi roadmap: Yen against the `pathfinding` oracle, the Voronoi property, exact
 //! keep-out checks on every candidate, pruning of the corridor, and monotonicity in λ.
 
-use crate::support::{all_problems, problem};
+use crate::support::{all_problems, problem, xorshift};
 use coplan::Scenario;
 use coplan::geom::Point;
 use coplan::roadmap::{Roadmap, voronoi_diagram, yen};
@@ -104,15 +104,6 @@ fn random_graph(
         }
     }
     (n, arcs, 1 + (next() % 8) as usize)
-}
-
-fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
-    move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        seed
-    }
 }
 
 #[test]

@@ -83,3 +83,13 @@ pub fn all_problems() -> Vec<PathBuf> {
     v.sort();
     v
 }
+
+/// A seeded xorshift generator for reproducible random test cases.
+pub fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    }
+}
