@@ -14,6 +14,7 @@ pub mod geom;
 pub mod report;
 pub mod roadmap;
 pub mod scenario;
+pub mod timing;
 
 pub use error::{Error, Issue, Result, Rule};
 pub use scenario::Scenario;

@@ -8,4 +8,5 @@ mod field;
 mod geom;
 mod roadmap;
 mod support;
+mod timing;
 mod validation;

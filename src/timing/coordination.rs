@@ -1,0 +1,148 @@
+//! Coordination functions and TOT* (McLain & Beard; algorithms.md §5).
+//!
+//! A path of length L (m) with spatial exposure S (m·km⁻⁴), flown from departure time d to
+//! arrive at θ, has speed v = L/(θ − d), feasible for v ∈ [v_min, v_max], i.e.
+//! θ ∈ [d + L/v_max, d + L/v_min]. Its exposure is S/v = S·(θ − d)/L, so its cost
+//! L + w·S·(θ − d)/L is affine and non-decreasing in θ. A vehicle's coordination function
+//! φ_i(θ) is the cheapest of its feasible paths, and the team's Σφ (or max φ) is
+//! non-decreasing between the points where a path's window opens: the optimum is at one of
+//! those, so enumerating them is exact.
+
+/// One path as timing sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathTiming {
+    /// Length, m.
+    pub length_m: f64,
+    /// Spatial exposure Σ power·∫ ds/d⁴, m·km⁻⁴.
+    pub spatial_exposure: f64,
+}
+
+/// A team member: its speed envelope, departure time and candidate paths.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MemberOptions {
+    /// Slowest speed, m/s.
+    pub v_min: f64,
+    /// Fastest speed, m/s.
+    pub v_max: f64,
+    /// Departure from the common epoch, s.
+    pub depart_s: f64,
+    /// The candidate paths.
+    pub paths: Vec<PathTiming>,
+}
+
+/// What the team minimises over θ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Criterion {
+    /// Σ φ_i(θ) (default).
+    #[default]
+    SumCost,
+    /// max φ_i(θ).
+    MaxCost,
+    /// The earliest θ at which every member has a feasible path.
+    Earliest,
+}
+
+/// A member's choice at TOT*.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MemberChoice {
+    /// Index of the chosen path.
+    pub path: usize,
+    /// Speed, m/s.
+    pub speed_mps: f64,
+    /// φ_i(TOT*).
+    pub cost: f64,
+}
+
+/// The team's time over target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TeamTot {
+    /// TOT*, s from the common epoch.
+    pub tot_s: f64,
+    /// The criterion's value at TOT*.
+    pub value: f64,
+    /// Each member's choice.
+    pub members: Vec<MemberChoice>,
+    /// The member that cannot arrive earlier on its chosen path (its earliest arrival is
+    /// latest; ties: the lowest index), which sets TOT* for `Earliest` and often for the others.
+    pub critical: usize,
+}
+
+/// φ(θ) of one member with exposure weight `w`: the cheapest path feasible at θ and its cost,
+/// or `None` when no path can arrive at θ.
+pub fn coordination_cost(m: &MemberOptions, w: f64, theta: f64) -> Option<(usize, f64)> {
+    let flight = theta - m.depart_s;
+    m.paths
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| flight > 0.0 && in_window(p.length_m / flight, m))
+        .map(|(k, p)| (k, p.length_m + w * p.spatial_exposure * flight / p.length_m))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+}
+
+/// Speed inside the envelope, with a relative tolerance for θ computed from the same bound.
+fn in_window(v: f64, m: &MemberOptions) -> bool {
+    v >= m.v_min * (1.0 - 1e-12) && v <= m.v_max * (1.0 + 1e-12)
+}
+
+/// TOT* of `team` under `criterion` with exposure weight `w`, by exact enumeration of the
+/// window openings (the earliest of equal optima); `None` when no θ suits every member.
+pub fn tot_star(team: &[MemberOptions], w: f64, criterion: Criterion) -> Option<TeamTot> {
+    let mut openings: Vec<f64> = team
+        .iter()
+        .flat_map(|m| {
+            m.paths
+                .iter()
+                .map(move |p| m.depart_s + p.length_m / m.v_max)
+        })
+        .collect();
+    openings.sort_by(f64::total_cmp);
+    openings.dedup();
+    let mut best: Option<TeamTot> = None;
+    for theta in openings {
+        let Some(choices) = team
+            .iter()
+            .map(|m| coordination_cost(m, w, theta))
+            .collect::<Option<Vec<_>>>()
+        else {
+            continue;
+        };
+        let value = match criterion {
+            Criterion::SumCost => choices.iter().map(|c| c.1).sum(),
+            Criterion::MaxCost => choices
+                .iter()
+                .map(|c| c.1)
+                .fold(f64::NEG_INFINITY, f64::max),
+            Criterion::Earliest => theta,
+        };
+        if best
+            .as_ref()
+            .is_none_or(|b| value < b.value - 1e-12 * b.value.abs().max(1.0))
+        {
+            best = Some(team_tot(team, theta, value, &choices));
+        }
+    }
+    best
+}
+
+fn team_tot(team: &[MemberOptions], theta: f64, value: f64, choices: &[(usize, f64)]) -> TeamTot {
+    let members: Vec<MemberChoice> = team
+        .iter()
+        .zip(choices)
+        .map(|(m, &(k, cost))| MemberChoice {
+            path: k,
+            speed_mps: m.paths[k].length_m / (theta - m.depart_s),
+            cost,
+        })
+        .collect();
+    let earliest =
+        |i: usize| team[i].depart_s + team[i].paths[members[i].path].length_m / team[i].v_max;
+    let critical = (0..team.len())
+        .max_by(|&a, &b| earliest(a).total_cmp(&earliest(b)).then(b.cmp(&a)))
+        .unwrap_or(0);
+    TeamTot {
+        tot_s: theta,
+        value,
+        members,
+        critical,
+    }
+}
