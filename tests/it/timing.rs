@@ -148,3 +148,107 @@ fn exact_enumeration_equals_a_fine_grid_scan_on_200_random_instances() {
         }
     }
 }
+
+mod entry {
+    use crate::support::xorshift;
+    use coplan::geom::{Circle, KeepOut, Point, Polyline};
+    use coplan::timing::{angle_on, redirect, spread_angles};
+    use std::f64::consts::{PI, TAU};
+
+    fn gap(a: f64, b: f64) -> f64 {
+        let d = (a - b).rem_euclid(TAU);
+        d.min(TAU - d)
+    }
+
+    #[test]
+    fn two_close_entries_open_symmetrically() {
+        let s = 0.5;
+        let out = spread_angles(&[1.0, 1.2], s).unwrap();
+        assert!(
+            (out[0] - 0.85).abs() < 1e-12 && (out[1] - 1.35).abs() < 1e-12,
+            "{out:?}"
+        );
+        // Across the 0/2π seam.
+        let out = spread_angles(&[0.1, TAU - 0.1], s).unwrap();
+        assert!((gap(out[0], out[1]) - s).abs() < 1e-12);
+        assert!((gap(out[0], 0.1) - 0.15).abs() < 1e-12);
+    }
+
+    #[test]
+    fn separated_layouts_are_left_alone_and_crowded_ones_are_spread() {
+        let mut next = xorshift(0xe17e_0001);
+        let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+        for case in 0..300 {
+            let n = 2 + (unit() * 5.0) as usize;
+            let s = 0.3 + 0.6 * unit();
+            let natural: Vec<f64> = (0..n).map(|_| unit() * TAU).collect();
+            let Some(out) = spread_angles(&natural, s) else {
+                assert!(n as f64 * s > TAU, "case {case}");
+                continue;
+            };
+            for i in 0..n {
+                for j in i + 1..n {
+                    assert!(gap(out[i], out[j]) >= s - 1e-9, "case {case}: {out:?}");
+                }
+            }
+            let feasible = (0..n).all(|i| (i + 1..n).all(|j| gap(natural[i], natural[j]) >= s));
+            if feasible {
+                assert!(
+                    natural.iter().zip(&out).all(|(a, b)| gap(*a, *b) < 1e-9),
+                    "case {case}: moved a feasible layout"
+                );
+            }
+            // No worse than the evenly spaced layouts rotated to each member's angle.
+            let cost = |t: &[f64]| {
+                natural
+                    .iter()
+                    .zip(t)
+                    .map(|(a, b)| gap(*a, *b).powi(2))
+                    .sum::<f64>()
+            };
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by(|&a, &b| natural[a].total_cmp(&natural[b]));
+            for &anchor in &order {
+                let pos = order.iter().position(|&i| i == anchor).unwrap();
+                let mut even = vec![0.0; n];
+                for (k, &i) in order.iter().enumerate() {
+                    even[i] = natural[anchor] + (k as f64 - pos as f64) * (TAU / n as f64).max(s);
+                }
+                if (0..n).all(|i| (i + 1..n).all(|j| gap(even[i], even[j]) >= s - 1e-9)) {
+                    assert!(
+                        cost(&out) <= cost(&even) + 1e-9,
+                        "case {case}: {} vs even {}",
+                        cost(&out),
+                        cost(&even)
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn redirected_paths_enter_where_asked_and_stay_clear() {
+        let circle = Circle::new(Point::new(10_000.0, 0.0), 2000.0);
+        let path = Polyline::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(4000.0, 0.0),
+            Point::new(10_000.0, 0.0),
+        ]);
+        let keep_out = KeepOut {
+            circles: vec![Circle::new(Point::new(5000.0, 3000.0), 500.0)],
+            polygons: vec![],
+        };
+        for theta in [PI - 0.6, PI - 0.2, PI + 0.4] {
+            let new = redirect(&path, &circle, theta, 1000.0, &keep_out).expect("reachable entry");
+            let (first, _) = new.first_entry(&circle).unwrap();
+            assert!(
+                (angle_on(&circle, first).rem_euclid(TAU) - theta.rem_euclid(TAU)).abs() < 1e-9
+            );
+            assert_eq!(new.points[0], path.points[0]);
+            assert_eq!(*new.points.last().unwrap(), circle.center);
+            assert!(keep_out.path_is_clear(&new));
+        }
+        // An entry on the far side cannot be reached without crossing the circle first.
+        assert!(redirect(&path, &circle, 0.0, 1000.0, &keep_out).is_none());
+    }
+}

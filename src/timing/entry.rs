@@ -1,0 +1,117 @@
+//! Distinct entry points on the target's detection circle (paper §I, §IV.C.3): members of a
+//! team cross the circle at points at least a set angle apart, each moved as little as
+//! possible from where its path would naturally cross.
+
+use crate::geom::{Circle, KeepOut, Point, Polyline};
+use std::f64::consts::TAU;
+
+/// Entry angles (rad, counter-clockwise from east) at least `min_sep` apart on the circle,
+/// minimising the squared displacement from `natural`. Exact: in sorted order the constraint
+/// θ_{i+1} − θ_i ≥ s becomes "φ_i = θ_i − i·s is non-decreasing", an isotonic regression
+/// solved by pool-adjacent-violators; the circle is handled by trying every cut between
+/// neighbours and keeping the best layout whose wrap-around gap is also ≥ s. `None` when
+/// n·s > 2π.
+pub fn spread_angles(natural: &[f64], min_sep: f64) -> Option<Vec<f64>> {
+    let n = natural.len();
+    if n <= 1 {
+        return Some(natural.to_vec());
+    }
+    if n as f64 * min_sep > TAU + 1e-12 {
+        return None;
+    }
+    let mut order: Vec<usize> = (0..n).collect();
+    let wrapped: Vec<f64> = natural.iter().map(|a| a.rem_euclid(TAU)).collect();
+    order.sort_by(|&a, &b| wrapped[a].total_cmp(&wrapped[b]).then(a.cmp(&b)));
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    for cut in 0..n {
+        // Unroll the circle starting at the cut-th member (later ones shifted by 2π).
+        let seq: Vec<f64> = (0..n)
+            .map(|k| {
+                let i = order[(cut + k) % n];
+                wrapped[i] + if cut + k >= n { TAU } else { 0.0 }
+            })
+            .collect();
+        let shifted: Vec<f64> = seq
+            .iter()
+            .enumerate()
+            .map(|(k, a)| a - k as f64 * min_sep)
+            .collect();
+        let fitted = pava(&shifted);
+        let theta: Vec<f64> = fitted
+            .iter()
+            .enumerate()
+            .map(|(k, f)| f + k as f64 * min_sep)
+            .collect();
+        if theta[0] + TAU - theta[n - 1] < min_sep - 1e-12 {
+            continue;
+        }
+        let cost: f64 = theta.iter().zip(&seq).map(|(t, a)| (t - a).powi(2)).sum();
+        if best.as_ref().is_none_or(|b| cost < b.0 - 1e-15) {
+            let mut out = vec![0.0; n];
+            for (k, t) in theta.into_iter().enumerate() {
+                out[order[(cut + k) % n]] = t.rem_euclid(TAU);
+            }
+            best = Some((cost, out));
+        }
+    }
+    best.map(|b| b.1)
+}
+
+/// Least-squares non-decreasing fit (pool-adjacent-violators).
+fn pava(y: &[f64]) -> Vec<f64> {
+    let mut blocks: Vec<(f64, usize)> = Vec::new(); // (mean, size)
+    for &v in y {
+        blocks.push((v, 1));
+        while blocks.len() > 1 && blocks[blocks.len() - 2].0 > blocks[blocks.len() - 1].0 {
+            let (b, nb) = blocks.pop().unwrap_or((0.0, 0));
+            if let Some(last) = blocks.last_mut() {
+                let total = last.1 + nb;
+                last.0 = (last.0 * last.1 as f64 + b * nb as f64) / total as f64;
+                last.1 = total;
+            }
+        }
+    }
+    blocks
+        .into_iter()
+        .flat_map(|(m, k)| std::iter::repeat_n(m, k))
+        .collect()
+}
+
+/// The angle of `p` seen from the circle's centre, rad.
+pub fn angle_on(circle: &Circle, p: Point) -> f64 {
+    let d = p - circle.center;
+    d.y.atan2(d.x)
+}
+
+/// `path` redirected to enter `circle` at angle `theta`: it is followed until it first comes
+/// within `approach_m` of the circle, then flies straight to the new entry point and on to the
+/// centre (the target). `None` when that leg would enter a keep-out region or cross the circle
+/// before the new entry point.
+pub fn redirect(
+    path: &Polyline,
+    circle: &Circle,
+    theta: f64,
+    approach_m: f64,
+    keep_out: &KeepOut,
+) -> Option<Polyline> {
+    let entry = circle.center + Point::from_angle(theta) * circle.radius;
+    let ring = Circle::new(circle.center, circle.radius + approach_m);
+    let (turn, flown) = path.first_entry(&ring)?;
+    let mut pts: Vec<Point> = Vec::new();
+    let mut acc = 0.0;
+    for (a, b) in path.segments() {
+        pts.push(a);
+        acc += a.distance(b);
+        if acc >= flown {
+            break;
+        }
+    }
+    pts.push(turn);
+    pts.push(entry);
+    pts.push(circle.center);
+    pts.dedup();
+    let new = Polyline::new(pts);
+    let (first, _) = new.first_entry(circle)?;
+    let clear = keep_out.path_is_clear(&Polyline::new(vec![turn, entry]));
+    (first.distance(entry) <= 1e-6 * circle.radius.max(1.0) && clear).then_some(new)
+}
