@@ -105,7 +105,8 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                 .collect();
             handles
                 .into_iter()
-                .map(|h| h.join().unwrap_or_default())
+                // A worker panic is a bug: re-raise it rather than lose its pairs silently.
+                .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
                 .collect()
         });
         for (pair, t) in results.into_iter().flatten() {

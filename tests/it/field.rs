@@ -267,3 +267,20 @@ fn simplified_streamlines_stay_within_tolerance_and_clear() {
     }
     assert!(keep_out.path_is_clear(&simple));
 }
+
+#[test]
+fn candidates_are_deterministic_across_runs_and_threads() {
+    let s = Scenario::load(&problem("two_targets.toml")).unwrap();
+    let (a, b) = (field::generate(&s), field::generate(&s));
+    let key = |r: &field::FieldCandidates| {
+        r.pairs
+            .iter()
+            .flat_map(|p| {
+                p.candidates
+                    .iter()
+                    .map(|c| (c.source, c.path.clone(), c.cost.to_bits()))
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(key(&a), key(&b));
+}
