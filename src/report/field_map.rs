@@ -59,14 +59,7 @@ pub fn field_svg(scenario: &Scenario, field: &Field, candidates: &[Candidate]) -
         );
         c.label(v.start_m, 8.0, 14.0, &v.id.0);
     }
-    for t in scenario.targets() {
-        c.dot(
-            t.position_m,
-            6.0,
-            Style::line("#000000", 1.0).filled("#1e88e5", 1.0),
-        );
-        c.label(t.position_m, 8.0, -8.0, &t.id.0);
-    }
+    super::map::target_markers(&mut c, scenario);
     let scale = format!("colour: log₁₀ u over {LOG_DECADES} decades");
     c.legend(&[
         (STEADY, false, "steady streamline"),

@@ -81,6 +81,18 @@ fn draw_threat(c: &mut Canvas, t: &Threat) {
     c.label(t.center_m, -8.0, 4.0, &t.id.0);
 }
 
+/// A dot and the id at every target (the overlays of the field and roadmap figures).
+pub(super) fn target_markers(c: &mut Canvas, scenario: &Scenario) {
+    for t in scenario.targets() {
+        c.dot(
+            t.position_m,
+            6.0,
+            Style::line("#000000", 1.0).filled("#1e88e5", 1.0),
+        );
+        c.label(t.position_m, 8.0, -8.0, &t.id.0);
+    }
+}
+
 /// A threat's danger and critical rings in a `<g id="threat-ID">` (shared by every figure).
 pub(super) fn threat_rings(
     c: &mut Canvas,

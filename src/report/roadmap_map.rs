@@ -85,14 +85,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
             format!("{} paths (k1 bold)", v.id),
         ));
     }
-    for t in scenario.targets() {
-        c.dot(
-            t.position_m,
-            6.0,
-            Style::line("#000000", 1.0).filled("#1e88e5", 1.0),
-        );
-        c.label(t.position_m, 8.0, -8.0, &t.id.0);
-    }
+    super::map::target_markers(&mut c, scenario);
     let rows: Vec<(Style, bool, &str)> = legend
         .iter()
         .map(|(s, m, t)| (*s, *m, t.as_str()))
