@@ -34,7 +34,7 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
     let result = field::generate(s);
     let total_ms = t0.elapsed().as_secs_f64() * 1e3;
     print_pairs(&result);
-    let shown = shown_field(s, args)?;
+    let shown = shown_field(s, args, &result)?;
     let cands: Vec<_> = result
         .pairs
         .iter()
@@ -65,11 +65,16 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
     })
 }
 
-fn shown_field(s: &Scenario, args: &FieldArgs) -> Result<(Field, coplan::scenario::TargetId)> {
-    let target = match &args.target {
-        None => &s.targets()[0],
-        Some(id) => match s.targets().iter().find(|t| t.id.0 == *id) {
-            Some(t) => t,
+/// The field to draw and export: the steady field `generate` already solved, or a snapshot.
+fn shown_field(
+    s: &Scenario,
+    args: &FieldArgs,
+    result: &FieldCandidates,
+) -> Result<(Field, coplan::scenario::TargetId)> {
+    let index = match &args.target {
+        None => 0,
+        Some(id) => match s.targets().iter().position(|t| t.id.0 == *id) {
+            Some(i) => i,
             None => bail!(
                 "--target {id}: no such target; the scenario has {}",
                 s.targets()
@@ -80,12 +85,12 @@ fn shown_field(s: &Scenario, args: &FieldArgs) -> Result<(Field, coplan::scenari
             ),
         },
     };
-    let grid = field::goal_grid(s, target);
+    let steady = &result.steady[index];
     let f = match args.snapshot {
-        Some(step) => field::snapshot_fields(&grid, &s.planner().field, &[step]).remove(0),
-        None => field::steady_field(&grid, &s.planner().field).0,
+        Some(step) => field::snapshot_fields(&steady.grid, &s.planner().field, &[step]).remove(0),
+        None => steady.clone(),
     };
-    Ok((f, target.id.clone()))
+    Ok((f, s.targets()[index].id.clone()))
 }
 
 fn print_pairs(result: &FieldCandidates) {
@@ -109,7 +114,7 @@ fn print_pairs(result: &FieldCandidates) {
 
 fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
     let t = &r.timings;
-    let g = field::goal_grid(s, &s.targets()[0]);
+    let g = &r.steady[0].grid;
     outln!(
         "timings (grid {} × {}, {} target(s), {} vehicle(s)):",
         g.nx,

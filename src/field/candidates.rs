@@ -62,6 +62,8 @@ pub struct FieldCandidates {
     pub timings: FieldTimings,
     /// CG iterations of each target's steady solve.
     pub steady_iterations: Vec<usize>,
+    /// Each target's steady field (scenario order), for figures and exports.
+    pub steady: Vec<Field>,
 }
 
 /// Generates the field candidates of every (vehicle, target) pair.
@@ -70,6 +72,7 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         pairs: Vec::new(),
         timings: FieldTimings::default(),
         steady_iterations: Vec::new(),
+        steady: Vec::new(),
     };
     let ctx = Context::new(scenario);
     for target in scenario.targets() {
@@ -82,6 +85,16 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         let t2 = Instant::now();
         out.timings.steady_ms += ms(t1 - t0);
         out.timings.snapshots_ms += ms(t2 - t1);
+        // One tracer (one gradient) per field, shared by every vehicle; the repulsion gain in
+        // the trace parameters decides whether the repulsors act.
+        let steady_tracer = ctx.tracer(&steady);
+        let snap_tracers: Vec<(u32, Tracer)> = snaps
+            .iter()
+            .filter_map(|f| match f.kind {
+                super::FieldKind::Snapshot { step, .. } => Some((step, ctx.tracer(f))),
+                _ => None,
+            })
+            .collect();
         // Pairs are independent: trace them on all cores, collected in scenario order.
         let threads = std::thread::available_parallelism()
             .map_or(1, |n| n.get())
@@ -92,12 +105,13 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                 .vehicles()
                 .chunks(chunk)
                 .map(|vs| {
-                    let (ctx, steady, snaps) = (&ctx, &steady, &snaps);
+                    let (ctx, steady, tracer, snaps) =
+                        (&ctx, &steady, &steady_tracer, &snap_tracers);
                     scope.spawn(move || {
                         vs.iter()
                             .map(|v| {
                                 let mut t = FieldTimings::default();
-                                (ctx.pair(v, target, steady, snaps, &mut t), t)
+                                (ctx.pair(v, target, steady, tracer, snaps, &mut t), t)
                             })
                             .collect()
                     })
@@ -114,6 +128,7 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
             out.timings.sink_solve_ms += t.sink_solve_ms;
             out.timings.trace_ms += t.trace_ms;
         }
+        out.steady.push(steady);
     }
     out
 }
@@ -153,6 +168,11 @@ impl<'a> Context<'a> {
         }
     }
 
+    /// A tracer of `field` with this scenario's keep-out and repulsors.
+    fn tracer<'f>(&'f self, field: &'f Field) -> Tracer<'f> {
+        Tracer::new(&field.grid, &field.u, &self.keep_out, &self.repulsors)
+    }
+
     fn opts(&self) -> &crate::scenario::FieldOptions {
         &self.scenario.planner().field
     }
@@ -162,33 +182,29 @@ impl<'a> Context<'a> {
         v: &Vehicle,
         target: &Target,
         steady: &Field,
-        snaps: &[Field],
+        steady_tracer: &Tracer,
+        snaps: &[(u32, Tracer)],
         timings: &mut FieldTimings,
     ) -> PairResult {
         let t0 = Instant::now();
         let (start, goal) = (v.start_m, target.position_m);
         let mut paths: Vec<(Source, Polyline)> = Vec::new();
-        let plain = Tracer::new(&steady.grid, &steady.u, &self.keep_out, &[]);
         paths.extend(
-            self.reached(plain.trace(start, start, goal, &self.params))
+            self.reached(steady_tracer.trace(start, start, goal, &self.params))
                 .map(|p| (Source::FieldSteady, p)),
         );
         if self.opts().repulsion_gain > 0.0 {
-            let repulsed = Tracer::new(&steady.grid, &steady.u, &self.keep_out, &self.repulsors);
             let params = TraceParams {
                 repulsion_gain: self.opts().repulsion_gain,
                 ..self.params
             };
             paths.extend(
-                self.reached(repulsed.trace(start, start, goal, &params))
+                self.reached(steady_tracer.trace(start, start, goal, &params))
                     .map(|p| (Source::FieldRepulse, p)),
             );
         }
-        for snap in snaps {
-            let super::FieldKind::Snapshot { step, .. } = snap.kind else {
-                continue;
-            };
-            let tracer = Tracer::new(&snap.grid, &snap.u, &self.keep_out, &[]);
+        for (step, tracer) in snaps {
+            let step = *step;
             paths.extend(
                 self.reached(tracer.trace(start, start, goal, &self.params))
                     .map(|p| (Source::FieldSnapshot(step), p)),
@@ -222,7 +238,7 @@ impl<'a> Context<'a> {
         let (sink, _) = steady_field(&sink_grid, self.opts());
         let t1 = Instant::now();
         timings.sink_solve_ms += ms(t1 - t0);
-        let tracer = Tracer::new(&sink.grid, &sink.u, &self.keep_out, &[]);
+        let tracer = self.tracer(&sink);
         let radius = 1.5 * grid.cell_m;
         let mut reached = Vec::new();
         for d in 0..n {
