@@ -141,22 +141,9 @@ fn componentwise(a: &Level, r: &[f64], x: &[f64], b: &[f64]) -> f64 {
 /// ‖b − A·u‖ / ‖b‖ of a whole field `u` against the discrete equation (an independent check
 /// that does not reuse the solver's own residual).
 pub fn relative_residual(grid: &Grid, u: &[f64], gamma: f64) -> f64 {
-    let nx = grid.nx;
-    let (mut res2, mut b2) = (0.0, 0.0);
-    for k in interior(grid.nx, grid.ny) {
-        if grid.fixed[k] {
-            continue;
-        }
-        let nbrs = [k - 1, k + 1, k - nx, k + nx];
-        let fixed_sum: f64 = nbrs
-            .iter()
-            .filter(|&&m| grid.fixed[m])
-            .map(|&m| grid.value[m])
-            .sum();
-        let r = (4.0 + gamma) * u[k] - nbrs.iter().map(|&m| u[m]).sum::<f64>();
-        res2 += r * r;
-        b2 += fixed_sum * fixed_sum;
-    }
+    let (res2, b2) = cell_residuals(grid, u, gamma).fold((0.0, 0.0), |(r2, b2), c| {
+        (r2 + c.residual * c.residual, b2 + c.held * c.held)
+    });
     if b2 > 0.0 {
         (res2 / b2).sqrt()
     } else {
@@ -168,20 +155,44 @@ pub fn relative_residual(grid: &Grid, u: &[f64], gamma: f64) -> f64 {
 /// error of a whole field (independent of the solver's own bookkeeping). Small means every
 /// cell's equation holds to that relative accuracy, however small the field is there.
 pub fn componentwise_residual(grid: &Grid, u: &[f64], gamma: f64) -> f64 {
+    cell_residuals(grid, u, gamma)
+        .filter(|c| c.residual != 0.0)
+        .map(|c| c.residual.abs() / c.scale)
+        .fold(0.0, f64::max)
+}
+
+/// One free cell's equation evaluated on a whole field (held neighbours at their values).
+struct CellResidual {
+    /// (4 + γ)·u_k − Σ_m u_m.
+    residual: f64,
+    /// (4 + γ)·|u_k| + Σ_m |u_m|.
+    scale: f64,
+    /// Σ of the held neighbours' values (the right-hand side).
+    held: f64,
+}
+
+/// The equation of every free interior cell, evaluated directly from the grid and the field
+/// (independent of the solver's own operator and bookkeeping).
+fn cell_residuals<'a>(
+    grid: &'a Grid,
+    u: &'a [f64],
+    gamma: f64,
+) -> impl Iterator<Item = CellResidual> + 'a {
     let nx = grid.nx;
-    let mut worst: f64 = 0.0;
-    for k in interior(grid.nx, grid.ny) {
-        if grid.fixed[k] {
-            continue;
-        }
-        let nbrs = [k - 1, k + 1, k - nx, k + nx];
-        let r = (4.0 + gamma) * u[k] - nbrs.iter().map(|&m| u[m]).sum::<f64>();
-        let scale = (4.0 + gamma) * u[k].abs() + nbrs.iter().map(|&m| u[m].abs()).sum::<f64>();
-        if r != 0.0 {
-            worst = worst.max(r.abs() / scale);
-        }
-    }
-    worst
+    interior(grid.nx, grid.ny)
+        .filter(|&k| !grid.fixed[k])
+        .map(move |k| {
+            let nbrs = [k - 1, k + 1, k - nx, k + nx];
+            CellResidual {
+                residual: (4.0 + gamma) * u[k] - nbrs.iter().map(|&m| u[m]).sum::<f64>(),
+                scale: (4.0 + gamma) * u[k].abs() + nbrs.iter().map(|&m| u[m].abs()).sum::<f64>(),
+                held: nbrs
+                    .iter()
+                    .filter(|&&m| grid.fixed[m])
+                    .map(|&m| grid.value[m])
+                    .sum(),
+            }
+        })
 }
 
 /// Right-hand side: the fixed neighbours' values.
