@@ -79,10 +79,17 @@ fn explicit_scheme_run_long_converges_to_the_steady_field() {
 
 #[test]
 fn explicit_step_fraction_below_one_converges_too_and_g_does_not_diverge() {
+    // f = 0.5 and γ = 2 (g > 0, where the paper's step diverges): every step stays a convex
+    // combination, and the run converges to the steady field of the same γ.
     let g = small_grid(16);
+    let (steady, _) = solve_steady(&g, 2.0, 1e-12, 500);
     let mut scheme = Explicit::new(&g, 2.0, 0.5, &vec![0.0; g.len()]);
-    scheme.run(5000);
-    assert!(scheme.field().iter().all(|u| (0.0..=1000.0).contains(u)));
+    for _ in 0..50 {
+        scheme.run(100);
+        assert!(scheme.field().iter().all(|u| (0.0..=1000.0).contains(u)));
+    }
+    let worst = steady.iter().zip(scheme.field()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-6, "max difference {worst}");
 }
 
 #[test]
