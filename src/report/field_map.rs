@@ -38,18 +38,7 @@ pub fn field_svg(scenario: &Scenario, field: &Field, candidates: &[Candidate]) -
         c.polygon(o.polygon.vertices(), Style::line("#ffffff", 1.0));
     }
     for cand in candidates {
-        let id = format!("candidate-{}-{}-{}", cand.vehicle, cand.target, cand.source);
-        let title = format!(
-            "{} {} → {}: {:.2} km, exposure {:.4}",
-            cand.source,
-            cand.vehicle,
-            cand.target,
-            cand.length_m / 1000.0,
-            cand.exposure
-        );
-        c.open_group(&id, "candidate", &title);
-        c.polyline(&cand.path.points, source_style(cand.source));
-        c.close_group();
+        super::map::candidate_path(&mut c, cand, source_style(cand.source));
     }
     for v in scenario.vehicles() {
         c.dot(

@@ -93,6 +93,23 @@ pub(super) fn target_markers(c: &mut Canvas, scenario: &Scenario) {
     }
 }
 
+/// A candidate path in a `<g id="candidate-VEHICLE-TARGET-SOURCE">` with its length and
+/// exposure as the hover title (shared by the field and roadmap figures).
+pub(super) fn candidate_path(c: &mut Canvas, cand: &crate::candidates::Candidate, style: Style) {
+    let id = format!("candidate-{}-{}-{}", cand.vehicle, cand.target, cand.source);
+    let title = format!(
+        "{} {} → {}: {:.2} km, exposure {:.4}",
+        cand.source,
+        cand.vehicle,
+        cand.target,
+        cand.length_m / 1000.0,
+        cand.exposure
+    );
+    c.open_group(&id, "candidate", &title);
+    c.polyline(&cand.path.points, style);
+    c.close_group();
+}
+
 /// A threat's danger and critical rings in a `<g id="threat-ID">` (shared by every figure).
 pub(super) fn threat_rings(
     c: &mut Canvas,

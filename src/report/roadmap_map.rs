@@ -60,17 +60,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         for pair in pairs.iter().filter(|p| p.vehicle == v.id) {
             for (rank, cand) in pair.candidates.iter().enumerate() {
                 let width = if rank == 0 { 2.6 } else { 1.3 };
-                let id = format!("candidate-{}-{}-{}", cand.vehicle, cand.target, cand.source);
-                let title = format!(
-                    "{} {} → {}: {:.2} km",
-                    cand.source,
-                    cand.vehicle,
-                    cand.target,
-                    cand.length_m / 1000.0
-                );
-                c.open_group(&id, "candidate", &title);
-                c.polyline(&cand.path.points, Style::line(colour, width));
-                c.close_group();
+                super::map::candidate_path(&mut c, cand, Style::line(colour, width));
             }
         }
         c.dot(

@@ -88,7 +88,11 @@ fn explicit_step_fraction_below_one_converges_too_and_g_does_not_diverge() {
         scheme.run(100);
         assert!(scheme.field().iter().all(|u| (0.0..=1000.0).contains(u)));
     }
-    let worst = steady.iter().zip(scheme.field()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let worst = steady
+        .iter()
+        .zip(scheme.field())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     assert!(worst < 1e-6, "max difference {worst}");
 }
 
