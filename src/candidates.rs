@@ -3,7 +3,7 @@
 
 use crate::cost::{self, ExposureRule, Radar, TimeWindow};
 use crate::geom::{Point, Polyline};
-use crate::scenario::{TargetId, Vehicle, VehicleId};
+use crate::scenario::{Target, TargetId, Vehicle, VehicleId};
 use serde::Serialize;
 
 /// Which generator produced a path, and how. Displays as the tag used in files
@@ -54,13 +54,17 @@ pub struct Candidate {
     pub path: Polyline,
     /// Length, m.
     pub length_m: f64,
+    /// Arc length to the first crossing of the target's detection circle, m (where the
+    /// time over target is measured).
+    pub length_to_entry_m: f64,
     /// Spatial exposure Σ power·∫ ds/d⁴, m·km⁻⁴ (independent of speed).
     pub spatial_exposure: f64,
     /// Time-integrated exposure at the vehicle's nominal speed (mid-envelope), s·km⁻⁴.
     pub exposure: f64,
     /// λ-weighted normalised cost within its (vehicle, target) set (Eq. 2–3), in [0, 1].
     pub cost: f64,
-    /// Arrival-time window [L/v_max, L/v_min], s after departure.
+    /// Arrival window at the detection circle [L_e/v_max, L_e/v_min] (L_e the length to
+    /// the entry point), s after departure.
     #[serde(serialize_with = "window_pair", rename = "tot_window_s")]
     pub window: TimeWindow,
 }
@@ -73,7 +77,7 @@ impl Candidate {
     /// Costs `path` for `vehicle` (cost is set later by [`normalise_costs`]).
     pub fn new(
         vehicle: &Vehicle,
-        target: TargetId,
+        target: &Target,
         source: Source,
         path: Polyline,
         radars: &[Radar],
@@ -86,22 +90,26 @@ impl Candidate {
     /// sums it over its edges).
     pub fn with_exposure(
         vehicle: &Vehicle,
-        target: TargetId,
+        target: &Target,
         source: Source,
         path: Polyline,
         spatial_exposure: f64,
     ) -> Self {
         let length_m = path.length();
+        let length_to_entry_m = path
+            .first_entry(&target.detection_circle())
+            .map_or(length_m, |(_, flown)| flown);
         let v = vehicle.speed_mps;
         Self {
             vehicle: vehicle.id.clone(),
-            target,
+            target: target.id.clone(),
             source,
             length_m,
+            length_to_entry_m,
             spatial_exposure,
             exposure: spatial_exposure / (0.5 * (v.min + v.max)),
             cost: 0.0,
-            window: TimeWindow::new(length_m, v.min, v.max),
+            window: TimeWindow::new(length_to_entry_m, v.min, v.max),
             path,
         }
     }

@@ -11,6 +11,7 @@ pub mod cost;
 pub mod error;
 pub mod field;
 pub mod geom;
+pub mod plan;
 pub mod report;
 pub mod roadmap;
 pub mod scenario;

@@ -73,9 +73,12 @@ pub struct Assignment {
 }
 
 impl AssignProblem {
-    /// The problem of a scenario's candidate table: one option per candidate, windows shifted
-    /// by each vehicle's departure time.
+    /// The problem of a scenario's candidate table: one option per candidate (in table
+    /// order), windows at the detection circle shifted by each vehicle's departure time and
+    /// open-ended when `[planner.timing] stretch` lets paths be lengthened.
     pub fn from_candidates(scenario: &Scenario, candidates: &[Candidate]) -> Self {
+        let stretch = scenario.planner().timing.stretch != crate::scenario::StretchMethod::None;
+        let latest = |t: f64| if stretch { f64::INFINITY } else { t };
         let v_index = |c: &Candidate| scenario.vehicles().iter().position(|v| v.id == c.vehicle);
         let t_index = |c: &Candidate| scenario.targets().iter().position(|t| t.id == c.target);
         let options = candidates
@@ -88,7 +91,10 @@ impl AssignProblem {
                     target: ti,
                     length_m: c.length_m,
                     exposure: c.exposure,
-                    window_s: [depart + c.window.earliest_s, depart + c.window.latest_s],
+                    window_s: [
+                        depart + c.window.earliest_s,
+                        latest(depart + c.window.latest_s),
+                    ],
                 })
             })
             .collect();

@@ -5,7 +5,7 @@ use anyhow::{Context, Result, bail};
 use coplan::Scenario;
 use coplan::assign::{AssignProblem, AssignStatus, assign, build, save_clarabel_json, to_mps};
 use coplan::candidates::Candidate;
-use coplan::scenario::{AssignOptions, AssignWeights, Method, Objective};
+use coplan::scenario::{AssignOptions, AssignWeights, Objective};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -38,12 +38,7 @@ pub struct AssignArgs {
 }
 
 pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
-    let method = match args.method.as_deref() {
-        Some("field") => Method::Field,
-        Some("voronoi") => Method::Voronoi,
-        Some(_) => Method::Both,
-        None => s.planner().method,
-    };
+    let method = super::method_arg(s, args.method.as_deref());
     let opts = options(s, args)?;
     let candidates = super::candidates_of(s, method);
     let problem = AssignProblem::from_candidates(s, &candidates);

@@ -15,6 +15,7 @@ mod check;
 mod field;
 mod roadmap;
 mod show;
+mod timing;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
@@ -49,6 +50,8 @@ enum Command {
     Field(field::FieldArgs),
     /// Assign vehicles to targets (MILP, branch and bound over clarabel LPs); export the model.
     Assign(assign::AssignArgs),
+    /// Time each team: TOT*, distinct entry points, path stretching; draw the coordination functions.
+    Timing(timing::TimingArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
     Roadmap {
         /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
@@ -67,6 +70,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
         Command::Assign(args) => assign::run(&load(args.scenario.as_deref())?, &args),
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
+        Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
     }
 }
 
@@ -76,6 +80,17 @@ fn load(path: Option<&Path>) -> Result<Scenario> {
         Some(p) => Scenario::load(p)?,
         None => Scenario::paper()?,
     })
+}
+
+/// The generator named on the command line, or the scenario's `planner.method`.
+fn method_arg(s: &Scenario, arg: Option<&str>) -> coplan::scenario::Method {
+    use coplan::scenario::Method;
+    match arg {
+        Some("field") => Method::Field,
+        Some("voronoi") => Method::Voronoi,
+        Some("both") => Method::Both,
+        _ => s.planner().method,
+    }
 }
 
 /// The candidate table of `method`: field and/or Voronoi candidates of every pair.

@@ -280,13 +280,7 @@ impl<'a> Context<'a> {
                 duplicates += 1;
                 continue;
             }
-            kept.push(Candidate::new(
-                v,
-                target.id.clone(),
-                source,
-                path,
-                &self.radars,
-            ));
+            kept.push(Candidate::new(v, target, source, path, &self.radars));
         }
         normalise_costs(&mut kept, self.scenario.planner().lambda);
         let status = if kept.is_empty() {

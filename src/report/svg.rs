@@ -49,7 +49,7 @@ impl Style {
         }
     }
 
-    fn attrs(&self) -> String {
+    pub(super) fn attrs(&self) -> String {
         let mut s = format!(
             r#"stroke="{}" stroke-width="{:.2}" fill="{}""#,
             self.stroke, self.width, self.fill
@@ -277,7 +277,7 @@ impl Canvas {
 }
 
 /// A round tick spacing giving 4–10 ticks over `extent_m`.
-fn tick_step_m(extent_m: f64) -> f64 {
+pub(super) fn tick_step_m(extent_m: f64) -> f64 {
     let raw = extent_m / 6.0;
     let mag = 10f64.powf(raw.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
@@ -287,7 +287,7 @@ fn tick_step_m(extent_m: f64) -> f64 {
         .unwrap_or(10.0 * mag)
 }
 
-fn ticks(lo: f64, hi: f64, step: f64) -> impl Iterator<Item = f64> {
+pub(super) fn ticks(lo: f64, hi: f64, step: f64) -> impl Iterator<Item = f64> {
     let first = (lo / step).ceil() as i64;
     let last = (hi / step).floor() as i64;
     (first..=last).map(move |k| k as f64 * step)
@@ -303,7 +303,7 @@ fn km(m: f64) -> String {
 }
 
 /// Escapes XML special characters in text and attribute values.
-fn esc(s: &str) -> String {
+pub(super) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

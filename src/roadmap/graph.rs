@@ -152,7 +152,7 @@ impl Roadmap {
                             Polyline::new(nodes.iter().map(|n| self.nodes[n.index()]).collect());
                         Candidate::with_exposure(
                             vehicle,
-                            target.id.clone(),
+                            target,
                             Source::Voronoi(rank as u32 + 1),
                             path,
                             self.path_exposure(nodes),

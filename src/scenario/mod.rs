@@ -15,6 +15,7 @@ pub use load::Format;
 pub use model::{Area, ObstacleSpec, ScenarioFile, SpeedRange, Target, Threat, Vehicle};
 pub use options::{
     AssignOptions, AssignWeights, FieldOptions, Method, Objective, PlannerOptions, RoadmapOptions,
+    StretchMethod, TimingOptions, TotCriterion,
 };
 pub use validate::{MAX_AREA_EXTENT_M, MAX_GRID_CELLS};
 

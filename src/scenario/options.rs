@@ -46,6 +46,65 @@ pub struct PlannerOptions {
     pub roadmap: RoadmapOptions,
     /// Options of the target assignment (`[planner.assign]`).
     pub assign: AssignOptions,
+    /// Options of the simultaneous-arrival stage (`[planner.timing]`).
+    pub timing: TimingOptions,
+}
+
+/// What a team's time over target minimises (`[planner.timing] criterion`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TotCriterion {
+    /// Σ of the members' coordination functions (default).
+    #[default]
+    Sum,
+    /// The largest member cost.
+    Max,
+    /// The earliest time every member can make.
+    Earliest,
+}
+
+/// How a path too short for TOT* at the slowest speed is lengthened
+/// (`[planner.timing] stretch`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StretchMethod {
+    /// Sequence of convex programs in clarabel, loiter orbits when that fails (default).
+    #[default]
+    Convex,
+    /// Loiter orbits only.
+    Loiter,
+    /// Never: a team whose windows do not meet gets a status.
+    None,
+}
+
+/// Options of the simultaneous-arrival stage, `[planner.timing]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TimingOptions {
+    /// What TOT* minimises. Default `sum`.
+    pub criterion: TotCriterion,
+    /// Smallest angle between two members' entry points on the detection circle, degrees
+    /// (≥ 0). Default 20: about 1 km apart on the paper's 3 km circle.
+    pub entry_separation_deg: f64,
+    /// A member whose entry point moves leaves its path this far outside the detection
+    /// circle and flies straight to the new point, m (> 0). Default 3000.
+    pub approach_m: f64,
+    /// How paths are lengthened. Default `convex`.
+    pub stretch: StretchMethod,
+    /// Segments of a stretched path. Default 50.
+    pub stretch_segments: u32,
+}
+
+impl Default for TimingOptions {
+    fn default() -> Self {
+        Self {
+            criterion: TotCriterion::Sum,
+            entry_separation_deg: 20.0,
+            approach_m: 3000.0,
+            stretch: StretchMethod::Convex,
+            stretch_segments: 50,
+        }
+    }
 }
 
 /// The assignment objective (`[planner.assign] objective`).
@@ -219,6 +278,7 @@ impl Default for PlannerOptions {
             field: FieldOptions::default(),
             roadmap: RoadmapOptions::default(),
             assign: AssignOptions::default(),
+            timing: TimingOptions::default(),
         }
     }
 }

@@ -447,10 +447,45 @@ impl Validator {
         }
     }
 
+    fn timing_options(&mut self, t: &super::options::TimingOptions) {
+        let item = "planner.timing";
+        if !(0.0..180.0).contains(&t.entry_separation_deg) {
+            self.push(
+                Rule::OutOfRange,
+                item,
+                "entry_separation_deg",
+                num(t.entry_separation_deg),
+                "is outside [0, 180)",
+                "give the smallest angle between entry points in degrees, e.g. 20",
+            );
+        }
+        if t.approach_m <= 0.0 {
+            self.push(
+                Rule::OutOfRange,
+                item,
+                "approach_m",
+                num(t.approach_m),
+                "must be positive",
+                "give the distance outside the detection circle where a member turns to its entry point, m",
+            );
+        }
+        if !(4..=2000).contains(&t.stretch_segments) {
+            self.push(
+                Rule::OutOfRange,
+                item,
+                "stretch_segments",
+                t.stretch_segments.to_string(),
+                "is outside 4..=2000",
+                "give the number of segments of a stretched path, e.g. 50",
+            );
+        }
+    }
+
     fn planner(&mut self, file: &ScenarioFile) {
         let p = &file.planner;
         self.field_options(&p.field);
         self.assign_options(&p.assign);
+        self.timing_options(&p.timing);
         let share = p.roadmap.max_shared_fraction;
         if !(share > 0.0 && share <= 1.0) {
             self.push(Rule::OutOfRange, "planner.roadmap", "max_shared_fraction", num(share), "is outside (0, 1]",

@@ -28,6 +28,9 @@ pub struct MemberOptions {
     pub depart_s: f64,
     /// The candidate paths.
     pub paths: Vec<PathTiming>,
+    /// Paths may be stretched: a path is then feasible for every θ from its earliest arrival
+    /// on, flown at v_min and lengthened to v_min·(θ − d) once θ passes its latest arrival.
+    pub stretch: bool,
 }
 
 /// What the team minimises over θ.
@@ -75,13 +78,19 @@ pub fn coordination_cost(m: &MemberOptions, w: f64, theta: f64) -> Option<(usize
         .iter()
         .enumerate()
         .filter(|(_, p)| flight > 0.0 && in_window(p.length_m / flight, m))
-        .map(|(k, p)| (k, p.length_m + w * p.spatial_exposure * flight / p.length_m))
+        .map(|(k, p)| {
+            let flown = p
+                .length_m
+                .max(m.v_min * flight * f64::from(u8::from(m.stretch)));
+            (k, flown + w * p.spatial_exposure * flight / p.length_m)
+        })
         .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
 }
 
-/// Speed inside the envelope, with a relative tolerance for θ computed from the same bound.
+/// Speed inside the envelope (or below it when stretching is allowed), with a relative
+/// tolerance for θ computed from the same bound.
 fn in_window(v: f64, m: &MemberOptions) -> bool {
-    v >= m.v_min * (1.0 - 1e-12) && v <= m.v_max * (1.0 + 1e-12)
+    (m.stretch || v >= m.v_min * (1.0 - 1e-12)) && v <= m.v_max * (1.0 + 1e-12)
 }
 
 /// TOT* of `team` under `criterion` with exposure weight `w`, by exact enumeration of the
@@ -130,7 +139,7 @@ fn team_tot(team: &[MemberOptions], theta: f64, value: f64, choices: &[(usize, f
         .zip(choices)
         .map(|(m, &(k, cost))| MemberChoice {
             path: k,
-            speed_mps: m.paths[k].length_m / (theta - m.depart_s),
+            speed_mps: (m.paths[k].length_m / (theta - m.depart_s)).max(m.v_min),
             cost,
         })
         .collect();

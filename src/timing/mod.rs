@@ -1,16 +1,23 @@
 //! Simultaneous arrival (paper §I, §III.B): the team's time over target TOT* from each
-//! member's coordination function, by exact enumeration.
+//! member's coordination function by exact enumeration, distinct entry points on the
+//! target's detection circle, path stretching by convex programs in clarabel (loiter orbits
+//! as the fallback), and the turn-radius check.
 //!
-//! Entry points: [`tot_star`], [`coordination_cost`], [`spread_angles`], [`redirect`].
-//!
-//! Status (issue #6): the coordination function and TOT* (item 1) and distinct entry points
-//! (item 2). Path stretching by convex programs, turn feasibility and `coplan timing` are still
-//! to come.
+//! Entry points: [`coordinate`] (the plan's timing stage), [`tot_star`],
+//! [`coordination_cost`], [`spread_angles`], [`redirect`], [`stretch`], [`insert_loiter`],
+//! [`flyable_radius`].
 
 mod coordination;
 mod entry;
+mod stretch;
+mod team;
 
 pub use coordination::{
     Criterion, MemberChoice, MemberOptions, PathTiming, TeamTot, coordination_cost, tot_star,
 };
 pub use entry::{angle_on, redirect, spread_angles};
+pub use stretch::{
+    Corridor, StretchFailure, StretchSettings, Stretched, densify, flyable_radius, insert_loiter,
+    stretch,
+};
+pub use team::{StretchUsed, TeamStatus, TimedMember, TimedTeam, coordinate, section_to_entry};

@@ -335,3 +335,63 @@ fn assign_reports_infeasible_with_exit_2() {
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("infeasible"));
 }
+
+#[test]
+fn timing_prints_tot_and_draws_one_coordination_curve_per_member() {
+    let dir = tempdir();
+    let svg = dir.join("tot.svg");
+    let out = coplan()
+        .args([
+            "timing",
+            "problems/two_targets.toml",
+            "--method",
+            "voronoi",
+            "-o",
+        ])
+        .arg(&svg)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(
+        stdout.contains("TOT*") && stdout.contains("stretch"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+    let s = Scenario::load(&crate::support::problem("two_targets.toml")).unwrap();
+    for t in s.targets() {
+        let id = format!("coordination-{}", t.id);
+        let panel = doc
+            .descendants()
+            .find(|n| n.attribute("id") == Some(id.as_str()))
+            .unwrap_or_else(|| panic!("no panel {id}"));
+        // One titled φ group per member plus Σφ.
+        let curves = panel
+            .descendants()
+            .filter(|n| n.has_tag_name("title"))
+            .filter_map(|n| n.text())
+            .filter(|t| t.starts_with("φ of") || t.starts_with("Σφ"))
+            .count();
+        let members = stdout
+            .split(&format!("{}: TOT*", t.id))
+            .nth(1)
+            .map(|rest| {
+                rest.lines()
+                    .skip(1)
+                    .take_while(|l| l.starts_with("  U"))
+                    .count()
+            })
+            .unwrap_or(0);
+        assert!(members >= 1, "{stdout}");
+        assert_eq!(curves, members + 1, "{id}");
+    }
+    let walled = coplan()
+        .args(["timing", "problems/walled.toml", "-o"])
+        .arg(dir.join("w.svg"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(walled.status.code(), Some(2));
+}

@@ -16,6 +16,7 @@ fn member(paths: &[(f64, f64)]) -> MemberOptions {
                 spatial_exposure,
             })
             .collect(),
+        stretch: false,
     }
 }
 
@@ -88,6 +89,8 @@ fn exact_enumeration_equals_a_fine_grid_scan_on_200_random_instances() {
     let mut next = xorshift(0x7070_0001);
     let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
     for case in 0..200 {
+        // Every other case lets paths stretch (windows open to the right).
+        let stretch = case % 2 == 1;
         let team: Vec<MemberOptions> = (0..2 + (unit() * 4.0) as usize)
             .map(|_| MemberOptions {
                 v_min: 40.0 + 20.0 * unit(),
@@ -99,6 +102,7 @@ fn exact_enumeration_equals_a_fine_grid_scan_on_200_random_instances() {
                         spatial_exposure: 5000.0 * unit(),
                     })
                     .collect(),
+                stretch,
             })
             .collect();
         let w = 0.5 * unit();
@@ -131,6 +135,7 @@ fn exact_enumeration_equals_a_fine_grid_scan_on_200_random_instances() {
                             .iter()
                             .map(|p| w * p.spatial_exposure / p.length_m)
                             .fold(0.0, f64::max)
+                            + if stretch { m.v_min } else { 0.0 }
                     })
                     .sum();
                 assert!(
@@ -250,5 +255,335 @@ mod entry {
         }
         // An entry on the far side cannot be reached without crossing the circle first.
         assert!(redirect(&path, &circle, 0.0, 1000.0, &keep_out).is_none());
+    }
+}
+
+mod stretching {
+    use crate::support::xorshift;
+    use coplan::geom::{Circle, KeepOut, Point, Polyline};
+    use coplan::timing::{Corridor, StretchSettings, flyable_radius, insert_loiter, stretch};
+
+    fn corridor(keep_out: &KeepOut, size: f64) -> Corridor<'_> {
+        Corridor {
+            keep_out,
+            avoid: Vec::new(),
+            area_min: Point::new(-size, -size),
+            area_max: Point::new(size, size),
+        }
+    }
+
+    fn line(a: Point, b: Point) -> Polyline {
+        Polyline::new(vec![a, b])
+    }
+
+    /// Every accepted length lies in [L*, L*(1 + 5e-4)], inside 0.1 %.
+    fn assert_length(p: &Polyline, target: f64) {
+        let l = p.length();
+        assert!(
+            l >= target * (1.0 - 1e-9) && l <= target * 1.001,
+            "length {l} vs {target}"
+        );
+    }
+
+    #[test]
+    fn reference_segment_reaches_130_past_two_circles() {
+        let keep_out = KeepOut {
+            circles: vec![
+                Circle::new(Point::new(35.0, 12.0), 8.0),
+                Circle::new(Point::new(65.0, -12.0), 8.0),
+            ],
+            polygons: Vec::new(),
+        };
+        let c = corridor(&keep_out, 200.0);
+        let seed = line(Point::new(0.0, 0.0), Point::new(100.0, 0.0));
+        let out = stretch(&seed, 130.0, &c, &StretchSettings::default()).unwrap();
+        assert_length(&out.path, 130.0);
+        assert!(keep_out.circle_clearance(&out.path) >= 0.0);
+        assert_eq!(out.path.points[0], Point::new(0.0, 0.0));
+        assert_eq!(*out.path.points.last().unwrap(), Point::new(100.0, 0.0));
+        // The smoothness term leaves no corner sharper than a 2 m turn radius can fly (the
+        // 50 segments are 2.6 m long).
+        assert!(
+            flyable_radius(&out.path) > 2.0,
+            "{}",
+            flyable_radius(&out.path)
+        );
+    }
+
+    #[test]
+    fn a_straight_seed_does_not_stall() {
+        let keep_out = KeepOut::default();
+        let c = corridor(&keep_out, 1e4);
+        let seed = line(Point::new(0.0, 0.0), Point::new(1000.0, 0.0));
+        let out = stretch(&seed, 1400.0, &c, &StretchSettings::default()).unwrap();
+        assert_length(&out.path, 1400.0);
+    }
+
+    #[test]
+    fn random_layouts_stretch_clear_and_smooth() {
+        let mut next = xorshift(0x5e7c_0001);
+        let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+        let mut solved = 0;
+        for case in 0..60 {
+            let (a, b) = (Point::new(0.0, 0.0), Point::new(10_000.0, 0.0));
+            let mut circles = Vec::new();
+            while circles.len() < 5 {
+                let c = Circle::new(
+                    Point::new(1000.0 + 8000.0 * unit(), -4000.0 + 8000.0 * unit()),
+                    300.0 + 700.0 * unit(),
+                );
+                if c.segment_clearance(a, b) > 50.0 {
+                    circles.push(c);
+                }
+            }
+            let keep_out = KeepOut {
+                circles,
+                polygons: Vec::new(),
+            };
+            let c = corridor(&keep_out, 20_000.0);
+            let target = 10_000.0 * (1.1 + 0.4 * unit());
+            let Ok(out) = stretch(&line(a, b), target, &c, &StretchSettings::default()) else {
+                continue;
+            };
+            solved += 1;
+            assert_length(&out.path, target);
+            assert!(
+                keep_out.path_is_clear(&out.path),
+                "case {case}: enters a critical area"
+            );
+            assert!(
+                flyable_radius(&out.path) >= 200.0,
+                "case {case}: flyable radius {}",
+                flyable_radius(&out.path)
+            );
+        }
+        assert!(solved >= 55, "only {solved} of 60 layouts stretched");
+    }
+
+    #[test]
+    fn loiter_adds_the_exact_extra_length_clear_of_keep_out() {
+        let keep_out = KeepOut {
+            circles: vec![Circle::new(Point::new(5000.0, 1500.0), 1000.0)],
+            polygons: Vec::new(),
+        };
+        let c = corridor(&keep_out, 20_000.0);
+        let seed = Polyline::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(5000.0, 0.0),
+            Point::new(10_000.0, 0.0),
+        ]);
+        let extra = 7000.0;
+        let out = insert_loiter(&seed, extra, 400.0, &c).unwrap();
+        assert!((out.length() - seed.length() - extra).abs() < 1e-6);
+        assert!(keep_out.path_is_clear(&out));
+        assert!(flyable_radius(&out) >= 400.0, "{}", flyable_radius(&out));
+        // Less than one orbit at the minimum radius cannot be loitered.
+        assert!(insert_loiter(&seed, 1000.0, 400.0, &c).is_none());
+    }
+
+    #[test]
+    fn flyable_radius_closed_forms() {
+        // A right-angle corner between two 100 m legs: R·tan 45° ≤ 100.
+        let p = Polyline::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(100.0, 0.0),
+            Point::new(100.0, 100.0),
+        ]);
+        assert!((flyable_radius(&p) - 100.0).abs() < 1e-9);
+        // Two 60° turns share a 50 m leg: 2·R·tan 30° ≤ 50.
+        let q = Polyline::new(vec![
+            Point::new(-100.0, 0.0),
+            Point::new(0.0, 0.0),
+            Point::new(25.0, 25.0 * 3f64.sqrt()),
+            Point::new(125.0, 25.0 * 3f64.sqrt()),
+        ]);
+        let want = 50.0 / (2.0 * (30f64).to_radians().tan());
+        assert!(
+            (flyable_radius(&q) - want).abs() < 1e-9,
+            "{}",
+            flyable_radius(&q)
+        );
+        assert!(
+            flyable_radius(&Polyline::new(vec![
+                Point::new(0.0, 0.0),
+                Point::new(1.0, 0.0)
+            ]))
+            .is_infinite()
+        );
+    }
+}
+
+mod teams {
+    use crate::support::{all_problems, problem};
+    use coplan::Scenario;
+    use coplan::plan::{Plan, plan};
+    use coplan::scenario::{Format, Method};
+    use coplan::timing::{StretchUsed, TeamStatus, angle_on, flyable_radius};
+
+    /// The acceptance invariants of every OK team of `p`.
+    pub fn check_teams(s: &Scenario, p: &Plan) {
+        let keep_out = s.known_keep_out();
+        let sep = s.planner().timing.entry_separation_deg.to_radians();
+        for t in p.teams.iter().filter(|t| t.status == TeamStatus::Ok) {
+            let tot = t.tot_s.unwrap();
+            let target = &s.targets()[t.target];
+            let circle = target.detection_circle();
+            let mut angles = Vec::new();
+            for m in &t.members {
+                let v = &s.vehicles()[m.vehicle];
+                let name = format!("{} {}", s.name(), v.id);
+                assert!(
+                    (m.arrival_s - tot).abs() <= 0.5,
+                    "{name}: {} vs {tot}",
+                    m.arrival_s
+                );
+                let (entry, flown) = m.path.first_entry(&circle).unwrap();
+                assert!(entry.distance(m.entry) < 1e-6, "{name}: entry");
+                assert!(
+                    (flown - m.length_to_entry_m).abs() < 1e-6 * flown,
+                    "{name}: length"
+                );
+                // The arrival follows from the path and the speed, not from TOT*.
+                let arrival = v.start_s + flown / m.speed_mps;
+                assert!(
+                    (arrival - tot).abs() <= 0.5,
+                    "{name}: flown arrival {arrival}"
+                );
+                assert!(
+                    m.speed_mps >= v.speed_mps.min * (1.0 - 1e-9)
+                        && m.speed_mps <= v.speed_mps.max * (1.0 + 1e-9),
+                    "{name}: speed {}",
+                    m.speed_mps
+                );
+                assert!(keep_out.path_is_clear(&m.path), "{name}: enters keep-out");
+                assert_eq!(m.path.points[0], v.start_m, "{name}: start");
+                assert_eq!(
+                    *m.path.points.last().unwrap(),
+                    target.position_m,
+                    "{name}: end"
+                );
+                let (section, _) = coplan::timing::section_to_entry(&m.path, &circle);
+                assert!(
+                    flyable_radius(&section) >= v.min_turn_radius_m,
+                    "{name}: turn radius {}",
+                    flyable_radius(&section)
+                );
+                angles.push(angle_on(&circle, m.entry));
+            }
+            for i in 0..angles.len() {
+                for j in 0..i {
+                    let d = (angles[i] - angles[j]).rem_euclid(std::f64::consts::TAU);
+                    let d = d.min(std::f64::consts::TAU - d);
+                    assert!(d >= sep - 1e-9, "{}: entries {d} rad apart", s.name());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_problem_times_its_teams_with_the_roadmap() {
+        for path in all_problems() {
+            let s = Scenario::load(&path).unwrap();
+            let p = plan(&s, Method::Voronoi);
+            let walled = s.name() == "walled";
+            assert_eq!(p.ok(), !walled, "{}: {}", s.name(), p.status());
+            check_teams(&s, &p);
+        }
+    }
+
+    #[test]
+    fn the_paper_times_its_team_with_the_field() {
+        let s = Scenario::load(&problem("paper.toml")).unwrap();
+        let p = plan(&s, Method::Field);
+        assert!(p.ok(), "{}", p.status());
+        assert_eq!(p.teams.len(), 1);
+        assert_eq!(p.teams[0].members.len(), 3);
+        check_teams(&s, &p);
+    }
+
+    /// U1 starts next to the target, U2 far away: the team (both needed) can only meet if
+    /// U1's path is lengthened.
+    fn near_and_far(stretch: &str) -> Scenario {
+        let text = format!(
+            r#"
+name = "near-far"
+[area]
+min_m = [0.0, 0.0]
+max_m = [30000.0, 30000.0]
+[[vehicle]]
+id = "U1"
+start_m = [12000.0, 15000.0]
+speed_mps = {{ min = 50.0, max = 70.0 }}
+min_turn_radius_m = 300.0
+sensor_range_m = 1500.0
+[[vehicle]]
+id = "U2"
+start_m = [1000.0, 2000.0]
+speed_mps = {{ min = 50.0, max = 70.0 }}
+min_turn_radius_m = 300.0
+sensor_range_m = 1500.0
+[[target]]
+id = "T1"
+position_m = [20000.0, 20000.0]
+detection_radius_m = 2000.0
+team_min = 2
+[[threat]]
+id = "R1"
+center_m = [11000.0, 19000.0]
+critical_radius_m = 1200.0
+danger_radius_m = 2500.0
+[[threat]]
+id = "R2"
+center_m = [16000.0, 12000.0]
+critical_radius_m = 1000.0
+danger_radius_m = 2000.0
+[planner]
+method = "voronoi"
+[planner.timing]
+stretch = "{stretch}"
+"#
+        );
+        Scenario::from_str_as(&text, Format::Toml, "near-far").unwrap()
+    }
+
+    #[test]
+    fn a_short_path_is_stretched_by_convex_programs_or_loitered() {
+        for (method, want) in [("convex", "convex"), ("loiter", "loiter")] {
+            let s = near_and_far(method);
+            let p = plan(&s, Method::Voronoi);
+            assert!(p.ok(), "{method}: {}", p.status());
+            check_teams(&s, &p);
+            let t = &p.teams[0];
+            let u1 = t.members.iter().find(|m| m.vehicle == 0).unwrap();
+            assert_eq!(u1.stretch.as_str(), want);
+            // L* = v·(TOT − departure) with v just above v_min: within 0.1 %.
+            let l_star = 50.0 * (1.0 + 1e-3) * t.tot_s.unwrap();
+            assert!(
+                (u1.length_to_entry_m - l_star).abs() <= 1e-3 * l_star,
+                "{method}: {} vs L* {l_star}",
+                u1.length_to_entry_m
+            );
+            if let StretchUsed::Convex { solves } = u1.stretch {
+                assert!(solves >= 1);
+            }
+        }
+    }
+
+    #[test]
+    fn windows_that_cannot_meet_are_a_status_not_an_error() {
+        let s = near_and_far("none");
+        // With stretching off the assignment itself sees the windows do not meet.
+        let p = plan(&s, Method::Voronoi);
+        assert!(!p.ok());
+        assert_eq!(p.stages.last().unwrap().name, "assign");
+        // Without the assignment's timing rows, the timing stage reports it.
+        let mut opts = s.planner().assign.clone();
+        opts.timing = false;
+        let p = coplan::plan::plan_with(&s, Method::Voronoi, &opts);
+        let timing = p.stages.last().unwrap();
+        assert_eq!(timing.name, "timing");
+        assert!(!timing.ok);
+        assert_eq!(p.teams[0].status, TeamStatus::NoCommonTime);
+        assert!(p.teams[0].members.is_empty());
     }
 }

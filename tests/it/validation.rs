@@ -324,3 +324,20 @@ fn field_and_roadmap_options_out_of_range() {
     f.planner.roadmap.max_shared_fraction = 0.0;
     assert_single(f, Rule::OutOfRange, "max_shared_fraction");
 }
+
+#[test]
+fn timing_options_out_of_range() {
+    let mut f = base_file();
+    f.planner.timing.entry_separation_deg = 200.0;
+    assert_single(f, Rule::OutOfRange, "entry_separation_deg");
+    let mut f = base_file();
+    f.planner.timing.approach_m = 0.0;
+    assert_single(f, Rule::OutOfRange, "approach_m");
+    let mut f = base_file();
+    f.planner.timing.stretch_segments = 2;
+    assert_single(f, Rule::OutOfRange, "stretch_segments");
+    let msg = parse_err(&format!(
+        "{BASE}\n[planner.timing]\nstretch = \"elastic\"\n"
+    ));
+    assert!(msg.contains("stretch") && msg.contains("convex"), "{msg}");
+}

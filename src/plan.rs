@@ -1,0 +1,218 @@
+//! The whole initial plan, one stage after the other: candidate paths (field, Voronoi or
+//! both) → assignment → timing. Every stage records its status and wall time; a stage that
+//! is not OK stops the stages after it.
+
+use crate::assign::{AssignProblem, AssignStatus, Assignment, assign};
+use crate::candidates::Candidate;
+use crate::field::{self, FieldCandidates, PairStatus};
+use crate::roadmap::{Roadmap, RoadmapPair};
+use crate::scenario::{AssignOptions, Method, Scenario};
+use crate::timing::{TeamStatus, TimedTeam, coordinate};
+use std::time::Instant;
+
+/// One stage's outcome.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stage {
+    /// `field`, `roadmap`, `assign` or `timing`.
+    pub name: &'static str,
+    /// The stage went well enough for the next one.
+    pub ok: bool,
+    /// `ok`, or what went wrong, in words.
+    pub status: String,
+    /// Wall time, ms (not deterministic).
+    pub wall_ms: f64,
+}
+
+/// Everything the planner produced.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The generator(s) used.
+    pub method: Method,
+    /// Field results (method `field` or `both`), with the steady fields for figures.
+    pub field: Option<FieldCandidates>,
+    /// The roadmap and its pairs (method `voronoi` or `both`).
+    pub roadmap: Option<(Roadmap, Vec<RoadmapPair>)>,
+    /// The candidate table the assignment chose from.
+    pub candidates: Vec<Candidate>,
+    /// The assignment (None when no stage before it succeeded).
+    pub assignment: Option<Assignment>,
+    /// Target index of each vehicle (None: not sent; empty without an assignment).
+    pub assigned: Vec<Option<usize>>,
+    /// Timed teams, in target order.
+    pub teams: Vec<TimedTeam>,
+    /// Stages in the order they ran.
+    pub stages: Vec<Stage>,
+}
+
+impl Plan {
+    /// Every stage is OK.
+    pub fn ok(&self) -> bool {
+        self.stages.iter().all(|s| s.ok)
+    }
+
+    /// `ok`, or the first failing stage's name and status.
+    pub fn status(&self) -> String {
+        self.stages
+            .iter()
+            .find(|s| !s.ok)
+            .map_or_else(|| "ok".to_string(), |s| format!("{}: {}", s.name, s.status))
+    }
+
+    /// Total wall time of the stages, ms.
+    pub fn total_ms(&self) -> f64 {
+        self.stages.iter().map(|s| s.wall_ms).sum()
+    }
+}
+
+/// Plans `scenario` with `method` and the scenario's assignment options.
+pub fn plan(scenario: &Scenario, method: Method) -> Plan {
+    plan_with(scenario, method, &scenario.planner().assign)
+}
+
+/// Plans `scenario` with `method` and assignment options `opts`.
+pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
+    let mut out = Plan {
+        method,
+        field: None,
+        roadmap: None,
+        candidates: Vec::new(),
+        assignment: None,
+        assigned: Vec::new(),
+        teams: Vec::new(),
+        stages: Vec::new(),
+    };
+    if matches!(method, Method::Field | Method::Both) {
+        let t0 = Instant::now();
+        let f = field::generate(scenario);
+        let missing: Vec<String> = f
+            .pairs
+            .iter()
+            .filter(|p| p.status == PairStatus::NoPath)
+            .map(|p| format!("{}→{}", p.vehicle, p.target))
+            .collect();
+        out.candidates
+            .extend(f.pairs.iter().flat_map(|p| p.candidates.clone()));
+        out.stages.push(candidate_stage("field", &missing, t0));
+        out.field = Some(f);
+    }
+    if matches!(method, Method::Voronoi | Method::Both) {
+        let t0 = Instant::now();
+        let r = Roadmap::build(scenario);
+        let pairs = r.candidates(scenario);
+        let missing: Vec<String> = pairs
+            .iter()
+            .filter(|p| p.candidates.is_empty())
+            .map(|p| format!("{}→{}", p.vehicle, p.target))
+            .collect();
+        out.candidates
+            .extend(pairs.iter().flat_map(|p| p.candidates.clone()));
+        out.stages.push(candidate_stage("roadmap", &missing, t0));
+        out.roadmap = Some((r, pairs));
+    }
+    let t0 = Instant::now();
+    let problem = AssignProblem::from_candidates(scenario, &out.candidates);
+    let a = assign(&problem, opts);
+    let ok = matches!(
+        a.status,
+        AssignStatus::Optimal | AssignStatus::Feasible { .. }
+    );
+    out.stages.push(Stage {
+        name: "assign",
+        ok,
+        status: if ok {
+            "ok".into()
+        } else {
+            assign_reason(a.status, &out.candidates)
+        },
+        wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+    });
+    out.assigned = assigned_targets(scenario, &out.candidates, &a);
+    out.assignment = Some(a);
+    if !ok {
+        return out;
+    }
+    let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned);
+    let failed: Vec<String> = teams
+        .iter()
+        .filter(|t| t.status != TeamStatus::Ok)
+        .map(|t| team_reason(scenario, t))
+        .collect();
+    out.stages.push(Stage {
+        name: "timing",
+        ok: failed.is_empty(),
+        status: if failed.is_empty() {
+            "ok".into()
+        } else {
+            failed.join("; ")
+        },
+        wall_ms,
+    });
+    out.teams = teams;
+    out
+}
+
+/// Target index of each vehicle from the assignment's chosen options (one option per
+/// candidate, in table order).
+pub fn assigned_targets(
+    scenario: &Scenario,
+    candidates: &[Candidate],
+    assignment: &Assignment,
+) -> Vec<Option<usize>> {
+    assignment
+        .chosen
+        .iter()
+        .map(|c| {
+            let target = &candidates.get((*c)?)?.target;
+            scenario.targets().iter().position(|t| &t.id == target)
+        })
+        .collect()
+}
+
+fn candidate_stage(name: &'static str, missing: &[String], t0: Instant) -> Stage {
+    Stage {
+        name,
+        ok: true,
+        status: if missing.is_empty() {
+            "ok".into()
+        } else {
+            format!("no path for {}", missing.join(", "))
+        },
+        wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
+fn assign_reason(status: AssignStatus, candidates: &[Candidate]) -> String {
+    match status {
+        AssignStatus::Infeasible if candidates.is_empty() => {
+            "infeasible: no candidate path for any vehicle".into()
+        }
+        AssignStatus::Infeasible => {
+            "infeasible: no assignment meets the team sizes, arrival windows and attack-all".into()
+        }
+        AssignStatus::Limit => "stopped at the node or time limit without an assignment".into(),
+        AssignStatus::NumericalFailure => "the LP relaxation failed numerically".into(),
+        AssignStatus::Optimal | AssignStatus::Feasible { .. } => "ok".into(),
+    }
+}
+
+fn team_reason(scenario: &Scenario, t: &TimedTeam) -> String {
+    let target = &scenario.targets()[t.target].id;
+    let vehicle = |v: usize| scenario.vehicles()[v].id.to_string();
+    match t.status {
+        TeamStatus::Ok => format!("{target}: ok"),
+        TeamStatus::NoCommonTime => {
+            format!("{target}: the members' arrival windows do not meet (stretching is off)")
+        }
+        TeamStatus::EntryCrowded => {
+            format!("{target}: the entry points cannot be spread the configured angle apart")
+        }
+        TeamStatus::StretchFailed(v) => format!(
+            "{target}: {}'s path could be neither stretched nor given a loiter orbit",
+            vehicle(v)
+        ),
+        TeamStatus::TurnRadius(v) => format!(
+            "{target}: {}'s path cannot be flown at its minimum turn radius",
+            vehicle(v)
+        ),
+    }
+}

@@ -1,0 +1,144 @@
+//! `tot.svg`: per team, each member's coordination function φ_i(θ) with the team's Σφ and
+//! TOT* marked (paper Fig. 11(b), 12(d), 18), and each member's remaining distance to its
+//! entry point against time (Fig. 11(c), 12(e)).
+
+use super::chart::{Chart, SERIES, document, panel_origin};
+use super::svg::Style;
+use crate::plan::Plan;
+use crate::scenario::Scenario;
+use crate::timing::{TimedTeam, coordination_cost};
+
+/// Samples of each coordination function.
+const SAMPLES: usize = 400;
+
+/// The figure of every timed team (one row per team).
+pub fn tot_svg(scenario: &Scenario, plan: &Plan) -> String {
+    let mut body = String::new();
+    for (row, team) in plan.teams.iter().enumerate() {
+        body.push_str(&coordination_panel(scenario, team, row));
+        body.push_str(&distance_panel(scenario, team, row));
+    }
+    let title = format!(
+        "{}: time over target ({})",
+        scenario.name(),
+        plan.method.as_str()
+    );
+    document(&title, plan.teams.len().max(1), 2, &body)
+}
+
+/// θ range covering every member's windows.
+fn theta_range(team: &TimedTeam) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for m in &team.coordination {
+        for p in &m.paths {
+            lo = lo.min(m.depart_s + p.length_m / m.v_max);
+            hi = hi.max(m.depart_s + p.length_m / m.v_min);
+        }
+    }
+    if let Some(t) = team.tot_s {
+        hi = hi.max(t * 1.05);
+    }
+    let pad = 0.05 * (hi - lo).max(1.0);
+    (lo - pad, hi + pad)
+}
+
+fn coordination_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> String {
+    let (lo, hi) = theta_range(team);
+    let thetas: Vec<f64> = (0..=SAMPLES)
+        .map(|i| lo + (hi - lo) * i as f64 / SAMPLES as f64)
+        .collect();
+    let w = team.exposure_weight;
+    let curves: Vec<Vec<Option<(f64, f64)>>> = team
+        .coordination
+        .iter()
+        .map(|m| {
+            thetas
+                .iter()
+                .map(|&th| coordination_cost(m, w, th).map(|c| (th, c.1 / 1000.0)))
+                .collect()
+        })
+        .collect();
+    let sum: Vec<Option<(f64, f64)>> = thetas
+        .iter()
+        .enumerate()
+        .map(|(i, &th)| {
+            curves
+                .iter()
+                .map(|c| c[i].map(|p| p.1))
+                .sum::<Option<f64>>()
+                .map(|v| (th, v))
+        })
+        .collect();
+    let ys = curves.iter().chain([&sum]).flatten().flatten().map(|p| p.1);
+    let yhi = ys.fold(f64::NEG_INFINITY, f64::max);
+    let target = &scenario.targets()[team.target].id;
+    let mut c = Chart::new((lo, hi), (0.0, yhi * 1.08 + 1e-9), panel_origin(row, 0));
+    c.axes(
+        &format!("{target}: coordination functions"),
+        "time over target θ (s)",
+        "cost φ (km-equivalent)",
+    );
+    let mut legend = Vec::new();
+    for (k, curve) in curves.iter().enumerate() {
+        let id = &scenario.vehicles()[team.vehicles[k]].id;
+        let style = Style::line(SERIES[k % SERIES.len()], 1.8);
+        c.line(curve, style, &format!("φ of {id}"));
+        legend.push((style, format!("φ {id}")));
+    }
+    let sum_style = Style::line("black", 1.2).dashed("5 3");
+    c.line(&sum, sum_style, "Σφ of the team");
+    legend.push((sum_style, "Σφ".to_string()));
+    if let Some(t) = team.tot_s {
+        c.vline(
+            t,
+            Style::line("#555", 1.0).dashed("2 2"),
+            &format!("TOT* {t:.1} s"),
+        );
+    }
+    c.legend(&legend);
+    c.finish(&format!("coordination-{target}"))
+}
+
+fn distance_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> String {
+    let target = &scenario.targets()[team.target].id;
+    let t_hi = team.members.iter().map(|m| m.arrival_s).fold(1.0, f64::max);
+    let d_hi = team
+        .members
+        .iter()
+        .map(|m| m.length_to_entry_m / 1000.0)
+        .fold(1.0, f64::max);
+    let mut c = Chart::new((0.0, t_hi * 1.05), (0.0, d_hi * 1.08), panel_origin(row, 1));
+    c.axes(
+        &format!("{target}: distance to the entry point"),
+        "time (s)",
+        "distance along the path (km)",
+    );
+    let mut legend = Vec::new();
+    for (k, m) in team.members.iter().enumerate() {
+        let v = &scenario.vehicles()[m.vehicle];
+        let style = Style::line(SERIES[k % SERIES.len()], 1.8);
+        let pts = [
+            Some((v.start_s, m.length_to_entry_m / 1000.0)),
+            Some((m.arrival_s, 0.0)),
+        ];
+        c.line(
+            &pts,
+            style,
+            &format!(
+                "{} at {:.1} m/s, arrives {:.1} s",
+                v.id, m.speed_mps, m.arrival_s
+            ),
+        );
+        c.dot(m.arrival_s, 0.0, style, &format!("{} arrives", v.id));
+        legend.push((style, format!("{} {:.1} m/s", v.id, m.speed_mps)));
+    }
+    if let Some(t) = team.tot_s {
+        c.vline(
+            t,
+            Style::line("#555", 1.0).dashed("2 2"),
+            &format!("TOT* {t:.1} s"),
+        );
+    }
+    c.legend(&legend);
+    c.finish(&format!("distance-{target}"))
+}

@@ -1,0 +1,625 @@
+//! Path stretching to a required length by a sequence of convex programs in clarabel
+//! (algorithms.md §6), and loiter insertion as the fallback.
+//!
+//! Both "length ≥ L*" and "outside a circle" are non-convex. Around the current iterate x^k
+//! each subproblem is convex and an *inner* approximation, so every solution is truly
+//! feasible:
+//! - ‖p_{j+1} − p_j‖ ≤ t_j (second-order cones) and Σ t_j ≤ L*(1 + ε): the true length is at
+//!   most L*(1 + ε);
+//! - Σ u_j·(p_{j+1} − p_j) + s ≥ L* with u_j the unit direction of segment j at x^k: by
+//!   Cauchy–Schwarz the true length is at least the linearised one, so s = 0 proves ≥ L*;
+//! - both free endpoints of each segment on the far side of the tangent line of every nearby
+//!   circle (the line through the point of the circle nearest the segment): the segment then
+//!   stays out of the disc; for polygons the line separates the nearest points, exact for
+//!   convex polygons and verified for the others;
+//! - a box trust region around x^k, intersected with the battlefield;
+//! - objective: smoothness Σ‖p_{j+1} − 2p_j + p_{j−1}‖², closeness to x^k, and a penalty on s.
+//!
+//! A straight seed never lengthens (the linearised length is constant along a line), so the
+//! seed gets a small sine detour on whichever side is clear. Iteration stops on the true
+//! length. Coordinates are scaled by L* so the solver sees numbers of order one.
+
+use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+
+/// Where a reshaped section may go.
+#[derive(Debug, Clone)]
+pub struct Corridor<'a> {
+    /// Hard keep-out (critical areas, obstacles).
+    pub keep_out: &'a KeepOut,
+    /// Further discs the section's interior must not enter (the target's detection circle,
+    /// which the section may only touch at its fixed end).
+    pub avoid: Vec<Circle>,
+    /// Lower-left corner of the battlefield, m.
+    pub area_min: Point,
+    /// Upper-right corner of the battlefield, m.
+    pub area_max: Point,
+}
+
+impl Corridor<'_> {
+    fn circles(&self) -> impl Iterator<Item = &Circle> {
+        self.keep_out.circles.iter().chain(&self.avoid)
+    }
+
+    /// `path` stays in the battlefield and out of every keep-out region and avoided disc
+    /// (exact geometry).
+    pub fn admits(&self, path: &Polyline) -> bool {
+        let inside = |p: &Point| {
+            p.x >= self.area_min.x - 1e-9
+                && p.y >= self.area_min.y - 1e-9
+                && p.x <= self.area_max.x + 1e-9
+                && p.y <= self.area_max.y + 1e-9
+        };
+        path.points.iter().all(inside)
+            && self.keep_out.path_is_clear(path)
+            && self.avoid.iter().all(|c| path.clearance(c) >= -1e-6)
+    }
+}
+
+/// Settings of the sequence of convex programs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StretchSettings {
+    /// Segments of the reshaped section (the paper-scale default 50).
+    pub segments: usize,
+    /// Accepted relative excess of the length over L* (the upper cone bound), default 5e-4.
+    pub tolerance: f64,
+    /// Most subproblems solved.
+    pub max_solves: usize,
+    /// Initial trust-region half-width as a fraction of L*.
+    pub trust: f64,
+}
+
+impl Default for StretchSettings {
+    fn default() -> Self {
+        Self {
+            segments: 50,
+            tolerance: 5e-4,
+            max_solves: 60,
+            trust: 0.03,
+        }
+    }
+}
+
+/// A reshaped section and how it was found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stretched {
+    /// The new section, same endpoints, m.
+    pub path: Polyline,
+    /// Convex subproblems solved.
+    pub solves: usize,
+}
+
+/// Why no section of the required length was found.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StretchFailure {
+    /// The required length is below the straight-line distance between the ends.
+    TooShort,
+    /// The starting section is not admissible.
+    InfeasibleStart,
+    /// The subproblems stopped making progress (last true length, m).
+    Stalled(f64),
+}
+
+/// `section` reshaped, endpoints fixed, to a length in [L*, L*(1 + tolerance)] inside
+/// `corridor`. A section already longer than that is shortened the same way (the bounds are
+/// symmetric), which also serves to smooth a path at its own length.
+pub fn stretch(
+    section: &Polyline,
+    target_m: f64,
+    corridor: &Corridor,
+    settings: &StretchSettings,
+) -> Result<Stretched, StretchFailure> {
+    let (Some(&a), Some(&b)) = (section.points.first(), section.points.last()) else {
+        return Err(StretchFailure::InfeasibleStart);
+    };
+    if target_m < a.distance(b) {
+        return Err(StretchFailure::TooShort);
+    }
+    let mut x = densify(section, settings.segments);
+    if !corridor.admits(&x) {
+        return Err(StretchFailure::InfeasibleStart);
+    }
+    if x.length() < target_m {
+        x = seed_detour(&x, target_m, corridor);
+    }
+    let frame = Frame {
+        origin: a,
+        scale: target_m,
+    };
+    let mut trust = settings.trust;
+    for solve in 1..=settings.max_solves {
+        if within(&x, target_m, settings.tolerance) && solve > 1 {
+            return Ok(Stretched {
+                path: x,
+                solves: solve - 1,
+            });
+        }
+        match subproblem(&x, corridor, settings.tolerance, trust, &frame) {
+            Some(next) if corridor.admits(&next) => {
+                x = next;
+                trust = (trust * 1.5).min(0.25);
+            }
+            _ => trust *= 0.5,
+        }
+        if trust < 1e-6 {
+            break;
+        }
+    }
+    if within(&x, target_m, settings.tolerance) {
+        return Ok(Stretched {
+            path: x,
+            solves: settings.max_solves,
+        });
+    }
+    Err(StretchFailure::Stalled(x.length()))
+}
+
+fn within(path: &Polyline, target_m: f64, tol: f64) -> bool {
+    let l = path.length();
+    l >= target_m * (1.0 - 1e-9) && l <= target_m * (1.0 + tol)
+}
+
+/// The polyline with every segment split into equal pieces, about `segments` in all, keeping
+/// every original vertex (so no corner is cut).
+pub fn densify(path: &Polyline, segments: usize) -> Polyline {
+    let total = path.length();
+    let mut pts = Vec::new();
+    for (a, b) in path.segments() {
+        let pieces = if total > 0.0 {
+            ((segments as f64 * a.distance(b) / total).round() as usize).max(1)
+        } else {
+            1
+        };
+        pts.extend((0..pieces).map(|k| a + (b - a) * (k as f64 / pieces as f64)));
+    }
+    pts.extend(path.points.last().copied());
+    pts.dedup();
+    Polyline::new(pts)
+}
+
+/// A sine detour of the interior points, on the first clear side and amplitude, that adds
+/// part of the missing length; the section itself when none is clear.
+fn seed_detour(x: &Polyline, target_m: f64, corridor: &Corridor) -> Polyline {
+    let n = x.points.len();
+    if n < 3 {
+        return x.clone();
+    }
+    let (a, b) = (x.points[0], x.points[n - 1]);
+    let chord = b - a;
+    let d = chord.norm().max(1e-9);
+    let normal = Point::new(-chord.y / d, chord.x / d);
+    let total = x.length();
+    let missing = (target_m - total).max(0.0);
+    // A half-sine of amplitude h over the chord adds about (πh)²/(4D): aim at half the gap.
+    let h0 = (2.0 * d / std::f64::consts::PI) * (0.5 * missing / d).sqrt();
+    let mut flown = 0.0;
+    let fractions: Vec<f64> = std::iter::once(0.0)
+        .chain(x.segments().map(|(p, q)| {
+            flown += p.distance(q);
+            flown / total.max(1e-9)
+        }))
+        .collect();
+    for scale in [1.0, 0.5, 0.25, 0.1, 0.03] {
+        for side in [1.0, -1.0] {
+            let mut pts: Vec<Point> = x
+                .points
+                .iter()
+                .zip(&fractions)
+                .map(|(p, f)| *p + normal * (side * scale * h0 * (std::f64::consts::PI * f).sin()))
+                .collect();
+            (pts[0], pts[n - 1]) = (a, b); // the ends stay exactly where they were
+
+            let cand = Polyline::new(pts);
+            if corridor.admits(&cand) {
+                return cand;
+            }
+        }
+    }
+    x.clone()
+}
+
+/// Scaled coordinates: z = (p − origin)/scale.
+struct Frame {
+    origin: Point,
+    scale: f64,
+}
+
+impl Frame {
+    fn to(&self, p: Point) -> Point {
+        (p - self.origin) * (1.0 / self.scale)
+    }
+    fn from(&self, z: Point) -> Point {
+        self.origin + z * self.scale
+    }
+}
+
+/// A coordinate of a waypoint: a variable (free interior point) or a constant (fixed end).
+#[derive(Clone, Copy)]
+enum Coord {
+    Var(usize),
+    Const(f64),
+}
+
+/// A linear expression Σ aᵢxᵢ + c.
+#[derive(Default, Clone)]
+struct Lin {
+    terms: Vec<(usize, f64)>,
+    constant: f64,
+}
+
+impl Lin {
+    fn add(&mut self, c: Coord, a: f64) {
+        match c {
+            Coord::Var(i) => self.terms.push((i, a)),
+            Coord::Const(v) => self.constant += a * v,
+        }
+    }
+}
+
+/// Rows of Ax + s = b in one cone block.
+#[derive(Default)]
+struct Rows {
+    rows: Vec<Lin>,
+    rhs: Vec<f64>,
+}
+
+impl Rows {
+    /// e ≤ 0 (non-negative cone: s = −e ≥ 0).
+    fn le(&mut self, e: Lin) {
+        self.rhs.push(-e.constant);
+        self.rows.push(e);
+    }
+    /// s = e in a second-order cone: rows −e with b = constant.
+    fn cone_member(&mut self, e: Lin) {
+        self.rhs.push(e.constant);
+        let neg = Lin {
+            terms: e.terms.iter().map(|&(i, a)| (i, -a)).collect(),
+            constant: 0.0,
+        };
+        self.rows.push(neg);
+    }
+}
+
+const W_SMOOTH: f64 = 1.0;
+const W_CLOSE: f64 = 0.1;
+const W_SLACK: f64 = 100.0;
+/// Clearance kept from a tangent line, in units of L*.
+const MARGIN: f64 = 1e-7;
+
+/// One convex subproblem around `x`; the new section (m), or `None` when clarabel fails.
+fn subproblem(
+    x: &Polyline,
+    corridor: &Corridor,
+    tol: f64,
+    trust: f64,
+    frame: &Frame,
+) -> Option<Polyline> {
+    let z: Vec<Point> = x.points.iter().map(|&p| frame.to(p)).collect();
+    let n = z.len(); // waypoints; free ones are 1..n−1
+    let free = n - 2;
+    let segs = n - 1;
+    let var_t = |j: usize| 2 * free + j;
+    let var_s = 2 * free + segs;
+    let nvar = var_s + 1;
+    let coord = |i: usize, axis: usize| {
+        if i == 0 || i == n - 1 {
+            Coord::Const(if axis == 0 { z[i].x } else { z[i].y })
+        } else {
+            Coord::Var(2 * (i - 1) + axis)
+        }
+    };
+    let mut lin = Rows::default();
+    // Σ t_j ≤ 1 + tol (lengths in units of L*).
+    let mut sum_t = Lin::default();
+    for j in 0..segs {
+        sum_t.terms.push((var_t(j), 1.0));
+    }
+    sum_t.constant = -(1.0 + tol);
+    lin.le(sum_t);
+    // 1 − Σ u_j·Δp_j − s ≤ 0.
+    let mut lengthen = Lin {
+        constant: 1.0,
+        ..Lin::default()
+    };
+    for j in 0..segs {
+        let d = z[j + 1] - z[j];
+        let u = d * (1.0 / d.norm().max(1e-15));
+        for (axis, ua) in [(0, u.x), (1, u.y)] {
+            lengthen.add(coord(j + 1, axis), -ua);
+            lengthen.add(coord(j, axis), ua);
+        }
+    }
+    lengthen.terms.push((var_s, -1.0));
+    lin.le(lengthen);
+    lin.le(Lin {
+        terms: vec![(var_s, -1.0)],
+        constant: 0.0,
+    });
+    add_keep_out_rows(&mut lin, &z, corridor, trust, frame, &coord);
+    add_box_rows(&mut lin, &z, corridor, trust, frame);
+    let mut soc = Rows::default();
+    for j in 0..segs {
+        soc.cone_member(Lin {
+            terms: vec![(var_t(j), 1.0)],
+            constant: 0.0,
+        });
+        for axis in 0..2 {
+            let mut e = Lin::default();
+            e.add(coord(j + 1, axis), 1.0);
+            e.add(coord(j, axis), -1.0);
+            soc.cone_member(e);
+        }
+    }
+    let (p, q) = objective(&z, nvar, var_s, &coord);
+    let n_lin = lin.rows.len();
+    let (mut ri, mut ci, mut vals) = (Vec::new(), Vec::new(), Vec::new());
+    for (r, row) in lin.rows.iter().chain(&soc.rows).enumerate() {
+        for &(c, a) in &row.terms {
+            ri.push(r);
+            ci.push(c);
+            vals.push(a);
+        }
+    }
+    let b: Vec<f64> = lin.rhs.iter().chain(&soc.rhs).copied().collect();
+    let a = CscMatrix::new_from_triplets(b.len(), nvar, ri, ci, vals);
+    let mut cones = vec![SupportedConeT::NonnegativeConeT(n_lin)];
+    cones.extend((0..segs).map(|_| SupportedConeT::SecondOrderConeT(3)));
+    let settings = DefaultSettings {
+        verbose: false,
+        max_iter: 100,
+        ..DefaultSettings::default()
+    };
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    if !matches!(
+        solver.solution.status,
+        SolverStatus::Solved | SolverStatus::AlmostSolved
+    ) {
+        return None;
+    }
+    let sol = &solver.solution.x;
+    let pts = (0..n)
+        .map(|i| match (coord(i, 0), coord(i, 1)) {
+            (Coord::Var(ix), Coord::Var(iy)) => frame.from(Point::new(sol[ix], sol[iy])),
+            _ => x.points[i],
+        })
+        .collect();
+    Some(Polyline::new(pts))
+}
+
+/// Tangent half-planes: for each segment and each circle or polygon within reach of the
+/// trust region, both free endpoints beyond the line through the obstacle's nearest point.
+fn add_keep_out_rows(
+    lin: &mut Rows,
+    z: &[Point],
+    corridor: &Corridor,
+    trust: f64,
+    frame: &Frame,
+    coord: &dyn Fn(usize, usize) -> Coord,
+) {
+    let reach = 4.0 * trust;
+    let n = z.len();
+    let mut half_plane = |j: usize, normal: Point, offset: f64| {
+        // normal·p ≥ offset + MARGIN for the free endpoints of segment j.
+        for i in [j, j + 1] {
+            if i == 0 || i == n - 1 {
+                continue;
+            }
+            let mut e = Lin {
+                constant: offset + MARGIN,
+                ..Lin::default()
+            };
+            e.add(coord(i, 0), -normal.x);
+            e.add(coord(i, 1), -normal.y);
+            lin.le(e);
+        }
+    };
+    for circle in corridor.circles() {
+        let c = frame.to(circle.center);
+        let r = circle.radius / frame.scale;
+        for j in 0..n - 1 {
+            let near = closest_on_segment(c, z[j], z[j + 1]);
+            let d = near.distance(c);
+            if d - r > reach || d == 0.0 {
+                continue;
+            }
+            let normal = (near - c) * (1.0 / d);
+            half_plane(j, normal, normal.dot(c) + r);
+        }
+    }
+    for polygon in &corridor.keep_out.polygons {
+        let verts: Vec<Point> = polygon.vertices().iter().map(|&v| frame.to(v)).collect();
+        for j in 0..n - 1 {
+            let Some((on_seg, on_poly)) = nearest_pair(z[j], z[j + 1], &verts) else {
+                continue;
+            };
+            let d = on_seg.distance(on_poly);
+            if d > reach || d == 0.0 {
+                continue;
+            }
+            let normal = (on_seg - on_poly) * (1.0 / d);
+            half_plane(j, normal, normal.dot(on_poly));
+        }
+    }
+}
+
+/// The nearest points of segment a–b and the polygon boundary through `verts`.
+fn nearest_pair(a: Point, b: Point, verts: &[Point]) -> Option<(Point, Point)> {
+    let m = verts.len();
+    (0..m)
+        .flat_map(|k| {
+            let (c, d) = (verts[k], verts[(k + 1) % m]);
+            [
+                (a, closest_on_segment(a, c, d)),
+                (b, closest_on_segment(b, c, d)),
+                (closest_on_segment(c, a, b), c),
+                (closest_on_segment(d, a, b), d),
+            ]
+        })
+        .min_by(|x, y| x.0.distance(x.1).total_cmp(&y.0.distance(y.1)))
+}
+
+/// Trust region ∩ battlefield as bounds on each free coordinate.
+fn add_box_rows(lin: &mut Rows, z: &[Point], corridor: &Corridor, trust: f64, frame: &Frame) {
+    let (lo, hi) = (frame.to(corridor.area_min), frame.to(corridor.area_max));
+    for (i, p) in z.iter().enumerate().take(z.len() - 1).skip(1) {
+        for (axis, v, l, h) in [(0, p.x, lo.x, hi.x), (1, p.y, lo.y, hi.y)] {
+            let var = 2 * (i - 1) + axis;
+            let upper = (v + trust).min(h);
+            let lower = (v - trust).max(l);
+            lin.le(Lin {
+                terms: vec![(var, 1.0)],
+                constant: -upper,
+            });
+            lin.le(Lin {
+                terms: vec![(var, -1.0)],
+                constant: lower,
+            });
+        }
+    }
+}
+
+/// ½xᵀPx + qᵀx for smoothness, closeness to the iterate and the slack penalty; P upper
+/// triangular as clarabel expects.
+fn objective(
+    z: &[Point],
+    nvar: usize,
+    var_s: usize,
+    coord: &dyn Fn(usize, usize) -> Coord,
+) -> (CscMatrix<f64>, Vec<f64>) {
+    let mut dense = vec![vec![0.0; nvar]; nvar];
+    let mut q = vec![0.0; nvar];
+    let mut square = |e: &Lin, w: f64| {
+        for &(i, a) in &e.terms {
+            for &(j, b) in &e.terms {
+                dense[i][j] += 2.0 * w * a * b;
+            }
+            q[i] += 2.0 * w * a * e.constant;
+        }
+    };
+    let n = z.len();
+    for (i, zi) in z.iter().enumerate().take(n - 1).skip(1) {
+        for axis in 0..2 {
+            let mut e = Lin::default();
+            e.add(coord(i + 1, axis), 1.0);
+            e.add(coord(i, axis), -2.0);
+            e.add(coord(i - 1, axis), 1.0);
+            square(&e, W_SMOOTH * (n as f64).powi(2));
+            let mut c = Lin::default();
+            c.add(coord(i, axis), 1.0);
+            c.constant = -if axis == 0 { zi.x } else { zi.y };
+            square(&c, W_CLOSE);
+        }
+    }
+    q[var_s] = W_SLACK;
+    let (mut ri, mut ci, mut vals) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, row) in dense.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate().skip(i) {
+            if v != 0.0 {
+                ri.push(i);
+                ci.push(j);
+                vals.push(v);
+            }
+        }
+    }
+    (CscMatrix::new_from_triplets(nvar, nvar, ri, ci, vals), q)
+}
+
+/// `path` with a loiter orbit inserted that adds `extra_m` exactly: whole turns of a regular
+/// 36-gon (radius ≥ `min_radius_m`/cos(π/36) so its corners can be flown at the minimum turn
+/// radius), tangent to the path at the first vertex or segment midpoint where the orbit is
+/// clear of `corridor`. `None` when no place fits or `extra_m` is less than one orbit.
+pub fn insert_loiter(
+    path: &Polyline,
+    extra_m: f64,
+    min_radius_m: f64,
+    corridor: &Corridor,
+) -> Option<Polyline> {
+    const SIDES: usize = 36;
+    let per_turn_unit = 2.0 * SIDES as f64 * (std::f64::consts::PI / SIDES as f64).sin();
+    let r_min = min_radius_m / (std::f64::consts::PI / SIDES as f64).cos();
+    let turns = (extra_m / (per_turn_unit * r_min)).floor();
+    if turns < 1.0 {
+        return None;
+    }
+    let r = extra_m / (turns * per_turn_unit);
+    let segs: Vec<(Point, Point)> = path.segments().collect();
+    for (k, &(a, b)) in segs.iter().enumerate() {
+        let dir = b - a;
+        let len = dir.norm();
+        if len == 0.0 {
+            continue;
+        }
+        let u = dir * (1.0 / len);
+        let left = Point::new(-u.y, u.x);
+        for at in [a + dir * 0.5, b] {
+            for side in [1.0, -1.0] {
+                let centre = at + left * (side * r);
+                let orbit = Circle::new(centre, r);
+                if !orbit_clear(&orbit, corridor) {
+                    continue;
+                }
+                let start = (at - centre).y.atan2((at - centre).x);
+                let mut pts: Vec<Point> = path.points[..=k].to_vec();
+                pts.push(at);
+                for step in 1..=(SIDES * turns as usize) {
+                    let ang = start + side * std::f64::consts::TAU * step as f64 / SIDES as f64;
+                    pts.push(centre + Point::from_angle(ang) * r);
+                }
+                pts.extend_from_slice(&path.points[k + 1..]);
+                pts.dedup();
+                return Some(Polyline::new(pts));
+            }
+        }
+    }
+    None
+}
+
+fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
+    let (c, r) = (orbit.center, orbit.radius);
+    c.x - r >= corridor.area_min.x
+        && c.y - r >= corridor.area_min.y
+        && c.x + r <= corridor.area_max.x
+        && c.y + r <= corridor.area_max.y
+        && corridor
+            .circles()
+            .all(|k| c.distance(k.center) >= r + k.radius)
+        && corridor
+            .keep_out
+            .polygons
+            .iter()
+            .all(|p| !p.contains(c) && p.boundary_distance(c) >= r)
+}
+
+/// The largest turn radius (m) with which `path` can be flown by rounding each corner with a
+/// circular fillet: a corner turning by α needs R·tan(α/2) of both adjacent segments, and
+/// each segment must hold the demands of its two ends. +∞ for a straight path.
+pub fn flyable_radius(path: &Polyline) -> f64 {
+    let p = &path.points;
+    let n = p.len();
+    if n < 3 {
+        return f64::INFINITY;
+    }
+    // tan(α/2) per vertex (0 at the ends).
+    let half_tan: Vec<f64> = (0..n)
+        .map(|i| {
+            if i == 0 || i == n - 1 {
+                return 0.0;
+            }
+            let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
+            let alpha = u.cross(v).atan2(u.dot(v)).abs();
+            (0.5 * alpha).tan()
+        })
+        .collect();
+    (0..n - 1)
+        .map(|j| {
+            let demand = half_tan[j] + half_tan[j + 1];
+            if demand <= 1e-12 {
+                f64::INFINITY
+            } else {
+                p[j].distance(p[j + 1]) / demand
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
+}

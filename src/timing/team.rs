@@ -1,0 +1,432 @@
+//! The timing stage of the plan: for each team of the assignment, TOT* over the members'
+//! candidates, distinct entry points, stretching where speed alone cannot meet TOT*, and the
+//! turn-radius check and repair. Time is measured to the entry point (the crossing of the
+//! target's detection circle), from the common epoch.
+
+use super::coordination::{Criterion, MemberOptions, PathTiming, tot_star};
+use super::entry::{angle_on, redirect, spread_angles};
+use super::stretch::{Corridor, StretchSettings, flyable_radius, insert_loiter, stretch};
+use crate::candidates::Candidate;
+use crate::cost::{ExposureRule, spatial_exposure};
+use crate::geom::{Circle, KeepOut, Point, Polyline};
+use crate::scenario::{Scenario, StretchMethod, TimingOptions, TotCriterion, Vehicle};
+use std::time::Instant;
+
+/// How a member's path was made long enough for TOT*.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StretchUsed {
+    /// Speed alone.
+    None,
+    /// Convex programs (this many solved).
+    Convex {
+        /// Subproblems solved.
+        solves: usize,
+    },
+    /// A loiter orbit.
+    Loiter,
+}
+
+impl StretchUsed {
+    /// The name used in files: `none`, `convex`, `loiter`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Convex { .. } => "convex",
+            Self::Loiter => "loiter",
+        }
+    }
+}
+
+/// One member's timed plan.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimedMember {
+    /// Index of the vehicle in the scenario.
+    pub vehicle: usize,
+    /// Index of the chosen candidate in the candidate table.
+    pub candidate: usize,
+    /// The path as flown, start to target, m.
+    pub path: Polyline,
+    /// Where the path first crosses the detection circle, m.
+    pub entry: Point,
+    /// Arc length from the start to the entry point, m.
+    pub length_to_entry_m: f64,
+    /// Constant speed, m/s.
+    pub speed_mps: f64,
+    /// Arrival at the entry point from the common epoch, s.
+    pub arrival_s: f64,
+    /// Time-integrated exposure of the whole path at `speed_mps`, s·km⁻⁴ (contract units).
+    pub exposure: f64,
+    /// The entry point was moved to keep members apart (the approach was redirected).
+    pub redirected: bool,
+    /// How the path was lengthened.
+    pub stretch: StretchUsed,
+    /// Largest turn radius with which the section up to the entry point can be flown, m.
+    pub flyable_radius_m: f64,
+}
+
+/// How a team's timing went.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TeamStatus {
+    /// Every member arrives at TOT*.
+    Ok,
+    /// The members' windows cannot meet (stretching disabled or impossible).
+    NoCommonTime,
+    /// The entry points cannot be spread the configured angle apart.
+    EntryCrowded,
+    /// This vehicle's path could be neither stretched nor given a loiter orbit.
+    StretchFailed(usize),
+    /// This vehicle's path cannot be flown at its minimum turn radius, even after smoothing.
+    TurnRadius(usize),
+}
+
+impl TeamStatus {
+    /// The name used in files.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Ok => "ok",
+            Self::NoCommonTime => "no_common_time",
+            Self::EntryCrowded => "entry_crowded",
+            Self::StretchFailed(_) => "stretch_failed",
+            Self::TurnRadius(_) => "turn_radius",
+        }
+    }
+}
+
+/// One team's timing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimedTeam {
+    /// Index of the target in the scenario.
+    pub target: usize,
+    /// Indices of the vehicles, as assigned.
+    pub vehicles: Vec<usize>,
+    /// How it went.
+    pub status: TeamStatus,
+    /// TOT*, s from the common epoch (when a common time exists).
+    pub tot_s: Option<f64>,
+    /// The vehicle that sets TOT* (cannot arrive earlier on its path).
+    pub critical: Option<usize>,
+    /// The members' timed plans (empty unless a common time was found).
+    pub members: Vec<TimedMember>,
+    /// Each member's candidates as the coordination functions saw them (lengths and
+    /// exposures to the entry point), for figures.
+    pub coordination: Vec<MemberOptions>,
+    /// Exposure weight w of the coordination cost L + w·E.
+    pub exposure_weight: f64,
+}
+
+/// Timing of every team: `assigned[v]` is the target of vehicle `v` (None: not sent);
+/// `candidates` is the table the assignment chose from. Also returns the wall time, ms.
+pub fn coordinate(
+    scenario: &Scenario,
+    candidates: &[Candidate],
+    assigned: &[Option<usize>],
+) -> (Vec<TimedTeam>, f64) {
+    let t0 = Instant::now();
+    let keep_out = scenario.known_keep_out();
+    let teams = (0..scenario.targets().len())
+        .filter_map(|t| {
+            let vehicles: Vec<usize> = (0..assigned.len())
+                .filter(|&v| assigned[v] == Some(t))
+                .collect();
+            (!vehicles.is_empty()).then(|| time_team(scenario, candidates, &keep_out, t, vehicles))
+        })
+        .collect();
+    (teams, t0.elapsed().as_secs_f64() * 1e3)
+}
+
+/// The member's candidates for the target, as (candidate index, path, length and spatial
+/// exposure to the entry point).
+struct Options {
+    index: Vec<usize>,
+    paths: Vec<Polyline>,
+    timing: Vec<PathTiming>,
+}
+
+fn member_options(
+    scenario: &Scenario,
+    candidates: &[Candidate],
+    vehicle: usize,
+    target: usize,
+) -> Options {
+    let (v, t) = (&scenario.vehicles()[vehicle], &scenario.targets()[target]);
+    let circle = t.detection_circle();
+    let radars = scenario.known_radars();
+    let mut out = Options {
+        index: Vec::new(),
+        paths: Vec::new(),
+        timing: Vec::new(),
+    };
+    for (i, c) in candidates.iter().enumerate() {
+        if c.vehicle != v.id || c.target != t.id {
+            continue;
+        }
+        out.timing.push(to_entry(&c.path, &circle, &radars));
+        out.index.push(i);
+        out.paths.push(c.path.clone());
+    }
+    out
+}
+
+/// Length and spatial exposure of `path` up to its entry into `circle`.
+fn to_entry(path: &Polyline, circle: &Circle, radars: &[crate::cost::Radar]) -> PathTiming {
+    let section = section_to_entry(path, circle).0;
+    PathTiming {
+        length_m: section.length(),
+        spatial_exposure: spatial_exposure(&section, radars, ExposureRule::Exact),
+    }
+}
+
+/// The path up to its first crossing of `circle` (ending there), and the rest from that
+/// point on. A path that never crosses is all section.
+pub fn section_to_entry(path: &Polyline, circle: &Circle) -> (Polyline, Polyline) {
+    let Some((entry, flown)) = path.first_entry(circle) else {
+        return (
+            path.clone(),
+            Polyline::new(path.points.last().copied().into_iter().collect()),
+        );
+    };
+    let mut head = Vec::new();
+    let mut acc = 0.0;
+    let mut split = path.points.len();
+    for (k, (a, b)) in path.segments().enumerate() {
+        head.push(a);
+        let len = a.distance(b);
+        if acc + len >= flown {
+            split = k + 1;
+            break;
+        }
+        acc += len;
+    }
+    head.push(entry);
+    head.dedup();
+    let mut tail = vec![entry];
+    tail.extend_from_slice(&path.points[split.min(path.points.len())..]);
+    tail.dedup();
+    (Polyline::new(head), Polyline::new(tail))
+}
+
+fn criterion(c: TotCriterion) -> Criterion {
+    match c {
+        TotCriterion::Sum => Criterion::SumCost,
+        TotCriterion::Max => Criterion::MaxCost,
+        TotCriterion::Earliest => Criterion::Earliest,
+    }
+}
+
+/// Exposure weight w of the coordination cost L + w·E (E time-integrated, s·km⁻⁴): the λ
+/// trade of Eq. 3 with length and exposure scaled by the team's largest values.
+fn exposure_weight(lambda: f64, options: &[Options], vehicles: &[&Vehicle]) -> f64 {
+    let mut l_ref: f64 = 0.0;
+    let mut e_ref: f64 = 0.0;
+    for (o, v) in options.iter().zip(vehicles) {
+        let mid = 0.5 * (v.speed_mps.min + v.speed_mps.max);
+        for p in &o.timing {
+            l_ref = l_ref.max(p.length_m);
+            e_ref = e_ref.max(p.spatial_exposure / mid);
+        }
+    }
+    if e_ref <= 0.0 || l_ref <= 0.0 {
+        return 0.0;
+    }
+    (1.0 - lambda) / lambda.max(1e-9) * l_ref / e_ref
+}
+
+fn time_team(
+    scenario: &Scenario,
+    candidates: &[Candidate],
+    keep_out: &KeepOut,
+    target: usize,
+    vehicles: Vec<usize>,
+) -> TimedTeam {
+    let opts = &scenario.planner().timing;
+    let circle = scenario.targets()[target].detection_circle();
+    let vs: Vec<&Vehicle> = vehicles.iter().map(|&v| &scenario.vehicles()[v]).collect();
+    let options: Vec<Options> = vehicles
+        .iter()
+        .map(|&v| member_options(scenario, candidates, v, target))
+        .collect();
+    let w = exposure_weight(scenario.planner().lambda, &options, &vs);
+    let can_stretch = opts.stretch != StretchMethod::None;
+    let team_opts = |paths: Vec<Vec<PathTiming>>| -> Vec<MemberOptions> {
+        vs.iter()
+            .zip(paths)
+            .map(|(v, paths)| MemberOptions {
+                v_min: v.speed_mps.min,
+                v_max: v.speed_mps.max,
+                depart_s: v.start_s,
+                paths,
+                stretch: can_stretch,
+            })
+            .collect()
+    };
+    let mut team = TimedTeam {
+        target,
+        vehicles: vehicles.clone(),
+        status: TeamStatus::NoCommonTime,
+        tot_s: None,
+        critical: None,
+        members: Vec::new(),
+        coordination: team_opts(options.iter().map(|o| o.timing.clone()).collect()),
+        exposure_weight: w,
+    };
+    let Some(tot) = tot_star(&team.coordination, w, criterion(opts.criterion)) else {
+        return team;
+    };
+    // Entry points: spread the natural crossings, redirect the members that move.
+    let chosen: Vec<(usize, Polyline)> = tot
+        .members
+        .iter()
+        .zip(&options)
+        .map(|(m, o)| (o.index[m.path], o.paths[m.path].clone()))
+        .collect();
+    let Some(spread) = spread_members(&chosen, &circle, opts, keep_out) else {
+        team.status = TeamStatus::EntryCrowded;
+        return team;
+    };
+    // TOT* again on the fixed (possibly redirected) paths.
+    let radars = scenario.known_radars();
+    let fixed = team_opts(
+        spread
+            .iter()
+            .map(|(p, _)| vec![to_entry(p, &circle, &radars)])
+            .collect(),
+    );
+    let Some(tot) = tot_star(&fixed, w, criterion(opts.criterion)) else {
+        return team;
+    };
+    team.tot_s = Some(tot.tot_s);
+    team.critical = Some(vehicles[tot.critical]);
+    team.status = TeamStatus::Ok;
+    let corridor = Corridor {
+        keep_out,
+        avoid: vec![circle],
+        area_min: scenario.area().min_m,
+        area_max: scenario.area().max_m,
+    };
+    for (k, (path, redirected)) in spread.into_iter().enumerate() {
+        let member = time_member(vs[k], path, tot.tot_s, &circle, &corridor, opts, &radars);
+        match member {
+            Ok(mut m) => {
+                m.vehicle = vehicles[k];
+                m.candidate = chosen[k].0;
+                m.redirected = redirected;
+                if m.flyable_radius_m < vs[k].min_turn_radius_m && team.status == TeamStatus::Ok {
+                    team.status = TeamStatus::TurnRadius(vehicles[k]);
+                }
+                team.members.push(m);
+            }
+            Err(()) => {
+                team.status = TeamStatus::StretchFailed(vehicles[k]);
+                team.members.clear();
+                return team;
+            }
+        }
+    }
+    team
+}
+
+/// Each member's path with its entry point spread from the others (and whether it was
+/// redirected); `None` when the circle cannot hold the team at the configured separation or a
+/// redirected approach is blocked.
+fn spread_members(
+    chosen: &[(usize, Polyline)],
+    circle: &Circle,
+    opts: &TimingOptions,
+    keep_out: &KeepOut,
+) -> Option<Vec<(Polyline, bool)>> {
+    let natural: Vec<f64> = chosen
+        .iter()
+        .map(|(_, p)| {
+            p.first_entry(circle)
+                .map_or(0.0, |(e, _)| angle_on(circle, e))
+        })
+        .collect();
+    let sep = opts.entry_separation_deg.to_radians();
+    let spread = spread_angles(&natural, sep)?;
+    chosen
+        .iter()
+        .zip(natural.iter().zip(&spread))
+        .map(|((_, path), (&a, &b))| {
+            let moved = angle_gap(a, b) > 1e-9;
+            if !moved {
+                return Some((path.clone(), false));
+            }
+            [1.0, 2.0, 0.5, 4.0, 0.25]
+                .iter()
+                .find_map(|f| redirect(path, circle, b, opts.approach_m * f, keep_out))
+                .map(|p| (p, true))
+        })
+        .collect()
+}
+
+/// |a − b| on the circle, rad.
+fn angle_gap(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// Speed and, when needed, stretching of one member's path for `tot_s`; then the turn check
+/// with smoothing at the same length as the repair.
+fn time_member(
+    v: &Vehicle,
+    path: Polyline,
+    tot_s: f64,
+    circle: &Circle,
+    corridor: &Corridor,
+    opts: &TimingOptions,
+    radars: &[crate::cost::Radar],
+) -> Result<TimedMember, ()> {
+    let (mut section, rest) = section_to_entry(&path, circle);
+    let flight = tot_s - v.start_s;
+    let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
+    let settings = StretchSettings {
+        segments: opts.stretch_segments as usize,
+        ..StretchSettings::default()
+    };
+    let mut used = StretchUsed::None;
+    if section.length() < v_min * flight {
+        // Aim a little above v_min so the accepted length band keeps the speed in range.
+        let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
+        let convex = (opts.stretch == StretchMethod::Convex)
+            .then(|| stretch(&section, target, corridor, &settings).ok())
+            .flatten();
+        if let Some(s) = convex {
+            section = s.path;
+            used = StretchUsed::Convex { solves: s.solves };
+        } else {
+            let extra = target - section.length();
+            section = insert_loiter(&section, extra, v.min_turn_radius_m, corridor).ok_or(())?;
+            used = StretchUsed::Loiter;
+        }
+    }
+    if flyable_radius(&section) < v.min_turn_radius_m && used != StretchUsed::Loiter {
+        let l = section.length();
+        let target = l.clamp(v_min * flight, v_max * flight / (1.0 + settings.tolerance));
+        if let Ok(s) = stretch(&section, target, corridor, &settings) {
+            if flyable_radius(&s.path) > flyable_radius(&section) {
+                section = s.path;
+            }
+        }
+    }
+    let length_to_entry_m = section.length();
+    let speed_mps = length_to_entry_m / flight;
+    let entry = section.points.last().copied().unwrap_or(v.start_m);
+    let flyable_radius_m = flyable_radius(&section);
+    let mut points = section.points;
+    points.extend_from_slice(rest.points.get(1..).unwrap_or(&[]));
+    let path = Polyline::new(points);
+    let exposure = spatial_exposure(&path, radars, ExposureRule::Exact) / speed_mps;
+    Ok(TimedMember {
+        vehicle: 0,
+        candidate: 0,
+        path,
+        entry,
+        length_to_entry_m,
+        speed_mps,
+        arrival_s: v.start_s + length_to_entry_m / speed_mps,
+        exposure,
+        redirected: false,
+        stretch: used,
+        flyable_radius_m,
+    })
+}
