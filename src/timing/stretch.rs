@@ -68,6 +68,10 @@ pub struct StretchSettings {
     pub max_solves: usize,
     /// Initial trust-region half-width as a fraction of L*.
     pub trust: f64,
+    /// Turn radius the result should be flyable at, m (0: none). Once the length is reached,
+    /// further subproblems smooth the section until [`flyable_radius`] reaches it or
+    /// `max_solves` runs out; the caller checks the result.
+    pub min_turn_radius_m: f64,
 }
 
 impl Default for StretchSettings {
@@ -77,6 +81,7 @@ impl Default for StretchSettings {
             tolerance: 5e-4,
             max_solves: 60,
             trust: 0.03,
+            min_turn_radius_m: 0.0,
         }
     }
 }
@@ -128,8 +133,11 @@ pub fn stretch(
         scale: target_m,
     };
     let mut trust = settings.trust;
+    let done = |x: &Polyline| {
+        within(x, target_m, settings.tolerance) && flyable_radius(x) >= settings.min_turn_radius_m
+    };
     for solve in 1..=settings.max_solves {
-        if within(&x, target_m, settings.tolerance) && solve > 1 {
+        if solve > 1 && done(&x) {
             return Ok(Stretched {
                 path: x,
                 solves: solve - 1,

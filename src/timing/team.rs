@@ -381,6 +381,7 @@ fn time_member(
     let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
     let settings = StretchSettings {
         segments: opts.stretch_segments as usize,
+        min_turn_radius_m: v.min_turn_radius_m,
         ..StretchSettings::default()
     };
     let mut used = StretchUsed::None;

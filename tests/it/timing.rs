@@ -336,20 +336,37 @@ mod stretching {
                     circles.push(c);
                 }
             }
-            let keep_out = KeepOut {
-                circles,
-                polygons: Vec::new(),
-            };
+            // Every other layout adds two rectangular obstacles clear of the line.
+            let mut polygons = Vec::new();
+            while case % 2 == 1 && polygons.len() < 2 {
+                let (x, y) = (1000.0 + 7000.0 * unit(), -4000.0 + 8000.0 * unit());
+                let (w, h) = (300.0 + 1200.0 * unit(), 300.0 + 1200.0 * unit());
+                if y.abs() < 100.0 || (y < 0.0 && y + h > -100.0) {
+                    continue;
+                }
+                let pts = vec![
+                    Point::new(x, y),
+                    Point::new(x + w, y),
+                    Point::new(x + w, y + h),
+                    Point::new(x, y + h),
+                ];
+                polygons.push(coplan::geom::Polygon::new(pts).unwrap());
+            }
+            let keep_out = KeepOut { circles, polygons };
             let c = corridor(&keep_out, 20_000.0);
             let target = 10_000.0 * (1.1 + 0.4 * unit());
-            let Ok(out) = stretch(&line(a, b), target, &c, &StretchSettings::default()) else {
+            let settings = StretchSettings {
+                min_turn_radius_m: 200.0,
+                ..StretchSettings::default()
+            };
+            let Ok(out) = stretch(&line(a, b), target, &c, &settings) else {
                 continue;
             };
             solved += 1;
             assert_length(&out.path, target);
             assert!(
                 keep_out.path_is_clear(&out.path),
-                "case {case}: enters a critical area"
+                "case {case}: enters a critical area or obstacle"
             );
             assert!(
                 flyable_radius(&out.path) >= 200.0,
