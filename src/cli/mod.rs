@@ -12,7 +12,9 @@ macro_rules! outln {
 
 mod assign;
 mod check;
+mod compare;
 mod field;
+mod plan;
 mod roadmap;
 mod show;
 mod timing;
@@ -50,6 +52,10 @@ enum Command {
     Field(field::FieldArgs),
     /// Assign vehicles to targets (MILP, branch and bound over clarabel LPs); export the model.
     Assign(assign::AssignArgs),
+    /// The whole initial plan: candidates, assignment, timing; a report folder for people and programs.
+    Plan(plan::PlanArgs),
+    /// Both generators side by side on one scenario (paper §IV.A): TOT*, lengths, exposure, time.
+    Compare(compare::CompareArgs),
     /// Time each team: TOT*, distinct entry points, path stretching; draw the coordination functions.
     Timing(timing::TimingArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
@@ -70,6 +76,8 @@ pub fn run() -> Result<ExitCode> {
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
         Command::Assign(args) => assign::run(&load(args.scenario.as_deref())?, &args),
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
+        Command::Plan(args) => plan::run(&load(args.scenario.as_deref())?, &args),
+        Command::Compare(args) => compare::run(&load(args.scenario.as_deref())?, &args),
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
     }
 }

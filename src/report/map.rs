@@ -2,6 +2,7 @@
 //! rings (pop-ups dashed), targets with detection circles, vehicles with headings, obstacles,
 //! and a legend. Every item is a `<g>` whose id is `<kind>-<id>`.
 
+use super::chart::SERIES;
 use super::svg::{Canvas, Style};
 use crate::scenario::{Scenario, Threat, Vehicle};
 
@@ -16,6 +17,86 @@ const OBSTACLE: Style = Style::line("#424242", 1.0).filled("#9e9e9e", 0.7);
 
 /// Draws the scenario's battlefield as a standalone SVG document.
 pub fn map_svg(scenario: &Scenario) -> String {
+    let mut c = battlefield(scenario);
+    c.legend(&LEGEND);
+    c.finish(&format!("coplan: scenario {}", scenario.name()))
+}
+
+/// The legend rows of the battlefield.
+const LEGEND: [(Style, bool, &str); 7] = [
+    (CRITICAL, true, "critical area (keep out)"),
+    (DANGER, true, "danger area"),
+    (POPUP_DANGER, true, "pop-up threat (unknown)"),
+    (DETECTION, false, "target detection circle"),
+    (TARGET, true, "target"),
+    (VEHICLE, true, "vehicle start, heading"),
+    (OBSTACLE, true, "obstacle"),
+];
+
+/// The plan map: the battlefield, every candidate faint, each member's timed path bold in its
+/// vehicle's colour, and the entry points on the detection circles.
+pub fn plan_map_svg(scenario: &Scenario, plan: &crate::plan::Plan) -> String {
+    let mut c = battlefield(scenario);
+    c.open_group("candidates", "candidates", "every candidate path");
+    for cand in &plan.candidates {
+        candidate_path(&mut c, cand, FAINT);
+    }
+    c.close_group();
+    for team in &plan.teams {
+        for m in &team.members {
+            let v = &scenario.vehicles()[m.vehicle];
+            let colour = SERIES[m.vehicle % SERIES.len()];
+            let title = format!(
+                "{} → {}: {} ({}), {:.2} km to entry at {:.1} m/s, arrives {:.1} s",
+                v.id,
+                scenario.targets()[team.target].id,
+                plan.candidates[m.candidate].source,
+                m.stretch.as_str(),
+                m.length_to_entry_m / 1000.0,
+                m.speed_mps,
+                m.arrival_s
+            );
+            c.open_group(&format!("plan-{}", v.id), "plan", &title);
+            c.polyline(&m.path.points, Style::line(colour, 3.0));
+            c.dot(
+                m.entry,
+                5.0,
+                Style::line("#000000", 1.0).filled(colour, 1.0),
+            );
+            c.close_group();
+        }
+    }
+    let mut rows: Vec<(Style, bool, String)> = LEGEND
+        .iter()
+        .map(|(s, m, t)| (*s, *m, t.to_string()))
+        .collect();
+    rows.push((FAINT, false, "candidate path".into()));
+    for team in &plan.teams {
+        for m in &team.members {
+            let colour = SERIES[m.vehicle % SERIES.len()];
+            rows.push((
+                Style::line(colour, 3.0),
+                false,
+                format!("{} plan, entry ●", scenario.vehicles()[m.vehicle].id),
+            ));
+        }
+    }
+    let rows: Vec<(Style, bool, &str)> =
+        rows.iter().map(|(s, m, t)| (*s, *m, t.as_str())).collect();
+    c.legend(&rows);
+    c.finish(&format!(
+        "coplan: plan of {} ({}), {}",
+        scenario.name(),
+        plan.method.as_str(),
+        plan.status()
+    ))
+}
+
+/// Faint style of the candidates under a plan.
+const FAINT: Style = Style::line("#9e9e9e", 0.8);
+
+/// Area, obstacles, threats, targets and vehicles, without a legend.
+fn battlefield(scenario: &Scenario) -> Canvas {
     let mut c = Canvas::new(*scenario.area(), 230.0);
     c.axes();
     for o in scenario.obstacles() {
@@ -48,16 +129,7 @@ pub fn map_svg(scenario: &Scenario) -> String {
     for v in scenario.vehicles() {
         draw_vehicle(&mut c, v, initial_heading_rad(scenario, v));
     }
-    c.legend(&[
-        (CRITICAL, true, "critical area (keep out)"),
-        (DANGER, true, "danger area"),
-        (POPUP_DANGER, true, "pop-up threat (unknown)"),
-        (DETECTION, false, "target detection circle"),
-        (TARGET, true, "target"),
-        (VEHICLE, true, "vehicle start, heading"),
-        (OBSTACLE, true, "obstacle"),
-    ]);
-    c.finish(&format!("coplan: scenario {}", scenario.name()))
+    c
 }
 
 fn draw_threat(c: &mut Canvas, t: &Threat) {

@@ -3,17 +3,23 @@
 //! Entry points: [`map_svg`], [`Canvas`].
 
 mod chart;
+mod compare;
 mod field_map;
 mod map;
+mod plan_json;
 mod raster;
 mod roadmap_map;
+mod summary;
 mod svg;
 mod tot;
 
 pub use chart::{Chart, PANEL, SERIES, document, panel_origin};
+pub use compare::{compare_json, compare_md, compare_svg};
 pub use field_map::{field_svg, source_style};
-pub use map::map_svg;
+pub use map::{map_svg, plan_map_svg};
+pub use plan_json::{PlanFile, candidates_csv, plan_file, plan_json, pretty_json};
 pub use raster::{field_json, field_png};
 pub use roadmap_map::roadmap_svg;
+pub use summary::summary_md;
 pub use svg::{Canvas, Style};
 pub use tot::tot_svg;

@@ -6,6 +6,7 @@ mod cost;
 mod docs;
 mod field;
 mod geom;
+mod plan;
 mod roadmap;
 mod support;
 mod timing;

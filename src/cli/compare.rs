@@ -1,0 +1,62 @@
+//! `coplan compare`: both generators on one scenario, side by side (`compare.md`,
+//! `compare.json`, `compare.svg`).
+
+use anyhow::Result;
+use coplan::Scenario;
+use coplan::plan::plan;
+use coplan::report;
+use coplan::scenario::Method;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `coplan compare`.
+#[derive(clap::Args)]
+pub struct CompareArgs {
+    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    pub scenario: Option<PathBuf>,
+    /// Report folder; the files go to DIR/<scenario name>/.
+    #[arg(short, long, default_value = "out")]
+    pub output: PathBuf,
+}
+
+pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
+    let plans = vec![plan(s, Method::Field), plan(s, Method::Voronoi)];
+    let dir = args.output.join(s.name());
+    super::write_file(&dir.join("compare.md"), &report::compare_md(s, &plans))?;
+    super::write_file(&dir.join("compare.json"), &report::compare_json(s, &plans))?;
+    super::write_file(&dir.join("compare.svg"), &report::compare_svg(s, &plans))?;
+    for p in &plans {
+        let tots: Vec<String> = p
+            .teams
+            .iter()
+            .map(|t| {
+                let id = &s.targets()[t.target].id;
+                t.tot_s
+                    .map_or(format!("{id} –"), |v| format!("{id} {v:.1} s"))
+            })
+            .collect();
+        let length: f64 = p
+            .teams
+            .iter()
+            .flat_map(|t| &t.members)
+            .map(|m| m.path.length() / 1000.0)
+            .sum();
+        outln!(
+            "{:<8} {:<4}  TOT* {}  total length {:.2} km  {:.1} ms",
+            p.method.as_str(),
+            if p.ok() { "ok" } else { "not ok" },
+            tots.join(", "),
+            length,
+            p.total_ms()
+        );
+    }
+    outln!(
+        "wrote {} (compare.md, compare.json, compare.svg)",
+        dir.display()
+    );
+    Ok(if plans.iter().all(|p| p.ok()) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}

@@ -1,0 +1,89 @@
+//! `coplan plan`: the whole initial plan, written as a report folder (`plan.json`,
+//! `summary.md`, `map.svg`, `field.svg`, `roadmap.svg`, `tot.svg`, `candidates.csv`).
+
+use anyhow::Result;
+use coplan::Scenario;
+use coplan::plan::{Plan, plan};
+use coplan::report;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Arguments of `coplan plan`.
+#[derive(clap::Args)]
+pub struct PlanArgs {
+    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    pub scenario: Option<PathBuf>,
+    /// Report folder; the files go to DIR/<scenario name>/.
+    #[arg(short, long, default_value = "out")]
+    pub output: PathBuf,
+    /// Also write plan.json here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Candidate generator(s) (default: the scenario's `planner.method`).
+    #[arg(long, value_parser = ["field", "voronoi", "both"])]
+    pub method: Option<String>,
+}
+
+pub fn run(s: &Scenario, args: &PlanArgs) -> Result<ExitCode> {
+    let method = super::method_arg(s, args.method.as_deref());
+    let p = plan(s, method);
+    let dir = args.output.join(s.name());
+    let files = write_report(s, &p, &dir)?;
+    if let Some(json) = &args.json {
+        super::write_file(json, &report::plan_json(s, &p))?;
+    }
+    outln!("plan of {} ({}): {}", s.name(), method.as_str(), p.status());
+    super::timing::print_teams(s, &p);
+    let total_km: f64 = p
+        .teams
+        .iter()
+        .flat_map(|t| &t.members)
+        .map(|m| m.path.length() / 1000.0)
+        .sum();
+    outln!("total path length {total_km:.2} km; stages:");
+    for st in &p.stages {
+        outln!("  {:<8} {:>8.1} ms  {}", st.name, st.wall_ms, st.status);
+    }
+    outln!("  {:<8} {:>8.1} ms", "total", p.total_ms());
+    outln!("wrote {} ({})", dir.display(), files.join(", "));
+    Ok(if p.ok() {
+        ExitCode::SUCCESS
+    } else {
+        eprintln!("coplan: plan not OK: {}", p.status());
+        ExitCode::from(2)
+    })
+}
+
+/// Writes every report file of `p` into `dir`; returns their names.
+pub fn write_report(s: &Scenario, p: &Plan, dir: &Path) -> Result<Vec<&'static str>> {
+    let mut files: Vec<(&'static str, String)> = vec![
+        ("plan.json", report::plan_json(s, p)),
+        ("map.svg", report::plan_map_svg(s, p)),
+    ];
+    if let Some(f) = &p.field {
+        let first = s.targets().first().map(|t| t.id.clone());
+        let cands: Vec<_> = p
+            .candidates
+            .iter()
+            .filter(|c| {
+                Some(&c.target) == first.as_ref() && c.source.to_string().starts_with("field")
+            })
+            .cloned()
+            .collect();
+        if let Some(field) = f.steady.first() {
+            files.push(("field.svg", report::field_svg(s, field, &cands)));
+        }
+    }
+    if let Some((roadmap, pairs)) = &p.roadmap {
+        files.push(("roadmap.svg", report::roadmap_svg(s, roadmap, pairs)));
+    }
+    files.push(("tot.svg", report::tot_svg(s, p)));
+    files.push(("candidates.csv", report::candidates_csv(p)));
+    let mut names: Vec<&'static str> = files.iter().map(|f| f.0).collect();
+    names.push("summary.md");
+    files.push(("summary.md", report::summary_md(s, p, &names)));
+    for (name, text) in &files {
+        super::write_file(&dir.join(name), text)?;
+    }
+    Ok(names)
+}

@@ -1,0 +1,310 @@
+//! `coplan compare`: the two path generators side by side on one scenario with the same λ and
+//! weights (paper §IV.A): per method TOT*, total and per-vehicle length, exposure, cost and
+//! planning time (`compare.md`, `compare.json`), and each vehicle's candidate arrival windows
+//! with TOT* marked (`compare.svg`, paper Fig. 18).
+
+use super::chart::{Chart, SERIES, document, panel_origin};
+use super::plan_json::pretty_json;
+use super::svg::Style;
+use crate::plan::Plan;
+use crate::scenario::Scenario;
+use crate::timing::{Criterion, tot_star};
+use serde_json::{Value, json};
+use std::fmt::Write;
+
+/// One method's figures.
+struct Row<'a> {
+    plan: &'a Plan,
+    /// (target id, TOT*) per team.
+    tots: Vec<(String, Option<f64>)>,
+    /// The earliest time each team could arrive on its candidates (criterion `earliest`).
+    earliest: Vec<Option<f64>>,
+    /// (vehicle id, length m, exposure, cost) per member.
+    members: Vec<(String, f64, f64, f64)>,
+}
+
+fn row<'a>(s: &Scenario, plan: &'a Plan) -> Row<'a> {
+    let tots = plan
+        .teams
+        .iter()
+        .map(|t| (s.targets()[t.target].id.to_string(), t.tot_s))
+        .collect();
+    let earliest = plan
+        .teams
+        .iter()
+        .map(|t| tot_star(&t.coordination, t.exposure_weight, Criterion::Earliest).map(|e| e.tot_s))
+        .collect();
+    let members = plan
+        .teams
+        .iter()
+        .flat_map(|t| &t.members)
+        .map(|m| {
+            (
+                s.vehicles()[m.vehicle].id.to_string(),
+                m.path.length(),
+                m.exposure,
+                plan.candidates[m.candidate].cost,
+            )
+        })
+        .collect();
+    Row {
+        plan,
+        tots,
+        earliest,
+        members,
+    }
+}
+
+/// `compare.json`: per method status, TOT* per team, per-vehicle figures and totals;
+/// planning times under `timings_ms` (the only part that is not deterministic).
+pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
+    let methods: Vec<Value> = plans
+        .iter()
+        .map(|p| {
+            let r = row(s, p);
+            json!({
+                "method": p.method.as_str(),
+                "status": p.status(),
+                "teams": r.tots.iter().zip(&r.earliest).map(|((t, tot), e)| json!({"target": t, "tot_s": tot, "earliest_tot_s": e})).collect::<Vec<_>>(),
+                "vehicles": r.members.iter().map(|(v, l, e, c)| json!({
+                    "vehicle": v, "length_m": l, "exposure": e, "cost": c
+                })).collect::<Vec<_>>(),
+                "total_length_m": r.members.iter().map(|m| m.1).sum::<f64>(),
+                "total_exposure": r.members.iter().map(|m| m.2).sum::<f64>(),
+                "total_cost": r.members.iter().map(|m| m.3).sum::<f64>(),
+                "candidates": p.candidates.len(),
+            })
+        })
+        .collect();
+    let timings: serde_json::Map<String, Value> = plans
+        .iter()
+        .map(|p| (p.method.as_str().to_string(), json!(p.total_ms())))
+        .collect();
+    pretty_json(&json!({
+        "scenario": s.name(),
+        "lambda": s.planner().lambda,
+        "methods": methods,
+        "timings_ms": timings,
+    }))
+}
+
+/// `compare.md`: a table of the methods, one of the vehicles, and what the comparison shows.
+pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
+    let rows: Vec<Row> = plans.iter().map(|p| row(s, p)).collect();
+    let mut md = format!(
+        "# Compare: {} (λ = {})\n\nBoth generators on the same scenario, the same λ and assignment weights. \
+         TOT* is the team's time over target (crossing of the detection circle).\n\n",
+        s.name(),
+        s.planner().lambda
+    );
+    md.push_str("| method | status | TOT* (s) | earliest possible TOT (s) | total length (km) | total exposure (s·km⁻⁴) | total cost | candidates | planning time (ms) |\n|---|---|---|---|---:|---:|---:|---:|---:|\n");
+    for r in &rows {
+        let tots: Vec<String> = r
+            .tots
+            .iter()
+            .map(|(t, tot)| tot.map_or(format!("{t}: –"), |v| format!("{t}: {v:.1}")))
+            .collect();
+        let earliest: Vec<String> = r
+            .earliest
+            .iter()
+            .map(|e| e.map_or("–".into(), |v| format!("{v:.1}")))
+            .collect();
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {:.2} | {:.4} | {:.3} | {} | {:.1} |",
+            r.plan.method.as_str(),
+            r.plan.status(),
+            tots.join(", "),
+            earliest.join(", "),
+            r.members.iter().map(|m| m.1).sum::<f64>() / 1000.0,
+            r.members.iter().map(|m| m.2).sum::<f64>(),
+            r.members.iter().map(|m| m.3).sum::<f64>(),
+            r.plan.candidates.len(),
+            r.plan.total_ms()
+        );
+    }
+    md.push_str("\n## Per vehicle\n\n| vehicle |");
+    for r in &rows {
+        let _ = write!(
+            md,
+            " {} length (km) | {} exposure |",
+            r.plan.method.as_str(),
+            r.plan.method.as_str()
+        );
+    }
+    md.push_str("\n|---|");
+    md.push_str(&"---:|---:|".repeat(rows.len()));
+    md.push('\n');
+    for v in s.vehicles() {
+        let _ = write!(md, "| {} |", v.id);
+        for r in &rows {
+            match r.members.iter().find(|m| m.0 == v.id.0) {
+                Some(m) => {
+                    let _ = write!(md, " {:.2} | {:.4} |", m.1 / 1000.0, m.2);
+                }
+                None => md.push_str(" – | – |"),
+            }
+        }
+        md.push('\n');
+    }
+    md.push_str(&verdict(&rows));
+    md.push_str("\nPlanning times vary from run to run; everything else is deterministic. \
+                 [compare.svg](compare.svg) shows every candidate's arrival window per vehicle and method, TOT* dashed.\n");
+    md
+}
+
+/// The paper's direction (field TOT* below Voronoi TOT*, shorter paths), as observed.
+fn verdict(rows: &[Row]) -> String {
+    let by = |name: &str| rows.iter().find(|r| r.plan.method.as_str() == name);
+    let (Some(f), Some(v)) = (by("field"), by("voronoi")) else {
+        return String::new();
+    };
+    let mut out = String::from(
+        "\n## What this shows\n\nTOT* minimises the team's coordination cost (length and exposure, `[planner.timing] criterion`), so it can lie after the earliest time the team could make; both are listed above.\n\n",
+    );
+    for ((t, ft), (_, vt)) in f.tots.iter().zip(&v.tots) {
+        if let (Some(ft), Some(vt)) = (ft, vt) {
+            let _ = writeln!(
+                out,
+                "- {t}: field TOT* {ft:.1} s vs Voronoi {vt:.1} s — {} (the paper reports the field earlier: 379 s vs 408 s).",
+                if ft < vt {
+                    "the field is earlier, as in the paper"
+                } else {
+                    "the Voronoi plan is earlier here, unlike the paper"
+                }
+            );
+        }
+    }
+    for ((t, fe), ve) in f
+        .tots
+        .iter()
+        .map(|x| &x.0)
+        .zip(&f.earliest)
+        .zip(&v.earliest)
+    {
+        if let (Some(fe), Some(ve)) = (fe, ve) {
+            let _ = writeln!(
+                out,
+                "- {t}: earliest possible arrival, field {fe:.1} s vs Voronoi {ve:.1} s — {}.",
+                if fe < ve {
+                    "the field can arrive earlier"
+                } else {
+                    "the Voronoi roadmap can arrive earlier"
+                }
+            );
+        }
+    }
+    let (fl, vl): (f64, f64) = (
+        f.members.iter().map(|m| m.1).sum(),
+        v.members.iter().map(|m| m.1).sum(),
+    );
+    let _ = writeln!(
+        out,
+        "- Total path length: field {:.2} km vs Voronoi {:.2} km — {}.",
+        fl / 1000.0,
+        vl / 1000.0,
+        if fl < vl {
+            "field paths are shorter, as in the paper"
+        } else {
+            "Voronoi paths are shorter here"
+        }
+    );
+    out
+}
+
+/// `compare.svg`: one panel per method, one row of candidate windows per vehicle (each
+/// candidate a horizontal bar from its earliest to its latest arrival at the detection
+/// circle, the chosen one thick), TOT* dashed.
+pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for p in plans {
+        for c in &p.candidates {
+            let d = s
+                .vehicles()
+                .iter()
+                .find(|v| v.id == c.vehicle)
+                .map_or(0.0, |v| v.start_s);
+            lo = lo.min(d + c.window.earliest_s);
+            hi = hi.max(d + c.window.latest_s);
+        }
+    }
+    let n = s.vehicles().len();
+    let mut body = String::new();
+    for (col, p) in plans.iter().enumerate() {
+        let mut c = Chart::new(
+            (lo * 0.95, hi * 1.02),
+            (-0.5, n as f64 - 0.5),
+            panel_origin(0, col),
+        );
+        c.axes(
+            &format!("{}: candidate arrival windows", p.method.as_str()),
+            "arrival at the detection circle (s)",
+            "vehicle (row) · candidates",
+        );
+        let chosen: Vec<usize> = p
+            .teams
+            .iter()
+            .flat_map(|t| t.members.iter().map(|m| m.candidate))
+            .collect();
+        for (vi, v) in s.vehicles().iter().enumerate() {
+            let own: Vec<(usize, &crate::candidates::Candidate)> = p
+                .candidates
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.vehicle == v.id)
+                .collect();
+            let colour = SERIES[vi % SERIES.len()];
+            for (k, (i, cand)) in own.iter().enumerate() {
+                let y =
+                    (n - 1 - vi) as f64 - 0.35 + 0.7 * (k as f64 + 0.5) / own.len().max(1) as f64;
+                let width = if chosen.contains(i) { 4.0 } else { 1.5 };
+                let pts = [
+                    Some((v.start_s + cand.window.earliest_s, y)),
+                    Some((v.start_s + cand.window.latest_s, y)),
+                ];
+                c.line(
+                    &pts,
+                    Style::line(colour, width),
+                    &format!(
+                        "{} {} {}: [{:.1}, {:.1}] s{}",
+                        v.id,
+                        cand.target,
+                        cand.source,
+                        v.start_s + cand.window.earliest_s,
+                        v.start_s + cand.window.latest_s,
+                        if chosen.contains(i) { " (flown)" } else { "" }
+                    ),
+                );
+            }
+        }
+        for t in &p.teams {
+            if let Some(tot) = t.tot_s {
+                c.vline(
+                    tot,
+                    Style::line("#000", 1.2).dashed("5 3"),
+                    &format!("TOT* {} {tot:.1} s", s.targets()[t.target].id),
+                );
+            }
+        }
+        let legend: Vec<(Style, String)> = s
+            .vehicles()
+            .iter()
+            .enumerate()
+            .map(|(vi, v)| {
+                (
+                    Style::line(SERIES[vi % SERIES.len()], 3.0),
+                    v.id.to_string(),
+                )
+            })
+            .collect();
+        c.legend(&legend);
+        body.push_str(&c.finish(&format!("windows-{}", p.method.as_str())));
+    }
+    document(
+        &format!("{}: field vs Voronoi", s.name()),
+        1,
+        plans.len().max(1),
+        &body,
+    )
+}

@@ -1,0 +1,273 @@
+//! `plan.json` exactly per the file contract (teams, members, unassigned vehicles,
+//! candidates with their windows, assignment statistics, timings in their own section), plus
+//! fields the contract allows: each team's status and critical vehicle, each member's stretch,
+//! entry angle and length to the entry point, and each stage's status.
+
+use crate::candidates::Candidate;
+use crate::geom::{Point, Polyline};
+use crate::plan::Plan;
+use crate::scenario::Scenario;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// The whole file.
+#[derive(Debug, Serialize)]
+pub struct PlanFile<'a> {
+    scenario: &'a str,
+    method: &'static str,
+    status: String,
+    teams: Vec<TeamJson>,
+    unassigned: Vec<String>,
+    candidates: Vec<CandidateJson<'a>>,
+    assignment: Option<AssignmentJson>,
+    stages: Vec<StageJson>,
+    timings_ms: BTreeMap<String, f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct TeamJson {
+    target: String,
+    status: &'static str,
+    tot_s: Option<f64>,
+    critical: Option<String>,
+    members: Vec<MemberJson>,
+}
+
+#[derive(Debug, Serialize)]
+struct MemberJson {
+    vehicle: String,
+    source: String,
+    path_m: Polyline,
+    length_m: f64,
+    length_to_entry_m: f64,
+    exposure: f64,
+    cost: f64,
+    speed_mps: f64,
+    entry_m: Point,
+    entry_angle_deg: f64,
+    arrival_s: f64,
+    stretch: &'static str,
+    redirected: bool,
+    flyable_radius_m: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct CandidateJson<'a> {
+    vehicle: &'a str,
+    target: &'a str,
+    source: String,
+    length_m: f64,
+    length_to_entry_m: f64,
+    exposure: f64,
+    cost: f64,
+    tot_window_s: [f64; 2],
+    path_m: &'a Polyline,
+}
+
+#[derive(Debug, Serialize)]
+struct AssignmentJson {
+    status: &'static str,
+    objective: f64,
+    bound: f64,
+    gap: f64,
+    nodes: usize,
+    lp_iterations: u64,
+}
+
+#[derive(Debug, Serialize)]
+struct StageJson {
+    name: &'static str,
+    ok: bool,
+    status: String,
+}
+
+/// The serialisable view of `plan`.
+pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
+    let vid = |v: usize| scenario.vehicles()[v].id.to_string();
+    let teams = plan
+        .teams
+        .iter()
+        .map(|t| {
+            let target = &scenario.targets()[t.target];
+            TeamJson {
+                target: target.id.to_string(),
+                status: t.status.as_str(),
+                tot_s: t.tot_s,
+                critical: t.critical.map(vid),
+                members: t
+                    .members
+                    .iter()
+                    .map(|m| {
+                        let c = &plan.candidates[m.candidate];
+                        let d = m.entry - target.position_m;
+                        MemberJson {
+                            vehicle: vid(m.vehicle),
+                            source: c.source.to_string(),
+                            length_m: m.path.length(),
+                            path_m: m.path.clone(),
+                            length_to_entry_m: m.length_to_entry_m,
+                            exposure: m.exposure,
+                            cost: c.cost,
+                            speed_mps: m.speed_mps,
+                            entry_m: m.entry,
+                            entry_angle_deg: d.y.atan2(d.x).to_degrees(),
+                            arrival_s: m.arrival_s,
+                            stretch: m.stretch.as_str(),
+                            redirected: m.redirected,
+                            flyable_radius_m: m
+                                .flyable_radius_m
+                                .is_finite()
+                                .then_some(m.flyable_radius_m),
+                        }
+                    })
+                    .collect(),
+            }
+        })
+        .collect();
+    let in_team: Vec<usize> = plan
+        .teams
+        .iter()
+        .flat_map(|t| t.members.iter().map(|m| m.vehicle))
+        .collect();
+    let unassigned = (0..scenario.vehicles().len())
+        .filter(|v| !in_team.contains(v))
+        .map(vid)
+        .collect();
+    let mut timings_ms: BTreeMap<String, f64> = plan
+        .stages
+        .iter()
+        .map(|s| (s.name.to_string(), s.wall_ms))
+        .collect();
+    timings_ms.insert("total".into(), plan.total_ms());
+    PlanFile {
+        scenario: scenario.name(),
+        method: plan.method.as_str(),
+        status: plan.status(),
+        teams,
+        unassigned,
+        candidates: plan.candidates.iter().map(candidate_json).collect(),
+        assignment: plan.assignment.as_ref().map(|a| AssignmentJson {
+            status: a.status.as_str(),
+            objective: a.objective,
+            bound: a.bound,
+            gap: a.gap,
+            nodes: a.nodes,
+            lp_iterations: a.lp_iterations,
+        }),
+        stages: plan
+            .stages
+            .iter()
+            .map(|s| StageJson {
+                name: s.name,
+                ok: s.ok,
+                status: s.status.clone(),
+            })
+            .collect(),
+        timings_ms,
+    }
+}
+
+fn candidate_json(c: &Candidate) -> CandidateJson<'_> {
+    CandidateJson {
+        vehicle: &c.vehicle.0,
+        target: &c.target.0,
+        source: c.source.to_string(),
+        length_m: c.length_m,
+        length_to_entry_m: c.length_to_entry_m,
+        exposure: c.exposure,
+        cost: c.cost,
+        tot_window_s: [c.window.earliest_s, c.window.latest_s],
+        path_m: &c.path,
+    }
+}
+
+/// `plan.json` as indented text with every array of numbers (a point, a window) on one line
+/// and every path's points one per line; numbers in serde_json's shortest round-trip form.
+pub fn plan_json(scenario: &Scenario, plan: &Plan) -> String {
+    match serde_json::to_value(plan_file(scenario, plan)) {
+        Ok(v) => pretty_json(&v),
+        Err(e) => format!("{{\"error\": {:?}}}\n", e.to_string()),
+    }
+}
+
+/// Indented JSON that keeps arrays of scalars on one line (serde_json's pretty printer puts
+/// every coordinate of every path point on its own line: 3× the size, unreadable).
+pub fn pretty_json(v: &serde_json::Value) -> String {
+    let mut out = String::new();
+    write_value(v, 0, &mut out);
+    out.push('\n');
+    out
+}
+
+fn write_value(v: &serde_json::Value, depth: usize, out: &mut String) {
+    use serde_json::Value;
+    let pad = |d: usize| "  ".repeat(d);
+    match v {
+        Value::Array(items) if items.iter().all(|i| !i.is_array() && !i.is_object()) => {
+            out.push_str(&serde_json::to_string(v).unwrap_or_default());
+        }
+        Value::Array(items) if items.is_empty() => out.push_str("[]"),
+        Value::Array(items) => {
+            out.push_str("[\n");
+            for (k, item) in items.iter().enumerate() {
+                out.push_str(&pad(depth + 1));
+                write_value(item, depth + 1, out);
+                out.push_str(if k + 1 < items.len() { ",\n" } else { "\n" });
+            }
+            out.push_str(&pad(depth));
+            out.push(']');
+        }
+        Value::Object(map) if map.is_empty() => out.push_str("{}"),
+        Value::Object(map) => {
+            out.push_str("{\n");
+            for (k, (key, item)) in map.iter().enumerate() {
+                out.push_str(&pad(depth + 1));
+                out.push_str(&serde_json::to_string(key).unwrap_or_default());
+                out.push_str(": ");
+                write_value(item, depth + 1, out);
+                out.push_str(if k + 1 < map.len() { ",\n" } else { "\n" });
+            }
+            out.push_str(&pad(depth));
+            out.push('}');
+        }
+        scalar => out.push_str(&serde_json::to_string(scalar).unwrap_or_default()),
+    }
+}
+
+/// `candidates.csv`: one row per candidate with its costs and window (for R and pandas).
+pub fn candidates_csv(plan: &Plan) -> String {
+    let mut out = String::from(
+        "vehicle,target,source,length_m,length_to_entry_m,spatial_exposure,exposure,cost,window_earliest_s,window_latest_s,chosen\n",
+    );
+    let chosen: Vec<usize> = plan
+        .teams
+        .iter()
+        .flat_map(|t| t.members.iter().map(|m| m.candidate))
+        .collect();
+    for (i, c) in plan.candidates.iter().enumerate() {
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            csv_field(&c.vehicle.0),
+            csv_field(&c.target.0),
+            c.source,
+            c.length_m,
+            c.length_to_entry_m,
+            c.spatial_exposure,
+            c.exposure,
+            c.cost,
+            c.window.earliest_s,
+            c.window.latest_s,
+            chosen.contains(&i)
+        ));
+    }
+    out
+}
+
+/// An id quoted when it holds a comma, quote or newline (RFC 4180).
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}

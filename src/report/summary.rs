@@ -1,0 +1,210 @@
+//! `summary.md`: the plan for a person — the scenario in a paragraph, a table per team, the
+//! assignment's objective terms, the stages with their statuses and wall times, and the
+//! files of the report.
+
+use crate::plan::Plan;
+use crate::scenario::Scenario;
+use std::fmt::Write;
+
+/// The report's Markdown. `files` lists the figures and data written next to it.
+pub fn summary_md(scenario: &Scenario, plan: &Plan, files: &[&str]) -> String {
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# Plan: {} ({})\n",
+        scenario.name(),
+        plan.method.as_str()
+    );
+    md.push_str(&scenario_paragraph(scenario));
+    let _ = writeln!(md, "**Status: {}.**\n", plan.status());
+    for t in &plan.teams {
+        team_table(&mut md, scenario, plan, t);
+    }
+    assignment_terms(&mut md, scenario, plan);
+    let _ = writeln!(
+        md,
+        "## Stages\n\n| stage | status | wall time (ms) |\n|---|---|---:|"
+    );
+    for s in &plan.stages {
+        let _ = writeln!(md, "| {} | {} | {:.1} |", s.name, s.status, s.wall_ms);
+    }
+    let _ = writeln!(md, "| total | | {:.1} |\n", plan.total_ms());
+    md.push_str(
+        "Wall times vary from run to run; everything else in this folder is deterministic.\n\n",
+    );
+    let _ = writeln!(md, "## Files\n");
+    for f in files {
+        let _ = writeln!(md, "- [{f}]({f}){}", describe(f));
+    }
+    md
+}
+
+fn describe(file: &str) -> &'static str {
+    match file {
+        "plan.json" => ": the plan for programs (file contract)",
+        "map.svg" => {
+            ": the battlefield with every candidate (grey) and each member's path and entry point"
+        }
+        "field.svg" => ": the diffusion potential field and its candidate streamlines",
+        "roadmap.svg" => ": the Voronoi roadmap and its k-shortest paths",
+        "tot.svg" => {
+            ": coordination functions with TOT*, and distance to the entry point against time"
+        }
+        "candidates.csv" => ": one row per candidate with its costs and window",
+        _ => "",
+    }
+}
+
+fn scenario_paragraph(s: &Scenario) -> String {
+    let a = s.area();
+    let known = s.known_threats().count();
+    let popups = s.popup_threats().count();
+    let targets: Vec<String> = s
+        .targets()
+        .iter()
+        .map(|t| {
+            format!(
+                "{} at ({:.1}, {:.1}) km with a {:.1} km detection circle, team of {}{}",
+                t.id,
+                t.position_m.x / 1000.0,
+                t.position_m.y / 1000.0,
+                t.detection_radius_m / 1000.0,
+                t.team_min,
+                t.team_max.map_or("+".to_string(), |m| {
+                    if m == t.team_min {
+                        String::new()
+                    } else {
+                        format!("–{m}")
+                    }
+                })
+            )
+        })
+        .collect();
+    format!(
+        "A {:.1} × {:.1} km battlefield with {} vehicles ({}), {} target(s) ({}), {} known \
+         threat(s){} and {} obstacle(s). Paths avoid every critical area and obstacle; each team \
+         crosses its target's detection circle at one time over target (TOT*), through distinct \
+         entry points. λ = {} weighs length against exposure.\n\n",
+        a.width() / 1000.0,
+        a.height() / 1000.0,
+        s.vehicles().len(),
+        s.vehicles()
+            .iter()
+            .map(|v| v.id.to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+        s.targets().len(),
+        targets.join("; "),
+        known,
+        if popups > 0 {
+            format!(" (plus {popups} pop-up threat(s) hidden from this plan)")
+        } else {
+            String::new()
+        },
+        s.obstacles().len(),
+        s.planner().lambda
+    )
+}
+
+fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::TimedTeam) {
+    let target = &s.targets()[t.target];
+    match t.tot_s {
+        Some(tot) => {
+            let _ = writeln!(
+                md,
+                "## Team {}: TOT* = {:.1} s ({})\n",
+                target.id,
+                tot,
+                t.status.as_str()
+            );
+        }
+        None => {
+            let _ = writeln!(
+                md,
+                "## Team {}: no common time ({})\n",
+                target.id,
+                t.status.as_str()
+            );
+        }
+    }
+    if let Some(c) = t.critical {
+        let _ = writeln!(
+            md,
+            "{} sets TOT* (it cannot arrive earlier on its path); the others slow down or lengthen their paths to match.\n",
+            s.vehicles()[c].id
+        );
+    }
+    if t.members.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "| vehicle | path source | length (km) | to entry (km) | exposure (s·km⁻⁴) | speed (m/s) | arrival (s) | entry (km) | stretch |\n|---|---|---:|---:|---:|---:|---:|---|---|"
+    );
+    for m in &t.members {
+        let c = &plan.candidates[m.candidate];
+        let _ = writeln!(
+            md,
+            "| {} | {}{} | {:.2} | {:.2} | {:.4} | {:.1} | {:.1} | ({:.2}, {:.2}) | {} |",
+            s.vehicles()[m.vehicle].id,
+            c.source,
+            if m.redirected { " (entry moved)" } else { "" },
+            m.path.length() / 1000.0,
+            m.length_to_entry_m / 1000.0,
+            m.exposure,
+            m.speed_mps,
+            m.arrival_s,
+            m.entry.x / 1000.0,
+            m.entry.y / 1000.0,
+            m.stretch.as_str()
+        );
+    }
+    let total_len: f64 = t.members.iter().map(|m| m.path.length()).sum();
+    let total_exp: f64 = t.members.iter().map(|m| m.exposure).sum();
+    let _ = writeln!(
+        md,
+        "| **total** | | {:.2} | | {:.4} | | | | |\n",
+        total_len / 1000.0,
+        total_exp
+    );
+}
+
+fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
+    let Some(a) = &plan.assignment else {
+        return;
+    };
+    let o = &s.planner().assign;
+    let chosen: Vec<usize> = a.chosen.iter().flatten().copied().collect();
+    let length: f64 = chosen.iter().map(|&i| plan.candidates[i].length_m).sum();
+    let exposure: f64 = chosen.iter().map(|&i| plan.candidates[i].exposure).sum();
+    let attacked = plan.teams.len();
+    let _ = writeln!(
+        md,
+        "## Assignment\n\nObjective `{:?}` with weights length {}, exposure {}, vehicles per target {}, targets attacked {}: \
+         status **{}**, objective {:.6}, bound {:.6}, gap {:.2e}, {} branch-and-bound node(s), {} LP iterations.\n",
+        o.objective,
+        o.weights.length,
+        o.weights.exposure,
+        o.weights.vehicles,
+        o.weights.targets,
+        a.status.as_str(),
+        a.objective,
+        a.bound,
+        a.gap,
+        a.nodes,
+        a.lp_iterations
+    );
+    let _ = writeln!(
+        md,
+        "| term | value |\n|---|---:|\n| group path length of the assigned candidates (km) | {:.2} |\n| group exposure at nominal speed (s·km⁻⁴) | {:.4} |\n| vehicles sent | {} of {} |\n| targets attacked | {} of {} |\n",
+        length / 1000.0,
+        exposure,
+        chosen.len(),
+        s.vehicles().len(),
+        attacked,
+        s.targets().len()
+    );
+    md.push_str(
+        "The timing stage may pick another of a member's candidates than the assignment did (the one that minimises the team's coordination cost at TOT*); the team tables show the paths flown.\n\n",
+    );
+}
