@@ -15,6 +15,7 @@ pub mod plan;
 pub mod report;
 pub mod roadmap;
 pub mod scenario;
+pub mod sim;
 pub mod timing;
 
 pub use error::{Error, Issue, Result, Rule};

@@ -17,6 +17,7 @@ mod field;
 mod plan;
 mod roadmap;
 mod show;
+mod simulate;
 mod timing;
 
 use anyhow::{Context, Result};
@@ -56,6 +57,8 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Both generators side by side on one scenario (paper §IV.A): TOT*, lengths, exposure, time.
     Compare(compare::CompareArgs),
+    /// Fly the plan: pop-up threat detection, replanning, simultaneous arrival; sim.json and figures.
+    Simulate(simulate::SimulateArgs),
     /// Time each team: TOT*, distinct entry points, path stretching; draw the coordination functions.
     Timing(timing::TimingArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
@@ -78,6 +81,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
         Command::Plan(args) => plan::run(&load(args.scenario.as_deref())?, &args),
         Command::Compare(args) => compare::run(&load(args.scenario.as_deref())?, &args),
+        Command::Simulate(args) => simulate::run(&load(args.scenario.as_deref())?, &args),
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
     }
 }

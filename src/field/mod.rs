@@ -4,7 +4,8 @@
 //! candidate paths they give.
 //!
 //! Entry points: [`generate`] (all candidates of a scenario), [`goal_grid`],
-//! [`steady_field`], [`snapshot_fields`], [`Tracer`].
+//! [`steady_field`], [`snapshot_fields`], [`Tracer`]; for replanning [`rediffuse`] and
+//! [`replan_paths`].
 
 mod candidates;
 mod explicit;
@@ -21,7 +22,7 @@ pub use simplify::simplify;
 pub use steady::{SolveStats, componentwise_residual, relative_residual, solve_steady};
 pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer};
 
-use crate::geom::Point;
+use crate::geom::{Point, Polyline};
 use crate::scenario::{FieldOptions, Scenario, Target};
 
 /// Which field a set of values is.
@@ -133,4 +134,80 @@ pub fn sink_grid(grid: &Grid, steady_u: &[f64], start: Point, opts: &FieldOption
     let mut g = grid.clone();
     g.set(i, j, -opts.sink_strength * u_start);
     Some(g)
+}
+
+/// Re-diffusion after a pop-up threat (paper §III.C): the unsteady scheme warm-started from
+/// `previous` on the grid of `scenario` (whose keep-out now holds the pop-up as a zero
+/// region) with a sink at each of `sinks` (held at −k·u_previous there), run `steps` explicit
+/// steps. The change is local, so a few hundred steps move the field where it matters.
+pub fn rediffuse(
+    scenario: &Scenario,
+    target: &Target,
+    previous: &Field,
+    sinks: &[Point],
+    steps: u32,
+) -> Field {
+    let opts = &scenario.planner().field;
+    let mut grid = goal_grid(scenario, target);
+    for &p in sinks {
+        if let Some((i, j)) = grid.cell_of(p) {
+            let k = grid.index(i, j);
+            let u = previous.u.get(k).copied().unwrap_or(0.0);
+            if !grid.fixed[k] && u > 0.0 {
+                grid.set(i, j, -opts.sink_strength * u);
+            }
+        }
+    }
+    let mut scheme = Explicit::new(
+        &grid,
+        opts.gamma(grid.cell_m),
+        opts.time_step_fraction,
+        &previous.u,
+    );
+    scheme.run(steps as usize);
+    Field {
+        u: scheme.field().to_vec(),
+        grid,
+        kind: FieldKind::Snapshot {
+            step: steps,
+            time_s: f64::from(steps) * opts.time_step_s(scenario.planner().grid_cell_m),
+        },
+    }
+}
+
+/// Paths from `start` to `goal` in `field`: the streamline from `start` and, when `start`
+/// holds a sink, the streamlines leaving it along `sink_directions` directions; each
+/// simplified and verified clear of `scenario`'s keep-out. Shortest first.
+pub fn replan_paths(
+    scenario: &Scenario,
+    field: &Field,
+    start: Point,
+    goal: Point,
+) -> Vec<Polyline> {
+    let opts = &scenario.planner().field;
+    let keep_out = scenario.known_keep_out();
+    let h = field.grid.cell_m;
+    let tracer = Tracer::new(&field.grid, &field.u, &keep_out, &[]);
+    let params = TraceParams {
+        step_m: opts.step_cells * h,
+        repulsion_gain: 0.0,
+        arrive_m: h,
+    };
+    let n = opts.sink_directions.max(1);
+    let mut firsts = vec![start];
+    firsts.extend((0..n).map(|d| {
+        start + Point::from_angle(std::f64::consts::TAU * f64::from(d) / f64::from(n)) * (1.5 * h)
+    }));
+    let mut out: Vec<Polyline> = firsts
+        .into_iter()
+        .filter_map(|first| match tracer.trace(start, first, goal, &params) {
+            TraceEnd::Reached(p) => {
+                let simple = simplify(&p, opts.simplify_m, &keep_out);
+                keep_out.path_is_clear(&simple).then_some(simple)
+            }
+            _ => None,
+        })
+        .collect();
+    out.sort_by(|a, b| a.length().total_cmp(&b.length()));
+    out
 }

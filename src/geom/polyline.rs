@@ -43,6 +43,52 @@ impl Polyline {
         self.segments().any(|(a, b)| polygon.segment_hits(a, b))
     }
 
+    /// The point at arc length `s_m` from the start (clamped to the ends).
+    pub fn point_at(&self, s_m: f64) -> Point {
+        let mut flown = 0.0;
+        for (a, b) in self.segments() {
+            let len = a.distance(b);
+            if flown + len >= s_m && len > 0.0 {
+                let t = (s_m - flown) / len;
+                // Vertices exactly, not re-interpolated.
+                return if t <= 0.0 {
+                    a
+                } else if t >= 1.0 {
+                    b
+                } else {
+                    a + (b - a) * t
+                };
+            }
+            flown += len;
+        }
+        self.points.last().copied().unwrap_or_default()
+    }
+
+    /// The part between arc lengths `from_m` and `to_m` (clamped), with its end points
+    /// interpolated and every vertex in between kept.
+    pub fn slice(&self, from_m: f64, to_m: f64) -> Polyline {
+        let total = self.length();
+        let from_m = from_m.clamp(0.0, total);
+        let to_m = to_m.min(total).max(from_m);
+        let mut pts = vec![self.point_at(from_m)];
+        let mut acc = 0.0;
+        for (a, b) in self.segments() {
+            acc += a.distance(b);
+            if acc > from_m && acc < to_m {
+                pts.push(b);
+            }
+        }
+        // The last vertex exactly when the slice runs to the end (not re-interpolated).
+        let end = if to_m >= total {
+            self.points.last().copied().unwrap_or_default()
+        } else {
+            self.point_at(to_m)
+        };
+        pts.push(end);
+        pts.dedup();
+        Polyline::new(pts)
+    }
+
     /// The first point where the path enters `circle` from outside, with the arc length (m)
     /// flown to reach it; `None` if it never does.
     pub fn first_entry(&self, circle: &Circle) -> Option<(Point, f64)> {

@@ -14,8 +14,8 @@ pub use ids::{ObstacleId, TargetId, ThreatId, VehicleId};
 pub use load::Format;
 pub use model::{Area, ObstacleSpec, ScenarioFile, SpeedRange, Target, Threat, Vehicle};
 pub use options::{
-    AssignOptions, AssignWeights, FieldOptions, Method, Objective, PlannerOptions, RoadmapOptions,
-    StretchMethod, TimingOptions, TotCriterion,
+    AssignOptions, AssignWeights, Dropout, FieldOptions, Method, Objective, PlannerOptions,
+    ReplanStrategy, RoadmapOptions, SimOptions, StretchMethod, TimingOptions, TotCriterion,
 };
 pub use validate::{MAX_AREA_EXTENT_M, MAX_GRID_CELLS};
 
@@ -121,6 +121,19 @@ impl Scenario {
             circles: self.known_threats().map(Threat::critical_circle).collect(),
             polygons: self.obstacles.iter().map(|o| o.polygon.clone()).collect(),
         }
+    }
+
+    /// The configured drop-outs as (vehicle index, time s), in file order.
+    pub fn sim_dropouts(&self) -> Vec<(usize, f64)> {
+        self.file
+            .sim
+            .dropout
+            .iter()
+            .filter_map(|d| {
+                let v = self.vehicles().iter().position(|v| v.id.0 == d.vehicle)?;
+                Some((v, d.at_s))
+            })
+            .collect()
     }
 
     /// Radars of the known threats, as exposure sees them.

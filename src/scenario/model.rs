@@ -1,7 +1,7 @@
 //! The scenario as written in a file (see docs/scenario-format.md). Field names carry units.
 
 use super::ids::{ObstacleId, TargetId, ThreatId, VehicleId};
-use super::options::PlannerOptions;
+use super::options::{PlannerOptions, SimOptions};
 use crate::geom::{Circle, Point};
 use serde::{Deserialize, Serialize};
 
@@ -31,6 +31,9 @@ pub struct ScenarioFile {
     /// Planner options.
     #[serde(default)]
     pub planner: PlannerOptions,
+    /// Simulation options (`[sim]`).
+    #[serde(default)]
+    pub sim: SimOptions,
 }
 
 /// The battlefield rectangle, m; origin at the lower-left corner by convention.

@@ -282,3 +282,67 @@ impl Default for PlannerOptions {
         }
     }
 }
+
+/// How the simulation replans after a pop-up threat enters a path's danger area
+/// (`[sim] replan`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReplanStrategy {
+    /// Chain of masses, then the scanning route, then the global method of the plan
+    /// (re-diffusion for the field, the rebuilt roadmap for Voronoi). Default.
+    #[default]
+    Auto,
+    /// Chain of masses only.
+    ChainOfMasses,
+    /// Scanning route only.
+    Scanning,
+    /// Re-diffusion of the field only.
+    Rediffusion,
+    /// Rebuilt Voronoi roadmap only.
+    Voronoi,
+}
+
+/// A vehicle that leaves the mission at a given time (`[[sim.dropout]]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Dropout {
+    /// The vehicle's id.
+    pub vehicle: String,
+    /// When it drops out, s from the common epoch (≥ 0).
+    pub at_s: f64,
+}
+
+/// Options of the flight simulation, `[sim]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimOptions {
+    /// Sample spacing of the recorded tracks, s (> 0). Default 0.5.
+    pub dt_s: f64,
+    /// Integration steps per sample (≥ 1). Default 10.
+    pub substeps: u32,
+    /// Length scale L of the path-following law, m (> 0): lateral errors decay like
+    /// (1 + vt/L)·e^(−vt/L). Default 150.
+    pub tracking_length_m: f64,
+    /// Replanning strategy. Default `auto`.
+    pub replan: ReplanStrategy,
+    /// Masses of the chain (≥ 4). Default 24.
+    pub chain_masses: u32,
+    /// Explicit steps of the warm-started re-diffusion (≥ 1). Default 400.
+    pub rediffusion_steps: u32,
+    /// Vehicles that drop out, and when.
+    pub dropout: Vec<Dropout>,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self {
+            dt_s: 0.5,
+            substeps: 10,
+            tracking_length_m: 150.0,
+            replan: ReplanStrategy::Auto,
+            chain_masses: 24,
+            rediffusion_steps: 400,
+            dropout: Vec::new(),
+        }
+    }
+}

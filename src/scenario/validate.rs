@@ -447,6 +447,72 @@ impl Validator {
         }
     }
 
+    fn sim_options(&mut self, file: &ScenarioFile) {
+        let o = &file.sim;
+        let item = "sim";
+        for (field, v, fix) in [
+            (
+                "dt_s",
+                o.dt_s,
+                "give the sample spacing in seconds, e.g. 0.5",
+            ),
+            (
+                "tracking_length_m",
+                o.tracking_length_m,
+                "give the path-following length scale in metres, e.g. 150",
+            ),
+        ] {
+            if v <= 0.0 {
+                self.push(
+                    Rule::OutOfRange,
+                    item,
+                    field,
+                    num(v),
+                    "must be positive",
+                    fix,
+                );
+            }
+        }
+        for (field, v, lo, hi) in [
+            ("substeps", o.substeps, 1, 1000),
+            ("chain_masses", o.chain_masses, 4, 1000),
+            ("rediffusion_steps", o.rediffusion_steps, 1, 1_000_000),
+        ] {
+            if !(lo..=hi).contains(&v) {
+                self.push(
+                    Rule::OutOfRange,
+                    item,
+                    field,
+                    v.to_string(),
+                    &format!("is outside {lo}..={hi}"),
+                    "give a count inside that range",
+                );
+            }
+        }
+        for d in &o.dropout {
+            if !file.vehicles.iter().any(|v| v.id.0 == d.vehicle) {
+                self.push(
+                    Rule::OutOfRange,
+                    "sim.dropout",
+                    "vehicle",
+                    d.vehicle.clone(),
+                    "is not a vehicle of the scenario",
+                    "name one of the [[vehicle]] ids",
+                );
+            }
+            if d.at_s < 0.0 {
+                self.push(
+                    Rule::OutOfRange,
+                    "sim.dropout",
+                    "at_s",
+                    num(d.at_s),
+                    "is negative",
+                    "give a time ≥ 0 in seconds",
+                );
+            }
+        }
+    }
+
     fn timing_options(&mut self, t: &super::options::TimingOptions) {
         let item = "planner.timing";
         if !(0.0..180.0).contains(&t.entry_separation_deg) {
@@ -486,6 +552,7 @@ impl Validator {
         self.field_options(&p.field);
         self.assign_options(&p.assign);
         self.timing_options(&p.timing);
+        self.sim_options(file);
         let share = p.roadmap.max_shared_fraction;
         if !(share > 0.0 && share <= 1.0) {
             self.push(Rule::OutOfRange, "planner.roadmap", "max_shared_fraction", num(share), "is outside (0, 1]",

@@ -185,24 +185,15 @@ pub fn section_to_entry(path: &Polyline, circle: &Circle) -> (Polyline, Polyline
             Polyline::new(path.points.last().copied().into_iter().collect()),
         );
     };
-    let mut head = Vec::new();
-    let mut acc = 0.0;
-    let mut split = path.points.len();
-    for (k, (a, b)) in path.segments().enumerate() {
-        head.push(a);
-        let len = a.distance(b);
-        if acc + len >= flown {
-            split = k + 1;
-            break;
-        }
-        acc += len;
+    let (mut head, mut tail) = (path.slice(0.0, flown), path.slice(flown, f64::INFINITY));
+    // The crossing itself, exactly, at the seam.
+    if let Some(last) = head.points.last_mut() {
+        *last = entry;
     }
-    head.push(entry);
-    head.dedup();
-    let mut tail = vec![entry];
-    tail.extend_from_slice(&path.points[split.min(path.points.len())..]);
-    tail.dedup();
-    (Polyline::new(head), Polyline::new(tail))
+    if let Some(first) = tail.points.first_mut() {
+        *first = entry;
+    }
+    (head, tail)
 }
 
 fn criterion(c: TotCriterion) -> Criterion {

@@ -8,6 +8,7 @@ mod field;
 mod geom;
 mod plan;
 mod roadmap;
+mod sim;
 mod support;
 mod timing;
 mod validation;

@@ -1,0 +1,90 @@
+//! `coplan simulate`: plan, then fly the plan with pop-up threats and replanning; writes
+//! `sim.json`, `sim.md`, `sim.svg` and `sim-anim.svg`.
+
+use anyhow::Result;
+use coplan::Scenario;
+use coplan::plan::plan;
+use coplan::report;
+use coplan::sim::{EventKind, simulate};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `coplan simulate`.
+#[derive(clap::Args)]
+pub struct SimulateArgs {
+    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    pub scenario: Option<PathBuf>,
+    /// Report folder; the files go to DIR/<scenario name>/.
+    #[arg(short, long, default_value = "out")]
+    pub output: PathBuf,
+    /// Also write sim.json here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Candidate generator(s) of the initial plan (default: the scenario's `planner.method`).
+    #[arg(long, value_parser = ["field", "voronoi", "both"])]
+    pub method: Option<String>,
+}
+
+pub fn run(s: &Scenario, args: &SimulateArgs) -> Result<ExitCode> {
+    let method = super::method_arg(s, args.method.as_deref());
+    let p = plan(s, method);
+    if !p.ok() {
+        eprintln!("coplan: no plan to fly: {}", p.status());
+        return Ok(ExitCode::from(2));
+    }
+    let sim = simulate(s, &p);
+    let dir = args.output.join(s.name());
+    let json = report::sim_json(s, &sim);
+    super::write_file(&dir.join("sim.json"), &json)?;
+    super::write_file(&dir.join("sim.md"), &report::sim_md(s, &sim))?;
+    super::write_file(&dir.join("sim.svg"), &report::sim_svg(s, &sim))?;
+    super::write_file(
+        &dir.join("sim-anim.svg"),
+        &report::sim_animation_svg(s, &sim),
+    )?;
+    if let Some(path) = &args.json {
+        super::write_file(path, &json)?;
+    }
+    outln!(
+        "simulation of {} ({}): {}",
+        s.name(),
+        method.as_str(),
+        sim.status
+    );
+    for e in &sim.events {
+        let extra = match &e.kind {
+            EventKind::Replanned {
+                strategy, wall_ms, ..
+            } => format!(" {strategy} ({wall_ms:.2} ms)"),
+            EventKind::PopupDetected { range_m, .. } => format!(" at {range_m:.0} m"),
+            _ => String::new(),
+        };
+        outln!("  {:>7.1} s  {}{}", e.t_s, e.kind.name(), extra);
+    }
+    for t in &sim.teams {
+        let arrivals: Vec<String> = t
+            .members
+            .iter()
+            .filter_map(|&m| {
+                let a = sim.flights[m].arrival_s?;
+                Some(format!("{} {a:.2} s", s.vehicles()[m].id))
+            })
+            .collect();
+        outln!(
+            "  team {}: TOT* {:.1} s, arrivals {}",
+            s.targets()[t.target].id,
+            t.tot_s,
+            arrivals.join(", ")
+        );
+    }
+    outln!(
+        "simulated in {:.1} ms; wrote {} (sim.json, sim.md, sim.svg, sim-anim.svg)",
+        sim.wall_ms,
+        dir.display()
+    );
+    Ok(if sim.status == "ok" {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}

@@ -1,0 +1,407 @@
+//! The simulation's files: `sim.json` per the contract (tracks, events, team arrivals),
+//! `sim.md` (timeline, arrivals, clearances, replanning wall times), `sim.svg` (initial and
+//! flown paths, detection points and ranges, pop-up danger areas; paper Fig. 13–14) and
+//! `sim-anim.svg` (the flight animated).
+
+use super::chart::SERIES;
+use super::plan_json::pretty_json;
+use super::svg::{Canvas, Style};
+use crate::scenario::Scenario;
+use crate::sim::{EventKind, Phase, Simulation};
+use serde_json::{Map, Value, json};
+use std::fmt::Write;
+
+/// `sim.json`: everything except `wall_ms` (in events and `timings_ms`) is deterministic.
+pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
+    let vid = |v: usize| s.vehicles()[v].id.to_string();
+    let tracks: Vec<Value> = sim
+        .flights
+        .iter()
+        .filter(|f| f.phase != Phase::Idle)
+        .map(|f| {
+            json!({
+                "vehicle": vid(f.vehicle),
+                "t_s": f.t_s,
+                "xy_m": f.xy_m,
+                "target": f.target.map(|t| s.targets()[t].id.to_string()),
+                "arrival_s": f.arrival_s,
+                "phase": phase_name(f.phase),
+            })
+        })
+        .collect();
+    let events: Vec<Value> = sim
+        .events
+        .iter()
+        .map(|e| event_json(s, e.t_s, &e.kind))
+        .collect();
+    let teams: Vec<Value> = sim
+        .teams
+        .iter()
+        .map(|t| {
+            let arrivals: Map<String, Value> = t
+                .members
+                .iter()
+                .filter_map(|&m| Some((vid(m), json!(sim.flights[m].arrival_s?))))
+                .collect();
+            json!({
+                "target": s.targets()[t.target].id.to_string(),
+                "tot_s": t.tot_s,
+                "arrivals_s": arrivals,
+            })
+        })
+        .collect();
+    let clearance: Map<String, Value> = s
+        .threats()
+        .iter()
+        .zip(&sim.min_clearance_m)
+        .map(|(t, c)| (t.id.to_string(), json!(c)))
+        .collect();
+    pretty_json(&json!({
+        "scenario": s.name(),
+        "method": sim.method.as_str(),
+        "status": sim.status,
+        "dt_s": sim.dt_s,
+        "tracks": tracks,
+        "events": events,
+        "teams": teams,
+        "min_clearance_m": clearance,
+        "timings_ms": { "simulation": sim.wall_ms },
+    }))
+}
+
+fn phase_name(p: Phase) -> &'static str {
+    match p {
+        Phase::Idle => "idle",
+        Phase::Flying => "flying",
+        Phase::Arrived => "arrived",
+        Phase::Returned => "returned",
+        Phase::DroppedOut => "dropped_out",
+    }
+}
+
+fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
+    let vid = |v: &usize| s.vehicles()[*v].id.to_string();
+    let tid = |t: &usize| s.threats()[*t].id.to_string();
+    let mut v = json!({ "t_s": t_s, "kind": e.name() });
+    let o = v.as_object_mut().expect("an object");
+    match e {
+        EventKind::PopupDetected {
+            vehicle,
+            threat,
+            range_m,
+        } => {
+            o.insert("vehicle".into(), json!(vid(vehicle)));
+            o.insert("threat".into(), json!(tid(threat)));
+            o.insert("range_m".into(), json!(range_m));
+        }
+        EventKind::NoReplanNeeded { threat } => {
+            o.insert("threat".into(), json!(tid(threat)));
+        }
+        EventKind::Replanned {
+            vehicles,
+            strategy,
+            wall_ms,
+            tot_s,
+        } => {
+            o.insert(
+                "vehicles".into(),
+                json!(vehicles.iter().map(vid).collect::<Vec<_>>()),
+            );
+            o.insert("strategy".into(), json!(strategy));
+            o.insert("wall_ms".into(), json!(wall_ms));
+            let tots: Map<String, Value> = tot_s
+                .iter()
+                .map(|(t, v)| (s.targets()[*t].id.to_string(), json!(v)))
+                .collect();
+            o.insert("tot_s".into(), Value::Object(tots));
+        }
+        EventKind::Arrived { vehicle, target } => {
+            o.insert("vehicle".into(), json!(vid(vehicle)));
+            o.insert("target".into(), json!(s.targets()[*target].id.to_string()));
+        }
+        EventKind::Returned { vehicle, reason } => {
+            o.insert("vehicle".into(), json!(vid(vehicle)));
+            o.insert("reason".into(), json!(reason));
+        }
+        EventKind::DroppedOut { vehicle } => {
+            o.insert("vehicle".into(), json!(vid(vehicle)));
+        }
+    }
+    v
+}
+
+/// `sim.md`: the timeline, each vehicle's arrival, the smallest clearance from every
+/// critical area (pop-ups included), and the replanning wall times.
+pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
+    let vid = |v: usize| s.vehicles()[v].id.to_string();
+    let mut md = format!(
+        "# Simulation: {} ({})\n\n**Status: {}.** Fixed-step unicycle flight ({} s samples), pop-up threats sensed within each vehicle's sensor range and shared at once.\n\n## Timeline\n\n| t (s) | event |\n|---:|---|\n",
+        s.name(),
+        sim.method.as_str(),
+        sim.status,
+        sim.dt_s
+    );
+    for e in &sim.events {
+        let text = match &e.kind {
+            EventKind::PopupDetected {
+                vehicle,
+                threat,
+                range_m,
+            } => format!(
+                "{} detects pop-up threat {} at {:.0} m",
+                vid(*vehicle),
+                s.threats()[*threat].id,
+                range_m
+            ),
+            EventKind::NoReplanNeeded { threat } => format!(
+                "no path enters the danger area of {}: no replanning",
+                s.threats()[*threat].id
+            ),
+            EventKind::Replanned {
+                vehicles,
+                strategy,
+                tot_s,
+                ..
+            } => format!(
+                "replanned {} by {}; TOT* {}",
+                vehicles
+                    .iter()
+                    .map(|&v| vid(v))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                strategy,
+                tot_s
+                    .iter()
+                    .map(|(t, v)| format!("{} {v:.1} s", s.targets()[*t].id))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            EventKind::Arrived { vehicle, target } => {
+                format!(
+                    "{} reaches the detection circle of {}",
+                    vid(*vehicle),
+                    s.targets()[*target].id
+                )
+            }
+            EventKind::Returned { vehicle, reason } => {
+                format!("{} returns: {reason}", vid(*vehicle))
+            }
+            EventKind::DroppedOut { vehicle } => format!("{} drops out", vid(*vehicle)),
+        };
+        let _ = writeln!(md, "| {:.1} | {text} |", e.t_s);
+    }
+    md.push_str("\n## Arrivals\n\n| team | TOT* (s) | vehicle | arrival (s) | phase |\n|---|---:|---|---:|---|\n");
+    for t in &sim.teams {
+        for &m in &t.members {
+            let f = &sim.flights[m];
+            let _ = writeln!(
+                md,
+                "| {} | {:.1} | {} | {} | {} |",
+                s.targets()[t.target].id,
+                t.tot_s,
+                vid(m),
+                f.arrival_s.map_or("–".into(), |a| format!("{a:.2}")),
+                phase_name(f.phase)
+            );
+        }
+    }
+    md.push_str("\n## Clearance from every critical area\n\nSmallest distance of any vehicle from the critical circle (negative would be a breach).\n\n| threat | kind | min clearance (m) |\n|---|---|---:|\n");
+    for (t, c) in s.threats().iter().zip(&sim.min_clearance_m) {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.1} |",
+            t.id,
+            if t.known { "known" } else { "pop-up" },
+            c
+        );
+    }
+    md.push_str(
+        "\n## Replanning wall time\n\n| t (s) | strategy | wall time (ms) |\n|---:|---|---:|\n",
+    );
+    for e in &sim.events {
+        if let EventKind::Replanned {
+            strategy, wall_ms, ..
+        } = &e.kind
+        {
+            let _ = writeln!(md, "| {:.1} | {strategy} | {wall_ms:.2} |", e.t_s);
+        }
+    }
+    let _ = writeln!(md, "\nWhole simulation: {:.1} ms wall time.", sim.wall_ms);
+    md
+}
+
+/// The battlefield with the pop-ups, the initial (dashed) and flown paths, and each
+/// detection with the sensor range.
+fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
+    let mut c = Canvas::new(*s.area(), 230.0);
+    c.axes();
+    for t in s.threats() {
+        let (danger, critical) = if t.known {
+            (
+                Style::line("#ef6c00", 1.0).filled("#ffb74d", 0.15),
+                Style::line("#b00020", 1.0).filled("#d32f2f", 0.45),
+            )
+        } else {
+            (
+                Style::line("#6a1b9a", 1.5)
+                    .filled("#ce93d8", 0.25)
+                    .dashed("6 4"),
+                Style::line("#4a148c", 1.5)
+                    .filled("#8e24aa", 0.5)
+                    .dashed("6 4"),
+            )
+        };
+        super::map::threat_rings(&mut c, t, danger, critical, &format!("threat {}", t.id));
+        c.label(t.center_m, -8.0, 4.0, &t.id.0);
+    }
+    for o in s.obstacles() {
+        c.polygon(
+            o.polygon.vertices(),
+            Style::line("#424242", 1.0).filled("#9e9e9e", 0.7),
+        );
+    }
+    super::map::target_markers(&mut c, s);
+    for t in s.targets() {
+        c.circle(
+            t.position_m,
+            t.detection_radius_m,
+            Style::line("#1565c0", 1.2).dashed("3 3"),
+        );
+    }
+    for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
+        let colour = SERIES[f.vehicle % SERIES.len()];
+        let id = &s.vehicles()[f.vehicle].id;
+        c.open_group(
+            &format!("initial-{id}"),
+            "initial",
+            &format!("{id}: initial plan"),
+        );
+        c.polyline(
+            &f.initial_path.points,
+            Style::line(colour, 1.2).dashed("4 4"),
+        );
+        c.close_group();
+        c.open_group(
+            &format!("flown-{id}"),
+            "flown",
+            &format!("{id}: flown track"),
+        );
+        c.polyline(&f.xy_m, Style::line(colour, 2.6));
+        c.close_group();
+    }
+    for e in &sim.events {
+        if let EventKind::PopupDetected {
+            vehicle, range_m, ..
+        } = e.kind
+        {
+            let f = &sim.flights[vehicle];
+            let k = f
+                .t_s
+                .partition_point(|&t| t < e.t_s)
+                .min(f.xy_m.len().saturating_sub(1));
+            if let Some(&at) = f.xy_m.get(k) {
+                c.open_group(
+                    &format!("detection-{}", s.vehicles()[vehicle].id),
+                    "detection",
+                    &format!("detection at t = {:.1} s, {:.0} m", e.t_s, range_m),
+                );
+                c.circle(
+                    at,
+                    s.vehicles()[vehicle].sensor_range_m,
+                    Style::line("#000000", 1.0).dashed("2 3"),
+                );
+                c.dot(at, 5.0, Style::line("#000000", 1.0).filled("#ffeb3b", 1.0));
+                c.close_group();
+            }
+        }
+    }
+    c
+}
+
+fn legend_rows(s: &Scenario, sim: &Simulation) -> Vec<(Style, bool, String)> {
+    let mut rows = vec![
+        (
+            Style::line("#b00020", 1.0).filled("#d32f2f", 0.45),
+            true,
+            "critical area".to_string(),
+        ),
+        (
+            Style::line("#6a1b9a", 1.5)
+                .filled("#ce93d8", 0.25)
+                .dashed("6 4"),
+            true,
+            "pop-up threat".into(),
+        ),
+        (
+            Style::line("#000000", 1.0).dashed("2 3"),
+            false,
+            "sensor range at detection".into(),
+        ),
+    ];
+    for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
+        let colour = SERIES[f.vehicle % SERIES.len()];
+        rows.push((
+            Style::line(colour, 2.6),
+            false,
+            format!("{} flown (plan dashed)", s.vehicles()[f.vehicle].id),
+        ));
+    }
+    rows
+}
+
+/// `sim.svg`.
+pub fn sim_svg(s: &Scenario, sim: &Simulation) -> String {
+    let mut c = sim_canvas(s, sim);
+    let rows = legend_rows(s, sim);
+    let rows: Vec<(Style, bool, &str)> =
+        rows.iter().map(|(a, b, t)| (*a, *b, t.as_str())).collect();
+    c.legend(&rows);
+    c.finish(&format!(
+        "coplan: simulation of {} ({}), {}",
+        s.name(),
+        sim.method.as_str(),
+        sim.status
+    ))
+}
+
+/// `sim-anim.svg`: the same map with a marker per vehicle moving along its track (SMIL
+/// `animateMotion`, 20× real time, looping), which browsers play without scripts.
+pub fn sim_animation_svg(s: &Scenario, sim: &Simulation) -> String {
+    let mut c = sim_canvas(s, sim);
+    let rows = legend_rows(s, sim);
+    let rows: Vec<(Style, bool, &str)> =
+        rows.iter().map(|(a, b, t)| (*a, *b, t.as_str())).collect();
+    c.legend(&rows);
+    let end = sim
+        .flights
+        .iter()
+        .filter_map(|f| f.t_s.last())
+        .fold(1.0, |a: f64, &b| a.max(b));
+    let speedup = 20.0;
+    let mut anim = String::new();
+    for f in sim.flights.iter().filter(|f| f.xy_m.len() > 1) {
+        let colour = SERIES[f.vehicle % SERIES.len()];
+        let path: Vec<String> = f
+            .xy_m
+            .iter()
+            .map(|&p| {
+                let (x, y) = c.px(p);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect();
+        // keyTimes spread the samples over the mission's duration (all tracks share it).
+        let last = f.t_s.last().copied().unwrap_or(0.0);
+        let _ = write!(
+            anim,
+            r#"<circle r="6" fill="{colour}" stroke="black"><animateMotion dur="{:.1}s" repeatCount="indefinite" path="M{}" keyPoints="0;1;1" keyTimes="0;{:.4};1" calcMode="linear"/></circle>"#,
+            end / speedup,
+            path.join(" L"),
+            (last / end).clamp(0.0, 1.0)
+        );
+    }
+    let doc = c.finish(&format!(
+        "coplan: simulation of {} (animated, 20× real time)",
+        s.name()
+    ));
+    doc.replacen("</svg>\n", &format!("{anim}\n</svg>\n"), 1)
+}

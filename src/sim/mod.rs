@@ -1,0 +1,803 @@
+//! Flying the plan (paper §III.C, §IV.B): fixed-step unicycle flight of every member along its
+//! timed path, pop-up threats sensed within `sensor_range_m` (once they have appeared) and
+//! shared with everyone at once, replanning, re-timing so the team still arrives together,
+//! drop-outs, and an event log.
+//!
+//! Speed follows a time-to-go law: v = (reference length left to the entry point)/(TOT* − t),
+//! clamped to the envelope, so a member that gained or lost ground (fillets, replanning)
+//! still arrives at TOT*. Replanning is instantaneous in simulated time; its wall time is
+//! reported per event. Nothing here is random: the same scenario gives the same simulation.
+
+pub mod replan;
+pub mod track;
+
+use crate::geom::{Circle, KeepOut, Point, Polyline};
+use crate::plan::Plan;
+use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
+use crate::timing::{Corridor, StretchSettings, insert_loiter, stretch};
+use replan::{chain_of_masses, scanning_route};
+use std::time::Instant;
+use track::{Pose, Reference};
+
+/// A vehicle's situation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Not part of any team.
+    Idle,
+    /// On its way.
+    Flying,
+    /// Inside its target's detection circle.
+    Arrived,
+    /// Sent home (no path, or its team fell apart).
+    Returned,
+    /// Left the mission (a configured drop-out).
+    DroppedOut,
+}
+
+/// One vehicle's flight.
+#[derive(Debug, Clone)]
+pub struct Flight {
+    /// Index in the scenario.
+    pub vehicle: usize,
+    /// Target index while in a team.
+    pub target: Option<usize>,
+    /// Where it is in the mission.
+    pub phase: Phase,
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// Positions at `t_s`, m.
+    pub xy_m: Vec<Point>,
+    /// First time inside the detection circle, s.
+    pub arrival_s: Option<f64>,
+    /// The path it was given at the start.
+    pub initial_path: Polyline,
+    /// The path it follows now (start of the latest plan to its target).
+    pub path: Polyline,
+    pose: Pose,
+    reference: Reference,
+    progress: usize,
+    entry_s: f64,
+}
+
+/// One line of the event log.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// When, s.
+    pub t_s: f64,
+    /// What happened.
+    pub kind: EventKind,
+}
+
+/// What happened.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EventKind {
+    /// A vehicle sensed a pop-up threat at `range_m` from its centre.
+    PopupDetected {
+        /// Vehicle index.
+        vehicle: usize,
+        /// Threat index.
+        threat: usize,
+        /// Distance to the threat's centre, m.
+        range_m: f64,
+    },
+    /// No current path enters the new threat's danger area.
+    NoReplanNeeded {
+        /// Threat index.
+        threat: usize,
+    },
+    /// New paths for these vehicles, and the teams re-timed.
+    Replanned {
+        /// Vehicle indices.
+        vehicles: Vec<usize>,
+        /// `chain_of_masses`, `scanning`, `rediffusion`, `voronoi`, `reassignment`.
+        strategy: String,
+        /// Wall time of the replanning, ms (not deterministic).
+        wall_ms: f64,
+        /// TOT* of each affected team after re-timing, (target, s).
+        tot_s: Vec<(usize, f64)>,
+    },
+    /// Inside the detection circle.
+    Arrived {
+        /// Vehicle index.
+        vehicle: usize,
+        /// Target index.
+        target: usize,
+    },
+    /// Sent home.
+    Returned {
+        /// Vehicle index.
+        vehicle: usize,
+        /// Why.
+        reason: String,
+    },
+    /// A configured drop-out.
+    DroppedOut {
+        /// Vehicle index.
+        vehicle: usize,
+    },
+}
+
+impl EventKind {
+    /// The contract's name of the kind.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::PopupDetected { .. } => "popup_detected",
+            Self::NoReplanNeeded { .. } => "no_replan_needed",
+            Self::Replanned { .. } => "replanned",
+            Self::Arrived { .. } => "arrived",
+            Self::Returned { .. } => "returned",
+            Self::DroppedOut { .. } => "dropped_out",
+        }
+    }
+}
+
+/// A team as the simulation keeps it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimTeam {
+    /// Target index.
+    pub target: usize,
+    /// Current TOT*, s.
+    pub tot_s: f64,
+    /// Vehicle indices (members that dropped out or returned stay listed).
+    pub members: Vec<usize>,
+}
+
+/// The whole simulated mission.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// Method of the plan flown.
+    pub method: Method,
+    /// `ok`, or what went wrong.
+    pub status: String,
+    /// Sample spacing, s.
+    pub dt_s: f64,
+    /// One flight per vehicle (scenario order).
+    pub flights: Vec<Flight>,
+    /// The event log in time order.
+    pub events: Vec<Event>,
+    /// Teams with their final TOT*.
+    pub teams: Vec<SimTeam>,
+    /// Smallest distance of any vehicle from each threat's critical circle, m (negative would
+    /// be a breach), by threat index; pop-ups included from the start.
+    pub min_clearance_m: Vec<f64>,
+    /// Wall time of the whole simulation, ms.
+    pub wall_ms: f64,
+}
+
+/// Flies `plan` over `scenario` (the same scenario the plan was made for).
+pub fn simulate(scenario: &Scenario, plan: &Plan) -> Simulation {
+    let t0 = Instant::now();
+    let mut sim = Sim::new(scenario, plan);
+    sim.run();
+    let mut out = sim.finish();
+    out.wall_ms = t0.elapsed().as_secs_f64() * 1e3;
+    out
+}
+
+struct Sim<'a> {
+    scenario: &'a Scenario,
+    plan: &'a Plan,
+    /// The scenario with every detected pop-up made known.
+    world: Scenario,
+    flights: Vec<Flight>,
+    teams: Vec<SimTeam>,
+    events: Vec<Event>,
+    detected: Vec<bool>,
+    dropped: Vec<bool>,
+    min_clearance: Vec<f64>,
+    t: f64,
+}
+
+impl<'a> Sim<'a> {
+    fn new(scenario: &'a Scenario, plan: &'a Plan) -> Self {
+        let n = scenario.vehicles().len();
+        let mut flights: Vec<Flight> = (0..n)
+            .map(|v| {
+                let start = scenario.vehicles()[v].start_m;
+                idle_flight(v, start, heading_of(scenario, v, None))
+            })
+            .collect();
+        let mut teams = Vec::new();
+        for t in plan.teams.iter().filter(|t| t.tot_s.is_some()) {
+            for m in &t.members {
+                let f = &mut flights[m.vehicle];
+                f.target = Some(t.target);
+                f.phase = Phase::Flying;
+                f.initial_path = m.path.clone();
+                f.pose.heading = heading_of(scenario, m.vehicle, Some(&m.path));
+            }
+            teams.push(SimTeam {
+                target: t.target,
+                tot_s: t.tot_s.unwrap_or(0.0),
+                members: t.members.iter().map(|m| m.vehicle).collect(),
+            });
+        }
+        let mut sim = Self {
+            scenario,
+            plan,
+            world: scenario.clone(),
+            flights,
+            teams,
+            events: Vec::new(),
+            detected: vec![false; scenario.threats().len()],
+            dropped: vec![false; scenario.sim_dropouts().len()],
+            min_clearance: vec![f64::INFINITY; scenario.threats().len()],
+            t: 0.0,
+        };
+        for v in 0..n {
+            if sim.flights[v].phase == Phase::Flying {
+                let path = sim.flights[v].initial_path.clone();
+                sim.set_path(v, path);
+            }
+        }
+        sim
+    }
+
+    fn vehicle(&self, v: usize) -> &crate::scenario::Vehicle {
+        &self.scenario.vehicles()[v]
+    }
+
+    /// Gives `v` a new path from where it is (the reference restarts at its first point).
+    fn set_path(&mut self, v: usize, path: Polyline) {
+        let r_min = self.vehicle(v).min_turn_radius_m;
+        let reference = Reference::clear_of(&path, r_min, &self.world.known_keep_out());
+        let circle = self.target_circle(v);
+        let entry_s = circle
+            .and_then(|c| reference.polyline().first_entry(&c))
+            .map_or(reference.length(), |(_, s)| s);
+        let f = &mut self.flights[v];
+        f.reference = reference;
+        f.progress = 0;
+        f.entry_s = entry_s;
+        f.path = path;
+    }
+
+    fn target_circle(&self, v: usize) -> Option<Circle> {
+        let t = self.flights[v].target?;
+        Some(self.scenario.targets()[t].detection_circle())
+    }
+
+    fn team_of(&self, v: usize) -> Option<usize> {
+        self.teams.iter().position(|t| t.members.contains(&v))
+    }
+
+    fn run(&mut self) {
+        let o = &self.scenario.file().sim;
+        let (dt, sub) = (o.dt_s, o.substeps.max(1));
+        let h = dt / f64::from(sub);
+        let t_max = self.teams.iter().map(|t| t.tot_s).fold(0.0, f64::max) * 3.0 + 600.0;
+        self.record();
+        while self.flights.iter().any(|f| f.phase == Phase::Flying) && self.t < t_max {
+            for _ in 0..sub {
+                self.advance(h);
+                self.t += h;
+                self.dropouts();
+                self.sense();
+            }
+            self.record();
+        }
+    }
+
+    /// Records a sample of every vehicle still flying or arrived this step.
+    fn record(&mut self) {
+        let t = self.t;
+        for f in &mut self.flights {
+            if f.phase == Phase::Flying || f.t_s.is_empty() {
+                f.t_s.push(t);
+                f.xy_m.push(f.pose.at);
+            }
+        }
+    }
+
+    fn advance(&mut self, h: f64) {
+        let l = self.scenario.file().sim.tracking_length_m;
+        for v in 0..self.flights.len() {
+            let depart = self.vehicle(v).start_s;
+            if self.flights[v].phase != Phase::Flying || self.t < depart {
+                continue;
+            }
+            let (vmin, vmax) = (self.vehicle(v).speed_mps.min, self.vehicle(v).speed_mps.max);
+            let r_min = self.vehicle(v).min_turn_radius_m;
+            let tot = self.team_of(v).map_or(self.t, |k| self.teams[k].tot_s);
+            let f = &mut self.flights[v];
+            f.progress = f.reference.progress(f.pose.at, f.progress, 40);
+            let left = (f.entry_s - f.reference.s[f.progress]).max(0.0);
+            let to_go = tot - self.t;
+            let speed = if to_go > 1e-6 {
+                (left / to_go).clamp(vmin, vmax)
+            } else {
+                vmax
+            };
+            let omega = track::turn_rate(f.pose, speed, &f.reference, f.progress, l, r_min);
+            f.pose = track::step(f.pose, speed, omega, h);
+            let at = f.pose.at;
+            for (k, threat) in self.scenario.threats().iter().enumerate() {
+                let c = at.distance(threat.center_m) - threat.critical_radius_m;
+                self.min_clearance[k] = self.min_clearance[k].min(c);
+            }
+            if self.target_circle(v).is_some_and(|c| c.contains(at)) {
+                let f = &mut self.flights[v];
+                f.phase = Phase::Arrived;
+                f.arrival_s = Some(self.t + h);
+                // The track ends with its first sample inside the circle.
+                f.t_s.push(self.t + h);
+                f.xy_m.push(at);
+                let target = f.target.unwrap_or(0);
+                self.events.push(Event {
+                    t_s: self.t + h,
+                    kind: EventKind::Arrived { vehicle: v, target },
+                });
+            }
+        }
+    }
+
+    fn dropouts(&mut self) {
+        let due: Vec<(usize, usize)> = self
+            .scenario
+            .sim_dropouts()
+            .iter()
+            .enumerate()
+            .filter(|(k, d)| !self.dropped[*k] && d.1 <= self.t)
+            .map(|(k, d)| (k, d.0))
+            .collect();
+        for (k, v) in due {
+            self.dropped[k] = true;
+            if self.flights[v].phase != Phase::Flying {
+                continue;
+            }
+            self.flights[v].phase = Phase::DroppedOut;
+            self.events.push(Event {
+                t_s: self.t,
+                kind: EventKind::DroppedOut { vehicle: v },
+            });
+            self.after_dropout(v);
+        }
+    }
+
+    /// The rest of the dropped vehicle's team carries on if it is still large enough, else
+    /// every vehicle still flying is reassigned from where it is (Voronoi roadmap: fast).
+    fn after_dropout(&mut self, v: usize) {
+        let Some(k) = self.team_of(v) else {
+            return;
+        };
+        let target = self.teams[k].target;
+        let flying = self.flying_members(k);
+        if flying.len() as u32 >= self.scenario.targets()[target].team_min {
+            let t0 = Instant::now();
+            let tots = self.retime(&[k]);
+            self.push_replanned(flying, "retime".into(), t0, tots);
+            return;
+        }
+        self.reassign();
+    }
+
+    fn flying_members(&self, team: usize) -> Vec<usize> {
+        self.teams[team]
+            .members
+            .iter()
+            .copied()
+            .filter(|&m| self.flights[m].phase == Phase::Flying)
+            .collect()
+    }
+
+    /// Every vehicle still available (flying, or idle at its start) replanned from its
+    /// current state by the whole planner.
+    fn reassign(&mut self) {
+        let t0 = Instant::now();
+        let flying: Vec<usize> = (0..self.flights.len())
+            .filter(|&v| matches!(self.flights[v].phase, Phase::Flying | Phase::Idle))
+            .collect();
+        let unreached: Vec<usize> = self
+            .teams
+            .iter()
+            .filter(|t| {
+                t.members
+                    .iter()
+                    .all(|&m| self.flights[m].arrival_s.is_none())
+            })
+            .map(|t| t.target)
+            .collect();
+        let replanned = self.state_scenario(&flying, &unreached).map(|s| {
+            let p = crate::plan::plan(&s, Method::Voronoi);
+            (s, p)
+        });
+        let Some((s, p)) = replanned.filter(|(_, p)| p.ok()) else {
+            for v in flying {
+                if self.flights[v].phase == Phase::Flying {
+                    self.send_home(
+                        v,
+                        "its team fell below its minimum size and no reassignment exists",
+                    );
+                }
+            }
+            return;
+        };
+        // Map the sub-scenario's indices back.
+        self.teams.retain(|t| !unreached.contains(&t.target));
+        let mut tots = Vec::new();
+        for team in &p.teams {
+            let target = unreached[team.target];
+            let tot = team.tot_s.unwrap_or(self.t);
+            let members: Vec<usize> = team.members.iter().map(|m| flying[m.vehicle]).collect();
+            for (m, &v) in team.members.iter().zip(&members) {
+                self.flights[v].target = Some(target);
+                self.flights[v].phase = Phase::Flying;
+                self.set_path(v, m.path.clone());
+            }
+            self.teams.push(SimTeam {
+                target,
+                tot_s: tot,
+                members,
+            });
+            tots.push((target, tot));
+        }
+        let _ = s;
+        let sent: Vec<usize> = p
+            .teams
+            .iter()
+            .flat_map(|t| t.members.iter().map(|m| flying[m.vehicle]))
+            .collect();
+        for &v in flying.iter().filter(|v| !sent.contains(v)) {
+            if self.flights[v].phase == Phase::Flying {
+                self.send_home(v, "not needed by the reassignment");
+            }
+        }
+        self.push_replanned(sent, "reassignment".into(), t0, tots);
+    }
+
+    /// The scenario of the current state: the `vehicles` at their positions departing now,
+    /// the `targets`, every detected pop-up known.
+    fn state_scenario(&self, vehicles: &[usize], targets: &[usize]) -> Option<Scenario> {
+        let mut file = self.world.file().clone();
+        file.vehicles = vehicles
+            .iter()
+            .map(|&v| {
+                let mut x = self.vehicle(v).clone();
+                x.start_m = self.flights[v].pose.at;
+                x.start_s = self.t;
+                x.heading_deg = Some(self.flights[v].pose.heading.to_degrees());
+                x
+            })
+            .collect();
+        file.targets = targets
+            .iter()
+            .map(|&t| self.scenario.targets()[t].clone())
+            .collect();
+        file.sim = Default::default();
+        Scenario::new(file, "replanning").ok()
+    }
+
+    fn send_home(&mut self, v: usize, reason: &str) {
+        self.flights[v].phase = Phase::Returned;
+        self.events.push(Event {
+            t_s: self.t,
+            kind: EventKind::Returned {
+                vehicle: v,
+                reason: reason.to_string(),
+            },
+        });
+    }
+
+    /// Pop-ups that have appeared and come within a flying vehicle's sensor range.
+    fn sense(&mut self) {
+        for (k, threat) in self.scenario.threats().iter().enumerate() {
+            if threat.known || self.detected[k] || threat.appears_s > self.t {
+                continue;
+            }
+            let seen = (0..self.flights.len())
+                .filter(|&v| self.flights[v].phase == Phase::Flying)
+                .map(|v| (v, self.flights[v].pose.at.distance(threat.center_m)))
+                .filter(|&(v, d)| d <= self.vehicle(v).sensor_range_m)
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some((v, range_m)) = seen {
+                self.detected[k] = true;
+                self.events.push(Event {
+                    t_s: self.t,
+                    kind: EventKind::PopupDetected {
+                        vehicle: v,
+                        threat: k,
+                        range_m,
+                    },
+                });
+                self.learn(k);
+                self.replan(k);
+            }
+        }
+    }
+
+    /// The pop-up becomes known to everyone.
+    fn learn(&mut self, threat: usize) {
+        let mut file = self.world.file().clone();
+        file.threats[threat].known = true;
+        if let Ok(s) = Scenario::new(file, "world") {
+            self.world = s;
+        }
+    }
+
+    /// Danger check, then new paths for every vehicle whose remaining path enters the
+    /// pop-up's danger area, then re-timing of their teams.
+    fn replan(&mut self, threat: usize) {
+        let t0 = Instant::now();
+        let popup = self.scenario.threats()[threat].clone();
+        let danger = popup.danger_circle();
+        let affected: Vec<usize> = (0..self.flights.len())
+            .filter(|&v| self.flights[v].phase == Phase::Flying)
+            .filter(|&v| self.remaining(v).hits_circle(&danger))
+            .collect();
+        if affected.is_empty() {
+            self.events.push(Event {
+                t_s: self.t,
+                kind: EventKind::NoReplanNeeded { threat },
+            });
+            return;
+        }
+        let keep_out = self.world.known_keep_out();
+        let threats: Vec<Threat> = self.world.known_threats().cloned().collect();
+        let mut strategies = Vec::new();
+        for &v in &affected {
+            match self.new_path(v, &popup, &threats, &keep_out) {
+                Some((path, how)) => {
+                    self.set_path(v, path);
+                    strategies.push(how);
+                }
+                None => self.send_home(v, "no path around the pop-up threat"),
+            }
+        }
+        strategies.sort_unstable();
+        strategies.dedup();
+        let teams: Vec<usize> = affected.iter().filter_map(|&v| self.team_of(v)).collect();
+        let mut teams_sorted = teams.clone();
+        teams_sorted.sort_unstable();
+        teams_sorted.dedup();
+        let tots = self.retime(&teams_sorted);
+        self.push_replanned(affected, strategies.join("+"), t0, tots);
+    }
+
+    fn push_replanned(
+        &mut self,
+        vehicles: Vec<usize>,
+        strategy: String,
+        t0: Instant,
+        tot_s: Vec<(usize, f64)>,
+    ) {
+        self.events.push(Event {
+            t_s: self.t,
+            kind: EventKind::Replanned {
+                vehicles,
+                strategy,
+                wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+                tot_s,
+            },
+        });
+    }
+
+    /// The path `v` still has to fly: from where it is, through the rest of its current path.
+    fn remaining(&self, v: usize) -> Polyline {
+        let f = &self.flights[v];
+        let p = &f.path.points;
+        // The segment nearest the vehicle, searched over the whole (short) path.
+        let k = (0..p.len().saturating_sub(1))
+            .min_by(|&a, &b| {
+                let da = crate::geom::point_segment_distance(f.pose.at, p[a], p[a + 1]);
+                let db = crate::geom::point_segment_distance(f.pose.at, p[b], p[b + 1]);
+                da.total_cmp(&db)
+            })
+            .unwrap_or(0);
+        let mut pts = vec![f.pose.at];
+        pts.extend_from_slice(&p[(k + 1).min(p.len())..]);
+        pts.dedup();
+        Polyline::new(pts)
+    }
+
+    /// A new path for `v` around `popup` by the configured strategy chain, with its name.
+    fn new_path(
+        &self,
+        v: usize,
+        popup: &Threat,
+        threats: &[Threat],
+        keep_out: &KeepOut,
+    ) -> Option<(Polyline, String)> {
+        let o = &self.scenario.file().sim;
+        let rest = self.remaining(v);
+        let r_min = self.vehicle(v).min_turn_radius_m;
+        let pose = self.flights[v].pose;
+        let masses = o.chain_masses as usize;
+        let chain = || chain_of_masses(&rest, popup, threats, keep_out, masses, 2.0 * r_min);
+        let scan = || scanning_route(pose, &rest, popup, keep_out, r_min);
+        let tag = |p: Option<Polyline>, name: &str| p.map(|p| (p, name.to_string()));
+        match o.replan {
+            ReplanStrategy::ChainOfMasses => tag(chain(), "chain_of_masses"),
+            ReplanStrategy::Scanning => tag(scan(), "scanning"),
+            ReplanStrategy::Rediffusion => tag(self.rediffusion(v), "rediffusion"),
+            ReplanStrategy::Voronoi => tag(self.voronoi(v), "voronoi"),
+            ReplanStrategy::Auto => tag(chain(), "chain_of_masses")
+                .or_else(|| tag(scan(), "scanning"))
+                .or_else(|| match self.plan.method {
+                    Method::Field => tag(self.rediffusion(v), "rediffusion"),
+                    _ => tag(self.voronoi(v), "voronoi"),
+                }),
+        }
+    }
+
+    /// Re-diffusion: the previous steady field of the target, warm-started with the pop-up as
+    /// a zero region and a sink where the vehicle is; the shortest clear streamline.
+    fn rediffusion(&self, v: usize) -> Option<Polyline> {
+        let t = self.flights[v].target?;
+        let previous = self.plan.field.as_ref()?.steady.get(t)?;
+        let target = &self.world.targets()[t];
+        let at = self.flights[v].pose.at;
+        let steps = self.scenario.file().sim.rediffusion_steps;
+        let field = crate::field::rediffuse(&self.world, target, previous, &[at], steps);
+        crate::field::replan_paths(&self.world, &field, at, target.position_m)
+            .into_iter()
+            .next()
+    }
+
+    /// Voronoi replanning: the roadmap rebuilt with the pop-up, from where the vehicle is.
+    fn voronoi(&self, v: usize) -> Option<Polyline> {
+        let t = self.flights[v].target?;
+        let s = self.state_scenario(&[v], &[t])?;
+        let roadmap = crate::roadmap::Roadmap::build(&s);
+        roadmap
+            .candidates(&s)
+            .into_iter()
+            .flat_map(|p| p.candidates)
+            .min_by(|a, b| a.length_m.total_cmp(&b.length_m))
+            .map(|c| c.path)
+    }
+
+    /// Keeps each team's TOT* when every flying member can still make it; else the earliest
+    /// time they all can, lengthening (convex programs, then loiter) the paths of members
+    /// that would otherwise be too early. Returns (target, TOT*) per team.
+    fn retime(&mut self, teams: &[usize]) -> Vec<(usize, f64)> {
+        let mut out = Vec::new();
+        for &k in teams {
+            let members = self.flying_members(k);
+            let t = self.t;
+            let left: Vec<f64> = members
+                .iter()
+                .map(|&v| {
+                    let f = &self.flights[v];
+                    (f.entry_s - f.reference.s[f.progress]).max(0.0)
+                })
+                .collect();
+            let fits = |tot: f64, v: usize, l: f64| {
+                let sp = self.vehicle(v).speed_mps;
+                let flight = tot - t.max(self.vehicle(v).start_s);
+                flight > 0.0 && l / flight >= sp.min && l / flight <= 0.98 * sp.max
+            };
+            let old = self.teams[k].tot_s;
+            if members.iter().zip(&left).all(|(&v, &l)| fits(old, v, l)) {
+                out.push((self.teams[k].target, old));
+                continue;
+            }
+            let earliest = members
+                .iter()
+                .zip(&left)
+                .map(|(&v, &l)| {
+                    // 2 % below v_max: slack for the tracking law and the fillets.
+                    t.max(self.vehicle(v).start_s) + l / (0.98 * self.vehicle(v).speed_mps.max)
+                })
+                .fold(old, f64::max);
+            for (&v, &l) in members.iter().zip(&left) {
+                let sp = self.vehicle(v).speed_mps;
+                let flight = earliest - t.max(self.vehicle(v).start_s);
+                if l / flight < sp.min {
+                    self.lengthen(v, (sp.min * 1.002).min(sp.max) * flight - l);
+                }
+            }
+            self.teams[k].tot_s = earliest;
+            out.push((self.teams[k].target, earliest));
+        }
+        out
+    }
+
+    /// Adds `extra_m` to `v`'s remaining path before its entry point.
+    fn lengthen(&mut self, v: usize, extra_m: f64) {
+        let Some(circle) = self.target_circle(v) else {
+            return;
+        };
+        let rest = self.remaining(v);
+        let (section, tail) = crate::timing::section_to_entry(&rest, &circle);
+        let keep_out = self.world.known_keep_out();
+        let corridor = Corridor {
+            keep_out: &keep_out,
+            avoid: vec![circle],
+            area_min: self.scenario.area().min_m,
+            area_max: self.scenario.area().max_m,
+        };
+        let r_min = self.vehicle(v).min_turn_radius_m;
+        let settings = StretchSettings {
+            min_turn_radius_m: r_min,
+            ..StretchSettings::default()
+        };
+        let target = section.length() + extra_m;
+        let longer = stretch(&section, target, &corridor, &settings)
+            .map(|s| s.path)
+            .ok()
+            .or_else(|| insert_loiter(&section, extra_m, r_min, &corridor));
+        if let Some(mut p) = longer {
+            p.points
+                .extend_from_slice(tail.points.get(1..).unwrap_or(&[]));
+            self.set_path(v, p);
+        }
+    }
+
+    fn finish(self) -> Simulation {
+        let mut problems = Vec::new();
+        for t in &self.teams {
+            let arrivals: Vec<f64> = t
+                .members
+                .iter()
+                .filter_map(|&m| self.flights[m].arrival_s)
+                .collect();
+            let id = &self.scenario.targets()[t.target].id;
+            let flying = t
+                .members
+                .iter()
+                .filter(|&&m| self.flights[m].phase != Phase::DroppedOut)
+                .count();
+            if arrivals.len() < flying || arrivals.is_empty() {
+                problems.push(format!("{id}: not every member arrived"));
+            } else {
+                let spread = arrivals.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+                    - arrivals.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+                if spread > 1.0 {
+                    problems.push(format!("{id}: arrivals spread over {spread:.2} s"));
+                }
+            }
+        }
+        if let Some((k, c)) = self
+            .min_clearance
+            .iter()
+            .enumerate()
+            .find(|(_, c)| **c < 0.0)
+        {
+            problems.push(format!(
+                "breach of the critical area of {} by {:.1} m",
+                self.scenario.threats()[k].id,
+                -c
+            ));
+        }
+        Simulation {
+            method: self.plan.method,
+            status: if problems.is_empty() {
+                "ok".into()
+            } else {
+                problems.join("; ")
+            },
+            dt_s: self.scenario.file().sim.dt_s,
+            flights: self.flights,
+            events: self.events,
+            teams: self.teams,
+            min_clearance_m: self.min_clearance,
+            wall_ms: 0.0,
+        }
+    }
+}
+
+fn idle_flight(v: usize, start: Point, heading: f64) -> Flight {
+    Flight {
+        vehicle: v,
+        target: None,
+        phase: Phase::Idle,
+        t_s: Vec::new(),
+        xy_m: Vec::new(),
+        arrival_s: None,
+        initial_path: Polyline::new(vec![start]),
+        path: Polyline::new(vec![start]),
+        pose: Pose { at: start, heading },
+        reference: Reference::new(&Polyline::new(vec![start]), 1.0),
+        progress: 0,
+        entry_s: 0.0,
+    }
+}
+
+/// The vehicle's initial heading: from the file, else along its path's first segment.
+fn heading_of(scenario: &Scenario, v: usize, path: Option<&Polyline>) -> f64 {
+    if let Some(deg) = scenario.vehicles()[v].heading_deg {
+        return deg.to_radians();
+    }
+    path.and_then(|p| p.segments().next())
+        .map_or(0.0, |(a, b)| (b - a).y.atan2((b - a).x))
+}

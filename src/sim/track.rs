@@ -1,0 +1,241 @@
+//! Flying a path: the flyable reference (every corner rounded by a circular fillet, sampled
+//! densely with its curvature), unicycle kinematics with the turn rate bounded by v/R_min, and
+//! a path-following law (the constant-speed path-following form of algorithms.md §8).
+//!
+//! Law: with e the signed lateral error (left positive), θe the heading error and κ the
+//! reference curvature, ω = v·κ − v·(e/L² + 2·sin θe/L), saturated at v/R_min. On a straight
+//! line the linearised errors obey e'' + (2v/L)e' + (v/L)²e = 0, critically damped:
+//! e(t) = (e₀ + (v·e₀/L + e₀′)·t)·e^(−vt/L) — the closed form the tests check.
+
+use crate::geom::{KeepOut, Point, Polyline};
+
+/// A densely sampled flyable reference: points, headings, curvatures, arc lengths.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reference {
+    /// Samples, m.
+    pub points: Vec<Point>,
+    /// Heading at each sample, rad.
+    pub heading: Vec<f64>,
+    /// Signed curvature at each sample, 1/m (left turns positive).
+    pub curvature: Vec<f64>,
+    /// Arc length from the first sample, m.
+    pub s: Vec<f64>,
+}
+
+/// Arc sample spacing of the fillets, m.
+const ARC_STEP_M: f64 = 10.0;
+
+impl Reference {
+    /// `path` with each corner rounded by a fillet of radius `radius_m` (smaller where the
+    /// adjacent segments cannot hold it: at most half of each is used).
+    pub fn new(path: &Polyline, radius_m: f64) -> Self {
+        Self::clear_of(path, radius_m, &KeepOut::default())
+    }
+
+    /// Like [`Reference::new`], but a fillet that would cut into `keep_out` (a fillet lies
+    /// inside its corner, where the obstacle a path bends around usually is) is halved until
+    /// it does not, down to the sharp corner.
+    pub fn clear_of(path: &Polyline, radius_m: f64, keep_out: &KeepOut) -> Self {
+        let p = &path.points;
+        let mut out = Builder::default();
+        if p.len() < 2 {
+            out.push(p.first().copied().unwrap_or_default(), 0.0, 0.0);
+            return out.finish();
+        }
+        let dir = |a: Point, b: Point| {
+            let d = b - a;
+            d * (1.0 / d.norm().max(1e-12))
+        };
+        let mut cursor = p[0];
+        for i in 1..p.len() {
+            let u_in = dir(p[i - 1], p[i]);
+            if i + 1 == p.len() {
+                out.line(cursor, p[i], u_in);
+                break;
+            }
+            let u_out = dir(p[i], p[i + 1]);
+            let turn = u_in.cross(u_out).atan2(u_in.dot(u_out));
+            if turn.abs() < 1e-9 {
+                continue;
+            }
+            let half_tan = (0.5 * turn.abs()).tan();
+            let room = (0.5 * p[i - 1].distance(p[i])).min(0.5 * p[i].distance(p[i + 1]));
+            let mut tangent = (radius_m * half_tan).min(room).min(cursor.distance(p[i]));
+            for _ in 0..8 {
+                let arc = arc_points(p[i] - u_in * tangent, u_in, turn, tangent / half_tan);
+                if Polyline::new(arc)
+                    .segments()
+                    .all(|(a, b)| !keep_out.segment_hits(a, b))
+                {
+                    break;
+                }
+                tangent *= 0.5;
+            }
+            let a = p[i] - u_in * tangent;
+            let b = p[i] + u_out * tangent;
+            out.line(cursor, a, u_in);
+            out.arc(a, u_in, turn, tangent / half_tan);
+            cursor = b;
+        }
+        out.finish()
+    }
+
+    /// Total arc length, m.
+    pub fn length(&self) -> f64 {
+        self.s.last().copied().unwrap_or(0.0)
+    }
+
+    /// As a polyline.
+    pub fn polyline(&self) -> Polyline {
+        Polyline::new(self.points.clone())
+    }
+
+    /// The nearest sample to `p` at or after `from` within `window` samples: its index.
+    pub fn progress(&self, p: Point, from: usize, window: usize) -> usize {
+        let end = (from + window).min(self.points.len());
+        (from..end)
+            .min_by(|&a, &b| {
+                self.points[a]
+                    .distance(p)
+                    .total_cmp(&self.points[b].distance(p))
+            })
+            .unwrap_or(from)
+    }
+}
+
+#[derive(Default)]
+struct Builder {
+    r: Vec<(Point, f64, f64)>,
+}
+
+impl Builder {
+    fn push(&mut self, p: Point, heading: f64, curvature: f64) {
+        if self.r.last().is_some_and(|l| l.0.distance(p) < 1e-9) {
+            self.r.pop();
+        }
+        self.r.push((p, heading, curvature));
+    }
+
+    /// Samples a straight piece every ARC_STEP_M (so progress search stays local).
+    fn line(&mut self, a: Point, b: Point, u: Point) {
+        let heading = u.y.atan2(u.x);
+        let n = ((a.distance(b) / ARC_STEP_M).ceil() as usize).max(1);
+        for k in 0..=n {
+            self.push(a + (b - a) * (k as f64 / n as f64), heading, 0.0);
+        }
+    }
+
+    /// An arc from `a` leaving along `u`, turning by `turn` rad on radius `r`.
+    fn arc(&mut self, a: Point, u: Point, turn: f64, r: f64) {
+        let h0 = u.y.atan2(u.x);
+        let pts = arc_points(a, u, turn, r);
+        let n = pts.len() - 1;
+        for (k, p) in pts.into_iter().enumerate() {
+            self.push(p, h0 + turn * k as f64 / n as f64, turn.signum() / r);
+        }
+    }
+
+    fn finish(self) -> Reference {
+        let mut s = Vec::with_capacity(self.r.len());
+        let mut acc = 0.0;
+        for (k, r) in self.r.iter().enumerate() {
+            if k > 0 {
+                acc += self.r[k - 1].0.distance(r.0);
+            }
+            s.push(acc);
+        }
+        Reference {
+            points: self.r.iter().map(|r| r.0).collect(),
+            heading: self.r.iter().map(|r| r.1).collect(),
+            curvature: self.r.iter().map(|r| r.2).collect(),
+            s,
+        }
+    }
+}
+
+/// Samples (every ARC_STEP_M, at least 3) of the arc from `a` leaving along `u`, turning by
+/// `turn` rad on radius `r`.
+fn arc_points(a: Point, u: Point, turn: f64, r: f64) -> Vec<Point> {
+    let normal = Point::new(-u.y, u.x) * turn.signum();
+    let centre = a + normal * r;
+    let start = (a - centre).y.atan2((a - centre).x);
+    let n = ((r * turn.abs() / ARC_STEP_M).ceil() as usize).max(2);
+    (0..=n)
+        .map(|k| centre + Point::from_angle(start + turn * k as f64 / n as f64) * r)
+        .collect()
+}
+
+/// A unicycle's state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// Position, m.
+    pub at: Point,
+    /// Heading, rad counter-clockwise from east.
+    pub heading: f64,
+}
+
+/// The path-following law's turn rate (rad/s) at `pose`, speed `v`, against `reference`
+/// around sample `k`, with length scale `l_m` and turn-rate bound v/`r_min_m`.
+pub fn turn_rate(
+    pose: Pose,
+    v: f64,
+    reference: &Reference,
+    k: usize,
+    l_m: f64,
+    r_min_m: f64,
+) -> f64 {
+    let (e, theta_e, kappa) = errors(pose, reference, k);
+    let omega = v * kappa - v * (e / (l_m * l_m) + 2.0 * theta_e.sin() / l_m);
+    let bound = v / r_min_m;
+    omega.clamp(-bound, bound)
+}
+
+/// Signed lateral error (m, left of the path positive), heading error (rad) and reference
+/// curvature at sample `k`'s segment.
+pub fn errors(pose: Pose, reference: &Reference, k: usize) -> (f64, f64, f64) {
+    let n = reference.points.len();
+    let (i, j) = if k + 1 < n {
+        (k, k + 1)
+    } else {
+        (k.saturating_sub(1), k)
+    };
+    let (a, b) = (reference.points[i], reference.points[j]);
+    let d = b - a;
+    let len = d.norm().max(1e-12);
+    let u = d * (1.0 / len);
+    let t = ((pose.at - a).dot(u) / len).clamp(0.0, 1.0);
+    let foot = a + d * t;
+    let e = u.cross(pose.at - foot);
+    let heading = u.y.atan2(u.x);
+    let theta_e = wrap(pose.heading - heading);
+    (e, theta_e, reference.curvature[i])
+}
+
+/// One exact unicycle step of `h` seconds at speed `v` and turn rate `omega`.
+pub fn step(pose: Pose, v: f64, omega: f64, h: f64) -> Pose {
+    let psi = pose.heading;
+    let at = if omega.abs() < 1e-12 {
+        pose.at + Point::from_angle(psi) * (v * h)
+    } else {
+        let r = v / omega;
+        pose.at
+            + Point::new(
+                r * ((psi + omega * h).sin() - psi.sin()),
+                r * (psi.cos() - (psi + omega * h).cos()),
+            )
+    };
+    Pose {
+        at,
+        heading: wrap(psi + omega * h),
+    }
+}
+
+/// An angle in (−π, π].
+pub fn wrap(a: f64) -> f64 {
+    let t = a.rem_euclid(std::f64::consts::TAU);
+    if t > std::f64::consts::PI {
+        t - std::f64::consts::TAU
+    } else {
+        t
+    }
+}

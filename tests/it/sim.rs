@@ -1,0 +1,519 @@
+//! The simulation: the tracking law against its closed form, the paper's pop-up with both
+//! methods, the danger check, chain of masses against the scanning route, drop-outs, a
+//! property test over random scenarios, determinism and the binary's files.
+
+use crate::cli::tempdir;
+use crate::support::xorshift;
+use coplan::Scenario;
+use coplan::geom::{Circle, KeepOut, Point, Polyline, point_segment_distance};
+use coplan::plan::plan;
+use coplan::scenario::{Format, Method, ScenarioFile};
+use coplan::sim::replan::{chain_of_masses, scanning_route};
+use coplan::sim::track::{Pose, Reference, errors, step, turn_rate};
+use coplan::sim::{EventKind, Simulation, simulate};
+
+#[test]
+fn the_path_following_law_decays_like_its_closed_form() {
+    let reference = Reference::new(
+        &Polyline::new(vec![Point::new(0.0, 0.0), Point::new(50_000.0, 0.0)]),
+        400.0,
+    );
+    let (v, l, e0, h) = (50.0, 150.0, 1.0, 0.005);
+    let mut pose = Pose {
+        at: Point::new(0.0, e0),
+        heading: 0.0,
+    };
+    let mut k = 0;
+    let mut t = 0.0;
+    for check in [1.0, 2.0, 5.0, 10.0] {
+        while t < check - 1e-9 {
+            k = reference.progress(pose.at, k, 40);
+            let w = turn_rate(pose, v, &reference, k, l, 400.0);
+            pose = step(pose, v, w, h);
+            t += h;
+        }
+        let want = e0 * (1.0 + v * t / l) * (-v * t / l).exp();
+        let (e, _, _) = errors(pose, &reference, k);
+        assert!(
+            (e - want).abs() < 2e-3 * e0,
+            "t = {t}: e = {e}, closed form {want}"
+        );
+    }
+}
+
+#[test]
+fn exact_unicycle_step_stays_on_its_circle() {
+    let mut pose = Pose {
+        at: Point::new(0.0, 0.0),
+        heading: 0.0,
+    };
+    // v = 50, ω = 0.125: radius 400 around (0, 400).
+    for _ in 0..1000 {
+        pose = step(pose, 50.0, 0.125, 0.05);
+        assert!((pose.at.distance(Point::new(0.0, 400.0)) - 400.0).abs() < 1e-9);
+    }
+}
+
+fn paper() -> Scenario {
+    Scenario::load(&crate::support::problem("paper.toml")).unwrap()
+}
+
+/// No sample chord of any track enters any critical area (pop-ups included), checked with
+/// the threats' own numbers; 1 m for the arc between samples.
+fn assert_no_breach(s: &Scenario, sim: &Simulation) {
+    for f in &sim.flights {
+        for w in f.xy_m.windows(2) {
+            for t in s.threats() {
+                let d = point_segment_distance(t.center_m, w[0], w[1]);
+                assert!(
+                    d >= t.critical_radius_m - 1.0,
+                    "{} {}: {} m inside the critical area of {}",
+                    s.name(),
+                    s.vehicles()[f.vehicle].id,
+                    t.critical_radius_m - d,
+                    t.id
+                );
+            }
+        }
+    }
+    assert!(
+        sim.min_clearance_m.iter().all(|&c| c >= 0.0),
+        "{:?}",
+        sim.min_clearance_m
+    );
+}
+
+fn assert_simultaneous(s: &Scenario, sim: &Simulation) {
+    for t in &sim.teams {
+        let arrivals: Vec<f64> = t
+            .members
+            .iter()
+            .filter_map(|&m| sim.flights[m].arrival_s)
+            .collect();
+        assert_eq!(
+            arrivals.len(),
+            t.members.len(),
+            "{}: everyone arrives",
+            s.name()
+        );
+        let lo = arrivals.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = arrivals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert!(hi - lo <= 1.0, "{}: arrivals {arrivals:?}", s.name());
+        assert!(
+            (lo - t.tot_s).abs() <= 1.0,
+            "{}: TOT* {} vs {arrivals:?}",
+            s.name(),
+            t.tot_s
+        );
+    }
+}
+
+#[test]
+fn the_paper_popup_is_detected_and_replanned_around_with_both_methods() {
+    let s = paper();
+    for method in [Method::Field, Method::Voronoi] {
+        let p = plan(&s, method);
+        let sim = simulate(&s, &p);
+        assert_eq!(sim.status, "ok", "{}", method.as_str());
+        let detected = sim
+            .events
+            .iter()
+            .find_map(|e| match e.kind {
+                EventKind::PopupDetected { range_m, .. } => Some(range_m),
+                _ => None,
+            })
+            .expect("the pop-up is detected");
+        assert!(detected <= 1500.0 && detected > 1400.0, "{detected}");
+        assert!(
+            sim.events
+                .iter()
+                .any(|e| matches!(e.kind, EventKind::Replanned { .. })),
+            "{}: replanning runs",
+            method.as_str()
+        );
+        assert_no_breach(&s, &sim);
+        assert_simultaneous(&s, &sim);
+        // The replanned path keeps out of the pop-up's danger area from detection on.
+        let popup = s.threats().iter().find(|t| !t.known).unwrap();
+        for f in &sim.flights {
+            let clear = f
+                .xy_m
+                .iter()
+                .all(|p| p.distance(popup.center_m) >= popup.danger_radius_m - 50.0);
+            assert!(
+                clear,
+                "{} flies into the danger area",
+                s.vehicles()[f.vehicle].id
+            );
+        }
+    }
+}
+
+fn with_popup_at(s: &Scenario, at: Point) -> Scenario {
+    let mut file: ScenarioFile = s.file().clone();
+    let popup = file.threats.iter_mut().find(|t| !t.known).unwrap();
+    popup.center_m = at;
+    Scenario::new(file, "moved").unwrap()
+}
+
+#[test]
+fn a_popup_beside_every_path_is_detected_but_causes_no_replanning() {
+    let s = paper();
+    let p = plan(&s, Method::Voronoi);
+    let paths: Vec<Polyline> = p.teams[0].members.iter().map(|m| m.path.clone()).collect();
+    let popup = s.threats().iter().find(|t| !t.known).unwrap().clone();
+    let keep_out = s.known_keep_out();
+    // 1350 m beside U1's path: inside the 1500 m sensor range, outside the 1200 m danger ring.
+    let u1 = &paths[0];
+    let spot = (1..200)
+        .map(|k| u1.length() * f64::from(k) / 200.0)
+        .flat_map(|s_m| {
+            let (a, b) = (u1.point_at(s_m), u1.point_at(s_m + 1.0));
+            let n = Point::new(-(b - a).y, (b - a).x) * (1.0 / a.distance(b));
+            [a + n * 1350.0, a - n * 1350.0]
+        })
+        .find(|c| {
+            paths.iter().all(|p| {
+                p.segments()
+                    .all(|(a, b)| point_segment_distance(*c, a, b) >= popup.danger_radius_m + 100.0)
+            }) && keep_out
+                .circles
+                .iter()
+                .all(|k| k.center.distance(*c) > k.radius + popup.critical_radius_m)
+                && c.distance(s.targets()[0].position_m)
+                    > s.targets()[0].detection_radius_m + 1600.0
+        })
+        .expect("a spot beside the path");
+    let moved = with_popup_at(&s, spot);
+    let sim = simulate(&moved, &plan(&moved, Method::Voronoi));
+    let kinds: Vec<&str> = sim.events.iter().map(|e| e.kind.name()).collect();
+    assert!(kinds.contains(&"popup_detected"), "{kinds:?}");
+    assert!(kinds.contains(&"no_replan_needed"), "{kinds:?}");
+    assert!(!kinds.contains(&"replanned"), "{kinds:?}");
+    assert_eq!(sim.status, "ok");
+}
+
+#[test]
+fn chain_of_masses_is_never_longer_than_the_scanning_route_and_clears_the_danger_area() {
+    let mut next = xorshift(0xc4a1_0001);
+    let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let mut both = 0;
+    for case in 0..60 {
+        let critical = 500.0 + 500.0 * unit();
+        let danger = critical * (1.4 + 0.8 * unit());
+        let offset = (2.0 * unit() - 1.0) * 0.8 * danger;
+        let file = format!(
+            r#"
+name = "chain"
+[area]
+min_m = [0.0, -10000.0]
+max_m = [24000.0, 10000.0]
+[[vehicle]]
+id = "U1"
+start_m = [1000.0, 0.0]
+speed_mps = {{ min = 50.0, max = 80.0 }}
+min_turn_radius_m = 300.0
+sensor_range_m = 1500.0
+[[target]]
+id = "T1"
+position_m = [23000.0, 0.0]
+detection_radius_m = 1000.0
+[[threat]]
+id = "P"
+center_m = [12000.0, {offset}]
+critical_radius_m = {critical}
+danger_radius_m = {danger}
+known = false
+"#
+        );
+        let s = Scenario::from_str_as(&file, Format::Toml, "chain").unwrap();
+        let popup = s.threats()[0].clone();
+        let keep_out = KeepOut {
+            circles: vec![popup.critical_circle()],
+            polygons: Vec::new(),
+        };
+        let rest = Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)]);
+        let pose = Pose {
+            at: Point::new(4000.0, 0.0),
+            heading: 0.0,
+        };
+        let chain = chain_of_masses(
+            &rest,
+            &popup,
+            std::slice::from_ref(&popup),
+            &keep_out,
+            24,
+            600.0,
+        );
+        let scan = scanning_route(pose, &rest, &popup, &keep_out, 300.0);
+        if let Some(c) = &chain {
+            assert!(
+                c.clearance(&Circle::new(popup.center_m, popup.danger_radius_m)) >= -1e-6,
+                "case {case}: the chain stays in the danger area"
+            );
+            assert!(keep_out.path_is_clear(c));
+        }
+        if let (Some(c), Some(sc)) = (&chain, &scan) {
+            both += 1;
+            assert!(
+                c.length() <= sc.length() + 1e-6,
+                "case {case}: chain {} vs scanning {}",
+                c.length(),
+                sc.length()
+            );
+        }
+    }
+    assert!(both >= 40, "only {both} of 60 cases had both routes");
+}
+
+fn dropout_case(team_min: u32) -> Scenario {
+    let mut file = paper().file().clone();
+    file.targets[0].team_min = team_min;
+    file.sim.dropout = vec![coplan::scenario::Dropout {
+        vehicle: "U3".into(),
+        at_s: 100.0,
+    }];
+    Scenario::new(file, "dropout").unwrap()
+}
+
+#[test]
+fn a_dropout_retimes_the_rest_or_sends_them_home_with_a_status() {
+    let s = dropout_case(2);
+    let sim = simulate(&s, &plan(&s, Method::Voronoi));
+    assert!(
+        sim.events
+            .iter()
+            .any(|e| matches!(e.kind, EventKind::DroppedOut { vehicle: 2 }))
+    );
+    // Two members are enough: the rest (reassigned with the vehicle left at its start when
+    // the plan did not need it) still arrive together.
+    assert_eq!(sim.status, "ok", "{:?}", sim.events);
+    assert!(sim.flights[2].arrival_s.is_none());
+    assert_simultaneous(&s, &sim);
+    assert!(sim.teams[0].members.len() >= 2);
+    assert_no_breach(&s, &sim);
+
+    let s = dropout_case(3);
+    let sim = simulate(&s, &plan(&s, Method::Voronoi));
+    let returned = sim
+        .events
+        .iter()
+        .filter(|e| matches!(e.kind, EventKind::Returned { .. }))
+        .count();
+    assert_eq!(returned, 2, "{:?}", sim.events);
+    assert!(sim.status.contains("T1"), "{}", sim.status);
+}
+
+/// A random layout: 6–10 threats in a 20 km square, 2–3 vehicles in the south-west, one
+/// target in the north-east.
+fn random_scenario(unit: &mut dyn FnMut() -> f64) -> String {
+    let mut text =
+        String::from("name = \"random\"\n[area]\nmin_m = [0.0, 0.0]\nmax_m = [20000.0, 20000.0]\n");
+    let n_vehicles = 2 + (unit() * 2.0) as usize;
+    let starts = [(1000.0, 1000.0), (5000.0, 800.0), (800.0, 6000.0)];
+    for (k, s) in starts.iter().enumerate().take(n_vehicles) {
+        text += &format!(
+            "[[vehicle]]\nid = \"V{k}\"\nstart_m = [{}, {}]\nspeed_mps = {{ min = 45.0, max = 75.0 }}\nmin_turn_radius_m = 300.0\nsensor_range_m = 1500.0\n",
+            s.0, s.1
+        );
+    }
+    text += &format!(
+        "[[target]]\nid = \"T\"\nposition_m = [17000.0, 17000.0]\ndetection_radius_m = 2000.0\nteam_min = {n_vehicles}\n"
+    );
+    let mut placed: Vec<(f64, f64, f64)> = Vec::new();
+    while placed.len() < 6 + (unit() * 5.0) as usize {
+        let (x, y, r) = (
+            3000.0 + 13000.0 * unit(),
+            3000.0 + 13000.0 * unit(),
+            500.0 + 500.0 * unit(),
+        );
+        let far = placed
+            .iter()
+            .all(|p| (p.0 - x).hypot(p.1 - y) > p.2 + r + 1500.0)
+            && (17000.0 - x).hypot(17000.0 - y) > 2000.0 + r + 500.0
+            && starts.iter().all(|s| (s.0 - x).hypot(s.1 - y) > r + 500.0);
+        if far {
+            placed.push((x, y, r));
+        }
+    }
+    for (k, (x, y, r)) in placed.iter().enumerate() {
+        text += &format!(
+            "[[threat]]\nid = \"R{k}\"\ncenter_m = [{x}, {y}]\ncritical_radius_m = {r}\ndanger_radius_m = {}\n",
+            2.0 * r
+        );
+    }
+    text
+}
+
+#[test]
+fn random_popups_along_random_paths_never_cause_a_breach() {
+    let mut next = xorshift(0x51a1_0001);
+    let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let mut flown = 0;
+    for case in 0..40 {
+        let base = random_scenario(&mut unit);
+        let Ok(s) = Scenario::from_str_as(&base, Format::Toml, "random") else {
+            continue;
+        };
+        // Every fourth case flies a field plan (its paths hug the critical areas closer).
+        let method = if case % 4 == 0 {
+            Method::Field
+        } else {
+            Method::Voronoi
+        };
+        let p = plan(&s, method);
+        if !p.ok() {
+            continue;
+        }
+        // A pop-up somewhere along a random member's path, up to 900 m to the side.
+        let members = &p.teams[0].members;
+        let path = &members[(unit() * members.len() as f64) as usize % members.len()].path;
+        let at = path.point_at(path.length() * (0.2 + 0.5 * unit()));
+        let centre = at + Point::from_angle(unit() * std::f64::consts::TAU) * (900.0 * unit());
+        let (critical, danger) = (400.0 + 300.0 * unit(), 1000.0 + 200.0 * unit());
+        let text = format!(
+            "{base}[[threat]]\nid = \"P\"\ncenter_m = [{}, {}]\ncritical_radius_m = {critical}\ndanger_radius_m = {danger}\nknown = false\n",
+            centre.x, centre.y
+        );
+        let Ok(s) = Scenario::from_str_as(&text, Format::Toml, "random-popup") else {
+            continue; // the pop-up landed on a start or inside another threat
+        };
+        let p = plan(&s, method);
+        if !p.ok() {
+            continue;
+        }
+        let sim = simulate(&s, &p);
+        flown += 1;
+        assert_no_breach(&s, &sim);
+        if sim.status == "ok" {
+            assert_simultaneous(&s, &sim);
+        } else {
+            assert!(sim.status.contains("T:"), "case {case}: {}", sim.status);
+        }
+    }
+    assert!(flown >= 25, "only {flown} cases flown");
+}
+
+#[test]
+fn same_scenario_same_sim_json_apart_from_wall_times() {
+    let s = paper();
+    let p = plan(&s, Method::Field);
+    let texts: Vec<String> = (0..2)
+        .map(|_| {
+            let mut v: serde_json::Value =
+                serde_json::from_str(&coplan::report::sim_json(&s, &simulate(&s, &p))).unwrap();
+            v["timings_ms"] = serde_json::Value::Null;
+            for e in v["events"].as_array_mut().unwrap() {
+                if e.get("wall_ms").is_some() {
+                    e["wall_ms"] = serde_json::Value::Null;
+                }
+            }
+            v.to_string()
+        })
+        .collect();
+    assert_eq!(texts[0], texts[1]);
+}
+
+#[test]
+fn simulate_writes_the_contract_files() {
+    let dir = tempdir();
+    let out = assert_cmd::cargo::cargo_bin_cmd!("coplan")
+        .args(["simulate", "--method", "voronoi", "-o"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    let report = dir.join("paper");
+    for f in ["sim.json", "sim.md", "sim.svg", "sim-anim.svg"] {
+        assert!(report.join(f).is_file(), "{f}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("sim.json")).unwrap()).unwrap();
+    let dt = json["dt_s"].as_f64().unwrap();
+    let s = paper();
+    for track in json["tracks"].as_array().unwrap() {
+        let t: Vec<f64> = track["t_s"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert!(
+            t.windows(2)
+                .all(|w| w[1] - w[0] <= dt + 1e-9 && w[1] > w[0])
+        );
+        let xy = track["xy_m"].as_array().unwrap();
+        assert_eq!(xy.len(), t.len());
+        // arrival_s: the first sample inside the detection circle is at it.
+        let target = s
+            .targets()
+            .iter()
+            .find(|x| x.id.0 == track["target"].as_str().unwrap())
+            .unwrap();
+        let arrival = track["arrival_s"].as_f64().unwrap();
+        let inside: Vec<f64> = t
+            .iter()
+            .zip(xy)
+            .filter(|(_, p)| {
+                let p = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+                (p.0 - target.position_m.x).hypot(p.1 - target.position_m.y)
+                    < target.detection_radius_m
+            })
+            .map(|(t, _)| *t)
+            .collect();
+        assert_eq!(inside.len(), 1, "the track ends on arrival");
+        assert!((inside[0] - arrival).abs() < 1e-9);
+    }
+    let kinds: Vec<&str> = json["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["kind"].as_str().unwrap())
+        .collect();
+    assert!(
+        kinds.contains(&"popup_detected") && kinds.contains(&"replanned"),
+        "{kinds:?}"
+    );
+    let svg = std::fs::read_to_string(report.join("sim.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    assert!(
+        doc.descendants()
+            .any(|n| n.attribute("class") == Some("detection"))
+    );
+    roxmltree::Document::parse(&std::fs::read_to_string(report.join("sim-anim.svg")).unwrap())
+        .unwrap();
+}
+
+#[test]
+fn random_popups_in_the_tight_paper_layout_never_cause_a_breach() {
+    let s = paper();
+    let mut next = xorshift(0x9a9e_0001);
+    let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let mut flown = 0;
+    for method in [Method::Voronoi, Method::Field] {
+        // The plan ignores pop-ups, so one plan serves every placement.
+        let p = plan(&s, method);
+        for case in 0..12 {
+            let members = &p.teams[0].members;
+            let path = &members[case % members.len()].path;
+            let at = path.point_at(path.length() * (0.15 + 0.6 * unit()));
+            let centre = at + Point::from_angle(unit() * std::f64::consts::TAU) * (900.0 * unit());
+            let moved = with_popup_at(&s, centre);
+            let sim = simulate(&moved, &p);
+            flown += 1;
+            assert_no_breach(&moved, &sim);
+            if sim.status == "ok" {
+                assert_simultaneous(&moved, &sim);
+            } else {
+                assert!(
+                    sim.status.contains("T1"),
+                    "{} case {case}: {}",
+                    method.as_str(),
+                    sim.status
+                );
+            }
+        }
+    }
+    assert_eq!(flown, 24);
+}
