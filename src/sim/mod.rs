@@ -545,6 +545,9 @@ impl<'a> Sim<'a> {
         }
         strategies.sort_unstable();
         strategies.dedup();
+        if strategies.is_empty() {
+            return; // every affected vehicle was sent home (logged as `returned`)
+        }
         let teams: Vec<usize> = affected.iter().filter_map(|&v| self.team_of(v)).collect();
         let mut teams_sorted = teams.clone();
         teams_sorted.sort_unstable();
@@ -621,10 +624,20 @@ impl<'a> Sim<'a> {
 
     /// Re-diffusion: the previous steady field of the target, warm-started with the pop-up as
     /// a zero region and a sink where the vehicle is; the shortest clear streamline.
+    /// (A plan made without the field has no previous field: the initial scenario's steady
+    /// field is solved first, once per replanning.)
     fn rediffusion(&self, v: usize) -> Option<Polyline> {
         let t = self.flights[v].target?;
-        let previous = self.plan.field.as_ref()?.steady.get(t)?;
         let target = &self.world.targets()[t];
+        let solved;
+        let previous = match self.plan.field.as_ref().and_then(|f| f.steady.get(t)) {
+            Some(f) => f,
+            None => {
+                let grid = crate::field::goal_grid(self.scenario, target);
+                solved = crate::field::steady_field(&grid, &self.scenario.planner().field).0;
+                &solved
+            }
+        };
         let at = self.flights[v].pose.at;
         let steps = self.scenario.file().sim.rediffusion_steps;
         let field = crate::field::rediffuse(&self.world, target, previous, &[at], steps);

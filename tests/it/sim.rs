@@ -517,3 +517,35 @@ fn random_popups_in_the_tight_paper_layout_never_cause_a_breach() {
     }
     assert_eq!(flown, 24);
 }
+
+#[test]
+fn every_replanning_strategy_clears_the_paper_popup_with_both_methods() {
+    use coplan::scenario::ReplanStrategy;
+    let base = paper();
+    for method in [Method::Field, Method::Voronoi] {
+        let p = plan(&base, method);
+        for (strategy, name) in [
+            (ReplanStrategy::ChainOfMasses, "chain_of_masses"),
+            (ReplanStrategy::Scanning, "scanning"),
+            (ReplanStrategy::Rediffusion, "rediffusion"),
+            (ReplanStrategy::Voronoi, "voronoi"),
+        ] {
+            let mut file = base.file().clone();
+            file.sim.replan = strategy;
+            let s = Scenario::new(file, "strategy").unwrap();
+            let sim = simulate(&s, &p);
+            let used: Vec<&str> = sim
+                .events
+                .iter()
+                .filter_map(|e| match &e.kind {
+                    EventKind::Replanned { strategy, .. } => Some(strategy.as_str()),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(used, [name], "{} {name}", method.as_str());
+            assert_eq!(sim.status, "ok", "{} {name}", method.as_str());
+            assert_no_breach(&s, &sim);
+            assert_simultaneous(&s, &sim);
+        }
+    }
+}

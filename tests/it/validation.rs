@@ -341,3 +341,28 @@ fn timing_options_out_of_range() {
     ));
     assert!(msg.contains("stretch") && msg.contains("convex"), "{msg}");
 }
+
+#[test]
+fn sim_options_out_of_range() {
+    let mut f = base_file();
+    f.sim.dt_s = 0.0;
+    assert_single(f, Rule::OutOfRange, "dt_s");
+    let mut f = base_file();
+    f.sim.chain_masses = 2;
+    assert_single(f, Rule::OutOfRange, "chain_masses");
+    let mut f = base_file();
+    f.sim.dropout = vec![coplan::scenario::Dropout {
+        vehicle: "U9".into(),
+        at_s: 10.0,
+    }];
+    let i = assert_single(f, Rule::OutOfRange, "vehicle");
+    assert!(i.value.contains("U9"));
+    let mut f = base_file();
+    f.sim.dropout = vec![coplan::scenario::Dropout {
+        vehicle: "U1".into(),
+        at_s: -1.0,
+    }];
+    assert_single(f, Rule::OutOfRange, "at_s");
+    let msg = parse_err(&format!("{BASE}\n[sim]\nreplan = \"teleport\"\n"));
+    assert!(msg.contains("replan") || msg.contains("teleport"), "{msg}");
+}
