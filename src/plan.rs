@@ -58,6 +58,15 @@ impl Plan {
             .map_or_else(|| "ok".to_string(), |s| format!("{}: {}", s.name, s.status))
     }
 
+    /// Total length of every member's path as flown (start to target), m.
+    pub fn flown_length_m(&self) -> f64 {
+        self.teams
+            .iter()
+            .flat_map(|t| &t.members)
+            .map(|m| m.path.length())
+            .sum()
+    }
+
     /// Total wall time of the stages, ms.
     pub fn total_ms(&self) -> f64 {
         self.stages.iter().map(|s| s.wall_ms).sum()

@@ -35,12 +35,7 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
                     .map_or(format!("{id} –"), |v| format!("{id} {v:.1} s"))
             })
             .collect();
-        let length: f64 = p
-            .teams
-            .iter()
-            .flat_map(|t| &t.members)
-            .map(|m| m.path.length() / 1000.0)
-            .sum();
+        let length = p.flown_length_m() / 1000.0;
         outln!(
             "{:<8} {:<4}  TOT* {}  total length {:.2} km  {:.1} ms",
             p.method.as_str(),

@@ -54,11 +54,11 @@ enum Command {
     /// Assign vehicles to targets (MILP, branch and bound over clarabel LPs); export the model.
     Assign(assign::AssignArgs),
     /// The whole initial plan: candidates, assignment, timing; a report folder for people and programs.
-    Plan(plan::PlanArgs),
+    Plan(ReportArgs),
     /// Both generators side by side on one scenario (paper §IV.A): TOT*, lengths, exposure, time.
     Compare(compare::CompareArgs),
     /// Fly the plan: pop-up threat detection, replanning, simultaneous arrival; sim.json and figures.
-    Simulate(simulate::SimulateArgs),
+    Simulate(ReportArgs),
     /// Time each team: TOT*, distinct entry points, path stretching; draw the coordination functions.
     Timing(timing::TimingArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
@@ -69,6 +69,22 @@ enum Command {
         #[arg(short, long, default_value = "roadmap.svg")]
         output: PathBuf,
     },
+}
+
+/// Arguments of the commands that write a report folder (`plan`, `simulate`).
+#[derive(clap::Args)]
+pub struct ReportArgs {
+    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    pub scenario: Option<PathBuf>,
+    /// Report folder; the files go to DIR/<scenario name>/.
+    #[arg(short, long, default_value = "out")]
+    pub output: PathBuf,
+    /// Also write the report's JSON (plan.json, sim.json) here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Candidate generator(s) (default: the scenario's `planner.method`).
+    #[arg(long, value_parser = ["field", "voronoi", "both"])]
+    pub method: Option<String>,
 }
 
 /// Parses the command line and runs the subcommand.

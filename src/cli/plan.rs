@@ -5,26 +5,10 @@ use anyhow::Result;
 use coplan::Scenario;
 use coplan::plan::{Plan, plan};
 use coplan::report;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::ExitCode;
 
-/// Arguments of `coplan plan`.
-#[derive(clap::Args)]
-pub struct PlanArgs {
-    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
-    pub scenario: Option<PathBuf>,
-    /// Report folder; the files go to DIR/<scenario name>/.
-    #[arg(short, long, default_value = "out")]
-    pub output: PathBuf,
-    /// Also write plan.json here.
-    #[arg(long)]
-    pub json: Option<PathBuf>,
-    /// Candidate generator(s) (default: the scenario's `planner.method`).
-    #[arg(long, value_parser = ["field", "voronoi", "both"])]
-    pub method: Option<String>,
-}
-
-pub fn run(s: &Scenario, args: &PlanArgs) -> Result<ExitCode> {
+pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     let method = super::method_arg(s, args.method.as_deref());
     let p = plan(s, method);
     let dir = args.output.join(s.name());
@@ -34,13 +18,10 @@ pub fn run(s: &Scenario, args: &PlanArgs) -> Result<ExitCode> {
     }
     outln!("plan of {} ({}): {}", s.name(), method.as_str(), p.status());
     super::timing::print_teams(s, &p);
-    let total_km: f64 = p
-        .teams
-        .iter()
-        .flat_map(|t| &t.members)
-        .map(|m| m.path.length() / 1000.0)
-        .sum();
-    outln!("total path length {total_km:.2} km; stages:");
+    outln!(
+        "total path length {:.2} km; stages:",
+        p.flown_length_m() / 1000.0
+    );
     for st in &p.stages {
         outln!("  {:<8} {:>8.1} ms  {}", st.name, st.wall_ms, st.status);
     }

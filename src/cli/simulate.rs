@@ -6,26 +6,9 @@ use coplan::Scenario;
 use coplan::plan::plan;
 use coplan::report;
 use coplan::sim::{EventKind, simulate};
-use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Arguments of `coplan simulate`.
-#[derive(clap::Args)]
-pub struct SimulateArgs {
-    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
-    pub scenario: Option<PathBuf>,
-    /// Report folder; the files go to DIR/<scenario name>/.
-    #[arg(short, long, default_value = "out")]
-    pub output: PathBuf,
-    /// Also write sim.json here.
-    #[arg(long)]
-    pub json: Option<PathBuf>,
-    /// Candidate generator(s) of the initial plan (default: the scenario's `planner.method`).
-    #[arg(long, value_parser = ["field", "voronoi", "both"])]
-    pub method: Option<String>,
-}
-
-pub fn run(s: &Scenario, args: &SimulateArgs) -> Result<ExitCode> {
+pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     let method = super::method_arg(s, args.method.as_deref());
     let p = plan(s, method);
     if !p.ok() {
