@@ -90,7 +90,7 @@ impl Chart {
         self.body.push_str("</g>");
     }
 
-    /// A vertical marker at x with a label at the top.
+    /// A vertical marker at x with a label at the top (none when empty).
     pub fn vline(&mut self, x: f64, style: Style, label: &str) {
         let (px, top) = self.px(x, self.y.1);
         let (_, bottom) = self.px(x, self.y.0);
@@ -99,7 +99,9 @@ impl Chart {
             r#"<line x1="{px:.2}" y1="{top:.2}" x2="{px:.2}" y2="{bottom:.2}" {}/>"#,
             style.attrs()
         );
-        self.text(px + 4.0, top + 14.0, label, "start");
+        if !label.is_empty() {
+            self.text(px + 4.0, top + 14.0, label, "start");
+        }
     }
 
     /// A dot at a data point.

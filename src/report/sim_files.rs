@@ -94,6 +94,13 @@ fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
             o.insert("threat".into(), json!(tid(threat)));
             o.insert("range_m".into(), json!(range_m));
         }
+        EventKind::DangerCheck { threat, vehicles } => {
+            o.insert("threat".into(), json!(tid(threat)));
+            o.insert(
+                "vehicles".into(),
+                json!(vehicles.iter().map(vid).collect::<Vec<_>>()),
+            );
+        }
         EventKind::NoReplanNeeded { threat } => {
             o.insert("threat".into(), json!(tid(threat)));
         }
@@ -152,6 +159,22 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
                 vid(*vehicle),
                 s.threats()[*threat].id,
                 range_m
+            ),
+            EventKind::DangerCheck { threat, vehicles } => format!(
+                "danger check for {}: {}",
+                s.threats()[*threat].id,
+                if vehicles.is_empty() {
+                    "no path enters its danger area".to_string()
+                } else {
+                    format!(
+                        "{} enter(s) its danger area",
+                        vehicles
+                            .iter()
+                            .map(|&v| vid(v))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )
+                }
             ),
             EventKind::NoReplanNeeded { threat } => format!(
                 "no path enters the danger area of {}: no replanning",

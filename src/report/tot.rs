@@ -74,7 +74,7 @@ fn coordination_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> Stri
     let target = &scenario.targets()[team.target].id;
     let mut c = Chart::new((lo, hi), (0.0, yhi * 1.08 + 1e-9), panel_origin(row, 0));
     c.axes(
-        &format!("{target}: coordination functions"),
+        &format!("{target}: coordination functions{}", tot_note(team)),
         "time over target θ (s)",
         "cost φ (km-equivalent)",
     );
@@ -89,11 +89,7 @@ fn coordination_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> Stri
     c.line(&sum, sum_style, "Σφ of the team");
     legend.push((sum_style, "Σφ".to_string()));
     if let Some(t) = team.tot_s {
-        c.vline(
-            t,
-            Style::line("#555", 1.0).dashed("2 2"),
-            &format!("TOT* {t:.1} s"),
-        );
+        c.vline(t, Style::line("#555", 1.0).dashed("2 2"), "");
     }
     c.legend(&legend);
     c.finish(&format!("coordination-{target}"))
@@ -109,7 +105,7 @@ fn distance_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> String {
         .fold(1.0, f64::max);
     let mut c = Chart::new((0.0, t_hi * 1.05), (0.0, d_hi * 1.08), panel_origin(row, 1));
     c.axes(
-        &format!("{target}: distance to the entry point"),
+        &format!("{target}: distance to the entry point{}", tot_note(team)),
         "time (s)",
         "distance along the path (km)",
     );
@@ -133,12 +129,14 @@ fn distance_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> String {
         legend.push((style, format!("{} {:.1} m/s", v.id, m.speed_mps)));
     }
     if let Some(t) = team.tot_s {
-        c.vline(
-            t,
-            Style::line("#555", 1.0).dashed("2 2"),
-            &format!("TOT* {t:.1} s"),
-        );
+        c.vline(t, Style::line("#555", 1.0).dashed("2 2"), "");
     }
     c.legend(&legend);
     c.finish(&format!("distance-{target}"))
+}
+
+/// ", TOT* = … s (dotted)" for a timed team.
+fn tot_note(team: &TimedTeam) -> String {
+    team.tot_s
+        .map_or(String::new(), |t| format!(", TOT* = {t:.1} s (dotted)"))
 }

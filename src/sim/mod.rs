@@ -80,6 +80,14 @@ pub enum EventKind {
         /// Distance to the threat's centre, m.
         range_m: f64,
     },
+    /// The danger check after a detection: the vehicles whose remaining path enters the new
+    /// threat's danger area (empty: none, followed by `no_replan_needed`).
+    DangerCheck {
+        /// Threat index.
+        threat: usize,
+        /// Vehicles to replan.
+        vehicles: Vec<usize>,
+    },
     /// No current path enters the new threat's danger area.
     NoReplanNeeded {
         /// Threat index.
@@ -122,6 +130,7 @@ impl EventKind {
     pub fn name(&self) -> &'static str {
         match self {
             Self::PopupDetected { .. } => "popup_detected",
+            Self::DangerCheck { .. } => "danger_check",
             Self::NoReplanNeeded { .. } => "no_replan_needed",
             Self::Replanned { .. } => "replanned",
             Self::Arrived { .. } => "arrived",
@@ -524,6 +533,13 @@ impl<'a> Sim<'a> {
             .filter(|&v| self.flights[v].phase == Phase::Flying)
             .filter(|&v| self.remaining(v).hits_circle(&danger))
             .collect();
+        self.events.push(Event {
+            t_s: self.t,
+            kind: EventKind::DangerCheck {
+                threat,
+                vehicles: affected.clone(),
+            },
+        });
         if affected.is_empty() {
             self.events.push(Event {
                 t_s: self.t,

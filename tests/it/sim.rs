@@ -549,3 +549,27 @@ fn every_replanning_strategy_clears_the_paper_popup_with_both_methods() {
         }
     }
 }
+
+#[test]
+fn every_problem_flies_with_both_methods_without_a_breach() {
+    for path in crate::support::all_problems() {
+        let s = Scenario::load(&path).unwrap();
+        for method in [Method::Field, Method::Voronoi] {
+            let p = plan(&s, method);
+            if !p.ok() {
+                assert_eq!(s.name(), "walled", "{}", p.status());
+                continue;
+            }
+            let sim = simulate(&s, &p);
+            assert_eq!(sim.status, "ok", "{} {}", s.name(), method.as_str());
+            assert_no_breach(&s, &sim);
+            assert_simultaneous(&s, &sim);
+            // A detection is always followed by its danger check.
+            for (k, e) in sim.events.iter().enumerate() {
+                if matches!(e.kind, EventKind::PopupDetected { .. }) {
+                    assert_eq!(sim.events[k + 1].kind.name(), "danger_check");
+                }
+            }
+        }
+    }
+}
