@@ -451,3 +451,24 @@ fn compare_writes_both_methods_side_by_side() {
         );
     }
 }
+
+#[test]
+fn the_binary_exits_0_on_every_problem_but_the_walled_one() {
+    let dir = tempdir();
+    for path in all_problems() {
+        let out = cargo_bin_cmd!("coplan")
+            .args(["plan", "--method", "voronoi", "-o"])
+            .arg(&dir)
+            .arg(&path)
+            .output()
+            .unwrap();
+        let walled = path.ends_with("walled.toml");
+        assert_eq!(
+            out.status.code(),
+            Some(if walled { 2 } else { 0 }),
+            "{}: {}",
+            path.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
