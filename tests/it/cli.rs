@@ -6,8 +6,11 @@ use coplan::Scenario;
 use std::collections::BTreeSet;
 use std::path::Path;
 
-fn coplan() -> assert_cmd::Command {
-    cargo_bin_cmd!("coplan")
+/// The binary, run from the repository root (so `problems/…` paths resolve).
+pub fn coplan() -> assert_cmd::Command {
+    let mut cmd = cargo_bin_cmd!("coplan");
+    cmd.current_dir(env!("CARGO_MANIFEST_DIR"));
+    cmd
 }
 
 /// Runs `coplan check` on a file with these bytes; returns (exit code, stderr).
@@ -168,7 +171,6 @@ fn field_writes_svg_and_a_contract_export() {
         .arg(&svg)
         .arg("--export")
         .arg(&json)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert!(
@@ -215,7 +217,6 @@ fn field_snapshot_export_and_walled_exit_code() {
         .arg(dir.join("s.svg"))
         .arg("--export")
         .arg(&json)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .assert()
         .success();
     let v: serde_json::Value =
@@ -225,7 +226,6 @@ fn field_snapshot_export_and_walled_exit_code() {
     let out = coplan()
         .args(["field", "problems/walled.toml", "-o"])
         .arg(dir.join("w.svg"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
@@ -239,7 +239,6 @@ fn roadmap_draws_pruned_edges_and_paths() {
     let out = coplan()
         .args(["roadmap", "problems/corridor.toml", "-o"])
         .arg(&svg)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert!(out.status.success());
@@ -261,7 +260,6 @@ fn roadmap_draws_pruned_edges_and_paths() {
     let walled = coplan()
         .args(["roadmap", "problems/walled.toml", "-o"])
         .arg(dir.join("w.svg"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert_eq!(walled.status.code(), Some(2));
@@ -284,7 +282,6 @@ fn assign_prints_the_choice_and_exports_mps_and_json() {
         .arg(&mps)
         .arg("--export-json")
         .arg(&json)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -349,7 +346,6 @@ fn timing_prints_tot_and_draws_one_coordination_curve_per_member() {
             "-o",
         ])
         .arg(&svg)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -390,7 +386,6 @@ fn timing_prints_tot_and_draws_one_coordination_curve_per_member() {
     let walled = coplan()
         .args(["timing", "problems/walled.toml", "-o"])
         .arg(dir.join("w.svg"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert_eq!(walled.status.code(), Some(2));

@@ -2,9 +2,8 @@
 //! invariants checked from the JSON alone (own geometry, not the library's), byte-identical
 //! reruns, and the binary on a scenario written here.
 
-use crate::cli::tempdir;
+use crate::cli::{coplan, tempdir};
 use crate::support::all_problems;
-use assert_cmd::cargo::cargo_bin_cmd;
 use coplan::Scenario;
 use coplan::plan::plan;
 use coplan::scenario::Method;
@@ -262,7 +261,7 @@ fn mask_timings(name: &str, text: &str) -> String {
 fn plan_twice_gives_identical_files_apart_from_timings() {
     let (a, b) = (tempdir(), tempdir());
     for dir in [&a, &b] {
-        cargo_bin_cmd!("coplan")
+        coplan()
             .args(["plan", "--method", "both", "-o"])
             .arg(dir)
             .assert()
@@ -337,7 +336,7 @@ fn the_binary_plans_a_scenario_written_here_and_the_json_holds() {
     let file = dir.join("fresh.toml");
     std::fs::write(&file, FRESH).unwrap();
     let json_file = dir.join("plan-copy.json");
-    let out = cargo_bin_cmd!("coplan")
+    let out = coplan()
         .arg("plan")
         .arg(&file)
         .arg("-o")
@@ -387,10 +386,9 @@ fn the_binary_plans_a_scenario_written_here_and_the_json_holds() {
 #[test]
 fn walled_target_exits_2_with_the_reason() {
     let dir = tempdir();
-    let out = cargo_bin_cmd!("coplan")
+    let out = coplan()
         .args(["plan", "problems/walled.toml", "--method", "voronoi", "-o"])
         .arg(&dir)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
@@ -409,10 +407,9 @@ fn walled_target_exits_2_with_the_reason() {
 #[test]
 fn compare_writes_both_methods_side_by_side() {
     let dir = tempdir();
-    cargo_bin_cmd!("coplan")
+    coplan()
         .args(["compare", "problems/corridor.toml", "-o"])
         .arg(&dir)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .assert()
         .success();
     let report = dir.join("corridor");
@@ -456,7 +453,7 @@ fn compare_writes_both_methods_side_by_side() {
 fn the_binary_exits_0_on_every_problem_but_the_walled_one() {
     let dir = tempdir();
     for path in all_problems() {
-        let out = cargo_bin_cmd!("coplan")
+        let out = coplan()
             .args(["plan", "--method", "voronoi", "-o"])
             .arg(&dir)
             .arg(&path)

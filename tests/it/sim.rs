@@ -2,7 +2,7 @@
 //! methods, the danger check, chain of masses against the scanning route, drop-outs, a
 //! property test over random scenarios, determinism and the binary's files.
 
-use crate::cli::tempdir;
+use crate::cli::{coplan, tempdir};
 use crate::support::xorshift;
 use coplan::Scenario;
 use coplan::geom::{Circle, KeepOut, Point, Polyline, point_segment_distance};
@@ -417,7 +417,7 @@ fn same_scenario_same_sim_json_apart_from_wall_times() {
 #[test]
 fn simulate_writes_the_contract_files() {
     let dir = tempdir();
-    let out = assert_cmd::cargo::cargo_bin_cmd!("coplan")
+    let out = coplan()
         .args(["simulate", "--method", "voronoi", "-o"])
         .arg(&dir)
         .output()
