@@ -4,8 +4,8 @@ MILP solver, and print its optimum, to compare with coplan's.
 
     pip install highspy
     cargo run --release -- assign problems/two_targets.toml --method both --export-mps two.mps
-    python3 scripts/check_mps.py two.mps            # prints: HiGHS optimal objective -10.826540
-    python3 scripts/check_mps.py two.mps -10.826540 # exits 1 unless within 1e-6 relative
+    python3 scripts/check_mps.py two.mps            # prints: HiGHS optimal objective -10.882153
+    python3 scripts/check_mps.py two.mps -10.882153 # exits 1 unless within 1e-6 relative
 """
 import sys
 
