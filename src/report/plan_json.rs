@@ -133,11 +133,14 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
         .filter(|v| !in_team.contains(v))
         .map(vid)
         .collect();
-    let mut timings_ms: BTreeMap<String, f64> = plan
-        .stages
+    // Every key of the contract, 0 for a stage that did not run.
+    let mut timings_ms: BTreeMap<String, f64> = ["field", "roadmap", "assign", "timing"]
         .iter()
-        .map(|s| (s.name.to_string(), s.wall_ms))
+        .map(|k| (k.to_string(), 0.0))
         .collect();
+    for s in &plan.stages {
+        timings_ms.insert(s.name.to_string(), s.wall_ms);
+    }
     timings_ms.insert("total".into(), plan.total_ms());
     PlanFile {
         scenario: scenario.name(),

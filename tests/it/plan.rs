@@ -98,7 +98,12 @@ pub fn check_plan_json(s: &Scenario, json: &Value) {
     }
     assert!(json["assignment"].is_object() || json["assignment"].is_null());
     let timings = json["timings_ms"].as_object().expect("timings_ms");
-    assert!(timings["total"].as_f64().unwrap() >= 0.0);
+    for key in ["field", "roadmap", "assign", "timing", "total"] {
+        assert!(
+            timings[key].as_f64().unwrap() >= 0.0,
+            "{name}: timings_ms.{key}"
+        );
+    }
     for c in json["candidates"].as_array().unwrap() {
         for key in ["vehicle", "target", "source"] {
             assert!(c[key].is_string(), "{name}: candidate {key}");
