@@ -406,11 +406,10 @@ impl<'a> Sim<'a> {
             })
             .map(|t| t.target)
             .collect();
-        let replanned = self.state_scenario(&flying, &unreached).map(|s| {
-            let p = crate::plan::plan(&s, Method::Voronoi);
-            (s, p)
-        });
-        let Some((s, p)) = replanned.filter(|(_, p)| p.ok()) else {
+        let replanned = self
+            .state_scenario(&flying, &unreached)
+            .map(|s| crate::plan::plan(&s, Method::Voronoi));
+        let Some(p) = replanned.filter(|p| p.ok()) else {
             for v in flying {
                 if self.flights[v].phase == Phase::Flying {
                     self.send_home(
@@ -440,7 +439,6 @@ impl<'a> Sim<'a> {
             });
             tots.push((target, tot));
         }
-        let _ = s;
         let sent: Vec<usize> = p
             .teams
             .iter()
