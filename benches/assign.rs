@@ -1,6 +1,8 @@
 //! The assignment MILP: 3 vehicles × 1 target × 10 candidates, 20 × 5 × 10 with team sizes and
 //! timing (1000 binaries), and the growth to 50 × 10 × 10. Prints nodes and LP iterations.
 
+mod common;
+
 use coplan::assign::{AssignOption, AssignProblem, AssignStatus, AssignTarget, assign};
 use coplan::scenario::AssignOptions;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -10,13 +12,7 @@ use std::hint::black_box;
 /// candidates per pair 0–30 % longer than the straight line, with exposure growing with the
 /// detour, and teams of 2–4 per target.
 fn instance(vehicles: usize, targets: usize, k: usize) -> AssignProblem {
-    let mut seed = 0x1234_5678u64;
-    let mut rnd = move || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = common::uniform(0x1234_5678u64);
     let mut options = Vec::new();
     for v in 0..vehicles {
         let start = 100_000.0 * (v as f64 + 0.5) / vehicles as f64;

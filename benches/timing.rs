@@ -1,6 +1,8 @@
 //! Timing: TOT* of 20 vehicles × 10 candidates by exact enumeration, and one stretch of a
 //! 50-segment path by 30 % past 5 critical areas by convex programs in clarabel.
 
+mod common;
+
 use coplan::geom::{Circle, KeepOut, Point, Polyline};
 use coplan::timing::{
     Corridor, Criterion, MemberOptions, PathTiming, StretchSettings, stretch, tot_star,
@@ -9,13 +11,7 @@ use criterion::{Criterion as Bench, criterion_group, criterion_main};
 use std::hint::black_box;
 
 fn team(vehicles: usize, k: usize) -> Vec<MemberOptions> {
-    let mut seed = 0x9e37_79b9u64;
-    let mut rnd = move || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = common::uniform(0x9e37_79b9u64);
     (0..vehicles)
         .map(|_| MemberOptions {
             v_min: 50.0,

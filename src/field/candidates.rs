@@ -3,12 +3,12 @@
 //! streamlines of the sink-at-start field.
 
 use super::{
-    Field, Repulsor, TraceEnd, TraceParams, Tracer, goal_grid, simplify, sink_grid,
+    Field, Repulsor, TraceEnd, TraceParams, Tracer, goal_grid, sink_grid, sink_starts,
     snapshot_fields, steady_field,
 };
 use crate::candidates::{Candidate, Source, near_duplicate, normalise_costs};
 use crate::cost::Radar;
-use crate::geom::{KeepOut, Point, Polyline};
+use crate::geom::{KeepOut, Polyline};
 use crate::scenario::{Scenario, Target, TargetId, Vehicle, VehicleId};
 use std::time::Instant;
 
@@ -154,11 +154,7 @@ impl<'a> Context<'a> {
                 power: t.power,
             })
             .collect();
-        let params = TraceParams {
-            step_m: opts.step_cells * h,
-            repulsion_gain: 0.0,
-            arrive_m: h,
-        };
+        let params = TraceParams::plain(opts, h);
         Self {
             scenario,
             keep_out: scenario.known_keep_out(),
@@ -239,11 +235,8 @@ impl<'a> Context<'a> {
         let t1 = Instant::now();
         timings.sink_solve_ms += ms(t1 - t0);
         let tracer = self.tracer(&sink);
-        let radius = 1.5 * grid.cell_m;
         let mut reached = Vec::new();
-        for d in 0..n {
-            let dir = Point::from_angle(std::f64::consts::TAU * f64::from(d) / f64::from(n));
-            let first = v.start_m + dir * radius;
+        for (d, first) in (0..n).zip(sink_starts(v.start_m, n, grid.cell_m)) {
             if let Some(p) =
                 self.reached(tracer.trace(v.start_m, first, target.position_m, &self.params))
             {
@@ -257,11 +250,7 @@ impl<'a> Context<'a> {
 
     /// A reached streamline, simplified within tolerance and verified clear.
     fn reached(&self, end: TraceEnd) -> Option<Polyline> {
-        let TraceEnd::Reached(path) = end else {
-            return None;
-        };
-        let simple = simplify(&path, self.opts().simplify_m, &self.keep_out);
-        self.keep_out.path_is_clear(&simple).then_some(simple)
+        end.into_path(self.opts().simplify_m, &self.keep_out)
     }
 
     fn finish(

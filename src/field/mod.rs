@@ -20,7 +20,7 @@ pub use explicit::Explicit;
 pub use grid::Grid;
 pub use simplify::simplify;
 pub use steady::{SolveStats, componentwise_residual, relative_residual, solve_steady};
-pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer};
+pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer, sink_starts};
 
 use crate::geom::{Point, Polyline};
 use crate::scenario::{FieldOptions, Scenario, Target};
@@ -188,24 +188,13 @@ pub fn replan_paths(
     let keep_out = scenario.known_keep_out();
     let h = field.grid.cell_m;
     let tracer = Tracer::new(&field.grid, &field.u, &keep_out, &[]);
-    let params = TraceParams {
-        step_m: opts.step_cells * h,
-        repulsion_gain: 0.0,
-        arrive_m: h,
-    };
-    let n = opts.sink_directions.max(1);
-    let mut firsts = vec![start];
-    firsts.extend((0..n).map(|d| {
-        start + Point::from_angle(std::f64::consts::TAU * f64::from(d) / f64::from(n)) * (1.5 * h)
-    }));
+    let params = TraceParams::plain(opts, h);
+    let firsts = std::iter::once(start).chain(sink_starts(start, opts.sink_directions.max(1), h));
     let mut out: Vec<Polyline> = firsts
-        .into_iter()
-        .filter_map(|first| match tracer.trace(start, first, goal, &params) {
-            TraceEnd::Reached(p) => {
-                let simple = simplify(&p, opts.simplify_m, &keep_out);
-                keep_out.path_is_clear(&simple).then_some(simple)
-            }
-            _ => None,
+        .filter_map(|first| {
+            tracer
+                .trace(start, first, goal, &params)
+                .into_path(opts.simplify_m, &keep_out)
         })
         .collect();
     out.sort_by(|a, b| a.length().total_cmp(&b.length()));

@@ -44,6 +44,40 @@ pub struct TraceParams {
     pub arrive_m: f64,
 }
 
+impl TraceParams {
+    /// The planner's trace on cells of side `cell_m`: steps of `step_cells` cells, arrival
+    /// within one cell, no repulsion.
+    pub fn plain(opts: &crate::scenario::FieldOptions, cell_m: f64) -> Self {
+        Self {
+            step_m: opts.step_cells * cell_m,
+            repulsion_gain: 0.0,
+            arrive_m: cell_m,
+        }
+    }
+}
+
+impl TraceEnd {
+    /// The path of a trace that reached its goal, simplified within `tol_m` and verified clear
+    /// of `keep_out`; `None` otherwise.
+    pub fn into_path(self, tol_m: f64, keep_out: &KeepOut) -> Option<Polyline> {
+        let TraceEnd::Reached(path) = self else {
+            return None;
+        };
+        let simple = super::simplify(&path, tol_m, keep_out);
+        keep_out.path_is_clear(&simple).then_some(simple)
+    }
+}
+
+/// The first points of the `n` sink-field traces: 1.5 cells from `start` in equal directions
+/// counter-clockwise from east (the sink cell itself has no gradient to follow).
+pub fn sink_starts(start: Point, n: u32, cell_m: f64) -> impl Iterator<Item = Point> {
+    (0..n).map(move |d| {
+        start
+            + Point::from_angle(std::f64::consts::TAU * f64::from(d) / f64::from(n))
+                * (1.5 * cell_m)
+    })
+}
+
 /// A field ready for tracing: its gradient at the cell centres.
 pub struct Tracer<'a> {
     grid: &'a Grid,

@@ -81,8 +81,6 @@ pub fn plan_map_svg(scenario: &Scenario, plan: &crate::plan::Plan) -> String {
             ));
         }
     }
-    let rows: Vec<(Style, bool, &str)> =
-        rows.iter().map(|(s, m, t)| (*s, *m, t.as_str())).collect();
     c.legend(&rows);
     c.finish(&format!(
         "coplan: plan of {} ({}), {}",

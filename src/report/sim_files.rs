@@ -253,8 +253,8 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
     md
 }
 
-/// The battlefield with the pop-ups, the initial (dashed) and flown paths, and each
-/// detection with the sensor range.
+/// The battlefield with the pop-ups, the initial (dashed) and flown paths, each detection
+/// with the sensor range, and the legend.
 fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
     let mut c = Canvas::new(*s.area(), 230.0);
     c.axes();
@@ -338,6 +338,7 @@ fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
             }
         }
     }
+    c.legend(&legend_rows(s, sim));
     c
 }
 
@@ -374,11 +375,7 @@ fn legend_rows(s: &Scenario, sim: &Simulation) -> Vec<(Style, bool, String)> {
 
 /// `sim.svg`.
 pub fn sim_svg(s: &Scenario, sim: &Simulation) -> String {
-    let mut c = sim_canvas(s, sim);
-    let rows = legend_rows(s, sim);
-    let rows: Vec<(Style, bool, &str)> =
-        rows.iter().map(|(a, b, t)| (*a, *b, t.as_str())).collect();
-    c.legend(&rows);
+    let c = sim_canvas(s, sim);
     c.finish(&format!(
         "coplan: simulation of {} ({}), {}",
         s.name(),
@@ -390,11 +387,7 @@ pub fn sim_svg(s: &Scenario, sim: &Simulation) -> String {
 /// `sim-anim.svg`: the same map with a marker per vehicle moving along its track (SMIL
 /// `animateMotion`, 20× real time, looping), which browsers play without scripts.
 pub fn sim_animation_svg(s: &Scenario, sim: &Simulation) -> String {
-    let mut c = sim_canvas(s, sim);
-    let rows = legend_rows(s, sim);
-    let rows: Vec<(Style, bool, &str)> =
-        rows.iter().map(|(a, b, t)| (*a, *b, t.as_str())).collect();
-    c.legend(&rows);
+    let c = sim_canvas(s, sim);
     let end = sim
         .flights
         .iter()

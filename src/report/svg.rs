@@ -229,7 +229,7 @@ impl Canvas {
     }
 
     /// A legend box at the right: one row per (style, marker?, text).
-    pub fn legend(&mut self, rows: &[(Style, bool, &str)]) {
+    pub fn legend<S: AsRef<str>>(&mut self, rows: &[(Style, bool, S)]) {
         let x0 = self.margin * 1.5 + self.area.width() * self.scale;
         self.body.push_str(r#"<g id="legend">"#);
         for (i, (style, marker, text)) in rows.iter().enumerate() {
@@ -249,7 +249,7 @@ impl Canvas {
                     style.attrs()
                 );
             }
-            self.text_px(x0 + 32.0, y + 4.0, text, "start");
+            self.text_px(x0 + 32.0, y + 4.0, text.as_ref(), "start");
         }
         self.body.push_str("</g>\n");
     }

@@ -22,6 +22,7 @@
 use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use std::collections::BTreeMap;
 
 /// Where a reshaped section may go.
 #[derive(Debug, Clone)]
@@ -496,12 +497,14 @@ fn objective(
     var_s: usize,
     coord: &dyn Fn(usize, usize) -> Coord,
 ) -> (CscMatrix<f64>, Vec<f64>) {
-    let mut dense = vec![vec![0.0; nvar]; nvar];
+    // Upper-triangle entries only, summed per (row, column): each term touches at most three
+    // waypoints, so P has a few entries per row (a dense n × n array would be O(n²) memory).
+    let mut entries: BTreeMap<(usize, usize), f64> = BTreeMap::new();
     let mut q = vec![0.0; nvar];
     let mut square = |e: &Lin, w: f64| {
         for &(i, a) in &e.terms {
-            for &(j, b) in &e.terms {
-                dense[i][j] += 2.0 * w * a * b;
+            for &(j, b) in e.terms.iter().filter(|t| t.0 >= i) {
+                *entries.entry((i, j)).or_insert(0.0) += 2.0 * w * a * b;
             }
             q[i] += 2.0 * w * a * e.constant;
         }
@@ -522,14 +525,10 @@ fn objective(
     }
     q[var_s] = W_SLACK;
     let (mut ri, mut ci, mut vals) = (Vec::new(), Vec::new(), Vec::new());
-    for (i, row) in dense.iter().enumerate() {
-        for (j, &v) in row.iter().enumerate().skip(i) {
-            if v != 0.0 {
-                ri.push(i);
-                ci.push(j);
-                vals.push(v);
-            }
-        }
+    for ((i, j), v) in entries.into_iter().filter(|e| e.1 != 0.0) {
+        ri.push(i);
+        ci.push(j);
+        vals.push(v);
     }
     (CscMatrix::new_from_triplets(nvar, nvar, ri, ci, vals), q)
 }

@@ -295,12 +295,14 @@ fn time_team(
         area_max: scenario.area().max_m,
     };
     for (k, (path, redirected)) in spread.into_iter().enumerate() {
-        let member = time_member(vs[k], path, tot.tot_s, &circle, &corridor, opts, &radars);
-        match member {
-            Ok(mut m) => {
-                m.vehicle = vehicles[k];
-                m.candidate = chosen[k].0;
-                m.redirected = redirected;
+        let member = Member {
+            vehicle: vehicles[k],
+            candidate: chosen[k].0,
+            path,
+            redirected,
+        };
+        match time_member(vs[k], member, tot.tot_s, &circle, &corridor, opts, &radars) {
+            Ok(m) => {
                 if m.flyable_radius_m < vs[k].min_turn_radius_m && team.status == TeamStatus::Ok {
                     team.status = TeamStatus::TurnRadius(vehicles[k]);
                 }
@@ -358,16 +360,24 @@ fn angle_gap(a: f64, b: f64) -> f64 {
 
 /// Speed and, when needed, stretching of one member's path for `tot_s`; then the turn check
 /// with smoothing at the same length as the repair.
+/// Who a member is, as the team knows it before timing.
+struct Member {
+    vehicle: usize,
+    candidate: usize,
+    path: Polyline,
+    redirected: bool,
+}
+
 fn time_member(
     v: &Vehicle,
-    path: Polyline,
+    member: Member,
     tot_s: f64,
     circle: &Circle,
     corridor: &Corridor,
     opts: &TimingOptions,
     radars: &[crate::cost::Radar],
 ) -> Result<TimedMember, ()> {
-    let (mut section, rest) = section_to_entry(&path, circle);
+    let (mut section, rest) = section_to_entry(&member.path, circle);
     let flight = tot_s - v.start_s;
     let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
     let settings = StretchSettings {
@@ -409,15 +419,15 @@ fn time_member(
     let path = Polyline::new(points);
     let exposure = spatial_exposure(&path, radars, ExposureRule::Exact) / speed_mps;
     Ok(TimedMember {
-        vehicle: 0,
-        candidate: 0,
+        vehicle: member.vehicle,
+        candidate: member.candidate,
         path,
         entry,
         length_to_entry_m,
         speed_mps,
         arrival_s: v.start_s + length_to_entry_m / speed_mps,
         exposure,
-        redirected: false,
+        redirected: member.redirected,
         stretch: used,
         flyable_radius_m,
     })
