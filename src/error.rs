@@ -55,7 +55,11 @@ impl std::fmt::Display for Issue {
         write!(
             f,
             "{}: `{}` = {} {}; {}",
-            self.item, self.field, self.value, self.problem, self.fix
+            clip(&self.item),
+            self.field,
+            clip(&self.value),
+            self.problem,
+            self.fix
         )
     }
 }
@@ -93,6 +97,31 @@ pub enum Rule {
     OutOfRange,
     /// The diffusion grid would not fit in memory.
     GridTooLarge,
+    /// The work would exceed a `[limits]` budget.
+    TooMuchWork,
+    /// A name or id is too long or holds control characters.
+    BadText,
+    /// A start or target lies closer to the area's edge than one grid cell.
+    OnEdge,
+    /// A start lies inside a target's detection circle.
+    InsideDetection,
+    /// An array stands where the format wants a table (`{ min = …, max = … }`).
+    NotATable,
+}
+
+/// At most 80 characters of a value echoed from the input (an id of 100 000 characters must
+/// not flood the terminal).
+fn clip(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.chars().count() <= 80 {
+        s.into()
+    } else {
+        format!(
+            "{}… ({} characters)",
+            s.chars().take(60).collect::<String>(),
+            s.chars().count()
+        )
+        .into()
+    }
 }
 
 fn list(issues: &[Issue]) -> String {

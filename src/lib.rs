@@ -10,6 +10,8 @@ pub mod candidates;
 pub mod cost;
 pub mod error;
 pub mod field;
+pub mod gate;
+pub mod generator;
 pub mod geom;
 pub mod plan;
 pub mod report;

@@ -78,8 +78,43 @@ pub fn plan(scenario: &Scenario, method: Method) -> Plan {
     plan_with(scenario, method, &scenario.planner().assign)
 }
 
-/// Plans `scenario` with `method` and assignment options `opts`.
+/// Plans `scenario` with `method` and assignment options `opts`. With [`Method::Both`], when
+/// the pooled candidates give no OK plan, the field's and then the roadmap's candidates are
+/// tried alone, so `both` never does worse than either method.
 pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
+    let pooled = plan_candidates(scenario, method, opts);
+    if method != Method::Both || pooled.ok() {
+        return pooled;
+    }
+    for alone in ["field", "voronoi"] {
+        let subset: Vec<Candidate> = pooled
+            .candidates
+            .iter()
+            .filter(|c| c.source.to_string().starts_with(alone))
+            .cloned()
+            .collect();
+        let mut retry = Plan {
+            candidates: subset,
+            assignment: None,
+            assigned: Vec::new(),
+            teams: Vec::new(),
+            stages: pooled
+                .stages
+                .iter()
+                .filter(|s| s.name == "field" || s.name == "roadmap")
+                .cloned()
+                .collect(),
+            ..pooled.clone()
+        };
+        assign_and_time(scenario, opts, &mut retry);
+        if retry.ok() {
+            return retry;
+        }
+    }
+    pooled
+}
+
+fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
     let mut out = Plan {
         method,
         field: None,
@@ -118,6 +153,12 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
         out.stages.push(candidate_stage("roadmap", &missing, t0));
         out.roadmap = Some((r, pairs));
     }
+    assign_and_time(scenario, opts, &mut out);
+    out
+}
+
+/// The assignment and timing stages over `out.candidates`.
+fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
     let t0 = Instant::now();
     let problem = AssignProblem::from_candidates(scenario, &out.candidates);
     let a = assign(&problem, opts);
@@ -138,7 +179,7 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
     out.assigned = assigned_targets(scenario, &out.candidates, &a);
     out.assignment = Some(a);
     if !ok {
-        return out;
+        return;
     }
     let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned);
     let failed: Vec<String> = teams
@@ -157,7 +198,6 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
         wall_ms,
     });
     out.teams = teams;
-    out
 }
 
 /// Target index of each vehicle from the assignment's chosen options (one option per
@@ -205,6 +245,18 @@ fn assign_reason(status: AssignStatus, candidates: &[Candidate]) -> String {
 }
 
 fn team_reason(scenario: &Scenario, t: &TimedTeam) -> String {
+    let why = team_status_words(scenario, t);
+    match t.rejected.last() {
+        Some(last) if !matches!(t.status, TeamStatus::Ok) => format!(
+            "{why} ({} candidate{} rejected; last: {last})",
+            t.rejected.len(),
+            if t.rejected.len() == 1 { "" } else { "s" }
+        ),
+        _ => why,
+    }
+}
+
+fn team_status_words(scenario: &Scenario, t: &TimedTeam) -> String {
     let target = &scenario.targets()[t.target].id;
     let vehicle = |v: usize| scenario.vehicles()[v].id.to_string();
     match t.status {
@@ -221,6 +273,10 @@ fn team_reason(scenario: &Scenario, t: &TimedTeam) -> String {
         ),
         TeamStatus::TurnRadius(v) => format!(
             "{target}: {}'s path cannot be flown at its minimum turn radius",
+            vehicle(v)
+        ),
+        TeamStatus::Unsafe(v) => format!(
+            "{target}: every candidate of {} breaks a hard constraint once timed",
             vehicle(v)
         ),
     }

@@ -122,7 +122,7 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
     let model = build(problem, opts);
     let settings = BnbSettings {
         node_limit: opts.node_limit as usize,
-        time_limit: Duration::from_secs_f64(opts.time_limit_s),
+        time_limit: Duration::try_from_secs_f64(opts.time_limit_s).unwrap_or(Duration::MAX),
         ..BnbSettings::default()
     };
     let r = bnb::branch_and_bound(&model.milp, &settings);

@@ -21,10 +21,13 @@ pub struct CompareArgs {
 
 pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
     let plans = vec![plan(s, Method::Field), plan(s, Method::Voronoi)];
-    let dir = args.output.join(s.name());
-    super::write_file(&dir.join("compare.md"), &report::compare_md(s, &plans))?;
-    super::write_file(&dir.join("compare.json"), &report::compare_json(s, &plans))?;
-    super::write_file(&dir.join("compare.svg"), &report::compare_svg(s, &plans))?;
+    let dir = super::report_dir(&args.output, s.name());
+    let files = [
+        ("compare.md", report::compare_md(s, &plans)),
+        ("compare.json", report::compare_json(s, &plans)),
+        ("compare.svg", report::compare_svg(s, &plans)),
+    ];
+    super::publish(&dir, &files, &[])?;
     for p in &plans {
         let tots: Vec<String> = p
             .teams

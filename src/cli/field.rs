@@ -30,6 +30,12 @@ pub struct FieldArgs {
 }
 
 pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
+    if let Some(step) = args.snapshot {
+        // The flag obeys the same range and [limits] as `snapshot_steps` in the file.
+        let mut file = s.file().clone();
+        file.planner.field.snapshot_steps = vec![step];
+        Scenario::new(file, &format!("--snapshot {step}"))?;
+    }
     let t0 = Instant::now();
     let result = field::generate(s);
     let total_ms = t0.elapsed().as_secs_f64() * 1e3;

@@ -6,8 +6,30 @@
 macro_rules! outln {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        let _ = writeln!(std::io::stdout(), $($arg)*);
+        $crate::cli::note_stdout(writeln!(std::io::stdout(), $($arg)*));
     }};
+}
+
+/// A write to standard output failed for a reason other than a closed pipe (`| head` is
+/// fine; a full disk or /dev/full is an error the exit code must show).
+static STDOUT_FAILED: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Records the outcome of one write to standard output.
+pub fn note_stdout(r: std::io::Result<()>) {
+    if let Err(e) = r {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            if let Ok(mut slot) = STDOUT_FAILED.lock() {
+                slot.get_or_insert(e.to_string());
+            }
+        }
+    }
+}
+
+/// Flushes standard output; the first write error seen, if any.
+pub fn stdout_error() -> Option<String> {
+    use std::io::Write as _;
+    note_stdout(std::io::stdout().flush());
+    STDOUT_FAILED.lock().ok().and_then(|s| s.clone())
 }
 
 mod assign;
@@ -89,6 +111,14 @@ pub struct ReportArgs {
 
 /// Parses the command line and runs the subcommand.
 pub fn run() -> Result<ExitCode> {
+    let code = dispatch()?;
+    if let Some(e) = stdout_error() {
+        anyhow::bail!("cannot write to standard output: {e}");
+    }
+    Ok(code)
+}
+
+fn dispatch() -> Result<ExitCode> {
     match Cli::parse().command {
         Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
         Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
@@ -159,6 +189,76 @@ fn print_candidates(candidates: &[coplan::candidates::Candidate]) {
 }
 
 /// Writes `text` to `path`, creating parent folders.
+/// The report folder of scenario `name` under `output`: the name with every character but
+/// letters, digits, `-`, `_` and inner dots replaced by `_`, so no name (`../x`, `/abs`)
+/// can write outside `output`.
+fn report_dir(output: &Path, name: &str) -> PathBuf {
+    let safe: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let safe = safe.trim_start_matches('.');
+    output.join(if safe.is_empty() { "scenario" } else { safe })
+}
+
+/// Refuses a `--json` path that is a folder, before any work is done.
+fn check_json_arg(json: Option<&Path>) -> Result<()> {
+    match json {
+        Some(p) if p.is_dir() => anyhow::bail!(
+            "--json {}: is a folder; give a file path such as {}",
+            p.display(),
+            p.join("plan.json").display()
+        ),
+        _ => Ok(()),
+    }
+}
+
+/// Writes a report's `files` into `dir` all or nothing: into a fresh sibling folder first,
+/// then moved into place; files of the same report (`family`) that this run did not write
+/// are removed, so no stale figure or JSON of an earlier run stays beside the new ones.
+fn publish(dir: &Path, files: &[(&str, String)], family: &[&str]) -> Result<()> {
+    let parent = dir.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent)
+        .with_context(|| format!("cannot create folder {}", parent.display()))?;
+    let leaf = dir
+        .file_name()
+        .map_or("report".into(), |n| n.to_string_lossy().into_owned());
+    let staging = parent.join(format!(".{leaf}.partial-{}", std::process::id()));
+    let staged = (|| -> Result<()> {
+        std::fs::create_dir_all(&staging)
+            .with_context(|| format!("cannot create folder {}", staging.display()))?;
+        for (name, text) in files {
+            write_file(&staging.join(name), text)?;
+        }
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create folder {}", dir.display()))?;
+        for stale in family
+            .iter()
+            .filter(|f| !files.iter().any(|(n, _)| n == *f))
+        {
+            let path = dir.join(stale);
+            if path.exists() {
+                std::fs::remove_file(&path)
+                    .with_context(|| format!("cannot remove stale {}", path.display()))?;
+            }
+        }
+        for (name, _) in files {
+            let (from, to) = (staging.join(name), dir.join(name));
+            std::fs::rename(&from, &to)
+                .with_context(|| format!("cannot move {} into place", to.display()))?;
+        }
+        Ok(())
+    })();
+    let _ = std::fs::remove_dir_all(&staging);
+    staged
+}
+
 fn write_file(path: &Path, text: &str) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)

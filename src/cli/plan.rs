@@ -9,9 +9,10 @@ use std::path::Path;
 use std::process::ExitCode;
 
 pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
+    super::check_json_arg(args.json.as_deref())?;
     let method = super::method_arg(s, args.method.as_deref());
     let p = plan(s, method);
-    let dir = args.output.join(s.name());
+    let dir = super::report_dir(&args.output, s.name());
     let files = write_report(s, &p, &dir)?;
     if let Some(json) = &args.json {
         super::write_file(json, &report::plan_json(s, &p))?;
@@ -34,6 +35,17 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
         ExitCode::from(2)
     })
 }
+
+/// Every file a plan report may hold.
+pub const PLAN_FILES: &[&str] = &[
+    "plan.json",
+    "map.svg",
+    "field.svg",
+    "roadmap.svg",
+    "tot.svg",
+    "candidates.csv",
+    "summary.md",
+];
 
 /// Writes every report file of `p` into `dir`; returns their names.
 pub fn write_report(s: &Scenario, p: &Plan, dir: &Path) -> Result<Vec<&'static str>> {
@@ -63,8 +75,6 @@ pub fn write_report(s: &Scenario, p: &Plan, dir: &Path) -> Result<Vec<&'static s
     let mut names: Vec<&'static str> = files.iter().map(|f| f.0).collect();
     names.push("summary.md");
     files.push(("summary.md", report::summary_md(s, p, &names)));
-    for (name, text) in &files {
-        super::write_file(&dir.join(name), text)?;
-    }
+    super::publish(dir, &files, PLAN_FILES)?;
     Ok(names)
 }

@@ -8,23 +8,29 @@ use coplan::report;
 use coplan::sim::{EventKind, simulate};
 use std::process::ExitCode;
 
+/// Every file a simulation report may hold.
+const SIM_FILES: &[&str] = &["sim.json", "sim.md", "sim.svg", "sim-anim.svg"];
+
 pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
+    super::check_json_arg(args.json.as_deref())?;
     let method = super::method_arg(s, args.method.as_deref());
     let p = plan(s, method);
+    let dir = super::report_dir(&args.output, s.name());
     if !p.ok() {
+        // No flight: an earlier run's sim files must not stay beside this scenario's report.
+        super::publish(&dir, &[], SIM_FILES)?;
         eprintln!("coplan: no plan to fly: {}", p.status());
         return Ok(ExitCode::from(2));
     }
     let sim = simulate(s, &p);
-    let dir = args.output.join(s.name());
     let json = report::sim_json(s, &sim);
-    super::write_file(&dir.join("sim.json"), &json)?;
-    super::write_file(&dir.join("sim.md"), &report::sim_md(s, &sim))?;
-    super::write_file(&dir.join("sim.svg"), &report::sim_svg(s, &sim))?;
-    super::write_file(
-        &dir.join("sim-anim.svg"),
-        &report::sim_animation_svg(s, &sim),
-    )?;
+    let files = [
+        ("sim.json", json.clone()),
+        ("sim.md", report::sim_md(s, &sim)),
+        ("sim.svg", report::sim_svg(s, &sim)),
+        ("sim-anim.svg", report::sim_animation_svg(s, &sim)),
+    ];
+    super::publish(&dir, &files, SIM_FILES)?;
     if let Some(path) = &args.json {
         super::write_file(path, &json)?;
     }

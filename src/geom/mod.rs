@@ -15,7 +15,7 @@ pub use circle::Circle;
 pub use keepout::KeepOut;
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
-pub use polyline::Polyline;
+pub use polyline::{Polyline, flyable_radius};
 
 /// Distance from `p` to the segment `a`–`b`, in metres (closed form).
 pub fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {

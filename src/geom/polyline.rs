@@ -105,3 +105,35 @@ impl Polyline {
         None
     }
 }
+
+/// The largest turn radius (m) with which `path` can be flown by rounding each corner with a
+/// circular fillet: a corner turning by α needs R·tan(α/2) of both adjacent segments, and
+/// each segment must hold the demands of its two ends. +∞ for a straight path.
+pub fn flyable_radius(path: &Polyline) -> f64 {
+    let p = &path.points;
+    let n = p.len();
+    if n < 3 {
+        return f64::INFINITY;
+    }
+    // tan(α/2) per vertex (0 at the ends).
+    let half_tan: Vec<f64> = (0..n)
+        .map(|i| {
+            if i == 0 || i == n - 1 {
+                return 0.0;
+            }
+            let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
+            let alpha = u.cross(v).atan2(u.dot(v)).abs();
+            (0.5 * alpha).tan()
+        })
+        .collect();
+    (0..n - 1)
+        .map(|j| {
+            let demand = half_tan[j] + half_tan[j + 1];
+            if demand <= 1e-12 {
+                f64::INFINITY
+            } else {
+                p[j].distance(p[j + 1]) / demand
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
+}

@@ -60,14 +60,80 @@ pub fn parse(text: &str, format: Format, origin: &str) -> Result<ScenarioFile> {
             "the file is empty; a scenario needs at least `name`, `[area]`, one `[[vehicle]]` and one `[[target]]` (see docs/scenario-format.md)".into(),
         ));
     }
-    match format {
-        Format::Toml => parse_toml(text, origin),
+    let (file, document): (ScenarioFile, serde_json::Value) = match format {
+        Format::Toml => parse_toml(text, origin)?,
         // JSON cannot spell NaN or infinity, and serde_json rejects out-of-range numbers.
-        Format::Json => serde_json::from_str(text).map_err(|e| parse_error(origin, e.to_string())),
+        Format::Json => {
+            let document: serde_json::Value =
+                serde_json::from_str(text).map_err(|e| parse_error(origin, e.to_string()))?;
+            let file = serde_json::from_value(document.clone())
+                .map_err(|e| parse_error(origin, e.to_string()))?;
+            (file, document)
+        }
+    };
+    tables_are_tables(&file, &document, origin)?;
+    Ok(file)
+}
+
+/// serde fills a struct from an array by position (`speed_mps = [80, 90]` would read as
+/// min = 80, max = 90, and `planner = []` as all defaults), which hides mistakes: every place
+/// where the model holds a table must be written as a table.
+fn tables_are_tables(
+    file: &ScenarioFile,
+    document: &serde_json::Value,
+    origin: &str,
+) -> Result<()> {
+    let model = serde_json::to_value(file).map_err(|e| parse_error(origin, e.to_string()))?;
+    let mut issues = Vec::new();
+    find_positional(document, &model, "", &mut issues);
+    if issues.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::Invalid {
+            origin: origin.to_owned(),
+            issues,
+        })
     }
 }
 
-fn parse_toml(text: &str, origin: &str) -> Result<ScenarioFile> {
+fn find_positional(
+    written: &serde_json::Value,
+    model: &serde_json::Value,
+    path: &str,
+    issues: &mut Vec<Issue>,
+) {
+    use serde_json::Value::{Array, Object};
+    match (written, model) {
+        (Array(_), Object(_)) => issues.push(Issue {
+            rule: Rule::NotATable,
+            item: "scenario".into(),
+            field: path.to_owned(),
+            value: "an array".into(),
+            problem: "must be a table, not an array".into(),
+            fix: "name the keys, e.g. speed_mps = { min = 50.0, max = 70.0 } or a [section]".into(),
+        }),
+        (Array(w), Array(m)) => {
+            for (i, (w, m)) in w.iter().zip(m).enumerate() {
+                find_positional(w, m, &format!("{path}[{i}]"), issues);
+            }
+        }
+        (Object(w), Object(m)) => {
+            for (k, w) in w {
+                if let Some(m) = m.get(k) {
+                    let sub = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    find_positional(w, m, &sub, issues);
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
+fn parse_toml(text: &str, origin: &str) -> Result<(ScenarioFile, serde_json::Value)> {
     let table: toml::Table =
         toml::from_str(text).map_err(|e| parse_error(origin, e.to_string()))?;
     let mut issues = Vec::new();
@@ -78,9 +144,11 @@ fn parse_toml(text: &str, origin: &str) -> Result<ScenarioFile> {
             issues,
         });
     }
-    toml::Value::Table(table)
+    let document = serde_json::to_value(&table).map_err(|e| parse_error(origin, e.to_string()))?;
+    let file = toml::Value::Table(table)
         .try_into()
-        .map_err(|e: toml::de::Error| parse_error(origin, e.to_string()))
+        .map_err(|e: toml::de::Error| parse_error(origin, e.to_string()))?;
+    Ok((file, document))
 }
 
 /// Records every float in `value` that is NaN or infinite, with its dotted path.

@@ -1,7 +1,7 @@
 //! The scenario as written in a file (see docs/scenario-format.md). Field names carry units.
 
 use super::ids::{ObstacleId, TargetId, ThreatId, VehicleId};
-use super::options::{PlannerOptions, SimOptions};
+use super::options::{Limits, PlannerOptions, SimOptions};
 use crate::geom::{Circle, Point};
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +34,9 @@ pub struct ScenarioFile {
     /// Simulation options (`[sim]`).
     #[serde(default)]
     pub sim: SimOptions,
+    /// Work and memory budgets (`[limits]`).
+    #[serde(default)]
+    pub limits: Limits,
 }
 
 /// The battlefield rectangle, m; origin at the lower-left corner by convention.

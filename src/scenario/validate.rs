@@ -12,9 +12,13 @@ use std::collections::BTreeMap;
 /// millimetre precision the geometry relies on, and the area is no longer a flat battlefield.
 pub const MAX_AREA_EXTENT_M: f64 = 1.0e7;
 
-/// Most cells of a diffusion grid (4096²). The field solver keeps about a dozen f64 arrays of
-/// this size (~1.6 GB at the limit).
+/// Most cells of a diffusion grid that `[limits] max_grid_cells` may allow (4096²). The field
+/// solver keeps about a dozen f64 arrays of this size (~1.6 GB at the limit).
 pub const MAX_GRID_CELLS: f64 = 16_777_216.0;
+
+/// Longest id or name, characters.
+const MAX_ID_CHARS: usize = 64;
+const MAX_NAME_CHARS: usize = 200;
 
 /// Checks every rule; on success returns the obstacles as validated polygons.
 pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
@@ -27,6 +31,10 @@ pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
     file.threats.iter().for_each(|x| v.threat(x, &file.area));
     let obstacles = v.obstacles(file);
     v.planner(file);
+    v.bounds(file);
+    v.limits(file);
+    v.text(file);
+    v.edges(file);
     v.keep_out(file, &obstacles);
     if v.issues.is_empty() {
         Ok(obstacles)
@@ -587,10 +595,11 @@ impl Validator {
         }
         let (a, h) = (&file.area, p.grid_cell_m);
         let cells = (a.width() / h).ceil() * (a.height() / h).ceil();
-        if cells > MAX_GRID_CELLS {
-            let min_cell = (a.width() * a.height() / MAX_GRID_CELLS).sqrt().ceil();
+        let max_cells = file.limits.max_grid_cells.min(MAX_GRID_CELLS);
+        if cells > max_cells {
+            let min_cell = (a.width() * a.height() / max_cells).sqrt().ceil();
             let problem = format!(
-                "gives a grid of {cells:.3e} cells, more than the {MAX_GRID_CELLS} that fit in memory"
+                "gives a grid of {cells:.3e} cells, more than [limits] max_grid_cells = {max_cells}"
             );
             let fix = format!("use grid_cell_m = {min_cell} or more");
             self.push(
@@ -601,6 +610,348 @@ impl Validator {
                 &problem,
                 &fix,
             );
+        }
+    }
+
+    /// Upper (and missing lower) bounds that keep floating point, memory and time sane.
+    fn bounds(&mut self, file: &ScenarioFile) {
+        let mut checks: Vec<(String, &str, f64, f64, f64)> = Vec::new();
+        for v in &file.vehicles {
+            let item = format!("vehicle {}", v.id);
+            checks.push((item.clone(), "speed_mps.min", v.speed_mps.min, 0.1, 1000.0));
+            checks.push((item.clone(), "speed_mps.max", v.speed_mps.max, 0.1, 1000.0));
+            checks.push((
+                item.clone(),
+                "min_turn_radius_m",
+                v.min_turn_radius_m,
+                0.0,
+                1e5,
+            ));
+            checks.push((item.clone(), "sensor_range_m", v.sensor_range_m, 0.0, 1e6));
+            checks.push((item.clone(), "start_s", v.start_s, 0.0, 86_400.0));
+            if let Some(h) = v.heading_deg {
+                checks.push((item, "heading_deg", h, -360.0, 360.0));
+            }
+        }
+        for t in &file.targets {
+            let item = format!("target {}", t.id);
+            checks.push((
+                item.clone(),
+                "detection_radius_m",
+                t.detection_radius_m,
+                10.0,
+                1e6,
+            ));
+            checks.push((item.clone(), "priority", t.priority, 0.0, 1e6));
+            checks.push((item, "team_min", f64::from(t.team_min), 1.0, 1e4));
+        }
+        for t in &file.threats {
+            let item = format!("threat {}", t.id);
+            checks.push((
+                item.clone(),
+                "critical_radius_m",
+                t.critical_radius_m,
+                0.0,
+                1e6,
+            ));
+            checks.push((item.clone(), "danger_radius_m", t.danger_radius_m, 0.0, 1e6));
+            checks.push((item.clone(), "power", t.power, 0.0, 1e6));
+            checks.push((item, "appears_s", t.appears_s, 0.0, 1e6));
+        }
+        let p = &file.planner;
+        let (a, f, t, o) = (&p.assign, &p.field, &p.timing, &file.sim);
+        let planner =
+            |field: &'static str, v: f64, hi: f64| ("planner".to_string(), field, v, 0.0, hi);
+        checks.extend([
+            planner("grid_cell_m", p.grid_cell_m, 1e5),
+            (
+                "planner.assign".into(),
+                "weights.length",
+                a.weights.length,
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.assign".into(),
+                "weights.exposure",
+                a.weights.exposure,
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.assign".into(),
+                "weights.vehicles",
+                a.weights.vehicles,
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.assign".into(),
+                "weights.targets",
+                a.weights.targets,
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.assign".into(),
+                "satisficing",
+                a.satisficing.unwrap_or(0.0),
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.assign".into(),
+                "time_limit_s",
+                a.time_limit_s,
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.field".into(),
+                "diffusivity_m2ps",
+                f.diffusivity_m2ps,
+                0.0,
+                1e9,
+            ),
+            (
+                "planner.field".into(),
+                "decay_per_s",
+                f.decay_per_s,
+                0.0,
+                1e3,
+            ),
+            ("planner.field".into(), "goal_value", f.goal_value, 0.0, 1e9),
+            (
+                "planner.field".into(),
+                "sink_strength",
+                f.sink_strength,
+                0.0,
+                1e6,
+            ),
+            (
+                "planner.field".into(),
+                "repulsion_gain",
+                f.repulsion_gain,
+                0.0,
+                100.0,
+            ),
+            ("planner.field".into(), "simplify_m", f.simplify_m, 0.0, 1e5),
+            (
+                "planner.timing".into(),
+                "approach_m",
+                t.approach_m,
+                0.0,
+                1e6,
+            ),
+            ("sim".into(), "dt_s", o.dt_s, 0.01, 10.0),
+            (
+                "sim".into(),
+                "tracking_length_m",
+                o.tracking_length_m,
+                0.0,
+                1e5,
+            ),
+        ]);
+        checks.extend(
+            o.dropout
+                .iter()
+                .map(|d| ("sim.dropout".to_string(), "at_s", d.at_s, 0.0, 1e6)),
+        );
+        for (item, field, v, lo, hi) in checks {
+            // Values ≤ 0 already have their own rule (positive, at least 1).
+            if v > hi || (v < lo && v > 0.0) {
+                self.push(
+                    Rule::OutOfRange,
+                    &item,
+                    field,
+                    num(v),
+                    &format!("is outside [{}, {}]", num(lo), num(hi)),
+                    "give a value inside that range (docs/scenario-format.md gives every field's range)",
+                );
+            }
+        }
+        let step = o.dt_s / f64::from(o.substeps.max(1));
+        if o.dt_s >= 0.01 && step < 1e-3 {
+            self.push(
+                Rule::OutOfRange,
+                "sim",
+                "substeps",
+                o.substeps.to_string(),
+                &format!("makes the integration step dt_s/substeps = {step:.2e} s, below 1 ms"),
+                "use fewer substeps or a larger dt_s",
+            );
+        }
+    }
+
+    /// The work and memory budgets of `[limits]`.
+    fn limits(&mut self, file: &ScenarioFile) {
+        let l = &file.limits;
+        let (nv, nt) = (file.vehicles.len() as f64, file.targets.len() as f64);
+        let vertices: usize = file.obstacles.iter().map(|o| o.polygon_m.len()).sum();
+        let counts = [
+            ("vehicle", nv, l.max_vehicles, "max_vehicles"),
+            ("target", nt, l.max_targets, "max_targets"),
+            (
+                "threat",
+                file.threats.len() as f64,
+                l.max_threats,
+                "max_threats",
+            ),
+            (
+                "obstacle",
+                vertices as f64,
+                l.max_obstacle_vertices,
+                "max_obstacle_vertices",
+            ),
+        ];
+        for (field, n, max, limit) in counts {
+            if n > f64::from(max) {
+                self.push(
+                    Rule::TooMuchWork,
+                    "scenario",
+                    field,
+                    format!("{n} items"),
+                    &format!("is more than [limits] {limit} = {max}"),
+                    &format!("split the scenario, or raise [limits] {limit}"),
+                );
+            }
+        }
+        let p = &file.planner;
+        if self.area_broken || p.grid_cell_m <= 0.0 {
+            return;
+        }
+        let a = &file.area;
+        let cells = (a.width() / p.grid_cell_m).ceil() * (a.height() / p.grid_cell_m).ceil();
+        if cells > file.limits.max_grid_cells.min(MAX_GRID_CELLS) {
+            return; // the grid rule already says so
+        }
+        let steps = f64::from(p.field.snapshot_steps.iter().copied().max().unwrap_or(0));
+        let threats = file.threats.len() as f64 + vertices as f64;
+        let work = [
+            (
+                "grid_cell_m",
+                cells * nt * (1.0 + nv),
+                l.max_field_cell_solves,
+                "max_field_cell_solves",
+                "grid cells × targets × (1 + vehicles)",
+            ),
+            (
+                "field.snapshot_steps",
+                cells * steps * nt,
+                l.max_explicit_updates,
+                "max_explicit_updates",
+                "grid cells × largest snapshot step × targets",
+            ),
+            (
+                "k_paths",
+                nv * nt * f64::from(p.k_paths) * threats,
+                l.max_roadmap_work,
+                "max_roadmap_work",
+                "vehicles × targets × k_paths × (threats + obstacle vertices)",
+            ),
+        ];
+        for (field, need, max, limit, what) in work {
+            if need > max {
+                self.push(
+                    Rule::TooMuchWork,
+                    "planner",
+                    field,
+                    format!("{need:.3e} ({what})"),
+                    &format!("is more than [limits] {limit} = {max:.3e}"),
+                    &format!("coarsen the grid, ask for less, or raise [limits] {limit}"),
+                );
+            }
+        }
+    }
+
+    /// Names and ids: printable, short.
+    fn text(&mut self, file: &ScenarioFile) {
+        let ids = file
+            .vehicles
+            .iter()
+            .map(|x| ("vehicle", &x.id.0))
+            .chain(file.targets.iter().map(|x| ("target", &x.id.0)))
+            .chain(file.threats.iter().map(|x| ("threat", &x.id.0)))
+            .chain(file.obstacles.iter().map(|x| ("obstacle", &x.id.0)));
+        let items = std::iter::once(("scenario", &file.name)).chain(ids);
+        for (kind, text) in items {
+            let (field, max) = if kind == "scenario" {
+                ("name", MAX_NAME_CHARS)
+            } else {
+                ("id", MAX_ID_CHARS)
+            };
+            let long = text.chars().count() > max;
+            if long || text.chars().any(char::is_control) {
+                self.push(
+                    Rule::BadText,
+                    kind,
+                    field,
+                    format!("{:?}", text.chars().take(40).collect::<String>()),
+                    &format!("is longer than {max} characters or holds control characters"),
+                    "use a short printable name",
+                );
+            }
+        }
+    }
+
+    /// Starts and targets one grid cell or more inside the area's edge (the field's border
+    /// cells are held at zero, so nothing there can be reached), and starts outside every
+    /// target's detection circle (a vehicle already inside has no approach to time).
+    fn edges(&mut self, file: &ScenarioFile) {
+        let (a, h) = (&file.area, file.planner.grid_cell_m);
+        if self.area_broken || h <= 0.0 {
+            return;
+        }
+        let points = file
+            .vehicles
+            .iter()
+            .map(|v| (format!("vehicle {}", v.id), "start_m", v.start_m))
+            .chain(
+                file.targets
+                    .iter()
+                    .map(|t| (format!("target {}", t.id), "position_m", t.position_m)),
+            );
+        for (item, field, p) in points {
+            let edge = (p.x - a.min_m.x)
+                .min(a.max_m.x - p.x)
+                .min(p.y - a.min_m.y)
+                .min(a.max_m.y - p.y);
+            if a.contains(p) && edge < h {
+                self.push(
+                    Rule::OnEdge,
+                    &item,
+                    field,
+                    p.to_string(),
+                    &format!(
+                        "lies {} m from the area's edge, closer than one grid cell ({} m)",
+                        num(edge),
+                        num(h)
+                    ),
+                    "move the point inside the area by at least grid_cell_m",
+                );
+            }
+        }
+        for v in &file.vehicles {
+            for t in file
+                .targets
+                .iter()
+                .filter(|t| t.detection_circle().radius > 0.0)
+            {
+                if v.start_m.distance(t.position_m) <= t.detection_radius_m {
+                    self.push(
+                        Rule::InsideDetection,
+                        &format!("vehicle {}", v.id),
+                        "start_m",
+                        v.start_m.to_string(),
+                        &format!(
+                            "lies inside or on the detection circle of target {} (radius {} m)",
+                            t.id,
+                            num(t.detection_radius_m)
+                        ),
+                        "start the vehicle outside every target's detection circle",
+                    );
+                }
+            }
         }
     }
 

@@ -11,6 +11,7 @@
 pub mod replan;
 pub mod track;
 
+use crate::gate::{Hazards, check_route};
 use crate::geom::{Circle, KeepOut, Point, Polyline};
 use crate::plan::Plan;
 use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
@@ -177,6 +178,14 @@ pub struct Simulation {
 pub fn simulate(scenario: &Scenario, plan: &Plan) -> Simulation {
     let t0 = Instant::now();
     let mut sim = Sim::new(scenario, plan);
+    let (budget, limit) = (sim.step_budget(), scenario.file().limits.max_sim_steps);
+    if budget > limit {
+        let mut out = sim.finish();
+        out.status = format!(
+            "not flown: the mission may take {budget:.3e} integration steps, more than [limits] max_sim_steps = {limit:.3e}; raise [sim] dt_s, lower substeps, or raise the limit"
+        );
+        return out;
+    }
     sim.run();
     let mut out = sim.finish();
     out.wall_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -274,17 +283,32 @@ impl<'a> Sim<'a> {
         let o = &self.scenario.file().sim;
         let (dt, sub) = (o.dt_s, o.substeps.max(1));
         let h = dt / f64::from(sub);
-        let t_max = self.teams.iter().map(|t| t.tot_s).fold(0.0, f64::max) * 3.0 + 600.0;
+        let t_max = self.t_max();
         self.record();
+        // Time as a step count times h, so it always advances (t += h stalls for tiny h).
+        let mut step: u64 = 0;
         while self.flights.iter().any(|f| f.phase == Phase::Flying) && self.t < t_max {
             for _ in 0..sub {
                 self.advance(h);
-                self.t += h;
+                step += 1;
+                self.t = step as f64 * h;
                 self.dropouts();
                 self.sense();
             }
             self.record();
         }
+    }
+
+    /// When the simulation stops at the latest, s: three times the latest TOT* plus ten
+    /// minutes.
+    fn t_max(&self) -> f64 {
+        self.teams.iter().map(|t| t.tot_s).fold(0.0, f64::max) * 3.0 + 600.0
+    }
+
+    /// Integration steps the flight may take at most, all vehicles together.
+    fn step_budget(&self) -> f64 {
+        let o = &self.scenario.file().sim;
+        self.t_max() / (o.dt_s / f64::from(o.substeps.max(1))) * self.flights.len() as f64
     }
 
     /// Records a sample of every vehicle still flying or arrived this step.
@@ -320,9 +344,13 @@ impl<'a> Sim<'a> {
             let omega = track::turn_rate(f.pose, speed, &f.reference, f.progress, l, r_min);
             f.pose = track::step(f.pose, speed, omega, h);
             let at = f.pose.at;
+            // A pop-up's area counts from the moment it appears.
+            let now = self.t + h;
             for (k, threat) in self.scenario.threats().iter().enumerate() {
-                let c = at.distance(threat.center_m) - threat.critical_radius_m;
-                self.min_clearance[k] = self.min_clearance[k].min(c);
+                if threat.known || now >= threat.appears_s {
+                    let c = at.distance(threat.center_m) - threat.critical_radius_m;
+                    self.min_clearance[k] = self.min_clearance[k].min(c);
+                }
             }
             if self.target_circle(v).is_some_and(|c| c.contains(at)) {
                 let f = &mut self.flights[v];
@@ -621,7 +649,13 @@ impl<'a> Sim<'a> {
         let masses = o.chain_masses as usize;
         let chain = || chain_of_masses(&rest, popup, threats, keep_out, masses, 2.0 * r_min);
         let scan = || scanning_route(pose, &rest, popup, keep_out, r_min);
-        let tag = |p: Option<Polyline>, name: &str| p.map(|p| (p, name.to_string()));
+        // The gate: a strategy's path counts only when it is clear of everything known now
+        // (the detected pop-ups included) and stays in the area; else the next one is tried.
+        let hazards = Hazards::known(&self.world);
+        let tag = |p: Option<Polyline>, name: &str| {
+            p.filter(|p| check_route(&hazards, p).is_empty())
+                .map(|p| (p, name.to_string()))
+        };
         match o.replan {
             ReplanStrategy::ChainOfMasses => tag(chain(), "chain_of_masses"),
             ReplanStrategy::Scanning => tag(scan(), "scanning"),

@@ -19,6 +19,7 @@
 //! seed gets a small sine detour on whichever side is clear. Iteration stops on the true
 //! length. Coordinates are scaled by L* so the solver sees numbers of order one.
 
+pub use crate::geom::flyable_radius;
 use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -121,6 +122,10 @@ pub fn stretch(
     };
     if target_m < a.distance(b) {
         return Err(StretchFailure::TooShort);
+    }
+    if section.points.len() < 2 || a == b {
+        // A section that is one point (a start on the detection circle) has nothing to bend.
+        return Err(StretchFailure::InfeasibleStart);
     }
     let mut x = densify(section, settings.segments);
     if !corridor.admits(&x) {
@@ -533,6 +538,9 @@ fn objective(
     (CscMatrix::new_from_triplets(nvar, nvar, ri, ci, vals), q)
 }
 
+/// Most whole turns of one loiter orbit (36 points each).
+pub const MAX_LOITER_TURNS: f64 = 100.0;
+
 /// `path` with a loiter orbit inserted that adds `extra_m` exactly: whole turns of a regular
 /// 36-gon (radius ≥ `min_radius_m`/cos(π/36) so its corners can be flown at the minimum turn
 /// radius), tangent to the path at the first vertex or segment midpoint where the orbit is
@@ -546,7 +554,11 @@ pub fn insert_loiter(
     const SIDES: usize = 36;
     let per_turn_unit = 2.0 * SIDES as f64 * (std::f64::consts::PI / SIDES as f64).sin();
     let r_min = min_radius_m / (std::f64::consts::PI / SIDES as f64).cos();
-    let turns = (extra_m / (per_turn_unit * r_min)).floor();
+    // At most MAX_LOITER_TURNS whole turns: a longer wait widens the orbit instead of
+    // repeating it (a slow vehicle would otherwise expand millions of orbit points).
+    let turns = (extra_m / (per_turn_unit * r_min))
+        .floor()
+        .min(MAX_LOITER_TURNS);
     if turns < 1.0 {
         return None;
     }
@@ -597,36 +609,4 @@ fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
             .polygons
             .iter()
             .all(|p| !p.contains(c) && p.boundary_distance(c) >= r)
-}
-
-/// The largest turn radius (m) with which `path` can be flown by rounding each corner with a
-/// circular fillet: a corner turning by α needs R·tan(α/2) of both adjacent segments, and
-/// each segment must hold the demands of its two ends. +∞ for a straight path.
-pub fn flyable_radius(path: &Polyline) -> f64 {
-    let p = &path.points;
-    let n = p.len();
-    if n < 3 {
-        return f64::INFINITY;
-    }
-    // tan(α/2) per vertex (0 at the ends).
-    let half_tan: Vec<f64> = (0..n)
-        .map(|i| {
-            if i == 0 || i == n - 1 {
-                return 0.0;
-            }
-            let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
-            let alpha = u.cross(v).atan2(u.dot(v)).abs();
-            (0.5 * alpha).tan()
-        })
-        .collect();
-    (0..n - 1)
-        .map(|j| {
-            let demand = half_tan[j] + half_tan[j + 1];
-            if demand <= 1e-12 {
-                f64::INFINITY
-            } else {
-                p[j].distance(p[j + 1]) / demand
-            }
-        })
-        .fold(f64::INFINITY, f64::min)
 }

@@ -8,6 +8,7 @@ use super::entry::{angle_on, redirect, spread_angles};
 use super::stretch::{Corridor, StretchSettings, flyable_radius, insert_loiter, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
+use crate::gate::{Hazards, check_path};
 use crate::geom::{Circle, KeepOut, Point, Polyline};
 use crate::scenario::{Scenario, StretchMethod, TimingOptions, TotCriterion, Vehicle};
 use std::time::Instant;
@@ -77,6 +78,8 @@ pub enum TeamStatus {
     StretchFailed(usize),
     /// This vehicle's path cannot be flown at its minimum turn radius, even after smoothing.
     TurnRadius(usize),
+    /// Every candidate of this vehicle breaks a hard constraint once timed (the final gate).
+    Unsafe(usize),
 }
 
 impl TeamStatus {
@@ -88,6 +91,7 @@ impl TeamStatus {
             Self::EntryCrowded => "entry_crowded",
             Self::StretchFailed(_) => "stretch_failed",
             Self::TurnRadius(_) => "turn_radius",
+            Self::Unsafe(_) => "unsafe",
         }
     }
 }
@@ -112,6 +116,9 @@ pub struct TimedTeam {
     pub coordination: Vec<MemberOptions>,
     /// Exposure weight w of the coordination cost L + w·E.
     pub exposure_weight: f64,
+    /// Candidates dropped on the way, in order: `vehicle source: why` (the constraint that
+    /// blocked each one).
+    pub rejected: Vec<String>,
 }
 
 /// Timing of every team: `assigned[v]` is the target of vehicle `v` (None: not sent);
@@ -230,26 +237,13 @@ fn time_team(
     vehicles: Vec<usize>,
 ) -> TimedTeam {
     let opts = &scenario.planner().timing;
-    let circle = scenario.targets()[target].detection_circle();
     let vs: Vec<&Vehicle> = vehicles.iter().map(|&v| &scenario.vehicles()[v]).collect();
-    let options: Vec<Options> = vehicles
+    let mut options: Vec<Options> = vehicles
         .iter()
         .map(|&v| member_options(scenario, candidates, v, target))
         .collect();
     let w = exposure_weight(scenario.planner().lambda, &options, &vs);
-    let can_stretch = opts.stretch != StretchMethod::None;
-    let team_opts = |paths: Vec<Vec<PathTiming>>| -> Vec<MemberOptions> {
-        vs.iter()
-            .zip(paths)
-            .map(|(v, paths)| MemberOptions {
-                v_min: v.speed_mps.min,
-                v_max: v.speed_mps.max,
-                depart_s: v.start_s,
-                paths,
-                stretch: can_stretch,
-            })
-            .collect()
-    };
+    let team_opts = |options: &[Options]| member_options_of(&vs, options, opts);
     let mut team = TimedTeam {
         target,
         vehicles: vehicles.clone(),
@@ -257,97 +251,217 @@ fn time_team(
         tot_s: None,
         critical: None,
         members: Vec::new(),
-        coordination: team_opts(options.iter().map(|o| o.timing.clone()).collect()),
+        coordination: team_opts(&options),
         exposure_weight: w,
+        rejected: Vec::new(),
     };
-    let Some(tot) = tot_star(&team.coordination, w, criterion(opts.criterion)) else {
-        return team;
-    };
-    // Entry points: spread the natural crossings, redirect the members that move.
-    let chosen: Vec<(usize, Polyline)> = tot
-        .members
-        .iter()
-        .zip(&options)
-        .map(|(m, o)| (o.index[m.path], o.paths[m.path].clone()))
-        .collect();
-    let Some(spread) = spread_members(&chosen, &circle, opts, keep_out) else {
-        team.status = TeamStatus::EntryCrowded;
-        return team;
-    };
-    // TOT* again on the fixed (possibly redirected) paths.
-    let radars = scenario.known_radars();
-    let fixed = team_opts(
-        spread
-            .iter()
-            .map(|(p, _)| vec![to_entry(p, &circle, &radars)])
-            .collect(),
-    );
-    let Some(tot) = tot_star(&fixed, w, criterion(opts.criterion)) else {
-        return team;
-    };
-    team.tot_s = Some(tot.tot_s);
-    team.critical = Some(vehicles[tot.critical]);
-    team.status = TeamStatus::Ok;
-    let corridor = Corridor {
+    let attempt = Attempt {
+        scenario,
         keep_out,
-        avoid: vec![circle],
-        area_min: scenario.area().min_m,
-        area_max: scenario.area().max_m,
+        target,
+        vehicles: &vehicles,
+        vs: &vs,
+        w,
     };
-    for (k, (path, redirected)) in spread.into_iter().enumerate() {
-        let member = Member {
-            vehicle: vehicles[k],
-            candidate: chosen[k].0,
-            path,
-            redirected,
-        };
-        match time_member(vs[k], member, tot.tot_s, &circle, &corridor, opts, &radars) {
-            Ok(m) => {
-                if m.flyable_radius_m < vs[k].min_turn_radius_m && team.status == TeamStatus::Ok {
-                    team.status = TeamStatus::TurnRadius(vehicles[k]);
-                }
-                team.members.push(m);
-            }
-            Err(()) => {
-                team.status = TeamStatus::StretchFailed(vehicles[k]);
-                team.members.clear();
+    // Fall back instead of giving up: a candidate that timing or the gate rejects is dropped
+    // from its member's options and the team is timed again, until a plan passes or a member
+    // runs out of candidates. Each round removes one candidate, so this ends.
+    loop {
+        match attempt.run(&options) {
+            Ok((tot_s, critical, members)) => {
+                team.status = TeamStatus::Ok;
+                team.tot_s = Some(tot_s);
+                team.critical = Some(critical);
+                team.members = members;
                 return team;
+            }
+            Err(blocked) => {
+                team.status = blocked.status;
+                let Some((k, path)) = blocked.culprit else {
+                    return team;
+                };
+                team.rejected.push(format!(
+                    "{} {}: {}",
+                    vs[k].id, candidates[options[k].index[path]].source, blocked.reason
+                ));
+                options[k].remove(path);
+                if options[k].index.is_empty() {
+                    return team;
+                }
             }
         }
     }
-    team
+}
+
+fn member_options_of(
+    vs: &[&Vehicle],
+    options: &[Options],
+    opts: &TimingOptions,
+) -> Vec<MemberOptions> {
+    vs.iter()
+        .zip(options)
+        .map(|(v, o)| MemberOptions {
+            v_min: v.speed_mps.min,
+            v_max: v.speed_mps.max,
+            depart_s: v.start_s,
+            paths: o.timing.clone(),
+            stretch: opts.stretch != StretchMethod::None,
+        })
+        .collect()
+}
+
+impl Options {
+    fn remove(&mut self, k: usize) {
+        self.index.remove(k);
+        self.paths.remove(k);
+        self.timing.remove(k);
+    }
+}
+
+/// Why one attempt at timing a team failed, and which member's candidate to blame (member
+/// position in the team, candidate position in its options), if any one is.
+struct Blocked {
+    status: TeamStatus,
+    culprit: Option<(usize, usize)>,
+    reason: String,
+}
+
+/// What one attempt at timing a team needs besides the options.
+struct Attempt<'a> {
+    scenario: &'a Scenario,
+    keep_out: &'a KeepOut,
+    target: usize,
+    vehicles: &'a [usize],
+    vs: &'a [&'a Vehicle],
+    w: f64,
+}
+
+impl Attempt<'_> {
+    /// TOT* over the options, spread entry points, TOT* again on the fixed paths, then each
+    /// member timed and gated. Ok: (TOT*, the critical vehicle, the members).
+    fn run(&self, options: &[Options]) -> Result<(f64, usize, Vec<TimedMember>), Blocked> {
+        let scenario = self.scenario;
+        let opts = &scenario.planner().timing;
+        let circle = scenario.targets()[self.target].detection_circle();
+        let crit = criterion(opts.criterion);
+        let team = member_options_of(self.vs, options, opts);
+        let Some(tot) = tot_star(&team, self.w, crit) else {
+            return Err(Blocked {
+                status: TeamStatus::NoCommonTime,
+                culprit: None,
+                reason: "the members' arrival windows do not meet".into(),
+            });
+        };
+        let chosen: Vec<usize> = tot.members.iter().map(|m| m.path).collect();
+        let paths: Vec<&Polyline> = chosen
+            .iter()
+            .zip(options)
+            .map(|(&k, o)| &o.paths[k])
+            .collect();
+        let spread = spread_members(&paths, &circle, opts, self.keep_out).map_err(|k| Blocked {
+            status: TeamStatus::EntryCrowded,
+            culprit: k.map(|k| (k, chosen[k])),
+            reason: "no clear approach to the spread entry point".into(),
+        })?;
+        // TOT* again on the fixed (possibly redirected) paths.
+        let radars = scenario.known_radars();
+        let fixed: Vec<Options> = spread
+            .iter()
+            .map(|(p, _)| Options {
+                index: vec![0],
+                paths: Vec::new(),
+                timing: vec![to_entry(p, &circle, &radars)],
+            })
+            .collect();
+        let Some(tot) = tot_star(&member_options_of(self.vs, &fixed, opts), self.w, crit) else {
+            let k = spread.iter().position(|(_, moved)| *moved);
+            return Err(Blocked {
+                status: TeamStatus::NoCommonTime,
+                culprit: k.map(|k| (k, chosen[k])),
+                reason: "the redirected approach leaves no common arrival time".into(),
+            });
+        };
+        let corridor = Corridor {
+            keep_out: self.keep_out,
+            avoid: vec![circle],
+            area_min: scenario.area().min_m,
+            area_max: scenario.area().max_m,
+        };
+        let hazards = Hazards::known(scenario);
+        let mut members = Vec::new();
+        for (k, (path, redirected)) in spread.into_iter().enumerate() {
+            let blame = |status: TeamStatus, reason: String| Blocked {
+                status,
+                culprit: Some((k, chosen[k])),
+                reason,
+            };
+            let vehicle = self.vehicles[k];
+            let member = Member {
+                vehicle,
+                candidate: options[k].index[chosen[k]],
+                path,
+                redirected,
+            };
+            let v = self.vs[k];
+            let m = time_member(v, member, tot.tot_s, &circle, &corridor, opts, &radars).map_err(
+                |()| {
+                    blame(
+                        TeamStatus::StretchFailed(vehicle),
+                        "could be neither stretched nor given a loiter orbit".into(),
+                    )
+                },
+            )?;
+            if m.flyable_radius_m < v.min_turn_radius_m {
+                return Err(blame(
+                    TeamStatus::TurnRadius(vehicle),
+                    format!(
+                        "needs a turn radius of {:.0} m (minimum {:.0} m)",
+                        m.flyable_radius_m, v.min_turn_radius_m
+                    ),
+                ));
+            }
+            let violations = check_path(&hazards, vehicle, self.target, &m.path, m.speed_mps);
+            if let Some(first) = violations.first() {
+                return Err(blame(TeamStatus::Unsafe(vehicle), first.to_string()));
+            }
+            members.push(m);
+        }
+        Ok((tot.tot_s, self.vehicles[tot.critical], members))
+    }
 }
 
 /// Each member's path with its entry point spread from the others (and whether it was
-/// redirected); `None` when the circle cannot hold the team at the configured separation or a
-/// redirected approach is blocked.
+/// redirected). `Err(None)` when the circle cannot hold the team at the configured
+/// separation, `Err(Some(k))` when member `k`'s redirected approach is blocked.
 fn spread_members(
-    chosen: &[(usize, Polyline)],
+    chosen: &[&Polyline],
     circle: &Circle,
     opts: &TimingOptions,
     keep_out: &KeepOut,
-) -> Option<Vec<(Polyline, bool)>> {
+) -> Result<Vec<(Polyline, bool)>, Option<usize>> {
     let natural: Vec<f64> = chosen
         .iter()
-        .map(|(_, p)| {
+        .map(|p| {
             p.first_entry(circle)
                 .map_or(0.0, |(e, _)| angle_on(circle, e))
         })
         .collect();
     let sep = opts.entry_separation_deg.to_radians();
-    let spread = spread_angles(&natural, sep)?;
+    let spread = spread_angles(&natural, sep).ok_or(None)?;
     chosen
         .iter()
         .zip(natural.iter().zip(&spread))
-        .map(|((_, path), (&a, &b))| {
+        .enumerate()
+        .map(|(k, (path, (&a, &b)))| {
             let moved = angle_gap(a, b) > 1e-9;
             if !moved {
-                return Some((path.clone(), false));
+                return Ok(((*path).clone(), false));
             }
             [1.0, 2.0, 0.5, 4.0, 0.25]
                 .iter()
                 .find_map(|f| redirect(path, circle, b, opts.approach_m * f, keep_out))
                 .map(|p| (p, true))
+                .ok_or(Some(k))
         })
         .collect()
 }

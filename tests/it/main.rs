@@ -1,6 +1,7 @@
 //! The one integration-test binary (links once on two cores). One module per stage.
 
 mod assign;
+mod campaign;
 mod cli;
 mod cost;
 mod docs;
@@ -8,7 +9,9 @@ mod field;
 mod geom;
 mod plan;
 mod roadmap;
+mod robust;
 mod sim;
 mod support;
 mod timing;
+mod twin;
 mod validation;

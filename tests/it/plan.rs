@@ -4,86 +4,12 @@
 
 use crate::cli::{coplan, tempdir};
 use crate::support::all_problems;
+use crate::twin::{plan_violations, pt};
 use coplan::Scenario;
 use coplan::plan::plan;
 use coplan::scenario::Method;
 use serde_json::Value;
 use std::path::Path;
-
-type P = (f64, f64);
-
-fn pt(v: &Value) -> P {
-    let a = v.as_array().expect("a point is [x, y]");
-    assert_eq!(a.len(), 2, "a point is [x, y]");
-    (a[0].as_f64().unwrap(), a[1].as_f64().unwrap())
-}
-
-fn dist(a: P, b: P) -> f64 {
-    (a.0 - b.0).hypot(a.1 - b.1)
-}
-
-/// Distance from c to segment a–b.
-fn seg_dist(c: P, a: P, b: P) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 == 0.0 {
-        0.0
-    } else {
-        (((c.0 - a.0) * dx + (c.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
-    };
-    dist(c, (a.0 + t * dx, a.1 + t * dy))
-}
-
-fn orient(a: P, b: P, c: P) -> f64 {
-    (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
-}
-
-/// Proper crossing of segments a–b and c–d.
-fn crosses(a: P, b: P, c: P, d: P) -> bool {
-    let (o1, o2) = (orient(a, b, c), orient(a, b, d));
-    let (o3, o4) = (orient(c, d, a), orient(c, d, b));
-    o1 * o2 < 0.0 && o3 * o4 < 0.0
-}
-
-/// Even-odd point in polygon.
-fn inside(p: P, poly: &[P]) -> bool {
-    let mut inside = false;
-    for i in 0..poly.len() {
-        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
-        if (a.1 > p.1) != (b.1 > p.1) && p.0 < a.0 + (p.1 - a.1) / (b.1 - a.1) * (b.0 - a.0) {
-            inside = !inside;
-        }
-    }
-    inside
-}
-
-/// Arc length from the start to the first point inside the circle (c, r).
-fn length_to_circle(path: &[P], c: P, r: f64) -> Option<f64> {
-    let mut flown = 0.0;
-    for w in path.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let len = dist(a, b);
-        if dist(a, c) <= r + 1e-6 {
-            return Some(flown);
-        }
-        if seg_dist(c, a, b) <= r + 1e-6 {
-            // Bisect the first parameter inside.
-            let (mut lo, mut hi) = (0.0, 1.0);
-            for _ in 0..80 {
-                let m = 0.5 * (lo + hi);
-                let q = (a.0 + m * (b.0 - a.0), a.1 + m * (b.1 - a.1));
-                if seg_dist(c, a, q) <= r + 1e-6 {
-                    hi = m;
-                } else {
-                    lo = m;
-                }
-            }
-            return Some(flown + hi * len);
-        }
-        flown += len;
-    }
-    None
-}
 
 /// Checks a plan.json against the contract and the plan's invariants, using only the JSON and
 /// the scenario's input values.
@@ -114,78 +40,9 @@ pub fn check_plan_json(s: &Scenario, json: &Value) {
         let w = pt(&c["tot_window_s"]);
         assert!(w.0 <= w.1, "{name}: window {w:?}");
     }
-    let ok = json["status"] == "ok";
-    if !ok {
-        return;
-    }
-    let vehicle = |id: &str| s.vehicles().iter().find(|v| v.id.0 == id).unwrap();
-    for team in json["teams"].as_array().unwrap() {
-        let target = s
-            .targets()
-            .iter()
-            .find(|t| t.id.0 == team["target"].as_str().unwrap())
-            .unwrap();
-        let tot = team["tot_s"].as_f64().expect("tot_s");
-        let members = team["members"].as_array().unwrap();
-        assert!(members.len() as u32 >= target.team_min, "{name}: team size");
-        for m in members {
-            let v = vehicle(m["vehicle"].as_str().unwrap());
-            let who = format!("{name} {}", v.id);
-            let path: Vec<P> = m["path_m"].as_array().unwrap().iter().map(pt).collect();
-            let start = (v.start_m.x, v.start_m.y);
-            let goal = (target.position_m.x, target.position_m.y);
-            assert!(dist(path[0], start) < 1e-9, "{who}: starts at its vehicle");
-            assert!(
-                dist(*path.last().unwrap(), goal) < 1e-9,
-                "{who}: ends at its target"
-            );
-            let length: f64 = path.windows(2).map(|w| dist(w[0], w[1])).sum();
-            assert!((length - m["length_m"].as_f64().unwrap()).abs() < 1e-6 * length);
-            for w in path.windows(2) {
-                for t in s.known_threats() {
-                    let c = (t.center_m.x, t.center_m.y);
-                    assert!(
-                        seg_dist(c, w[0], w[1]) >= t.critical_radius_m * (1.0 - 1e-9),
-                        "{who}: enters the critical area of {}",
-                        t.id
-                    );
-                }
-                for o in s.obstacles() {
-                    let poly: Vec<P> = o.polygon.vertices().iter().map(|p| (p.x, p.y)).collect();
-                    assert!(!inside(w[0], &poly), "{who}: inside obstacle {}", o.id);
-                    for k in 0..poly.len() {
-                        let (c, d) = (poly[k], poly[(k + 1) % poly.len()]);
-                        assert!(
-                            !crosses(w[0], w[1], c, d),
-                            "{who}: crosses obstacle {}",
-                            o.id
-                        );
-                    }
-                }
-            }
-            let speed = m["speed_mps"].as_f64().unwrap();
-            assert!(
-                speed >= v.speed_mps.min * (1.0 - 1e-9) && speed <= v.speed_mps.max * (1.0 + 1e-9),
-                "{who}: speed {speed}"
-            );
-            let arrival = m["arrival_s"].as_f64().unwrap();
-            assert!(
-                (arrival - tot).abs() <= 0.5,
-                "{who}: arrival {arrival} vs TOT* {tot}"
-            );
-            // Arrival recomputed from the path and the speed alone.
-            let to_entry = length_to_circle(&path, goal, target.detection_radius_m).unwrap();
-            let flown = v.start_s + to_entry / speed;
-            assert!(
-                (flown - tot).abs() <= 0.5,
-                "{who}: flown arrival {flown} vs {tot}"
-            );
-            let entry = pt(&m["entry_m"]);
-            assert!(
-                (dist(entry, goal) - target.detection_radius_m).abs() < 1e-3,
-                "{who}: entry"
-            );
-        }
+    if json["status"] == "ok" {
+        let found = plan_violations(s, json);
+        assert!(found.is_empty(), "{name}: {found:#?}");
     }
 }
 

@@ -208,6 +208,11 @@ fn grid_too_large_names_the_cell_to_use() {
     f.area.max_m = Point::new(1e6, 1e6);
     f.targets[0].position_m = Point::new(9000.0, 9000.0);
     f.planner.grid_cell_m = 1.0; // 10⁶ × 10⁶ cells
+    let i = assert_single(f.clone(), Rule::GridTooLarge, "grid_cell_m");
+    // √(10¹² m² / 4 194 304 cells) = 488.3 m with the default [limits] max_grid_cells.
+    assert!(i.fix.contains("grid_cell_m = 489"), "{i}");
+    // A raised limit moves the advice (up to the hard ceiling of 4096² cells).
+    f.limits.max_grid_cells = 16_777_216.0;
     let i = assert_single(f, Rule::GridTooLarge, "grid_cell_m");
     assert!(i.fix.contains("grid_cell_m = 245"), "{i}");
 }

@@ -1,0 +1,387 @@
+//! Regression tests for the defects found on scenarios we did not write (random campaigns,
+//! mutated files, a new user's mistakes): each test is named after the defect it keeps fixed.
+
+use crate::cli::{coplan, tempdir};
+use crate::support::{BASE, assert_single, base_file, issues};
+use crate::twin::plan_violations;
+use coplan::generator::{Family, generate};
+use coplan::geom::{Point, Polyline};
+use coplan::plan::plan;
+use coplan::scenario::{Format, Method};
+use coplan::{Error, Rule, Scenario};
+
+fn parse(text: &str) -> coplan::Result<Scenario> {
+    Scenario::from_str_as(text, Format::Toml, "test")
+}
+
+/// The error text of a scenario that must be refused.
+fn refused(text: &str) -> String {
+    match parse(text) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("accepted:\n{text}"),
+    }
+}
+
+#[test]
+fn redirected_approach_across_an_obstacle_is_never_ok() {
+    // Found by the campaign with the gate switched off: U2's redirected leg crossed O1.
+    let s = generate(Family::Teams, 1349);
+    for method in [Method::Voronoi, Method::Both] {
+        let p = plan(&s, method);
+        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+        if p.ok() {
+            assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
+        }
+    }
+}
+
+#[test]
+fn start_inside_a_detection_circle_is_rejected_not_a_capacity_overflow() {
+    let mut f = base_file();
+    f.vehicles[0].start_m = Point::new(8500.0, 8500.0);
+    let i = assert_single(f, Rule::InsideDetection, "start_m");
+    assert!(i.problem.contains("T1"), "{i}");
+}
+
+#[test]
+fn stretching_a_one_point_section_fails_cleanly() {
+    let corridor = coplan::timing::Corridor {
+        keep_out: &Default::default(),
+        avoid: Vec::new(),
+        area_min: Point::new(0.0, 0.0),
+        area_max: Point::new(1e4, 1e4),
+    };
+    let one = Polyline::new(vec![Point::new(5.0, 5.0)]);
+    let settings = coplan::timing::StretchSettings::default();
+    assert!(coplan::timing::stretch(&one, 100.0, &corridor, &settings).is_err());
+}
+
+#[test]
+fn assign_time_limit_of_1e20_is_rejected_not_a_duration_panic() {
+    let mut f = base_file();
+    f.planner.assign.time_limit_s = 1e20;
+    assert_single(f, Rule::OutOfRange, "time_limit_s");
+}
+
+#[test]
+fn sim_dt_of_1e_300_is_rejected_not_an_endless_loop() {
+    let mut f = base_file();
+    f.sim.dt_s = 1e-300;
+    assert_single(f, Rule::OutOfRange, "dt_s");
+}
+
+#[test]
+fn sim_integration_step_below_a_millisecond_is_rejected() {
+    let mut f = base_file();
+    f.sim.dt_s = 0.01;
+    f.sim.substeps = 1000;
+    assert_single(f, Rule::OutOfRange, "substeps");
+}
+
+#[test]
+fn field_snapshot_flag_obeys_the_step_cap() {
+    let out = coplan()
+        .args(["field", "--snapshot", "4294967295", "-o"])
+        .arg(tempdir().join("f.svg"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("snapshot_steps"), "{err}");
+}
+
+#[test]
+fn a_vehicle_at_1e_4_mps_is_rejected_not_a_4_gb_loiter() {
+    let mut f = base_file();
+    f.vehicles[0].speed_mps.min = 1e-4;
+    f.vehicles[0].speed_mps.max = 2e-4;
+    let found = issues(f);
+    assert!(
+        found.iter().any(|i| i.field == "speed_mps.min"),
+        "{found:#?}"
+    );
+}
+
+#[test]
+fn a_loiter_orbit_for_a_very_long_wait_stays_a_few_thousand_points() {
+    let corridor = coplan::timing::Corridor {
+        keep_out: &Default::default(),
+        avoid: Vec::new(),
+        area_min: Point::new(-1e9, -1e9),
+        area_max: Point::new(1e9, 1e9),
+    };
+    let path = Polyline::new(vec![Point::new(0.0, 0.0), Point::new(10_000.0, 0.0)]);
+    // 10⁷ m of waiting at R = 200 m would be ~8000 turns, 290 000 points, expanded naively.
+    let p = coplan::timing::insert_loiter(&path, 1e7, 200.0, &corridor).expect("fits");
+    assert!(p.points.len() <= 36 * 100 + 4, "{} points", p.points.len());
+    let added = p.length() - path.length();
+    assert!((added - 1e7).abs() < 1e-3 * 1e7, "added {added} m");
+}
+
+#[test]
+fn a_departure_after_a_day_is_rejected_not_a_762k_point_path() {
+    let mut f = base_file();
+    f.vehicles[0].start_s = 1e6;
+    assert_single(f, Rule::OutOfRange, "start_s");
+}
+
+#[test]
+fn a_4096_squared_grid_is_refused_by_the_default_memory_limit() {
+    let mut f = base_file();
+    f.area.max_m = Point::new(409_600.0, 409_600.0);
+    f.planner.grid_cell_m = 100.0;
+    assert_single(f, Rule::GridTooLarge, "grid_cell_m");
+}
+
+#[test]
+fn ten_thousand_vehicles_or_a_100k_threat_field_stop_before_work() {
+    let mut f = base_file();
+    let v = f.vehicles[0].clone();
+    f.vehicles = (0..10_000)
+        .map(|k| coplan::scenario::Vehicle {
+            id: format!("V{k}").as_str().into(),
+            ..v.clone()
+        })
+        .collect();
+    let found = issues(f);
+    assert!(
+        found
+            .iter()
+            .any(|i| i.rule == Rule::TooMuchWork && i.field == "vehicle"),
+        "{found:#?}"
+    );
+    let mut f = base_file();
+    f.area.max_m = Point::new(1e6, 1e6);
+    f.planner.grid_cell_m = 500.0; // 4·10⁶ cells: inside the grid limit, too much work
+    f.vehicles = (0..20)
+        .map(|k| coplan::scenario::Vehicle {
+            id: format!("V{k}").as_str().into(),
+            ..v.clone()
+        })
+        .collect();
+    let found = issues(f);
+    assert!(
+        found
+            .iter()
+            .any(|i| i.rule == Rule::TooMuchWork && i.fix.contains("max_field_cell_solves")),
+        "{found:#?}"
+    );
+}
+
+#[test]
+fn positional_arrays_in_place_of_tables_are_rejected() {
+    let speed = BASE.replace(
+        "speed_mps = { min = 40.0, max = 60.0 }",
+        "speed_mps = [40.0, 60.0]",
+    );
+    let e = refused(&speed);
+    assert!(
+        e.contains("speed_mps") && e.contains("must be a table"),
+        "{e}"
+    );
+    let field = format!("{BASE}\n[planner]\nfield = [1, 2]\n");
+    let e = refused(&field);
+    assert!(e.contains("planner.field"), "{e}");
+    let planner = format!("{BASE}\nplanner = []\n");
+    let e = refused(&planner);
+    assert!(e.contains("planner"), "{e}");
+    // JSON too.
+    let json = serde_json::json!({
+        "name": "j", "area": {"min_m": [0, 0], "max_m": [1e4, 1e4]},
+        "vehicle": [{"id": "U1", "start_m": [1000, 1000], "speed_mps": [40, 60],
+                     "min_turn_radius_m": 300, "sensor_range_m": 1500}],
+        "target": [{"id": "T1", "position_m": [9000, 9000], "detection_radius_m": 1000}]
+    });
+    let e = Scenario::from_str_as(&json.to_string(), Format::Json, "j").unwrap_err();
+    assert!(e.to_string().contains("speed_mps"), "{e}");
+}
+
+#[test]
+fn unbounded_weights_priority_power_satisficing_are_rejected() {
+    let mut f = base_file();
+    f.planner.assign.weights.length = 1e308;
+    f.planner.assign.satisficing = Some(1e308);
+    f.targets[0].priority = 1e308;
+    f.threats[0].power = 1e308;
+    let found = issues(f);
+    for field in ["weights.length", "satisficing", "priority", "power"] {
+        assert!(
+            found.iter().any(|i| i.field == field),
+            "{field}: {found:#?}"
+        );
+    }
+}
+
+#[test]
+fn sim_dt_of_100_s_is_rejected_not_members_that_never_arrive() {
+    let mut f = base_file();
+    f.sim.dt_s = 100.0;
+    assert_single(f, Rule::OutOfRange, "dt_s");
+}
+
+#[test]
+fn a_detection_radius_of_1e_300_is_rejected_not_coincident_entries() {
+    let mut f = base_file();
+    f.targets[0].detection_radius_m = 1e-300;
+    assert_single(f, Rule::OutOfRange, "detection_radius_m");
+}
+
+#[test]
+fn ids_with_nul_bytes_and_huge_names_are_rejected_briefly() {
+    let mut f = base_file();
+    f.vehicles[0].id = "U\u{0}1".into();
+    assert_single(f, Rule::BadText, "id");
+    let mut f = base_file();
+    f.name = "x".repeat(100_000);
+    let i = assert_single(f, Rule::BadText, "name");
+    assert!(
+        i.to_string().len() < 400,
+        "the message echoes the whole name"
+    );
+}
+
+#[test]
+fn starts_and_targets_on_the_area_edge_are_rejected_by_check() {
+    let mut f = base_file();
+    f.vehicles[0].start_m = Point::new(0.0, 1000.0);
+    assert_single(f, Rule::OnEdge, "start_m");
+    let mut f = base_file();
+    f.targets[0].position_m = Point::new(9000.0, 10_000.0);
+    f.targets[0].detection_radius_m = 500.0;
+    assert_single(f, Rule::OnEdge, "position_m");
+}
+
+#[test]
+fn a_scenario_name_with_path_separators_stays_inside_the_output_folder() {
+    let dir = tempdir();
+    let out = dir.join("out");
+    let file = dir.join("s.toml");
+    std::fs::write(
+        &file,
+        BASE.replace("name = \"base\"", "name = \"../../escaped\""),
+    )
+    .unwrap();
+    let st = coplan()
+        .arg("plan")
+        .arg(&file)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(
+        st.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    assert!(!dir.join("escaped").exists() && !dir.parent().unwrap().join("escaped").exists());
+    let inside: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert_eq!(inside.len(), 1, "{inside:?}");
+    assert!(inside[0].join("plan.json").exists());
+}
+
+#[test]
+fn switching_method_removes_the_old_field_figure_and_a_failed_simulate_its_old_sim_files() {
+    let dir = tempdir();
+    let file = dir.join("s.toml");
+    std::fs::write(&file, BASE).unwrap();
+    let run = |args: &[&str]| {
+        coplan()
+            .args(args)
+            .arg(&file)
+            .arg("-o")
+            .arg(&dir)
+            .output()
+            .unwrap()
+    };
+    assert!(run(&["plan", "--method", "field"]).status.success());
+    assert!(dir.join("base/field.svg").exists());
+    assert!(run(&["plan", "--method", "voronoi"]).status.success());
+    assert!(!dir.join("base/field.svg").exists(), "stale field.svg");
+    assert!(dir.join("base/roadmap.svg").exists());
+    assert!(run(&["simulate"]).status.success());
+    assert!(dir.join("base/sim.json").exists());
+    // Now a scenario of the same name that cannot be planned (team_min above the fleet).
+    let unplannable = BASE.replace(
+        "position_m = [9000.0, 9000.0]",
+        "position_m = [9000.0, 9000.0]\nteam_min = 2",
+    );
+    std::fs::write(&file, unplannable).unwrap();
+    assert_eq!(run(&["simulate"]).status.code(), Some(2));
+    assert!(
+        !dir.join("base/sim.json").exists(),
+        "stale sim.json after a failed simulate"
+    );
+}
+
+#[test]
+fn json_flag_naming_a_folder_is_refused_before_computing() {
+    let dir = tempdir();
+    let out = coplan()
+        .args(["plan", "--json"])
+        .arg(&dir)
+        .arg("-o")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("is a folder"));
+    assert!(
+        !dir.join("out").exists(),
+        "the report was written before the refusal"
+    );
+}
+
+#[test]
+fn writing_to_a_full_device_is_an_error() {
+    if !std::path::Path::new("/dev/full").exists() {
+        return;
+    }
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_coplan"))
+        .arg("check")
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("standard output"));
+}
+
+#[test]
+fn a_popup_that_appears_after_the_mission_is_never_a_breach() {
+    // A pop-up right on the straight route, appearing long after everyone has arrived.
+    let text = BASE.replace(
+        "[[obstacle]]",
+        "[[threat]]\nid = \"P1\"\ncenter_m = [3000.0, 3000.0]\ncritical_radius_m = 400.0\ndanger_radius_m = 600.0\nknown = false\nappears_s = 900000.0\n\n[[obstacle]]",
+    );
+    let s = parse(&text).unwrap();
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    assert!(!sim.status.contains("breach"), "{}", sim.status);
+}
+
+#[test]
+fn every_rejection_names_item_field_and_fix() {
+    // A sample of the new rules; each message is the one a user reads.
+    let mut f = base_file();
+    f.vehicles[0].start_s = 1e9;
+    f.sim.dt_s = 1e3;
+    match Scenario::new(f, "t") {
+        Err(Error::Invalid { issues, .. }) => {
+            for i in issues {
+                assert!(
+                    !i.item.is_empty() && !i.field.is_empty() && !i.fix.is_empty(),
+                    "{i}"
+                );
+            }
+        }
+        other => panic!("{other:?}"),
+    }
+}

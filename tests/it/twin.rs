@@ -1,0 +1,210 @@
+//! The gate's independent twin: a small checker of plans and flights that shares no code with
+//! the planner (its own geometry on plain tuples, the scenario's input values and the plan's
+//! JSON only). Returns every broken hard constraint in words, so campaigns can count them.
+
+use coplan::Scenario;
+use serde_json::Value;
+
+pub type P = (f64, f64);
+
+pub fn pt(v: &Value) -> P {
+    let a = v.as_array().expect("a point is [x, y]");
+    assert_eq!(a.len(), 2, "a point is [x, y]");
+    (a[0].as_f64().unwrap(), a[1].as_f64().unwrap())
+}
+
+pub fn dist(a: P, b: P) -> f64 {
+    (a.0 - b.0).hypot(a.1 - b.1)
+}
+
+/// Distance from c to segment a–b.
+pub fn seg_dist(c: P, a: P, b: P) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 == 0.0 {
+        0.0
+    } else {
+        (((c.0 - a.0) * dx + (c.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+    };
+    dist(c, (a.0 + t * dx, a.1 + t * dy))
+}
+
+fn orient(a: P, b: P, c: P) -> f64 {
+    (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+}
+
+/// Proper crossing of segments a–b and c–d.
+fn crosses(a: P, b: P, c: P, d: P) -> bool {
+    let (o1, o2) = (orient(a, b, c), orient(a, b, d));
+    let (o3, o4) = (orient(c, d, a), orient(c, d, b));
+    o1 * o2 < 0.0 && o3 * o4 < 0.0
+}
+
+/// Even-odd point in polygon.
+fn inside(p: P, poly: &[P]) -> bool {
+    let mut inside = false;
+    for i in 0..poly.len() {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        if (a.1 > p.1) != (b.1 > p.1) && p.0 < a.0 + (p.1 - a.1) / (b.1 - a.1) * (b.0 - a.0) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+/// Arc length from the start to the first point inside the circle (c, r).
+pub fn length_to_circle(path: &[P], c: P, r: f64) -> Option<f64> {
+    let mut flown = 0.0;
+    for w in path.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let len = dist(a, b);
+        if dist(a, c) <= r + 1e-6 {
+            return Some(flown);
+        }
+        if seg_dist(c, a, b) <= r + 1e-6 {
+            // Bisect the first parameter inside.
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..80 {
+                let m = 0.5 * (lo + hi);
+                let q = (a.0 + m * (b.0 - a.0), a.1 + m * (b.1 - a.1));
+                if seg_dist(c, a, q) <= r + 1e-6 {
+                    hi = m;
+                } else {
+                    lo = m;
+                }
+            }
+            return Some(flown + hi * len);
+        }
+        flown += len;
+    }
+    None
+}
+
+/// Every hard constraint an OK plan.json breaks: paths start at their vehicle and end at their
+/// target, stay in the area, out of every known critical area and obstacle, are flyable at the
+/// minimum turn radius to the entry point, at a speed in the envelope, and arrive at TOT*
+/// (from the path and the speed alone, within 0.5 s).
+pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
+    let name = s.name();
+    let mut out = Vec::new();
+    let vehicle = |id: &str| s.vehicles().iter().find(|v| v.id.0 == id).unwrap();
+    let (lo, hi) = (s.area().min_m, s.area().max_m);
+    for team in json["teams"].as_array().unwrap() {
+        let target = s
+            .targets()
+            .iter()
+            .find(|t| t.id.0 == team["target"].as_str().unwrap())
+            .unwrap();
+        let tot = team["tot_s"].as_f64().unwrap_or(f64::NAN);
+        let members = team["members"].as_array().unwrap();
+        if (members.len() as u32) < target.team_min {
+            out.push(format!("{name} {}: team smaller than team_min", target.id));
+        }
+        for m in members {
+            let v = vehicle(m["vehicle"].as_str().unwrap());
+            let who = format!("{name} {}", v.id);
+            let mut bad = |what: String| out.push(format!("{who}: {what}"));
+            let path: Vec<P> = m["path_m"].as_array().unwrap().iter().map(pt).collect();
+            let start = (v.start_m.x, v.start_m.y);
+            let goal = (target.position_m.x, target.position_m.y);
+            if dist(path[0], start) > 1e-6 {
+                bad("does not start at its vehicle".into());
+            }
+            if dist(*path.last().unwrap(), goal) > 1e-6 {
+                bad("does not end at its target".into());
+            }
+            for &p in &path {
+                if p.0 < lo.x - 1e-6 || p.1 < lo.y - 1e-6 || p.0 > hi.x + 1e-6 || p.1 > hi.y + 1e-6
+                {
+                    bad(format!("leaves the area at {p:?}"));
+                }
+            }
+            for w in path.windows(2) {
+                for t in s.known_threats() {
+                    let c = (t.center_m.x, t.center_m.y);
+                    let depth = t.critical_radius_m - seg_dist(c, w[0], w[1]);
+                    if depth > 1e-6 {
+                        bad(format!(
+                            "enters the critical area of {} by {depth:.3} m",
+                            t.id
+                        ));
+                    }
+                }
+                for o in s.obstacles() {
+                    let poly: Vec<P> = o.polygon.vertices().iter().map(|p| (p.x, p.y)).collect();
+                    let cut = inside(w[0], &poly)
+                        || (0..poly.len())
+                            .any(|k| crosses(w[0], w[1], poly[k], poly[(k + 1) % poly.len()]));
+                    if cut {
+                        bad(format!("crosses obstacle {}", o.id));
+                    }
+                }
+            }
+            let speed = m["speed_mps"].as_f64().unwrap();
+            if !(speed >= v.speed_mps.min * (1.0 - 1e-9) && speed <= v.speed_mps.max * (1.0 + 1e-9))
+            {
+                bad(format!("speed {speed} outside the envelope"));
+            }
+            let Some(to_entry) = length_to_circle(&path, goal, target.detection_radius_m) else {
+                bad("never reaches the detection circle".into());
+                continue;
+            };
+            let flown = v.start_s + to_entry / speed;
+            if (flown - tot).abs() > 0.5 {
+                bad(format!("flown arrival {flown:.2} s vs TOT* {tot:.2} s"));
+            }
+            let radius = fillet_radius(&path, to_entry);
+            if radius < v.min_turn_radius_m * (1.0 - 1e-6) {
+                bad(format!(
+                    "needs a turn radius of {radius:.1} m before its entry point (minimum {})",
+                    v.min_turn_radius_m
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The largest radius with which a circular fillet at every corner fits, over the path up to
+/// arc length `upto`: a corner turning by α uses R·tan(α/2) of each neighbouring segment.
+fn fillet_radius(path: &[P], upto: f64) -> f64 {
+    // Cut the path at `upto` (the entry point), so the corner there does not count.
+    let mut pts = vec![path[0]];
+    let mut flown = 0.0;
+    for w in path.windows(2) {
+        let len = dist(w[0], w[1]);
+        if flown + len >= upto {
+            let f = if len > 0.0 { (upto - flown) / len } else { 0.0 };
+            pts.push((
+                w[0].0 + f * (w[1].0 - w[0].0),
+                w[0].1 + f * (w[1].1 - w[0].1),
+            ));
+            break;
+        }
+        pts.push(w[1]);
+        flown += len;
+    }
+    pts.dedup();
+    let n = pts.len();
+    let use_at = |i: usize| -> f64 {
+        if i == 0 || i + 1 >= n {
+            return 0.0;
+        }
+        let (u, v) = (
+            (pts[i].0 - pts[i - 1].0, pts[i].1 - pts[i - 1].1),
+            (pts[i + 1].0 - pts[i].0, pts[i + 1].1 - pts[i].1),
+        );
+        let turn = (u.0 * v.1 - u.1 * v.0).atan2(u.0 * v.0 + u.1 * v.1).abs();
+        (turn / 2.0).tan()
+    };
+    (0..n.saturating_sub(1))
+        .map(|j| {
+            let need = use_at(j) + use_at(j + 1);
+            if need <= 1e-12 {
+                f64::INFINITY
+            } else {
+                dist(pts[j], pts[j + 1]) / need
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
+}
