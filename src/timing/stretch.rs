@@ -439,7 +439,7 @@ fn add_keep_out_rows(
                 continue;
             }
             let normal = (near - c) * (1.0 / d);
-            half_plane(j, normal, normal.dot(c) + r);
+            half_plane(j, normal, normal.dot(c) + r + margin(d - r, frame));
         }
     }
     for polygon in &corridor.keep_out.polygons {
@@ -453,9 +453,20 @@ fn add_keep_out_rows(
                 continue;
             }
             let normal = (on_seg - on_poly) * (1.0 / d);
-            half_plane(j, normal, normal.dot(on_poly));
+            half_plane(j, normal, normal.dot(on_poly) + margin(d, frame));
         }
     }
+}
+
+/// Clearance a stretched path keeps from every keep-out region it does not already come
+/// closer to, m: a vehicle rounding the path's corners with fillets and tracking it with a
+/// small error must not graze a critical area the path only touches.
+pub const STRETCH_CLEARANCE_M: f64 = 5.0;
+
+/// The extra offset of a keep-out half-plane, in frame units: [`STRETCH_CLEARANCE_M`], or
+/// the segment's current clearance `gap` when that is less (so the iterate stays feasible).
+fn margin(gap: f64, frame: &Frame) -> f64 {
+    (STRETCH_CLEARANCE_M / frame.scale).min(gap.max(0.0))
 }
 
 /// The nearest points of segment a–b and the polygon boundary through `verts`.
