@@ -6,12 +6,14 @@
 //! Entry points: [`Point`], [`Circle`], [`Polygon`], [`Polyline`].
 
 mod circle;
+mod depart;
 mod keepout;
 mod point;
 mod polygon;
 mod polyline;
 
 pub use circle::Circle;
+pub use depart::depart;
 pub use keepout::KeepOut;
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};

@@ -12,7 +12,7 @@ pub mod replan;
 pub mod track;
 
 use crate::gate::{Hazards, check_route};
-use crate::geom::{Circle, KeepOut, Point, Polyline};
+use crate::geom::{Circle, KeepOut, Point, Polyline, depart};
 use crate::plan::Plan;
 use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
 use crate::timing::{Corridor, StretchSettings, insert_loiter, stretch};
@@ -649,11 +649,13 @@ impl<'a> Sim<'a> {
         let masses = o.chain_masses as usize;
         let chain = || chain_of_masses(&rest, popup, threats, keep_out, masses, 2.0 * r_min);
         let scan = || scanning_route(pose, &rest, popup, keep_out, r_min);
-        // The gate: a strategy's path counts only when it is clear of everything known now
-        // (the detected pop-ups included) and stays in the area; else the next one is tried.
+        // Each strategy's path begins with the turn from the vehicle's current heading, and
+        // counts only when that whole path passes the gate: clear of everything known now (the
+        // detected pop-ups included) and in the area; else the next strategy is tried.
         let hazards = Hazards::known(&self.world);
         let tag = |p: Option<Polyline>, name: &str| {
-            p.filter(|p| check_route(&hazards, p).is_empty())
+            p.map(|p| depart(&p, pose.heading, r_min))
+                .filter(|p| check_route(&hazards, p).is_empty())
                 .map(|p| (p, name.to_string()))
         };
         match o.replan {
@@ -784,6 +786,21 @@ impl<'a> Sim<'a> {
         }
     }
 
+    /// Why vehicle `v` has not arrived, in words: the reason it was sent home, else that it
+    /// was still flying when the simulation stopped.
+    fn missing_reason(&self, v: usize) -> String {
+        let id = &self.vehicle(v).id;
+        let reason = self.events.iter().rev().find_map(|e| match &e.kind {
+            EventKind::Returned { vehicle, reason } if *vehicle == v => Some(reason.clone()),
+            _ => None,
+        });
+        match (self.flights[v].phase, reason) {
+            (Phase::DroppedOut, _) => format!("{id} dropped out"),
+            (_, Some(r)) => format!("{id} returned: {r}"),
+            _ => format!("{id} still flying at {:.1} s", self.t),
+        }
+    }
+
     fn finish(self) -> Simulation {
         let mut problems = Vec::new();
         for t in &self.teams {
@@ -799,7 +816,16 @@ impl<'a> Sim<'a> {
                 .filter(|&&m| self.flights[m].phase != Phase::DroppedOut)
                 .count();
             if arrivals.len() < flying || arrivals.is_empty() {
-                problems.push(format!("{id}: not every member arrived"));
+                let why: Vec<String> = t
+                    .members
+                    .iter()
+                    .filter(|&&m| self.flights[m].arrival_s.is_none())
+                    .map(|&m| self.missing_reason(m))
+                    .collect();
+                problems.push(format!(
+                    "{id}: not every member arrived ({})",
+                    why.join(", ")
+                ));
             } else {
                 let spread = arrivals.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
                     - arrivals.iter().fold(f64::INFINITY, |a, &b| a.min(b));

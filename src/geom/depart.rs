@@ -1,0 +1,76 @@
+//! The departure turn: a path re-begun so that it leaves its start along a given heading, on a
+//! circle of the minimum turn radius, then straight on along the tangent to a later vertex
+//! (the circle–straight half of a Dubins path).
+
+use super::{Point, Polyline};
+use std::f64::consts::TAU;
+
+/// Angular step of the polygonal arc, rad (10°).
+const STEP_RAD: f64 = TAU / 36.0;
+
+/// Headings closer than this to the first leg need no turn, rad.
+const ALIGNED_RAD: f64 = 1e-3;
+
+/// `path` begun with a turn from `heading_rad` (counter-clockwise from east) at
+/// `radius_m`: an arc of 10° chords from the start, then the tangent to the first vertex
+/// the arc can reach, then the rest of `path`. The arc's vertices lie on a circle of radius
+/// `radius_m / cos(5°)`, so its chords can be flown at `radius_m` (the fillet criterion).
+/// Of the left and right turns the shorter is taken. `path` itself when it already leaves
+/// along the heading or no vertex lies outside either turning circle.
+pub fn depart(path: &Polyline, heading_rad: f64, radius_m: f64) -> Polyline {
+    let p = &path.points;
+    if p.len() < 2 || !(radius_m > 0.0) || !heading_rad.is_finite() {
+        return path.clone();
+    }
+    let start = p[0];
+    let first = p[1] - start;
+    let off = first.y.atan2(first.x) - heading_rad;
+    if off.sin().abs() < ALIGNED_RAD && off.cos() > 0.0 {
+        return path.clone();
+    }
+    let r = radius_m / (0.5 * STEP_RAD).cos();
+    (1..p.len())
+        .find_map(|j| {
+            [1.0, -1.0]
+                .into_iter()
+                .filter_map(|side| turn(start, heading_rad, r, side, p[j]))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(arc, _)| (arc, j))
+        })
+        .map_or_else(
+            || path.clone(),
+            |(mut arc, j)| {
+                arc.extend_from_slice(&p[j..]);
+                arc.dedup();
+                Polyline::new(arc)
+            },
+        )
+}
+
+/// The arc from `start` (heading `heading`, turning left for `side` = 1, right for −1) on a
+/// circle of radius `r` to the tangent point towards `q`, with its length plus the straight
+/// leg; `None` when `q` lies inside the circle.
+fn turn(start: Point, heading: f64, r: f64, side: f64, q: Point) -> Option<(Vec<Point>, f64)> {
+    let normal = Point::new(-heading.sin(), heading.cos()) * side;
+    let centre = start + normal * r;
+    let to_q = q - centre;
+    let d = to_q.norm();
+    if d <= r * (1.0 + 1e-9) {
+        return None;
+    }
+    let (beta, alpha) = (to_q.y.atan2(to_q.x), (r / d).acos());
+    // Counter-clockwise motion leaves towards q at β − α, clockwise at β + α.
+    let leave = beta - side * alpha;
+    let begin = (start - centre).y.atan2((start - centre).x);
+    let sweep = (side * (leave - begin)).rem_euclid(TAU);
+    let steps = (sweep / STEP_RAD).ceil().max(1.0) as usize;
+    let mut arc: Vec<Point> = (0..=steps)
+        .map(|k| {
+            let a = begin + side * sweep * k as f64 / steps as f64;
+            centre + Point::new(a.cos(), a.sin()) * r
+        })
+        .collect();
+    arc[0] = start; // exactly, not up to the round-off of the circle's parametrisation
+    let tangent = arc.last().copied().unwrap_or(start);
+    Some((arc, sweep * r + tangent.distance(q)))
+}
