@@ -36,6 +36,7 @@ mod assign;
 mod check;
 mod compare;
 mod field;
+mod generate;
 mod plan;
 mod roadmap;
 mod show;
@@ -83,6 +84,8 @@ enum Command {
     Simulate(ReportArgs),
     /// Time each team: TOT*, distinct entry points, path stretching; draw the coordination functions.
     Timing(timing::TimingArgs),
+    /// Write a random valid scenario of a family from a seed (the campaigns' and suites' instances).
+    Generate(generate::GenerateArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
     Roadmap {
         /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
@@ -129,6 +132,7 @@ fn dispatch() -> Result<ExitCode> {
         Command::Compare(args) => compare::run(&load(args.scenario.as_deref())?, &args),
         Command::Simulate(args) => simulate::run(&load(args.scenario.as_deref())?, &args),
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
+        Command::Generate(args) => generate::run(&args),
     }
 }
 

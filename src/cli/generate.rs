@@ -1,0 +1,30 @@
+//! `coplan generate`: a random valid scenario of a family from a seed, as TOML.
+
+use anyhow::{Context, Result};
+use coplan::generator::{Family, generate};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `coplan generate`.
+#[derive(clap::Args)]
+pub struct GenerateArgs {
+    /// Family: open, cluttered, obstacles, teams or mixed.
+    #[arg(value_parser = ["open", "cluttered", "obstacles", "teams", "mixed"])]
+    pub family: String,
+    /// Seed; the same family and seed always give the same scenario.
+    pub seed: u64,
+    /// Output TOML file; omitted: standard output.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+pub fn run(args: &GenerateArgs) -> Result<ExitCode> {
+    let family = Family::parse(&args.family).context("unknown family")?;
+    let s = generate(family, args.seed);
+    let text = toml::to_string(s.file()).context("cannot write the scenario as TOML")?;
+    match &args.output {
+        Some(path) => super::write_file(path, &text)?,
+        None => outln!("{}", text.trim_end()),
+    }
+    Ok(ExitCode::SUCCESS)
+}
