@@ -2,6 +2,7 @@
 //! circle of the minimum turn radius, then straight on along the tangent to a later vertex
 //! (the circle–straight half of a Dubins path).
 
+use super::polyline::{corner_half_tangents, corner_share};
 use super::{Point, Polyline};
 use std::f64::consts::TAU;
 
@@ -19,7 +20,7 @@ const ALIGNED_RAD: f64 = 1e-3;
 /// along the heading or no vertex lies outside either turning circle.
 pub fn depart(path: &Polyline, heading_rad: f64, radius_m: f64) -> Polyline {
     let p = &path.points;
-    if p.len() < 2 || !(radius_m > 0.0) || !heading_rad.is_finite() {
+    if p.len() < 2 || radius_m.is_nan() || radius_m <= 0.0 || !heading_rad.is_finite() {
         return path.clone();
     }
     let start = p[0];
@@ -73,4 +74,53 @@ fn turn(start: Point, heading: f64, r: f64, side: f64, q: Point) -> Option<(Vec<
     arc[0] = start; // exactly, not up to the round-off of the circle's parametrisation
     let tangent = arc.last().copied().unwrap_or(start);
     Some((arc, sweep * r + tangent.distance(q)))
+}
+
+/// Largest angle one chord of a rounded corner turns through, rad (5°).
+const FILLET_STEP_RAD: f64 = TAU / 72.0;
+
+/// `path` with every corner rounded by a circular fillet of radius `radius_m`, as the
+/// polygon *circumscribed* about the arc (edges tangent to it, each turning at most 5°), so the
+/// result passes the fillet criterion of [`super::flyable_radius`] at `radius_m` exactly and
+/// lies between the arc and the original corner. Each segment is shared between its two
+/// corners in proportion to their demands, as the criterion shares it; a corner that cannot
+/// hold the full radius gets the largest that fits. The ends stay where they are.
+pub fn fillet(path: &Polyline, radius_m: f64) -> Polyline {
+    let p = &path.points;
+    let n = p.len();
+    if n < 3 || radius_m.is_nan() || radius_m <= 0.0 {
+        return path.clone();
+    }
+    let half_tan = corner_half_tangents(p);
+    let share = |j: usize, at: usize| corner_share(p, &half_tan, j, at);
+    let mut out = vec![p[0]];
+    for i in 1..n - 1 {
+        let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
+        let (lu, lv) = (u.norm(), v.norm());
+        let turn = u.cross(v).atan2(u.dot(v));
+        if half_tan[i] < 1e-12 || lu == 0.0 || lv == 0.0 {
+            out.push(p[i]);
+            continue;
+        }
+        let tangent = (radius_m * half_tan[i])
+            .min(share(i - 1, i))
+            .min(share(i, i));
+        let r = tangent / half_tan[i];
+        let u = u * (1.0 / lu);
+        let side = turn.signum();
+        let a = p[i] - u * tangent;
+        let normal = Point::new(-u.y, u.x) * side;
+        let centre = a + normal * r;
+        let begin = (a - centre).y.atan2((a - centre).x);
+        let steps = (turn.abs() / FILLET_STEP_RAD).ceil().max(1.0);
+        let step = turn.abs() / steps;
+        let reach = r / (0.5 * step).cos();
+        for k in 0..steps as usize {
+            let angle = begin + side * (k as f64 + 0.5) * step;
+            out.push(centre + Point::new(angle.cos(), angle.sin()) * reach);
+        }
+    }
+    out.push(p[n - 1]);
+    out.dedup();
+    Polyline::new(out)
 }

@@ -96,6 +96,12 @@ impl Polygon {
         if self.contains(a) || self.contains(b) {
             return true;
         }
+        if a.distance(b) <= EPS_M {
+            // A point outside enters nothing (parry's segment test reports a degenerate
+            // segment far from every edge as crossing it: a vehicle waiting at its start
+            // "crossed" an obstacle 6 km away).
+            return false;
+        }
         let (va, vb) = (Vector::new(a.x, a.y), Vector::new(b.x, b.y));
         self.edges()
             .any(|(c, d)| segments_intersection2d(va, vb, c, d, EPS_M).is_some())

@@ -111,22 +111,11 @@ impl Polyline {
 /// each segment must hold the demands of its two ends. +∞ for a straight path.
 pub fn flyable_radius(path: &Polyline) -> f64 {
     let p = &path.points;
-    let n = p.len();
-    if n < 3 {
+    if p.len() < 3 {
         return f64::INFINITY;
     }
-    // tan(α/2) per vertex (0 at the ends).
-    let half_tan: Vec<f64> = (0..n)
-        .map(|i| {
-            if i == 0 || i == n - 1 {
-                return 0.0;
-            }
-            let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
-            let alpha = u.cross(v).atan2(u.dot(v)).abs();
-            (0.5 * alpha).tan()
-        })
-        .collect();
-    (0..n - 1)
+    let half_tan = corner_half_tangents(p);
+    (0..p.len() - 1)
         .map(|j| {
             let demand = half_tan[j] + half_tan[j + 1];
             if demand <= 1e-12 {
@@ -136,4 +125,32 @@ pub fn flyable_radius(path: &Polyline) -> f64 {
             }
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// tan(α/2) at every vertex of `p`, α the turn there (0 at the two ends): a fillet of radius
+/// R at a vertex uses R·tan(α/2) of each neighbouring segment.
+pub fn corner_half_tangents(p: &[Point]) -> Vec<f64> {
+    let n = p.len();
+    (0..n)
+        .map(|i| {
+            if i == 0 || i + 1 >= n {
+                return 0.0;
+            }
+            let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
+            (0.5 * u.cross(v).atan2(u.dot(v)).abs()).tan()
+        })
+        .collect()
+}
+
+/// The part of segment `j`–`j + 1` of `p` that the corner at vertex `at` (`j` or `j + 1`)
+/// may use for its fillet: the segment shared between its two corners in proportion to their
+/// demands `half_tan` (from [`corner_half_tangents`]), as [`flyable_radius`] shares it.
+pub fn corner_share(p: &[Point], half_tan: &[f64], j: usize, at: usize) -> f64 {
+    let total = half_tan[j] + half_tan[j + 1];
+    let len = p[j].distance(p[j + 1]);
+    if total > 0.0 {
+        len * half_tan[at] / total
+    } else {
+        len
+    }
 }

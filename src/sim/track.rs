@@ -7,7 +7,7 @@
 //! line the linearised errors obey e'' + (2v/L)e' + (v/L)²e = 0, critically damped:
 //! e(t) = (e₀ + (v·e₀/L + e₀′)·t)·e^(−vt/L) — the closed form the tests check.
 
-use crate::geom::{KeepOut, Point, Polyline};
+use crate::geom::{KeepOut, Point, Polyline, corner_half_tangents, corner_share};
 
 /// A densely sampled flyable reference: points, headings, curvatures, arc lengths.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,6 +46,11 @@ impl Reference {
             let d = b - a;
             d * (1.0 / d.norm().max(1e-12))
         };
+        // Each segment is shared between its two corners in proportion to their demands, as
+        // the turn check (`geom::flyable_radius`) shares it, so a path that passes that
+        // check gets fillets of the full radius.
+        let half_tan = corner_half_tangents(p);
+        let share = |j: usize, at: usize| corner_share(p, &half_tan, j, at);
         let mut cursor = p[0];
         for i in 1..p.len() {
             let u_in = dir(p[i - 1], p[i]);
@@ -59,7 +64,7 @@ impl Reference {
                 continue;
             }
             let half_tan = (0.5 * turn.abs()).tan();
-            let room = (0.5 * p[i - 1].distance(p[i])).min(0.5 * p[i].distance(p[i + 1]));
+            let room = share(i - 1, i).min(share(i, i));
             let mut tangent = (radius_m * half_tan).min(room).min(cursor.distance(p[i]));
             for _ in 0..8 {
                 let arc = arc_points(p[i] - u_in * tangent, u_in, turn, tangent / half_tan);

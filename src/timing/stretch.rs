@@ -459,9 +459,9 @@ fn add_keep_out_rows(
 }
 
 /// Clearance a stretched path keeps from every keep-out region it does not already come
-/// closer to, m: a vehicle rounding the path's corners with fillets and tracking it with a
-/// small error must not graze a critical area the path only touches.
-pub const STRETCH_CLEARANCE_M: f64 = 5.0;
+/// closer to, m: a vehicle tracking a stretched path deviates from it by up to ~6 m (measured
+/// over the campaigns), and must not graze the critical area or obstacle the path runs along.
+pub const STRETCH_CLEARANCE_M: f64 = 20.0;
 
 /// The extra offset of a keep-out half-plane, in frame units: [`STRETCH_CLEARANCE_M`], or
 /// the segment's current clearance `gap` when that is less (so the iterate stays feasible).

@@ -8,10 +8,21 @@ use super::entry::{angle_on, redirect, spread_angles};
 use super::stretch::{Corridor, StretchSettings, flyable_radius, insert_loiter, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
-use crate::gate::{Hazards, check_path};
-use crate::geom::{Circle, KeepOut, Point, Polyline};
+use crate::gate::{Hazards, check_path, turn_ok};
+use crate::geom::{Circle, KeepOut, Point, Polyline, fillet};
 use crate::scenario::{Scenario, StretchMethod, TimingOptions, TotCriterion, Vehicle};
 use std::time::Instant;
+
+/// Stretched and rounded paths turn at this multiple of the minimum turn radius where they
+/// have room: a path that turns at exactly the minimum leaves the tracking law no authority to
+/// correct an error, and the vehicle cuts inside the curve (arriving early). The gate still
+/// asks only for the minimum.
+const TURN_MARGIN: f64 = 1.2;
+
+/// Members are timed at most this fraction below their top speed, so that in flight a member
+/// can make up what the turns and the tracking law cost it (a critical member planned at
+/// exactly v_max arrived 1.1 s late after its departure turn).
+pub const SPEED_RESERVE: f64 = 0.01;
 
 /// How a member's path was made long enough for TOT*.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -302,7 +313,7 @@ fn member_options_of(
         .zip(options)
         .map(|(v, o)| MemberOptions {
             v_min: v.speed_mps.min,
-            v_max: v.speed_mps.max,
+            v_max: v.speed_mps.max * (1.0 - SPEED_RESERVE),
             depart_s: v.start_s,
             paths: o.timing.clone(),
             stretch: opts.stretch != StretchMethod::None,
@@ -411,7 +422,7 @@ impl Attempt<'_> {
                     )
                 },
             )?;
-            if m.flyable_radius_m < v.min_turn_radius_m {
+            if !turn_ok(m.flyable_radius_m, v.min_turn_radius_m) {
                 return Err(blame(
                     TeamStatus::TurnRadius(vehicle),
                     format!(
@@ -496,9 +507,20 @@ fn time_member(
     let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
     let settings = StretchSettings {
         segments: opts.stretch_segments as usize,
-        min_turn_radius_m: v.min_turn_radius_m,
+        min_turn_radius_m: v.min_turn_radius_m * TURN_MARGIN,
         ..StretchSettings::default()
     };
+    // The path as the vehicle flies it: every corner rounded (at TURN_MARGIN × the minimum
+    // radius where there is room), so the length, the speed and the arrival are those of the
+    // flight — a sharp corner of a polyline is cut short by the turn, by kilometres at a
+    // near-reversal. Rounded first, so stretching sees the flyable length. Kept sharp where
+    // the rounding would leave the corridor.
+    if turn_ok(flyable_radius(&section), v.min_turn_radius_m) {
+        let rounded = fillet(&section, v.min_turn_radius_m * TURN_MARGIN);
+        if corridor.admits(&rounded) {
+            section = rounded;
+        }
+    }
     let mut used = StretchUsed::None;
     if section.length() < v_min * flight {
         // Aim a little above v_min so the accepted length band keeps the speed in range.
@@ -515,7 +537,7 @@ fn time_member(
             used = StretchUsed::Loiter;
         }
     }
-    if flyable_radius(&section) < v.min_turn_radius_m && used != StretchUsed::Loiter {
+    if !turn_ok(flyable_radius(&section), v.min_turn_radius_m) && used != StretchUsed::Loiter {
         let l = section.length();
         let target = l.clamp(v_min * flight, v_max * flight / (1.0 + settings.tolerance));
         if let Ok(s) = stretch(&section, target, corridor, &settings) {
