@@ -37,6 +37,13 @@ pub enum Violation {
         /// Distance from the target, m.
         off_m: f64,
     },
+    /// The path has more points than `[limits] max_path_points`.
+    TooManyPoints {
+        /// Its points.
+        points: usize,
+        /// The limit.
+        max: u32,
+    },
     /// A vertex lies outside the area.
     OutsideArea {
         /// The vertex, m.
@@ -85,6 +92,10 @@ impl fmt::Display for Violation {
                 write!(f, "the path starts {off_m:.1} m from the vehicle")
             }
             Self::WrongEnd { off_m } => write!(f, "the path ends {off_m:.1} m from the target"),
+            Self::TooManyPoints { points, max } => write!(
+                f,
+                "the path has {points} points, more than [limits] max_path_points = {max}"
+            ),
             Self::OutsideArea { at } => write!(f, "the path leaves the area at {at}"),
             Self::CriticalArea {
                 threat,
@@ -156,6 +167,13 @@ pub fn check_route(hazards: &Hazards, path: &Polyline) -> Vec<Violation> {
         return vec![Violation::NotFinite];
     }
     let mut out = Vec::new();
+    let max = hazards.scenario.file().limits.max_path_points;
+    if path.points.len() > max as usize {
+        out.push(Violation::TooManyPoints {
+            points: path.points.len(),
+            max,
+        });
+    }
     let area = hazards.scenario.area();
     // The area is convex: vertices inside keep every segment inside.
     if let Some(&at) = path.points.iter().find(|p| {
@@ -200,6 +218,12 @@ fn deepest_entry(path: &Polyline, circle: &Circle) -> Option<(f64, Point)> {
     .max_by(|x, y| x.0.total_cmp(&y.0))
 }
 
+/// A path flyable with radius `radius_m` meets the minimum `min_m` (up to a relative 1e-6 of
+/// round-off: a path rounded at exactly the minimum radius passes).
+pub fn turn_ok(radius_m: f64, min_m: f64) -> bool {
+    radius_m >= min_m * (1.0 - 1e-6)
+}
+
 /// Checks a planned member path: it starts at vehicle `vehicle`'s start, ends at target
 /// `target`, passes [`check_route`], is flyable at the minimum turn radius up to its first
 /// crossing of the detection circle, and `speed_mps` lies in the vehicle's envelope.
@@ -237,7 +261,7 @@ pub fn check_path(
         None => path.clone(),
     };
     let radius_m = flyable_radius(&section);
-    if radius_m < v.min_turn_radius_m * (1.0 - 1e-6) {
+    if !turn_ok(radius_m, v.min_turn_radius_m) {
         out.push(Violation::TurnRadius {
             radius_m,
             min_m: v.min_turn_radius_m,

@@ -834,6 +834,23 @@ impl<'a> Sim<'a> {
                 }
             }
         }
+        // The gate on every flown track: out of every known critical area and obstacle (pop-ups
+        // count from their appearance, through the clearances below). The area is the planned
+        // paths' bound; a track may leave it by its tracking error where a path runs along the
+        // edge.
+        let hazards = Hazards::known(self.scenario);
+        for f in &self.flights {
+            let track = Polyline::new(f.xy_m.clone());
+            if let Some(v) = check_route(&hazards, &track).into_iter().find(|v| {
+                matches!(
+                    v,
+                    crate::gate::Violation::CriticalArea { .. }
+                        | crate::gate::Violation::Obstacle { .. }
+                )
+            }) {
+                problems.push(format!("track of {}: {v}", self.vehicle(f.vehicle).id));
+            }
+        }
         if let Some((k, c)) = self
             .min_clearance
             .iter()
