@@ -615,160 +615,71 @@ impl Validator {
 
     /// Upper (and missing lower) bounds that keep floating point, memory and time sane.
     fn bounds(&mut self, file: &ScenarioFile) {
-        let mut checks: Vec<(String, &str, f64, f64, f64)> = Vec::new();
         for v in &file.vehicles {
-            let item = format!("vehicle {}", v.id);
-            checks.push((item.clone(), "speed_mps.min", v.speed_mps.min, 0.1, 1000.0));
-            checks.push((item.clone(), "speed_mps.max", v.speed_mps.max, 0.1, 1000.0));
-            checks.push((
-                item.clone(),
-                "min_turn_radius_m",
-                v.min_turn_radius_m,
-                0.0,
-                1e5,
-            ));
-            checks.push((item.clone(), "sensor_range_m", v.sensor_range_m, 0.0, 1e6));
-            checks.push((item.clone(), "start_s", v.start_s, 0.0, 86_400.0));
-            if let Some(h) = v.heading_deg {
-                checks.push((item, "heading_deg", h, -360.0, 360.0));
-            }
+            let heading = v.heading_deg.map(|h| ("heading_deg", h, -360.0, 360.0));
+            let fields = [
+                ("speed_mps.min", v.speed_mps.min, 0.1, 1000.0),
+                ("speed_mps.max", v.speed_mps.max, 0.1, 1000.0),
+                ("min_turn_radius_m", v.min_turn_radius_m, 0.0, 1e5),
+                ("sensor_range_m", v.sensor_range_m, 0.0, 1e6),
+                ("start_s", v.start_s, 0.0, 86_400.0),
+            ];
+            let all: Vec<_> = fields.into_iter().chain(heading).collect();
+            self.in_ranges(&format!("vehicle {}", v.id), &all);
         }
         for t in &file.targets {
-            let item = format!("target {}", t.id);
-            checks.push((
-                item.clone(),
-                "detection_radius_m",
-                t.detection_radius_m,
-                10.0,
-                1e6,
-            ));
-            checks.push((item.clone(), "priority", t.priority, 0.0, 1e6));
-            checks.push((item, "team_min", f64::from(t.team_min), 1.0, 1e4));
+            let fields = [
+                ("detection_radius_m", t.detection_radius_m, 10.0, 1e6),
+                ("priority", t.priority, 0.0, 1e6),
+                ("team_min", f64::from(t.team_min), 1.0, 1e4),
+            ];
+            self.in_ranges(&format!("target {}", t.id), &fields);
         }
         for t in &file.threats {
-            let item = format!("threat {}", t.id);
-            checks.push((
-                item.clone(),
-                "critical_radius_m",
-                t.critical_radius_m,
-                0.0,
-                1e6,
-            ));
-            checks.push((item.clone(), "danger_radius_m", t.danger_radius_m, 0.0, 1e6));
-            checks.push((item.clone(), "power", t.power, 0.0, 1e6));
-            checks.push((item, "appears_s", t.appears_s, 0.0, 1e6));
+            let fields = [
+                ("critical_radius_m", t.critical_radius_m, 0.0, 1e6),
+                ("danger_radius_m", t.danger_radius_m, 0.0, 1e6),
+                ("power", t.power, 0.0, 1e6),
+                ("appears_s", t.appears_s, 0.0, 1e6),
+            ];
+            self.in_ranges(&format!("threat {}", t.id), &fields);
         }
         let p = &file.planner;
-        let (a, f, t, o) = (&p.assign, &p.field, &p.timing, &file.sim);
-        let planner =
-            |field: &'static str, v: f64, hi: f64| ("planner".to_string(), field, v, 0.0, hi);
-        checks.extend([
-            planner("grid_cell_m", p.grid_cell_m, 1e5),
-            (
-                "planner.assign".into(),
-                "weights.length",
-                a.weights.length,
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.assign".into(),
-                "weights.exposure",
-                a.weights.exposure,
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.assign".into(),
-                "weights.vehicles",
-                a.weights.vehicles,
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.assign".into(),
-                "weights.targets",
-                a.weights.targets,
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.assign".into(),
-                "satisficing",
-                a.satisficing.unwrap_or(0.0),
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.assign".into(),
-                "time_limit_s",
-                a.time_limit_s,
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.field".into(),
-                "diffusivity_m2ps",
-                f.diffusivity_m2ps,
-                0.0,
-                1e9,
-            ),
-            (
-                "planner.field".into(),
-                "decay_per_s",
-                f.decay_per_s,
-                0.0,
-                1e3,
-            ),
-            ("planner.field".into(), "goal_value", f.goal_value, 0.0, 1e9),
-            (
-                "planner.field".into(),
-                "sink_strength",
-                f.sink_strength,
-                0.0,
-                1e6,
-            ),
-            (
-                "planner.field".into(),
-                "repulsion_gain",
-                f.repulsion_gain,
-                0.0,
-                100.0,
-            ),
-            ("planner.field".into(), "simplify_m", f.simplify_m, 0.0, 1e5),
-            (
-                "planner.timing".into(),
-                "approach_m",
-                t.approach_m,
-                0.0,
-                1e6,
-            ),
-            ("sim".into(), "dt_s", o.dt_s, 0.01, 10.0),
-            (
-                "sim".into(),
-                "tracking_length_m",
-                o.tracking_length_m,
-                0.0,
-                1e5,
-            ),
-        ]);
-        checks.extend(
-            o.dropout
-                .iter()
-                .map(|d| ("sim.dropout".to_string(), "at_s", d.at_s, 0.0, 1e6)),
+        let (a, f, o) = (&p.assign, &p.field, &file.sim);
+        self.in_ranges("planner", &[("grid_cell_m", p.grid_cell_m, 0.0, 1e5)]);
+        self.in_ranges(
+            "planner.assign",
+            &[
+                ("weights.length", a.weights.length, 0.0, 1e6),
+                ("weights.exposure", a.weights.exposure, 0.0, 1e6),
+                ("weights.vehicles", a.weights.vehicles, 0.0, 1e6),
+                ("weights.targets", a.weights.targets, 0.0, 1e6),
+                ("satisficing", a.satisficing.unwrap_or(0.0), 0.0, 1e6),
+                ("time_limit_s", a.time_limit_s, 0.0, 1e6),
+            ],
         );
-        for (item, field, v, lo, hi) in checks {
-            // Values ≤ 0 already have their own rule (positive, at least 1).
-            if v > hi || (v < lo && v > 0.0) {
-                self.push(
-                    Rule::OutOfRange,
-                    &item,
-                    field,
-                    num(v),
-                    &format!("is outside [{}, {}]", num(lo), num(hi)),
-                    "give a value inside that range (docs/scenario-format.md gives every field's range)",
-                );
-            }
+        self.in_ranges(
+            "planner.field",
+            &[
+                ("diffusivity_m2ps", f.diffusivity_m2ps, 0.0, 1e9),
+                ("decay_per_s", f.decay_per_s, 0.0, 1e3),
+                ("goal_value", f.goal_value, 0.0, 1e9),
+                ("sink_strength", f.sink_strength, 0.0, 1e6),
+                ("repulsion_gain", f.repulsion_gain, 0.0, 100.0),
+                ("simplify_m", f.simplify_m, 0.0, 1e5),
+            ],
+        );
+        let approach = p.timing.approach_m;
+        self.in_ranges("planner.timing", &[("approach_m", approach, 0.0, 1e6)]);
+        self.in_ranges(
+            "sim",
+            &[
+                ("dt_s", o.dt_s, 0.01, 10.0),
+                ("tracking_length_m", o.tracking_length_m, 0.0, 1e5),
+            ],
+        );
+        for d in &o.dropout {
+            self.in_ranges("sim.dropout", &[("at_s", d.at_s, 0.0, 1e6)]);
         }
         let step = o.dt_s / f64::from(o.substeps.max(1));
         if o.dt_s >= 0.01 && step < 1e-3 {
@@ -780,6 +691,23 @@ impl Validator {
                 &format!("makes the integration step dt_s/substeps = {step:.2e} s, below 1 ms"),
                 "use fewer substeps or a larger dt_s",
             );
+        }
+    }
+
+    /// Each `(field, value, lo, hi)` of `item` inside [lo, hi]. Values ≤ 0 already have their
+    /// own rule (positive, at least 1), so only positive values below `lo` are reported here.
+    fn in_ranges(&mut self, item: &str, fields: &[(&str, f64, f64, f64)]) {
+        for &(field, v, lo, hi) in fields {
+            if v > hi || (v < lo && v > 0.0) {
+                self.push(
+                    Rule::OutOfRange,
+                    item,
+                    field,
+                    num(v),
+                    &format!("is outside [{}, {}]", num(lo), num(hi)),
+                    "give a value inside that range (docs/scenario-format.md gives every field's range)",
+                );
+            }
         }
     }
 
