@@ -186,7 +186,7 @@ fn with_departure_turns(scenario: &Scenario, candidates: &mut Vec<Candidate>) {
         let Some(t) = scenario.targets().iter().find(|t| t.id == c.target) else {
             return false;
         };
-        *c = Candidate::new(v, t, c.source.clone(), path, &radars);
+        *c = Candidate::new(v, t, c.source, path, &radars);
         true
     });
     if turned {

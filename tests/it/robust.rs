@@ -135,14 +135,17 @@ fn a_4096_squared_grid_is_refused_by_the_default_memory_limit() {
 
 #[test]
 fn ten_thousand_vehicles_or_a_100k_threat_field_stop_before_work() {
+    let fleet = |n: usize| -> Vec<coplan::scenario::Vehicle> {
+        let v = base_file().vehicles[0].clone();
+        (0..n)
+            .map(|k| coplan::scenario::Vehicle {
+                id: format!("V{k}").as_str().into(),
+                ..v.clone()
+            })
+            .collect()
+    };
     let mut f = base_file();
-    let v = f.vehicles[0].clone();
-    f.vehicles = (0..10_000)
-        .map(|k| coplan::scenario::Vehicle {
-            id: format!("V{k}").as_str().into(),
-            ..v.clone()
-        })
-        .collect();
+    f.vehicles = fleet(10_000);
     let found = issues(f);
     assert!(
         found
@@ -153,12 +156,7 @@ fn ten_thousand_vehicles_or_a_100k_threat_field_stop_before_work() {
     let mut f = base_file();
     f.area.max_m = Point::new(1e6, 1e6);
     f.planner.grid_cell_m = 500.0; // 4·10⁶ cells: inside the grid limit, too much work
-    f.vehicles = (0..20)
-        .map(|k| coplan::scenario::Vehicle {
-            id: format!("V{k}").as_str().into(),
-            ..v.clone()
-        })
-        .collect();
+    f.vehicles = fleet(20);
     let found = issues(f);
     assert!(
         found
@@ -384,4 +382,68 @@ fn every_rejection_names_item_field_and_fix() {
         }
         other => panic!("{other:?}"),
     }
+}
+
+#[test]
+fn a_late_departure_is_sampled_every_dt_while_it_waits() {
+    let text = BASE.replace(
+        "sensor_range_m = 1500.0",
+        "sensor_range_m = 1500.0\nstart_s = 30.0",
+    );
+    let s = parse(&text).unwrap();
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    let f = &sim.flights[0];
+    for w in f.t_s.windows(2) {
+        assert!(w[1] - w[0] <= sim.dt_s + 1e-9, "gap {w:?}");
+    }
+    for (t, xy) in f.t_s.iter().zip(&f.xy_m) {
+        if *t <= 30.0 {
+            assert_eq!(
+                *xy,
+                s.vehicles()[0].start_m,
+                "moved before departure at {t} s"
+            );
+        }
+    }
+    assert!(f.arrival_s.is_some_and(|a| a > 30.0));
+}
+
+#[test]
+fn a_vehicle_facing_away_from_its_route_still_arrives_with_its_team() {
+    // U2 starts facing away from the target; timing used to ignore heading_deg and U2 arrived
+    // late after turning round on the spot.
+    let text = BASE.replace(
+        "[[target]]",
+        "[[vehicle]]\nid = \"U2\"\nstart_m = [3000.0, 1000.0]\nheading_deg = 225.0\nspeed_mps = { min = 40.0, max = 60.0 }\nmin_turn_radius_m = 400.0\nsensor_range_m = 1500.0\n\n[[target]]",
+    ).replace("detection_radius_m = 1000.0", "detection_radius_m = 1000.0\nteam_min = 2");
+    let s = parse(&text).unwrap();
+    for method in [Method::Field, Method::Voronoi] {
+        let p = plan(&s, method);
+        assert!(p.ok(), "{}", p.status());
+        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+        assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
+        let sim = coplan::sim::simulate(&s, &p);
+        assert_eq!(sim.status, "ok", "{method:?}");
+        let arrivals: Vec<f64> = sim.flights.iter().filter_map(|f| f.arrival_s).collect();
+        assert_eq!(arrivals.len(), 2);
+        assert!((arrivals[0] - arrivals[1]).abs() <= 1.0, "{arrivals:?}");
+    }
+}
+
+#[test]
+fn a_zero_length_segment_far_from_an_obstacle_does_not_cross_it() {
+    // Found by the flown-track gate: samples of a vehicle waiting at its start.
+    let square = coplan::geom::Polygon::new(vec![
+        Point::new(9541.0, 9241.0),
+        Point::new(12421.0, 9241.0),
+        Point::new(12421.0, 10965.0),
+        Point::new(9541.0, 10965.0),
+    ])
+    .unwrap();
+    let p = Point::new(9962.0, 2735.0);
+    assert!(!square.segment_hits(p, p));
+    let inside = Point::new(10000.0, 10000.0);
+    assert!(square.segment_hits(inside, inside));
 }

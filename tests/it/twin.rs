@@ -208,3 +208,25 @@ fn fillet_radius(path: &[P], upto: f64) -> f64 {
         })
         .fold(f64::INFINITY, f64::min)
 }
+
+/// Every chord of a simulated track that enters a known threat's critical area.
+pub fn track_breaches(s: &Scenario, sim: &coplan::sim::Simulation) -> Vec<String> {
+    let mut out = Vec::new();
+    for f in &sim.flights {
+        let id = &s.vehicles()[f.vehicle].id;
+        for w in f.xy_m.windows(2) {
+            let (a, b) = ((w[0].x, w[0].y), (w[1].x, w[1].y));
+            for t in s.known_threats() {
+                let depth = t.critical_radius_m - seg_dist((t.center_m.x, t.center_m.y), a, b);
+                if depth > 1e-6 {
+                    out.push(format!(
+                        "{} {id}: track enters {} by {depth:.1} m",
+                        s.name(),
+                        t.id
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
