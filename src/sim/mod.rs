@@ -782,7 +782,11 @@ impl<'a> Sim<'a> {
         if let Some(mut p) = longer {
             p.points
                 .extend_from_slice(tail.points.get(1..).unwrap_or(&[]));
-            self.set_path(v, p);
+            // The gate, as for every replanned path: else the member keeps its path (and
+            // the team's arrival spread will say so).
+            if check_route(&Hazards::known(&self.world), &p).is_empty() {
+                self.set_path(v, p);
+            }
         }
     }
 

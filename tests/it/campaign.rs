@@ -113,18 +113,19 @@ fn assert_clean(t: &Tally) {
     for u in &t.one_method_failed {
         eprintln!("  one method failed {u}");
     }
-    // The target is 1 %; today 5–6 % of these scenarios have one method give up
-    // (mostly Voronoi paths whose every candidate has a corner too sharp for the turn radius):
-    // this bound keeps it from growing while that work is open.
-    assert!(
-        t.one_method_failed.len() * 100 <= 8 * t.scenarios,
-        "a method failed where another planned in more than 8 % of the scenarios"
-    );
     let [flown, ok, calm, calm_ok] = t.flown;
     eprintln!("simulated {flown} Voronoi plans: {ok} ok; without pop-ups {calm_ok} of {calm} ok");
     for f in &t.sim_failures {
         eprintln!("  sim {f}");
     }
+    eprintln!(
+        "broken ok plans {}, both worse {}, one method failed {}, breaching flights {}, unexplained flights {}",
+        t.broken.len(),
+        t.both_worse.len(),
+        t.one_method_failed.len(),
+        t.breaches.len(),
+        t.sim_unexplained.len()
+    );
     assert!(
         t.breaches.is_empty(),
         "tracks inside critical areas: {:#?}",
@@ -146,6 +147,13 @@ fn assert_clean(t: &Tally) {
         t.both_worse
     );
     // A campaign whose plans all fail would prove nothing.
+    // The target is 1 %; today 4–6 % of these scenarios have one method give up
+    // (mostly Voronoi paths whose every candidate has a corner too sharp for the turn radius):
+    // this bound keeps it from growing while that work is open.
+    assert!(
+        t.one_method_failed.len() * 100 <= 8 * t.scenarios,
+        "a method failed where another planned in more than 8 % of the scenarios"
+    );
     assert!(t.plans_ok * 2 > t.scenarios * METHODS.len(), "{t:#?}");
 }
 
