@@ -142,16 +142,6 @@ impl<'a> Hazards<'a> {
         Self { scenario, threats }
     }
 
-    /// The known hazards and the pop-up threats of `popups` (indices into
-    /// `scenario.threats()`), as a vehicle in flight knows them.
-    pub fn with_popups(scenario: &'a Scenario, popups: impl IntoIterator<Item = usize>) -> Self {
-        let mut out = Self::known(scenario);
-        out.threats.extend(popups);
-        out.threats.sort_unstable();
-        out.threats.dedup();
-        out
-    }
-
     fn critical(&self) -> impl Iterator<Item = (&ThreatId, Circle)> + '_ {
         self.threats.iter().map(|&t| {
             let threat = &self.scenario.threats()[t];

@@ -254,7 +254,9 @@ fn time_team(
         .map(|&v| member_options(scenario, candidates, v, target))
         .collect();
     let w = exposure_weight(scenario.planner().lambda, &options, &vs);
-    let team_opts = |options: &[Options]| member_options_of(&vs, options, opts);
+    let team_opts = |options: &[Options]| {
+        member_options_of(&vs, options.iter().map(|o| o.timing.clone()), opts)
+    };
     let mut team = TimedTeam {
         target,
         vehicles: vehicles.clone(),
@@ -304,18 +306,19 @@ fn time_team(
     }
 }
 
+/// The coordination inputs of the members `vs`, with each member's path timings.
 fn member_options_of(
     vs: &[&Vehicle],
-    options: &[Options],
+    timings: impl IntoIterator<Item = Vec<PathTiming>>,
     opts: &TimingOptions,
 ) -> Vec<MemberOptions> {
     vs.iter()
-        .zip(options)
-        .map(|(v, o)| MemberOptions {
+        .zip(timings)
+        .map(|(v, paths)| MemberOptions {
             v_min: v.speed_mps.min,
             v_max: v.speed_mps.max * (1.0 - SPEED_RESERVE),
             depart_s: v.start_s,
-            paths: o.timing.clone(),
+            paths,
             stretch: opts.stretch != StretchMethod::None,
         })
         .collect()
@@ -355,7 +358,7 @@ impl Attempt<'_> {
         let opts = &scenario.planner().timing;
         let circle = scenario.targets()[self.target].detection_circle();
         let crit = criterion(opts.criterion);
-        let team = member_options_of(self.vs, options, opts);
+        let team = member_options_of(self.vs, options.iter().map(|o| o.timing.clone()), opts);
         let Some(tot) = tot_star(&team, self.w, crit) else {
             return Err(Blocked {
                 status: TeamStatus::NoCommonTime,
@@ -376,15 +379,10 @@ impl Attempt<'_> {
         })?;
         // TOT* again on the fixed (possibly redirected) paths.
         let radars = scenario.known_radars();
-        let fixed: Vec<Options> = spread
+        let fixed = spread
             .iter()
-            .map(|(p, _)| Options {
-                index: vec![0],
-                paths: Vec::new(),
-                timing: vec![to_entry(p, &circle, &radars)],
-            })
-            .collect();
-        let Some(tot) = tot_star(&member_options_of(self.vs, &fixed, opts), self.w, crit) else {
+            .map(|(p, _)| vec![to_entry(p, &circle, &radars)]);
+        let Some(tot) = tot_star(&member_options_of(self.vs, fixed, opts), self.w, crit) else {
             let k = spread.iter().position(|(_, moved)| *moved);
             return Err(Blocked {
                 status: TeamStatus::NoCommonTime,
