@@ -13,12 +13,18 @@
 //!
 //! Entry points: [`Hazards`], [`check_path`], [`check_route`], [`Violation`].
 
-use crate::geom::{Circle, Point, Polyline, flyable_radius, point_segment_distance};
+use crate::geom::{Circle, Point, Polyline, flyable_radius_leaving, point_segment_distance};
 use crate::scenario::{ObstacleId, Scenario, ThreatId};
 use std::fmt;
 
 /// Round-off allowed in every geometric test, m.
 pub const TOUCH_M: f64 = 1e-6;
+
+/// Clearance a reshaped path keeps from every critical area it does not already come closer
+/// to, m: a vehicle tracking a path deviates from it by up to ~6 m (measured over the
+/// campaigns), and must not graze the critical area the path runs along. Stretched sections
+/// and departure turns keep it; the gate itself asks only that a path not enter.
+pub const TRACKING_MARGIN_M: f64 = 20.0;
 
 /// One broken hard constraint.
 #[derive(Debug, Clone, PartialEq)]
@@ -194,6 +200,20 @@ pub fn check_route(hazards: &Hazards, path: &Polyline) -> Vec<Violation> {
     out
 }
 
+/// A test for a new beginning of `original` (a departure turn and its leg): it passes
+/// [`check_route`] and keeps [`TRACKING_MARGIN_M`] from every critical area of `hazards`,
+/// or as much as `original` itself keeps when that is less.
+pub fn clear_as(hazards: &Hazards, original: &Polyline) -> impl Fn(&Polyline) -> bool {
+    let clearance = |p: &Polyline| {
+        hazards
+            .critical()
+            .map(|(_, c)| p.clearance(&c))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let wanted = clearance(original).min(TRACKING_MARGIN_M);
+    move |p: &Polyline| check_route(hazards, p).is_empty() && clearance(p) >= wanted - TOUCH_M
+}
+
 /// The deepest point of `path` inside `circle` and its depth, when deeper than [`TOUCH_M`].
 fn deepest_entry(path: &Polyline, circle: &Circle) -> Option<(f64, Point)> {
     let single = path.points.len() == 1;
@@ -216,7 +236,7 @@ pub fn turn_ok(radius_m: f64, min_m: f64) -> bool {
 
 /// Checks a planned member path: it starts at vehicle `vehicle`'s start, ends at target
 /// `target`, passes [`check_route`], is flyable at the minimum turn radius up to its first
-/// crossing of the detection circle, and `speed_mps` lies in the vehicle's envelope.
+/// crossing of the detection circle (from the vehicle's initial heading, when it has one), and `speed_mps` lies in the vehicle's envelope.
 pub fn check_path(
     hazards: &Hazards,
     vehicle: usize,
@@ -250,7 +270,7 @@ pub fn check_path(
         Some((_, flown)) => path.slice(0.0, flown),
         None => path.clone(),
     };
-    let radius_m = flyable_radius(&section);
+    let radius_m = flyable_radius_leaving(&section, v.heading());
     if !turn_ok(radius_m, v.min_turn_radius_m) {
         out.push(Violation::TurnRadius {
             radius_m,

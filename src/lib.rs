@@ -10,6 +10,7 @@ pub mod candidates;
 pub mod cost;
 pub mod error;
 pub mod field;
+pub mod flyable;
 pub mod gate;
 pub mod generator;
 pub mod geom;

@@ -3,10 +3,9 @@
 //! is not OK stops the stages after it.
 
 use crate::assign::{AssignProblem, AssignStatus, Assignment, assign};
-use crate::candidates::{Candidate, normalise_costs};
+use crate::candidates::Candidate;
 use crate::field::{self, FieldCandidates, PairStatus};
-use crate::gate::{Hazards, check_route};
-use crate::geom::depart;
+use crate::flyable::make_flyable;
 use crate::roadmap::{Roadmap, RoadmapPair};
 use crate::scenario::{AssignOptions, Method, Scenario};
 use crate::timing::{TeamStatus, TimedTeam, coordinate};
@@ -155,47 +154,9 @@ fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) ->
         out.stages.push(candidate_stage("roadmap", &missing, t0));
         out.roadmap = Some((r, pairs));
     }
-    with_departure_turns(scenario, &mut out.candidates);
+    make_flyable(scenario, &mut out.candidates);
     assign_and_time(scenario, opts, &mut out);
     out
-}
-
-/// Every candidate of a vehicle with a given `heading_deg` begun with its departure turn
-/// ([`depart`]), so lengths, arrival windows and the timing see the path the vehicle can fly
-/// from its initial heading; a candidate whose turn leaves the area or enters a keep-out is
-/// dropped. Costs are normalised again within each (vehicle, target) set.
-fn with_departure_turns(scenario: &Scenario, candidates: &mut Vec<Candidate>) {
-    let hazards = Hazards::known(scenario);
-    let radars = scenario.known_radars();
-    let mut turned = false;
-    candidates.retain_mut(|c| {
-        let Some(v) = scenario.vehicles().iter().find(|v| v.id == c.vehicle) else {
-            return true;
-        };
-        let Some(heading) = v.heading_deg else {
-            return true;
-        };
-        let path = depart(&c.path, heading.to_radians(), v.min_turn_radius_m);
-        if path == c.path {
-            return true;
-        }
-        turned = true;
-        if !check_route(&hazards, &path).is_empty() {
-            return false;
-        }
-        let Some(t) = scenario.targets().iter().find(|t| t.id == c.target) else {
-            return false;
-        };
-        *c = Candidate::new(v, t, c.source, path, &radars);
-        true
-    });
-    if turned {
-        let lambda = scenario.planner().lambda;
-        // Each generator's candidates of a pair stand together, normalised as generated.
-        for set in candidates.chunk_by_mut(|a, b| a.vehicle == b.vehicle && a.target == b.target) {
-            normalise_costs(set, lambda);
-        }
-    }
 }
 
 /// The assignment and timing stages over `out.candidates`.

@@ -13,12 +13,19 @@ const STEP_RAD: f64 = TAU / 36.0;
 const ALIGNED_RAD: f64 = 1e-3;
 
 /// `path` begun with a turn from `heading_rad` (counter-clockwise from east) at
-/// `radius_m`: an arc of 10° chords from the start, then the tangent to the first vertex
-/// the arc can reach, then the rest of `path`. The arc's vertices lie on a circle of radius
+/// `radius_m`: an arc of 10° chords from the start, then the tangent to the vertex that makes
+/// the whole path shortest among those whose turn and leg `admits` accepts (the caller's
+/// keep-out and area; the shortest of all when it accepts none), then the rest of `path`. The arc's vertices lie on a circle of radius
 /// `radius_m / cos(5°)`, so its chords can be flown at `radius_m` (the fillet criterion).
 /// Of the left and right turns the shorter is taken. `path` itself when it already leaves
-/// along the heading or no vertex lies outside either turning circle.
-pub fn depart(path: &Polyline, heading_rad: f64, radius_m: f64) -> Polyline {
+/// along the heading (within half an arc step, 5°) or no vertex lies outside either turning
+/// circle.
+pub fn depart(
+    path: &Polyline,
+    heading_rad: f64,
+    radius_m: f64,
+    admits: impl Fn(&Polyline) -> bool,
+) -> Polyline {
     let p = &path.points;
     if p.len() < 2 || radius_m.is_nan() || radius_m <= 0.0 || !heading_rad.is_finite() {
         return path.clone();
@@ -26,17 +33,39 @@ pub fn depart(path: &Polyline, heading_rad: f64, radius_m: f64) -> Polyline {
     let start = p[0];
     let first = p[1] - start;
     let off = first.y.atan2(first.x) - heading_rad;
-    if off.sin().abs() < ALIGNED_RAD && off.cos() > 0.0 {
+    // Within half an arc step the path already leaves as a departure turn's first chord does
+    // (so a path begun with its turn is left as it is).
+    if off.cos() > 0.0 && off.sin().abs() < (0.5 * STEP_RAD + ALIGNED_RAD).sin() {
         return path.clone();
     }
     let r = radius_m / (0.5 * STEP_RAD).cos();
-    (1..p.len())
-        .find_map(|j| {
+    // Length of the path from each vertex on.
+    let mut rest_m = vec![0.0; p.len()];
+    for j in (0..p.len() - 1).rev() {
+        rest_m[j] = rest_m[j + 1] + p[j].distance(p[j + 1]);
+    }
+    // The vertex to turn towards: the shortest turn, leg and rest of the path whose turn and
+    // leg `admits` accepts (else the shortest).
+    let rest_m = &rest_m;
+    let mut turns: Vec<(Vec<Point>, usize, f64)> = (1..p.len())
+        .flat_map(|j| {
             [1.0, -1.0]
                 .into_iter()
-                .filter_map(|side| turn(start, heading_rad, r, side, p[j]))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(arc, _)| (arc, j))
+                .filter_map(move |side| turn(start, heading_rad, r, side, p[j]))
+                .map(move |(arc, l)| (arc, j, l + rest_m[j]))
+        })
+        .collect();
+    turns.sort_by(|a, b| a.2.total_cmp(&b.2));
+    let admitted = turns.iter().position(|(arc, j, _)| {
+        let mut leg = arc.clone();
+        leg.push(p[*j]);
+        admits(&Polyline::new(leg))
+    });
+    let chosen = admitted.or((!turns.is_empty()).then_some(0));
+    chosen
+        .map(|k| {
+            let (arc, j, _) = turns.swap_remove(k);
+            (arc, j)
         })
         .map_or_else(
             || path.clone(),
@@ -46,6 +75,29 @@ pub fn depart(path: &Polyline, heading_rad: f64, radius_m: f64) -> Polyline {
                 Polyline::new(arc)
             },
         )
+}
+
+/// Length of `path`'s departure turn as [`depart`] builds it for `heading_rad` and
+/// `radius_m`, m: the leading vertices that lie on one of the two turning circles, and the
+/// tangent leg's start; 0 when the path begins with no such turn.
+pub fn departure_length(path: &Polyline, heading_rad: f64, radius_m: f64) -> f64 {
+    let p = &path.points;
+    let (Some(&start), true) = (p.first(), p.len() > 2 && radius_m > 0.0) else {
+        return 0.0;
+    };
+    let r = radius_m / (0.5 * STEP_RAD).cos();
+    let normal = Point::new(-heading_rad.sin(), heading_rad.cos());
+    let on_arc = |centre: Point| {
+        p[1..]
+            .iter()
+            .take_while(|q| (q.distance(centre) - r).abs() <= 1e-6 * r)
+            .count()
+    };
+    let vertices = on_arc(start + normal * r).max(on_arc(start - normal * r));
+    path.segments()
+        .take(vertices)
+        .map(|(a, b)| a.distance(b))
+        .sum()
 }
 
 /// The arc from `start` (heading `heading`, turning left for `side` = 1, right for −1) on a
@@ -84,14 +136,20 @@ const FILLET_STEP_RAD: f64 = TAU / 72.0;
 /// result passes the fillet criterion of [`super::flyable_radius`] at `radius_m` exactly and
 /// lies between the arc and the original corner. Each segment is shared between its two
 /// corners in proportion to their demands, as the criterion shares it; a corner that cannot
-/// hold the full radius gets the largest that fits. The ends stay where they are.
-pub fn fillet(path: &Polyline, radius_m: f64) -> Polyline {
+/// hold the full radius gets the largest that fits. The ends stay where they are. With a
+/// start `heading` (unit vector) the turn from it onto the first segment keeps its share of
+/// that segment, as [`super::flyable_radius_leaving`] counts it.
+pub fn fillet(path: &Polyline, radius_m: f64, heading: Option<Point>) -> Polyline {
     let p = &path.points;
     let n = p.len();
     if n < 3 || radius_m.is_nan() || radius_m <= 0.0 {
         return path.clone();
     }
-    let half_tan = corner_half_tangents(p);
+    let mut half_tan = corner_half_tangents(p);
+    if let Some(h) = heading {
+        let u = p[1] - p[0];
+        half_tan[0] = (0.5 * h.cross(u).atan2(h.dot(u)).abs()).tan();
+    }
     let share = |j: usize, at: usize| corner_share(p, &half_tan, j, at);
     let mut out = vec![p[0]];
     for i in 1..n - 1 {

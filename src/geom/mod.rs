@@ -13,11 +13,14 @@ mod polygon;
 mod polyline;
 
 pub use circle::Circle;
-pub use depart::{depart, fillet};
+pub use depart::{depart, departure_length, fillet};
 pub use keepout::KeepOut;
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
-pub use polyline::{Polyline, corner_half_tangents, corner_share, flyable_radius};
+pub use polyline::{
+    Polyline, SAME_POINT_M, corner_half_tangents, corner_share, flyable_radius,
+    flyable_radius_leaving,
+};
 
 /// Distance from `p` to the segment `a`–`b`, in metres (closed form).
 pub fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {

@@ -1,6 +1,10 @@
 use super::{Circle, Point, Polygon};
 use serde::{Deserialize, Serialize};
 
+/// Vertices closer than this are one vertex, m: a round-off segment of 1e-12 m has no
+/// direction, and a corner measured against it is meaningless.
+pub const SAME_POINT_M: f64 = 1e-6;
+
 /// An open path of straight segments, m. Serialised as `[[x, y], ...]`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(transparent)]
@@ -85,8 +89,7 @@ impl Polyline {
             self.point_at(to_m)
         };
         pts.push(end);
-        pts.dedup();
-        Polyline::new(pts)
+        Polyline::new(distinct(pts))
     }
 
     /// The first point where the path enters `circle` from outside, with the arc length (m)
@@ -110,11 +113,22 @@ impl Polyline {
 /// circular fillet: a corner turning by α needs R·tan(α/2) of both adjacent segments, and
 /// each segment must hold the demands of its two ends. +∞ for a straight path.
 pub fn flyable_radius(path: &Polyline) -> f64 {
-    let p = &path.points;
-    if p.len() < 3 {
+    flyable_radius_leaving(path, None)
+}
+
+/// [`flyable_radius`] of a vehicle that starts along `heading` (a unit vector; `None`: any):
+/// the turn from the heading onto the first segment is one more corner, at the start, that
+/// only the first segment can hold.
+pub fn flyable_radius_leaving(path: &Polyline, heading: Option<Point>) -> f64 {
+    let p = &distinct(path.points.clone());
+    if p.len() < 2 {
         return f64::INFINITY;
     }
-    let half_tan = corner_half_tangents(p);
+    let mut half_tan = corner_half_tangents(p);
+    if let Some(h) = heading {
+        let u = p[1] - p[0];
+        half_tan[0] = (0.5 * h.cross(u).atan2(h.dot(u)).abs()).tan();
+    }
     (0..p.len() - 1)
         .map(|j| {
             let demand = half_tan[j] + half_tan[j + 1];
@@ -125,6 +139,12 @@ pub fn flyable_radius(path: &Polyline) -> f64 {
             }
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// `points` without a vertex within [`SAME_POINT_M`] of the one kept before it.
+fn distinct(mut points: Vec<Point>) -> Vec<Point> {
+    points.dedup_by(|later, kept| kept.distance(*later) <= SAME_POINT_M);
+    points
 }
 
 /// tan(α/2) at every vertex of `p`, α the turn there (0 at the two ends): a fillet of radius

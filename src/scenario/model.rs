@@ -99,6 +99,13 @@ pub struct Vehicle {
     pub sensor_range_m: f64,
 }
 
+impl Vehicle {
+    /// The initial heading as a unit vector, when the scenario gives one.
+    pub fn heading(&self) -> Option<Point> {
+        self.heading_deg.map(|h| Point::from_angle(h.to_radians()))
+    }
+}
+
 /// A defended target the team must reach at one time over target.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -11,7 +11,7 @@
 pub mod replan;
 pub mod track;
 
-use crate::gate::{Hazards, check_route};
+use crate::gate::{Hazards, check_route, clear_as};
 use crate::geom::{Circle, KeepOut, Point, Polyline, depart};
 use crate::plan::Plan;
 use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
@@ -258,8 +258,12 @@ impl<'a> Sim<'a> {
     /// Gives `v` a new path from where it is (the reference restarts at its first point).
     fn set_path(&mut self, v: usize, path: Polyline) {
         let r_min = self.vehicle(v).min_turn_radius_m;
-        let reference = Reference::clear_of(&path, r_min, &self.world.known_keep_out());
         let circle = self.target_circle(v);
+        // The corner at the entry point stays sharp: its fillet would cross the detection
+        // circle before the entry point, and the vehicle would arrive early.
+        let mut keep_out = self.world.known_keep_out();
+        keep_out.circles.extend(circle);
+        let reference = Reference::clear_of(&path, r_min, &keep_out);
         let entry_s = circle
             .and_then(|c| reference.polyline().first_entry(&c))
             .map_or(reference.length(), |(_, s)| s);
@@ -654,7 +658,7 @@ impl<'a> Sim<'a> {
         // detected pop-ups included) and in the area; else the next strategy is tried.
         let hazards = Hazards::known(&self.world);
         let tag = |p: Option<Polyline>, name: &str| {
-            p.map(|p| depart(&p, pose.heading, r_min))
+            p.map(|p| depart(&p, pose.heading, r_min, clear_as(&hazards, &p)))
                 .filter(|p| check_route(&hazards, p).is_empty())
                 .map(|p| (p, name.to_string()))
         };
@@ -770,15 +774,18 @@ impl<'a> Sim<'a> {
             area_max: self.scenario.area().max_m,
         };
         let r_min = self.vehicle(v).min_turn_radius_m;
+        // From where the vehicle is, the way it points.
+        let heading = Some(Point::from_angle(self.flights[v].pose.heading));
         let settings = StretchSettings {
             min_turn_radius_m: r_min,
+            start_heading: heading,
             ..StretchSettings::default()
         };
         let target = section.length() + extra_m;
         let longer = stretch(&section, target, &corridor, &settings)
             .map(|s| s.path)
             .ok()
-            .or_else(|| insert_loiter(&section, extra_m, r_min, &corridor));
+            .or_else(|| insert_loiter(&section, extra_m, r_min, heading, &corridor));
         if let Some(mut p) = longer {
             p.points
                 .extend_from_slice(tail.points.get(1..).unwrap_or(&[]));

@@ -5,6 +5,7 @@
 
 use super::track::Pose;
 use crate::candidates::resample;
+use crate::gate::TRACKING_MARGIN_M;
 use crate::geom::{Circle, KeepOut, Point, Polyline};
 use crate::scenario::Threat;
 use argmin::core::{CostFunction, Error, Executor, Gradient, State};
@@ -148,6 +149,20 @@ pub fn chain_of_masses(
         .flat_map(|p| [km(*p).x, km(*p).y])
         .collect();
     let r_km = danger.radius * 1e-3;
+    // The weakest chain that clears would skim the other critical areas it bends towards; it
+    // keeps the tracking margin from them (or the section's own clearance, when less).
+    let others: Vec<Circle> = threats
+        .iter()
+        .filter(|t| t.id != popup.id)
+        .map(Threat::critical_circle)
+        .collect();
+    let clearance = |p: &Polyline| {
+        others
+            .iter()
+            .map(|c| p.clearance(c))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let keep_m = clearance(&section).min(TRACKING_MARGIN_M);
     let equilibrium = |strength: f64, x: Vec<f64>| -> Option<(Vec<f64>, Option<Polyline>)> {
         let chain = Chain {
             a: km(a),
@@ -167,7 +182,9 @@ pub fn chain_of_masses(
             .chain(std::iter::once(b))
             .collect();
         let line = Polyline::new(pts);
-        let clear = line.clearance(&danger) >= 0.0 && keep_out.path_is_clear(&line);
+        let clear = line.clearance(&danger) >= 0.0
+            && keep_out.path_is_clear(&line)
+            && clearance(&line) >= keep_m;
         Some((x, clear.then_some(line)))
     };
     // Double the repulsion from weak until the chain clears, then bisect (in log scale)

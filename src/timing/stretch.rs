@@ -19,7 +19,9 @@
 //! seed gets a small sine detour on whichever side is clear. Iteration stops on the true
 //! length. Coordinates are scaled by L* so the solver sees numbers of order one.
 
+use crate::gate::TRACKING_MARGIN_M;
 pub use crate::geom::flyable_radius;
+use crate::geom::flyable_radius_leaving;
 use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -74,6 +76,14 @@ pub struct StretchSettings {
     /// further subproblems smooth the section until [`flyable_radius`] reaches it or
     /// `max_solves` runs out; the caller checks the result.
     pub min_turn_radius_m: f64,
+    /// The vehicle's heading at the start (unit vector; `None`: free). With a heading the
+    /// section's first segment stays as it is (it leaves the start the way the departure turn
+    /// does, which a reshaped section would not), and the turn from the heading onto it counts
+    /// in the flyable radius.
+    pub start_heading: Option<Point>,
+    /// Length of the section's beginning that stays as it is, m (the departure turn, which a
+    /// reshaped section would fly at a radius the vehicle cannot). Default 0.
+    pub fixed_start_m: f64,
 }
 
 impl Default for StretchSettings {
@@ -84,6 +94,8 @@ impl Default for StretchSettings {
             max_solves: 60,
             trust: 0.03,
             min_turn_radius_m: 0.0,
+            start_heading: None,
+            fixed_start_m: 0.0,
         }
     }
 }
@@ -131,8 +143,9 @@ pub fn stretch(
     if !corridor.admits(&x) {
         return Err(StretchFailure::InfeasibleStart);
     }
+    let fixed = fixed_points(&x, settings);
     if x.length() < target_m {
-        x = seed_detour(&x, target_m, corridor);
+        x = seed_detour(&x, target_m, corridor, fixed);
     }
     let frame = Frame {
         origin: a,
@@ -140,7 +153,8 @@ pub fn stretch(
     };
     let mut trust = settings.trust;
     let done = |x: &Polyline| {
-        within(x, target_m, settings.tolerance) && flyable_radius(x) >= settings.min_turn_radius_m
+        within(x, target_m, settings.tolerance)
+            && flyable_radius_leaving(x, settings.start_heading) >= settings.min_turn_radius_m
     };
     for solve in 1..=settings.max_solves {
         if solve > 1 && done(&x) {
@@ -149,7 +163,7 @@ pub fn stretch(
                 solves: solve - 1,
             });
         }
-        match subproblem(&x, corridor, settings.tolerance, trust, &frame) {
+        match subproblem(&x, corridor, settings, fixed, trust, &frame) {
             Some(next) if corridor.admits(&next) => {
                 x = next;
                 trust = (trust * 1.5).min(0.25);
@@ -193,8 +207,9 @@ pub fn densify(path: &Polyline, segments: usize) -> Polyline {
 }
 
 /// A sine detour of the interior points, on the first clear side and amplitude, that adds
-/// part of the missing length; the section itself when none is clear.
-fn seed_detour(x: &Polyline, target_m: f64, corridor: &Corridor) -> Polyline {
+/// part of the missing length; the section itself when none is clear. Points 1..=`fixed`
+/// stay where they are.
+fn seed_detour(x: &Polyline, target_m: f64, corridor: &Corridor, fixed: usize) -> Polyline {
     let n = x.points.len();
     if n < 3 {
         return x.clone();
@@ -223,6 +238,7 @@ fn seed_detour(x: &Polyline, target_m: f64, corridor: &Corridor) -> Polyline {
                 .map(|(p, f)| *p + normal * (side * scale * h0 * (std::f64::consts::PI * f).sin()))
                 .collect();
             (pts[0], pts[n - 1]) = (a, b); // the ends stay exactly where they were
+            pts[1..=fixed].copy_from_slice(&x.points[1..=fixed]);
 
             let cand = Polyline::new(pts);
             if corridor.admits(&cand) {
@@ -305,10 +321,12 @@ const MARGIN: f64 = 1e-7;
 fn subproblem(
     x: &Polyline,
     corridor: &Corridor,
-    tol: f64,
+    settings: &StretchSettings,
+    fixed: usize,
     trust: f64,
     frame: &Frame,
 ) -> Option<Polyline> {
+    let tol = settings.tolerance;
     let z: Vec<Point> = x.points.iter().map(|&p| frame.to(p)).collect();
     let n = z.len(); // waypoints; free ones are 1..n−1
     let free = n - 2;
@@ -350,6 +368,9 @@ fn subproblem(
         terms: vec![(var_s, -1.0)],
         constant: 0.0,
     });
+    for (i, &zi) in z.iter().enumerate().take(fixed + 1).skip(1) {
+        add_fixed_point_rows(&mut lin, i, zi, &coord);
+    }
     add_keep_out_rows(&mut lin, &z, corridor, trust, frame, &coord);
     add_box_rows(&mut lin, &z, corridor, trust, frame);
     let mut soc = Rows::default();
@@ -393,13 +414,56 @@ fn subproblem(
         return None;
     }
     let sol = &solver.solution.x;
+    // The fixed points exactly as they were (the solver holds them only within MARGIN).
     let pts = (0..n)
         .map(|i| match (coord(i, 0), coord(i, 1)) {
-            (Coord::Var(ix), Coord::Var(iy)) => frame.from(Point::new(sol[ix], sol[iy])),
+            (Coord::Var(ix), Coord::Var(iy)) if i > fixed => {
+                frame.from(Point::new(sol[ix], sol[iy]))
+            }
             _ => x.points[i],
         })
         .collect();
     Some(Polyline::new(pts))
+}
+
+/// How many interior points of the densified section `x`, from the first, stay where they
+/// are: those within `fixed_start_m` of the start and the one after, and with a start heading
+/// at least the first (so the section leaves the way it did). Never the last interior point.
+fn fixed_points(x: &Polyline, settings: &StretchSettings) -> usize {
+    let interior = x.points.len().saturating_sub(2);
+    let mut flown = 0.0;
+    let within = x
+        .segments()
+        .take_while(|(a, b)| {
+            flown += a.distance(*b);
+            flown <= settings.fixed_start_m * (1.0 + 1e-9)
+        })
+        .count();
+    // The first point past the fixed length too: the segment leaving the fixed part keeps
+    // its direction, so no corner forms where the fixed part ends.
+    let past = if within > 0 { within + 1 } else { 0 };
+    let first = usize::from(settings.start_heading.is_some());
+    past.max(first).min(interior.saturating_sub(1))
+}
+
+/// Waypoint `i` kept at `zi` (within [`MARGIN`], room for the interior-point method).
+fn add_fixed_point_rows(
+    lin: &mut Rows,
+    i: usize,
+    zi: Point,
+    coord: &dyn Fn(usize, usize) -> Coord,
+) {
+    for (axis, v) in [(0, zi.x), (1, zi.y)] {
+        for sign in [1.0, -1.0] {
+            // sign·(p − v) − MARGIN ≤ 0
+            let mut e = Lin {
+                constant: -sign * v - MARGIN,
+                ..Lin::default()
+            };
+            e.add(coord(i, axis), sign);
+            lin.le(e);
+        }
+    }
 }
 
 /// Tangent half-planes: for each segment and each circle or polygon within reach of the
@@ -458,15 +522,10 @@ fn add_keep_out_rows(
     }
 }
 
-/// Clearance a stretched path keeps from every keep-out region it does not already come
-/// closer to, m: a vehicle tracking a stretched path deviates from it by up to ~6 m (measured
-/// over the campaigns), and must not graze the critical area or obstacle the path runs along.
-pub const STRETCH_CLEARANCE_M: f64 = 20.0;
-
-/// The extra offset of a keep-out half-plane, in frame units: [`STRETCH_CLEARANCE_M`], or
+/// The extra offset of a keep-out half-plane, in frame units: [`TRACKING_MARGIN_M`], or
 /// the segment's current clearance `gap` when that is less (so the iterate stays feasible).
 fn margin(gap: f64, frame: &Frame) -> f64 {
-    (STRETCH_CLEARANCE_M / frame.scale).min(gap.max(0.0))
+    (TRACKING_MARGIN_M / frame.scale).min(gap.max(0.0))
 }
 
 /// The nearest points of segment a–b and the polygon boundary through `verts`.
@@ -555,13 +614,17 @@ pub const MAX_LOITER_TURNS: f64 = 100.0;
 /// `path` with a loiter orbit inserted that adds `extra_m` exactly: whole turns of a regular
 /// 36-gon (radius ≥ `min_radius_m`/cos(π/36) so its corners can be flown at the minimum turn
 /// radius), tangent to the path at the first vertex or segment midpoint where the orbit is
-/// clear of `corridor`. `None` when no place fits or `extra_m` is less than one orbit.
+/// clear of `corridor` and where the orbit's joins leave the path flyable (from the start
+/// `heading`, a unit vector, when given) at the minimum radius, or at the path's own radius
+/// when that is less. `None` when no place fits or `extra_m` is less than one orbit.
 pub fn insert_loiter(
     path: &Polyline,
     extra_m: f64,
     min_radius_m: f64,
+    heading: Option<Point>,
     corridor: &Corridor,
 ) -> Option<Polyline> {
+    let keep_radius = flyable_radius_leaving(path, heading).min(min_radius_m) * (1.0 - 1e-6);
     const SIDES: usize = 36;
     let per_turn_unit = 2.0 * SIDES as f64 * (std::f64::consts::PI / SIDES as f64).sin();
     let r_min = min_radius_m / (std::f64::consts::PI / SIDES as f64).cos();
@@ -599,7 +662,10 @@ pub fn insert_loiter(
                 }
                 pts.extend_from_slice(&path.points[k + 1..]);
                 pts.dedup();
-                return Some(Polyline::new(pts));
+                let looped = Polyline::new(pts);
+                if flyable_radius_leaving(&looped, heading) >= keep_radius {
+                    return Some(looped);
+                }
             }
         }
     }

@@ -5,11 +5,12 @@
 
 use super::coordination::{Criterion, MemberOptions, PathTiming, tot_star};
 use super::entry::{angle_on, redirect, spread_angles};
-use super::stretch::{Corridor, StretchSettings, flyable_radius, insert_loiter, stretch};
+use super::stretch::{Corridor, StretchSettings, insert_loiter, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
-use crate::gate::{Hazards, check_path, turn_ok};
-use crate::geom::{Circle, KeepOut, Point, Polyline, fillet};
+use crate::flyable::{depart_as_flown, departure_of};
+use crate::gate::{Hazards, check_path, clear_as, turn_ok};
+use crate::geom::{Circle, KeepOut, Point, Polyline, fillet, flyable_radius_leaving};
 use crate::scenario::{Scenario, StretchMethod, TimingOptions, TotCriterion, Vehicle};
 use std::time::Instant;
 
@@ -17,7 +18,7 @@ use std::time::Instant;
 /// have room: a path that turns at exactly the minimum leaves the tracking law no authority to
 /// correct an error, and the vehicle cuts inside the curve (arriving early). The gate still
 /// asks only for the minimum.
-const TURN_MARGIN: f64 = 1.2;
+pub const TURN_MARGIN: f64 = 1.2;
 
 /// Members are timed at most this fraction below their top speed, so that in flight a member
 /// can make up what the turns and the tracking law cost it (a critical member planned at
@@ -372,11 +373,13 @@ impl Attempt<'_> {
             .zip(options)
             .map(|(&k, o)| &o.paths[k])
             .collect();
-        let spread = spread_members(&paths, &circle, opts, self.keep_out).map_err(|k| Blocked {
-            status: TeamStatus::EntryCrowded,
-            culprit: k.map(|k| (k, chosen[k])),
-            reason: "no clear approach to the spread entry point".into(),
-        })?;
+        let hazards = Hazards::known(scenario);
+        let spread = spread_members(&paths, self.vs, &circle, opts, self.keep_out, &hazards)
+            .map_err(|k| Blocked {
+                status: TeamStatus::EntryCrowded,
+                culprit: k.map(|k| (k, chosen[k])),
+                reason: "no clear approach to the spread entry point".into(),
+            })?;
         // TOT* again on the fixed (possibly redirected) paths.
         let radars = scenario.known_radars();
         let fixed = spread
@@ -396,7 +399,6 @@ impl Attempt<'_> {
             area_min: scenario.area().min_m,
             area_max: scenario.area().max_m,
         };
-        let hazards = Hazards::known(scenario);
         let mut members = Vec::new();
         for (k, (path, redirected)) in spread.into_iter().enumerate() {
             let blame = |status: TeamStatus, reason: String| Blocked {
@@ -444,9 +446,11 @@ impl Attempt<'_> {
 /// separation, `Err(Some(k))` when member `k`'s redirected approach is blocked.
 fn spread_members(
     chosen: &[&Polyline],
+    vs: &[&Vehicle],
     circle: &Circle,
     opts: &TimingOptions,
     keep_out: &KeepOut,
+    hazards: &Hazards,
 ) -> Result<Vec<(Polyline, bool)>, Option<usize>> {
     let natural: Vec<f64> = chosen
         .iter()
@@ -462,6 +466,7 @@ fn spread_members(
         .zip(natural.iter().zip(&spread))
         .enumerate()
         .map(|(k, (path, (&a, &b)))| {
+            let v = vs[k];
             let moved = angle_gap(a, b) > 1e-9;
             if !moved {
                 return Ok(((*path).clone(), false));
@@ -469,7 +474,8 @@ fn spread_members(
             [1.0, 2.0, 0.5, 4.0, 0.25]
                 .iter()
                 .find_map(|f| redirect(path, circle, b, opts.approach_m * f, keep_out))
-                .map(|p| (p, true))
+                // A redirection that cuts into the departure turn begins it again.
+                .map(|p| (depart_as_flown(v, &p, &clear_as(hazards, &p)), true))
                 .ok_or(Some(k))
         })
         .collect()
@@ -481,8 +487,6 @@ fn angle_gap(a: f64, b: f64) -> f64 {
     d.min(std::f64::consts::TAU - d)
 }
 
-/// Speed and, when needed, stretching of one member's path for `tot_s`; then the turn check
-/// with smoothing at the same length as the repair.
 /// Who a member is, as the team knows it before timing.
 struct Member {
     vehicle: usize,
@@ -491,6 +495,8 @@ struct Member {
     redirected: bool,
 }
 
+/// Speed and, when needed, stretching of one member's path for `tot_s`; then the turn check
+/// with smoothing at the same length as the repair.
 fn time_member(
     v: &Vehicle,
     member: Member,
@@ -503,9 +509,15 @@ fn time_member(
     let (mut section, rest) = section_to_entry(&member.path, circle);
     let flight = tot_s - v.start_s;
     let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
+    let heading = v.heading();
+    let radius_of = |p: &Polyline| flyable_radius_leaving(p, heading);
+    // The departure turn is flown as built: neither rounded again nor reshaped.
+    let departure_m = departure_of(v, &section);
     let settings = StretchSettings {
         segments: opts.stretch_segments as usize,
         min_turn_radius_m: v.min_turn_radius_m * TURN_MARGIN,
+        start_heading: heading,
+        fixed_start_m: departure_m,
         ..StretchSettings::default()
     };
     // The path as the vehicle flies it: every corner rounded (at TURN_MARGIN × the minimum
@@ -513,8 +525,15 @@ fn time_member(
     // flight — a sharp corner of a polyline is cut short by the turn, by kilometres at a
     // near-reversal. Rounded first, so stretching sees the flyable length. Kept sharp where
     // the rounding would leave the corridor.
-    if turn_ok(flyable_radius(&section), v.min_turn_radius_m) {
-        let rounded = fillet(&section, v.min_turn_radius_m * TURN_MARGIN);
+    if turn_ok(radius_of(&section), v.min_turn_radius_m) {
+        let tail = fillet(
+            &section.slice(departure_m, f64::INFINITY),
+            v.min_turn_radius_m * TURN_MARGIN,
+            None,
+        );
+        let mut points = section.slice(0.0, departure_m).points;
+        points.extend_from_slice(tail.points.get(1..).unwrap_or(&[]));
+        let rounded = Polyline::new(points);
         if corridor.admits(&rounded) {
             section = rounded;
         }
@@ -523,23 +542,27 @@ fn time_member(
     if section.length() < v_min * flight {
         // Aim a little above v_min so the accepted length band keeps the speed in range.
         let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
+        // A stretched section that can no longer be flown (it was) is no repair: loiter.
+        let flyable = turn_ok(radius_of(&section), v.min_turn_radius_m);
         let convex = (opts.stretch == StretchMethod::Convex)
             .then(|| stretch(&section, target, corridor, &settings).ok())
-            .flatten();
+            .flatten()
+            .filter(|s| !flyable || turn_ok(radius_of(&s.path), v.min_turn_radius_m));
         if let Some(s) = convex {
             section = s.path;
             used = StretchUsed::Convex { solves: s.solves };
         } else {
             let extra = target - section.length();
-            section = insert_loiter(&section, extra, v.min_turn_radius_m, corridor).ok_or(())?;
+            section =
+                insert_loiter(&section, extra, v.min_turn_radius_m, heading, corridor).ok_or(())?;
             used = StretchUsed::Loiter;
         }
     }
-    if !turn_ok(flyable_radius(&section), v.min_turn_radius_m) && used != StretchUsed::Loiter {
+    if !turn_ok(radius_of(&section), v.min_turn_radius_m) && used != StretchUsed::Loiter {
         let l = section.length();
         let target = l.clamp(v_min * flight, v_max * flight / (1.0 + settings.tolerance));
         if let Ok(s) = stretch(&section, target, corridor, &settings) {
-            if flyable_radius(&s.path) > flyable_radius(&section) {
+            if radius_of(&s.path) > radius_of(&section) {
                 section = s.path;
             }
         }
@@ -547,7 +570,7 @@ fn time_member(
     let length_to_entry_m = section.length();
     let speed_mps = length_to_entry_m / flight;
     let entry = section.points.last().copied().unwrap_or(v.start_m);
-    let flyable_radius_m = flyable_radius(&section);
+    let flyable_radius_m = radius_of(&section);
     let mut points = section.points;
     points.extend_from_slice(rest.points.get(1..).unwrap_or(&[]));
     let path = Polyline::new(points);

@@ -29,6 +29,10 @@ struct Tally {
     flown: [usize; 4],
     /// Track chords inside a known critical area (must stay 0).
     breaches: Vec<String>,
+    /// Breaches of a pop-up that was first seen from inside its own critical area (it
+    /// appeared on the vehicle, or its critical radius exceeds the sensor range): no plan
+    /// can avoid those, so they are counted, not failed.
+    unavoidable: Vec<String>,
     /// Simulation statuses that are not ok, for the log.
     sim_failures: Vec<String>,
     /// Flights that failed without a pop-up or drop-out, or without a named reason (must
@@ -87,7 +91,12 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
     }
     tally.breaches.extend(track_breaches(s, &sim));
     if sim.status.contains("breach") {
-        tally.breaches.push(format!("{}: {}", s.name(), sim.status));
+        let line = format!("{}: {}", s.name(), sim.status);
+        if seen_from_inside(s, &sim) {
+            tally.unavoidable.push(line);
+        } else {
+            tally.breaches.push(line);
+        }
     }
     if !ok {
         let line = format!("{}: {}", s.name(), sim.status);
@@ -98,6 +107,30 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
         }
         tally.sim_failures.push(line);
     }
+}
+
+/// Every pop-up named in a breach of `sim`'s status was first detected from inside its
+/// critical area (from the detection event's range and the scenario's radius alone).
+fn seen_from_inside(s: &coplan::Scenario, sim: &coplan::sim::Simulation) -> bool {
+    let breached: Vec<&str> = sim
+        .status
+        .split("breach of the critical area of ")
+        .skip(1)
+        .filter_map(|rest| rest.split(' ').next())
+        .collect();
+    !breached.is_empty()
+        && breached.iter().all(|id| {
+            let Some(k) = s.threats().iter().position(|t| t.id.0 == *id) else {
+                return false;
+            };
+            let first = sim.events.iter().find_map(|e| match e.kind {
+                coplan::sim::EventKind::PopupDetected {
+                    threat, range_m, ..
+                } if threat == k => Some(range_m),
+                _ => None,
+            });
+            first.is_some_and(|r| r < s.threats()[k].critical_radius_m)
+        })
 }
 
 fn assert_clean(t: &Tally) {
@@ -119,11 +152,12 @@ fn assert_clean(t: &Tally) {
         eprintln!("  sim {f}");
     }
     eprintln!(
-        "broken ok plans {}, both worse {}, one method failed {}, breaching flights {}, unexplained flights {}",
+        "broken ok plans {}, both worse {}, one method failed {}, breaching flights {} (+ {} seen from inside the pop-up), unexplained flights {}",
         t.broken.len(),
         t.both_worse.len(),
         t.one_method_failed.len(),
         t.breaches.len(),
+        t.unavoidable.len(),
         t.sim_unexplained.len()
     );
     assert!(

@@ -112,7 +112,7 @@ fn a_loiter_orbit_for_a_very_long_wait_stays_a_few_thousand_points() {
     };
     let path = Polyline::new(vec![Point::new(0.0, 0.0), Point::new(10_000.0, 0.0)]);
     // 10⁷ m of waiting at R = 200 m would be ~8000 turns, 290 000 points, expanded naively.
-    let p = coplan::timing::insert_loiter(&path, 1e7, 200.0, &corridor).expect("fits");
+    let p = coplan::timing::insert_loiter(&path, 1e7, 200.0, None, &corridor).expect("fits");
     assert!(p.points.len() <= 36 * 100 + 4, "{} points", p.points.len());
     let added = p.length() - path.length();
     assert!((added - 1e7).abs() < 1e-3 * 1e7, "added {added} m");
@@ -446,4 +446,103 @@ fn a_zero_length_segment_far_from_an_obstacle_does_not_cross_it() {
     assert!(!square.segment_hits(p, p));
     let inside = Point::new(10000.0, 10000.0);
     assert!(square.segment_hits(inside, inside));
+}
+
+#[test]
+fn a_round_off_vertex_at_the_entry_point_is_not_a_zero_radius_corner() {
+    // Found by the long campaign (mixed-1031, voronoi): slicing a path at its entry point
+    // left a second vertex 1e-12 m from the first, and the "corner" against that segment
+    // of no direction made every candidate unflyable.
+    let (a, b) = (Point::new(0.0, 0.0), Point::new(1000.0, 0.0));
+    let c = Point::new(1000.0 + 1e-12, -1e-12);
+    let sharp = Polyline::new(vec![a, b, c]);
+    assert_eq!(coplan::geom::flyable_radius(&sharp), f64::INFINITY);
+    let slice = Polyline::new(vec![a, b, Point::new(1000.0, 500.0)]).slice(0.0, 1000.0 + 1e-13);
+    assert_eq!(slice.points.len(), 2, "{slice:?}");
+    let s = generate(Family::Mixed, 1031);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+    assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
+}
+
+/// Plans `s` with `method`, checks it with the twin, flies it and returns the arrival spread
+/// of every team, s.
+fn planned_and_flown(s: &Scenario, method: Method) -> Vec<f64> {
+    let p = plan(s, method);
+    assert!(p.ok(), "{} {method:?}: {}", s.name(), p.status());
+    let json = serde_json::from_str(&coplan::report::plan_json(s, &p)).unwrap();
+    assert_eq!(plan_violations(s, &json), Vec::<String>::new());
+    let sim = coplan::sim::simulate(s, &p);
+    assert_eq!(sim.status, "ok", "{} {method:?}", s.name());
+    sim.teams
+        .iter()
+        .map(|t| {
+            let a: Vec<f64> = t
+                .members
+                .iter()
+                .filter_map(|&m| sim.flights[m].arrival_s)
+                .collect();
+            let hi = a.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            hi - a.iter().copied().fold(f64::INFINITY, f64::min)
+        })
+        .collect()
+}
+
+#[test]
+fn a_stretched_section_keeps_the_departure_turn_not_a_start_the_vehicle_cannot_fly() {
+    // Found by the campaign (mixed-1, voronoi): the convex stretch reshaped U1's departure
+    // turn, so the path left its start opposite to heading_deg, the gate (which ignored the
+    // heading) passed it, and in flight U1 circled near its start until t_max.
+    let s = generate(Family::Mixed, 1);
+    for method in [Method::Voronoi, Method::Field] {
+        assert!(planned_and_flown(&s, method).iter().all(|&d| d <= 1.0));
+    }
+    // The gate counts the turn from the heading onto the first leg.
+    let v = &s.vehicles()[0];
+    let away = Polyline::new(vec![v.start_m, v.start_m - v.heading().unwrap() * 1000.0]);
+    let turn = coplan::geom::flyable_radius_leaving(&away, v.heading());
+    assert!(turn < 1e-3, "a reversal at the start needs radius {turn}");
+}
+
+#[test]
+fn a_short_stretch_after_a_departure_turn_is_found_not_given_up() {
+    // Found by the campaign (mixed-8): with the departure turn pinned, the stretch nudged
+    // its fixed points within the solver's tolerance and the turn fell 0.4 m below the
+    // minimum radius; the loiter fallback was longer than the wait. No method planned.
+    let s = generate(Family::Mixed, 8);
+    for method in [Method::Voronoi, Method::Field, Method::Both] {
+        assert!(planned_and_flown(&s, method).iter().all(|&d| d <= 1.0));
+    }
+}
+
+#[test]
+fn a_departure_turn_that_loops_round_is_not_taken_when_a_short_one_exists() {
+    // The departure used to turn towards the first path vertex it could reach: for a vehicle
+    // facing away, a 320° loop, and depart again after a redirection made a second loop.
+    let v = Point::new(3000.0, 1000.0);
+    let path = Polyline::new(vec![
+        v,
+        Point::new(2940.0, 1140.0),
+        Point::new(2300.0, 2000.0),
+    ]);
+    let turned = coplan::geom::depart(&path, 225f64.to_radians(), 400.0, |_| true);
+    assert!(
+        turned.length() < path.length() + 2.0 * 400.0,
+        "{}",
+        turned.length()
+    );
+    let again = coplan::geom::depart(&turned, 225f64.to_radians(), 400.0, |_| true);
+    assert_eq!(again, turned, "a path begun with its turn is left as it is");
+}
+
+#[test]
+fn a_shallow_approach_to_the_entry_point_does_not_arrive_early() {
+    // Found by the campaign (teams-11, mixed-8): the flown reference rounded the corner at
+    // the entry point, crossed the detection circle before it and arrived 1.1–1.3 s early;
+    // a departure turn at exactly the minimum radius was cut short the same way.
+    for (family, seed) in [(Family::Teams, 11), (Family::Mixed, 8)] {
+        let spreads = planned_and_flown(&generate(family, seed), Method::Voronoi);
+        assert!(spreads.iter().all(|&d| d <= 1.0), "{spreads:?}");
+    }
 }

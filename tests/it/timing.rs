@@ -390,12 +390,12 @@ mod stretching {
             Point::new(10_000.0, 0.0),
         ]);
         let extra = 7000.0;
-        let out = insert_loiter(&seed, extra, 400.0, &c).unwrap();
+        let out = insert_loiter(&seed, extra, 400.0, None, &c).unwrap();
         assert!((out.length() - seed.length() - extra).abs() < 1e-6);
         assert!(keep_out.path_is_clear(&out));
         assert!(flyable_radius(&out) >= 400.0, "{}", flyable_radius(&out));
         // Less than one orbit at the minimum radius cannot be loitered.
-        assert!(insert_loiter(&seed, 1000.0, 400.0, &c).is_none());
+        assert!(insert_loiter(&seed, 1000.0, 400.0, None, &c).is_none());
     }
 
     #[test]

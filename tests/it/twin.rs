@@ -153,7 +153,10 @@ pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
             if (flown - tot).abs() > 0.5 {
                 bad(format!("flown arrival {flown:.2} s vs TOT* {tot:.2} s"));
             }
-            let radius = fillet_radius(&path, to_entry);
+            let heading = v
+                .heading_deg
+                .map(|h| (h.to_radians().cos(), h.to_radians().sin()));
+            let radius = fillet_radius(&path, to_entry, heading);
             if radius < v.min_turn_radius_m * (1.0 - 1e-6) {
                 bad(format!(
                     "needs a turn radius of {radius:.1} m before its entry point (minimum {})",
@@ -166,8 +169,9 @@ pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
 }
 
 /// The largest radius with which a circular fillet at every corner fits, over the path up to
-/// arc length `upto`: a corner turning by α uses R·tan(α/2) of each neighbouring segment.
-fn fillet_radius(path: &[P], upto: f64) -> f64 {
+/// arc length `upto`: a corner turning by α uses R·tan(α/2) of each neighbouring segment. With
+/// a start `heading` (unit vector), the turn from it onto the first segment is a corner too.
+fn fillet_radius(path: &[P], upto: f64, heading: Option<P>) -> f64 {
     // Cut the path at `upto` (the entry point), so the corner there does not count.
     let mut pts = vec![path[0]];
     let mut flown = 0.0;
@@ -184,16 +188,16 @@ fn fillet_radius(path: &[P], upto: f64) -> f64 {
         pts.push(w[1]);
         flown += len;
     }
-    pts.dedup();
+    // Vertices a micrometre apart are one (a segment of round-off has no direction).
+    pts.dedup_by(|b, a| dist(*a, *b) <= 1e-6);
     let n = pts.len();
     let use_at = |i: usize| -> f64 {
-        if i == 0 || i + 1 >= n {
-            return 0.0;
-        }
-        let (u, v) = (
-            (pts[i].0 - pts[i - 1].0, pts[i].1 - pts[i - 1].1),
-            (pts[i + 1].0 - pts[i].0, pts[i + 1].1 - pts[i].1),
-        );
+        let before = match (i, heading) {
+            (0, Some(h)) if n > 1 => h,
+            _ if i == 0 || i + 1 >= n => return 0.0,
+            _ => (pts[i].0 - pts[i - 1].0, pts[i].1 - pts[i - 1].1),
+        };
+        let (u, v) = (before, (pts[i + 1].0 - pts[i].0, pts[i + 1].1 - pts[i].1));
         let turn = (u.0 * v.1 - u.1 * v.0).atan2(u.0 * v.0 + u.1 * v.1).abs();
         (turn / 2.0).tan()
     };

@@ -1,0 +1,130 @@
+//! Candidates as the vehicle can fly them, before the assignment sees their lengths: corners
+//! too sharp for the turn radius eased away, then the departure turn from the initial heading.
+//!
+//! A Voronoi path turns at every vertex of the diagram, and two corners a few hundred metres
+//! apart cannot both be rounded at a turn radius of 400 m; the timing stage would reject
+//! every such candidate. Easing removes vertices (Douglas–Peucker that never cuts into the
+//! keep-out) with a tolerance that grows in steps of the turn radius until the section up to
+//! the entry point is flyable. Entry point: [`make_flyable`].
+
+use crate::candidates::{Candidate, normalise_costs};
+use crate::field::simplify;
+use crate::gate::{Hazards, check_route, clear_as};
+use crate::geom::{Circle, KeepOut, Polyline, depart, departure_length, flyable_radius};
+use crate::scenario::{Scenario, Vehicle};
+use crate::timing::{TURN_MARGIN, section_to_entry};
+
+/// Easing tolerances tried, in multiples of the minimum turn radius (the smallest first, so a
+/// path is moved no further than it must be).
+const EASE_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
+
+/// Every candidate eased ([`ease_corners`]) and begun with its departure turn ([`depart`])
+/// when its vehicle has a `heading_deg`, so lengths, arrival windows and the timing see the
+/// path the vehicle can fly. A candidate whose changed path leaves the area or enters a
+/// keep-out is dropped. Costs are normalised again within each (vehicle, target) set.
+pub fn make_flyable(scenario: &Scenario, candidates: &mut Vec<Candidate>) {
+    let hazards = Hazards::known(scenario);
+    let keep_out = scenario.known_keep_out();
+    let radars = scenario.known_radars();
+    let mut changed = false;
+    candidates.retain_mut(|c| {
+        let vehicle = scenario.vehicles().iter().find(|v| v.id == c.vehicle);
+        let target = scenario.targets().iter().find(|t| t.id == c.target);
+        let (Some(v), Some(t)) = (vehicle, target) else {
+            return true;
+        };
+        let path = flown_from_start(v, &c.path, &t.detection_circle(), &keep_out, &hazards);
+        if path == c.path {
+            return true;
+        }
+        changed = true;
+        if !check_route(&hazards, &path).is_empty() {
+            return false;
+        }
+        *c = Candidate::new(v, t, c.source, path, &radars);
+        true
+    });
+    if changed {
+        let lambda = scenario.planner().lambda;
+        // Each generator's candidates of a pair stand together, normalised as generated.
+        for set in candidates.chunk_by_mut(|a, b| a.vehicle == b.vehicle && a.target == b.target) {
+            normalise_costs(set, lambda);
+        }
+    }
+}
+
+/// `path` eased for `v`'s turn radius, then begun with the turn from its heading (clear of
+/// `hazards`).
+fn flown_from_start(
+    v: &Vehicle,
+    path: &Polyline,
+    circle: &Circle,
+    keep_out: &KeepOut,
+    hazards: &Hazards,
+) -> Polyline {
+    let eased = ease_corners(path, v.min_turn_radius_m, circle, keep_out);
+    depart_as_flown(v, &eased, &clear_as(hazards, &eased))
+}
+
+/// Departure-turn radii tried, in multiples of the minimum turn radius: with room to spare
+/// first (a turn at exactly the minimum leaves the tracking law no authority, and the
+/// vehicle cuts inside it and arrives early), then the minimum.
+const DEPART_RADII: [f64; 2] = [TURN_MARGIN, 1.0];
+
+/// `path` begun with `v`'s departure turn ([`depart`]) at the first radius of
+/// [`DEPART_RADII`] whose turn and leg `admits` accepts; `path` itself when `v` has no
+/// heading.
+pub fn depart_as_flown(
+    v: &Vehicle,
+    path: &Polyline,
+    admits: &dyn Fn(&Polyline) -> bool,
+) -> Polyline {
+    let Some(h) = v.heading_deg else {
+        return path.clone();
+    };
+    let turned = |k: f64| depart(path, h.to_radians(), k * v.min_turn_radius_m, admits);
+    DEPART_RADII
+        .iter()
+        .map(|&k| turned(k))
+        .find(|p| admits(p))
+        .unwrap_or_else(|| turned(1.0))
+}
+
+/// Length of the departure turn [`depart_as_flown`] put at the start of `path`, m (0: none).
+pub fn departure_of(v: &Vehicle, path: &Polyline) -> f64 {
+    v.heading_deg.map_or(0.0, |h| {
+        DEPART_RADII
+            .iter()
+            .map(|&k| departure_length(path, h.to_radians(), k * v.min_turn_radius_m))
+            .fold(0.0, f64::max)
+    })
+}
+
+/// `path` unchanged when its section up to the first crossing of `circle` can be rounded at
+/// [`TURN_MARGIN`] × `radius_m`; otherwise the first of its easings ([`EASE_STEPS`]) that can,
+/// or failing that the easing that allows the largest radius, when it beats the path's own.
+pub fn ease_corners(
+    path: &Polyline,
+    radius_m: f64,
+    circle: &Circle,
+    keep_out: &KeepOut,
+) -> Polyline {
+    let wanted = radius_m * TURN_MARGIN;
+    let radius_of = |p: &Polyline| flyable_radius(&section_to_entry(p, circle).0);
+    let own = radius_of(path);
+    if own >= wanted {
+        return path.clone();
+    }
+    let mut best = (own, path.clone());
+    for step in EASE_STEPS {
+        let eased = simplify(path, step * radius_m, keep_out);
+        let r = radius_of(&eased);
+        if r >= wanted {
+            return eased;
+        }
+        if r > best.0 {
+            best = (r, eased);
+        }
+    }
+    best.1
+}
