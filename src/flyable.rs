@@ -9,7 +9,7 @@
 
 use crate::candidates::{Candidate, normalise_costs};
 use crate::field::simplify;
-use crate::gate::{Hazards, check_route, clear_as};
+use crate::gate::{Hazards, check_route, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Polyline, depart, departure_length, flyable_radius};
 use crate::scenario::{Scenario, Vehicle};
 use crate::timing::{TURN_MARGIN, section_to_entry};
@@ -100,9 +100,11 @@ pub fn departure_of(v: &Vehicle, path: &Polyline) -> f64 {
     })
 }
 
-/// `path` unchanged when its section up to the first crossing of `circle` can be rounded at
-/// [`TURN_MARGIN`] × `radius_m`; otherwise the first of its easings ([`EASE_STEPS`]) that can,
-/// or failing that the easing that allows the largest radius, when it beats the path's own.
+/// `path` unchanged when its section up to the first crossing of `circle` can be flown at
+/// `radius_m`; otherwise the first of its easings ([`EASE_STEPS`]) that can be rounded at
+/// [`TURN_MARGIN`] × `radius_m`, or failing that the easing that allows the largest radius,
+/// when it beats the path's own. (Easing moves a Voronoi path off its maximum-clearance
+/// edges, so a path that can be flown is left alone.)
 pub fn ease_corners(
     path: &Polyline,
     radius_m: f64,
@@ -112,7 +114,7 @@ pub fn ease_corners(
     let wanted = radius_m * TURN_MARGIN;
     let radius_of = |p: &Polyline| flyable_radius(&section_to_entry(p, circle).0);
     let own = radius_of(path);
-    if own >= wanted {
+    if turn_ok(own, radius_m) {
         return path.clone();
     }
     let mut best = (own, path.clone());
