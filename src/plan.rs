@@ -128,7 +128,7 @@ fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) ->
     };
     if matches!(method, Method::Field | Method::Both) {
         let t0 = Instant::now();
-        let f = field::generate(scenario);
+        let (f, refined_m) = field_candidates(scenario);
         let missing: Vec<String> = f
             .pairs
             .iter()
@@ -137,7 +137,11 @@ fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) ->
             .collect();
         out.candidates
             .extend(f.pairs.iter().flat_map(|p| p.candidates.clone()));
-        out.stages.push(candidate_stage("field", &missing, t0));
+        let mut stage = candidate_stage("field", &missing, t0);
+        if let Some(cell) = refined_m {
+            stage.status = format!("{} (grid refined to {cell} m)", stage.status);
+        }
+        out.stages.push(stage);
         out.field = Some(f);
     }
     if matches!(method, Method::Voronoi | Method::Both) {
@@ -217,6 +221,44 @@ pub fn assigned_targets(
             scenario.targets().iter().position(|t| &t.id == target)
         })
         .collect()
+}
+
+/// Finer grids tried when some pair has no field path at the configured cell: each halves
+/// the cell (4× the cells), within the scenario's `[limits]`.
+const FIELD_REFINEMENTS: usize = 2;
+
+/// The field candidates; when a pair has no path (a gap narrower than the rasterised margin
+/// of a cell), again on a grid of half the cell, up to [`FIELD_REFINEMENTS`] times while that
+/// leaves fewer pairs without a path. Also the refined cell, m, when one was used.
+fn field_candidates(scenario: &Scenario) -> (FieldCandidates, Option<f64>) {
+    let no_path = |f: &FieldCandidates| {
+        f.pairs
+            .iter()
+            .filter(|p| p.status == PairStatus::NoPath)
+            .count()
+    };
+    let mut best = field::generate(scenario);
+    let mut refined = None;
+    let mut cell = scenario.planner().grid_cell_m;
+    for _ in 0..FIELD_REFINEMENTS {
+        if no_path(&best) == 0 {
+            break;
+        }
+        cell *= 0.5;
+        let mut file = scenario.file().clone();
+        file.planner.grid_cell_m = cell;
+        // The finer grid must pass the same rules, the work limits among them.
+        let Ok(finer) = Scenario::new(file, "refined grid") else {
+            break;
+        };
+        let f = field::generate(&finer);
+        if no_path(&f) >= no_path(&best) {
+            break;
+        }
+        best = f;
+        refined = Some(cell);
+    }
+    (best, refined)
 }
 
 fn candidate_stage(name: &'static str, missing: &[String], t0: Instant) -> Stage {

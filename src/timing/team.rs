@@ -539,32 +539,44 @@ fn time_member(
         }
     }
     let mut used = StretchUsed::None;
+    let unstretched = section.clone();
+    let loiter = |section: &Polyline, target_m: f64| {
+        let extra = target_m - section.length();
+        insert_loiter(section, extra, v.min_turn_radius_m, heading, corridor)
+    };
+    let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
     if section.length() < v_min * flight {
         // Aim a little above v_min so the accepted length band keeps the speed in range.
-        let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
-        // A stretched section that can no longer be flown (it was) is no repair: loiter.
-        let flyable = turn_ok(radius_of(&section), v.min_turn_radius_m);
         let convex = (opts.stretch == StretchMethod::Convex)
             .then(|| stretch(&section, target, corridor, &settings).ok())
-            .flatten()
-            .filter(|s| !flyable || turn_ok(radius_of(&s.path), v.min_turn_radius_m));
+            .flatten();
         if let Some(s) = convex {
             section = s.path;
             used = StretchUsed::Convex { solves: s.solves };
         } else {
-            let extra = target - section.length();
-            section =
-                insert_loiter(&section, extra, v.min_turn_radius_m, heading, corridor).ok_or(())?;
+            section = loiter(&section, target).ok_or(())?;
             used = StretchUsed::Loiter;
         }
     }
     if !turn_ok(radius_of(&section), v.min_turn_radius_m) && used != StretchUsed::Loiter {
         let l = section.length();
-        let target = l.clamp(v_min * flight, v_max * flight / (1.0 + settings.tolerance));
-        if let Ok(s) = stretch(&section, target, corridor, &settings) {
+        let smooth_m = l.clamp(v_min * flight, v_max * flight / (1.0 + settings.tolerance));
+        if let Ok(s) = stretch(&section, smooth_m, corridor, &settings) {
             if radius_of(&s.path) > radius_of(&section) {
                 section = s.path;
             }
+        }
+    }
+    // A stretch that left a flyable section unflyable is no repair: a loiter orbit, if one
+    // fits, keeps the section as it could be flown.
+    let stretched = matches!(used, StretchUsed::Convex { .. });
+    if stretched
+        && !turn_ok(radius_of(&section), v.min_turn_radius_m)
+        && turn_ok(radius_of(&unstretched), v.min_turn_radius_m)
+    {
+        if let Some(p) = loiter(&unstretched, target) {
+            section = p;
+            used = StretchUsed::Loiter;
         }
     }
     let length_to_entry_m = section.length();

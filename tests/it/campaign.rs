@@ -3,7 +3,7 @@
 //! method does. CI runs a short campaign; `cargo test --release -- --ignored campaign_long`
 //! runs the long one (≥ 2000 scenarios × 3 methods).
 
-use crate::twin::{plan_violations, track_breaches};
+use crate::twin::{plan_violations, raster_reachable, track_breaches};
 use coplan::generator::{Family, generate};
 use coplan::plan::plan;
 use coplan::scenario::Method;
@@ -19,9 +19,11 @@ struct Tally {
     broken: Vec<String>,
     /// `both` failed where field or voronoi alone planned (must stay 0).
     both_worse: Vec<String>,
-    /// Scenarios where some method failed although another planned (an unjustified exit 2:
-    /// a plan exists). At most 1 % of the scenarios.
+    /// Scenarios where some method failed although another planned.
     one_method_failed: Vec<String>,
+    /// Of those, the scenarios where the independent 50 m raster also finds every team
+    /// reachable: an unjustified exit 2 (target ≤ 1 %).
+    unjustified: Vec<String>,
     /// Scenarios no method could plan, with the reasons.
     unplanned: Vec<String>,
     /// Simulated flights of the Voronoi plans: (flown, status ok, without pop-ups, ok
@@ -67,9 +69,11 @@ fn run(seeds: std::ops::Range<u64>) -> Tally {
                 }
             }
             if ok.iter().any(|&o| o) && !ok.iter().all(|&o| o) {
-                tally
-                    .one_method_failed
-                    .push(format!("{}: {why:?}", s.name()));
+                let line = format!("{}: {why:?}", s.name());
+                if raster_reachable(&s) {
+                    tally.unjustified.push(line.clone());
+                }
+                tally.one_method_failed.push(line);
             }
             if !ok[2] && (ok[0] || ok[1]) {
                 tally.both_worse.push(format!("{}: {why:?}", s.name()));
@@ -152,10 +156,11 @@ fn assert_clean(t: &Tally) {
         eprintln!("  sim {f}");
     }
     eprintln!(
-        "broken ok plans {}, both worse {}, one method failed {}, breaching flights {} (+ {} seen from inside the pop-up), unexplained flights {}",
+        "broken ok plans {}, both worse {}, one method failed {} ({} unjustified by the raster), breaching flights {} (+ {} seen from inside the pop-up), unexplained flights {}",
         t.broken.len(),
         t.both_worse.len(),
         t.one_method_failed.len(),
+        t.unjustified.len(),
         t.breaches.len(),
         t.unavoidable.len(),
         t.sim_unexplained.len()
@@ -180,14 +185,14 @@ fn assert_clean(t: &Tally) {
         "`both` worse than one method: {:#?}",
         t.both_worse
     );
-    // A campaign whose plans all fail would prove nothing.
-    // The target is 1 %; today 4–6 % of these scenarios have one method give up
-    // (mostly Voronoi paths whose every candidate has a corner too sharp for the turn radius):
-    // this bound keeps it from growing while that work is open.
+    // An exit 2 where another method planned and the independent raster finds every team
+    // reachable is unjustified: at most 1 % of the scenarios.
     assert!(
-        t.one_method_failed.len() * 100 <= 8 * t.scenarios,
-        "a method failed where another planned in more than 8 % of the scenarios"
+        t.unjustified.len() * 100 <= t.scenarios,
+        "unjustified failures in more than 1 % of the scenarios: {:#?}",
+        t.unjustified
     );
+    // A campaign whose plans all fail would prove nothing.
     assert!(t.plans_ok * 2 > t.scenarios * METHODS.len(), "{t:#?}");
 }
 
@@ -202,4 +207,11 @@ fn campaign_random_scenarios_plan_ok_only_when_every_constraint_holds() {
 fn campaign_long() {
     let t = run(1000..1400);
     assert_clean(&t);
+}
+
+#[test]
+fn the_raster_oracle_finds_the_paper_reachable_and_the_walled_target_not() {
+    let load = |f: &str| coplan::Scenario::load(&crate::support::problem(f)).unwrap();
+    assert!(raster_reachable(&load("paper.toml")));
+    assert!(!raster_reachable(&load("walled.toml")));
 }

@@ -546,3 +546,23 @@ fn a_shallow_approach_to_the_entry_point_does_not_arrive_early() {
         assert!(spreads.iter().all(|&d| d <= 1.0), "{spreads:?}");
     }
 }
+
+#[test]
+fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
+    // Found by the campaign (cluttered-19, mixed-5): at the 200 m cell the rasterised
+    // margins closed the gaps the Voronoi roadmap flew through, the field found no path for
+    // some pairs and gave up; the field stage now halves the cell while that helps.
+    for (family, seed) in [(Family::Cluttered, 19), (Family::Mixed, 5)] {
+        let s = generate(family, seed);
+        let p = plan(&s, Method::Field);
+        assert!(p.ok(), "{}: {}", s.name(), p.status());
+        let field = p.stages.iter().find(|st| st.name == "field").unwrap();
+        assert!(
+            field.status.contains("grid refined to 100 m"),
+            "{}",
+            field.status
+        );
+        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+        assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
+    }
+}

@@ -234,3 +234,85 @@ pub fn track_breaches(s: &Scenario, sim: &coplan::sim::Simulation) -> Vec<String
     }
     out
 }
+
+/// Side of the reachability raster's cells, m.
+const RASTER_M: f64 = 50.0;
+
+/// An independent existence test for a plan, ignoring turn radius and timing: on a 50 m
+/// raster whose free cells lie wholly outside every known critical area and obstacle, every
+/// target can be reached (4-connected, from the cell of the start) by at least `team_min`
+/// distinct vehicles. `true` means a path around the keep-out exists for every team; a
+/// planner that then gives up is not justified by geometry.
+pub fn raster_reachable(s: &Scenario) -> bool {
+    let (lo, hi) = (s.area().min_m, s.area().max_m);
+    let nx = ((hi.x - lo.x) / RASTER_M).ceil() as usize;
+    let ny = ((hi.y - lo.y) / RASTER_M).ceil() as usize;
+    let half_diag = RASTER_M * std::f64::consts::FRAC_1_SQRT_2;
+    let centre = |i: usize, j: usize| {
+        (
+            lo.x + (i as f64 + 0.5) * RASTER_M,
+            lo.y + (j as f64 + 0.5) * RASTER_M,
+        )
+    };
+    let polys: Vec<Vec<P>> = s
+        .obstacles()
+        .iter()
+        .map(|o| o.polygon.vertices().iter().map(|p| (p.x, p.y)).collect())
+        .collect();
+    let free: Vec<bool> = (0..nx * ny)
+        .map(|k| {
+            let c = centre(k % nx, k / nx);
+            let clear_of_threats = s
+                .known_threats()
+                .all(|t| dist(c, (t.center_m.x, t.center_m.y)) > t.critical_radius_m + half_diag);
+            let clear_of_obstacles = polys.iter().all(|poly| {
+                !inside(c, poly)
+                    && (0..poly.len())
+                        .all(|e| seg_dist(c, poly[e], poly[(e + 1) % poly.len()]) > half_diag)
+            });
+            clear_of_threats && clear_of_obstacles
+        })
+        .collect();
+    let cell_of = |p: P| {
+        let i = (((p.0 - lo.x) / RASTER_M) as usize).min(nx - 1);
+        let j = (((p.1 - lo.y) / RASTER_M) as usize).min(ny - 1);
+        j * nx + i
+    };
+    let reached_from = |start: usize| {
+        let mut seen = vec![false; nx * ny];
+        let mut queue = std::collections::VecDeque::from([start]);
+        seen[start] = true;
+        while let Some(k) = queue.pop_front() {
+            let (i, j) = (k % nx, k / nx);
+            let next = [
+                (i > 0).then(|| k - 1),
+                (i + 1 < nx).then(|| k + 1),
+                (j > 0).then(|| k - nx),
+                (j + 1 < ny).then(|| k + nx),
+            ];
+            for n in next.into_iter().flatten() {
+                if free[n] && !seen[n] {
+                    seen[n] = true;
+                    queue.push_back(n);
+                }
+            }
+        }
+        seen
+    };
+    let reach: Vec<Vec<bool>> = s
+        .vehicles()
+        .iter()
+        .map(|v| reached_from(cell_of((v.start_m.x, v.start_m.y))))
+        .collect();
+    s.targets().iter().all(|t| {
+        let goal = (t.position_m.x, t.position_m.y);
+        let inside_circle: Vec<usize> = (0..nx * ny)
+            .filter(|&k| free[k] && dist(centre(k % nx, k / nx), goal) < t.detection_radius_m)
+            .collect();
+        let vehicles = reach
+            .iter()
+            .filter(|seen| inside_circle.iter().any(|&k| seen[k]))
+            .count();
+        vehicles as u32 >= t.team_min
+    })
+}
