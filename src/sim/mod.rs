@@ -797,6 +797,21 @@ impl<'a> Sim<'a> {
         }
     }
 
+    /// The vehicle that first detected pop-up `k` and its range, when that range lay inside
+    /// the pop-up's critical radius (it appeared on the vehicle, or its critical radius
+    /// exceeds the sensor range).
+    fn seen_from_inside(&self, k: usize) -> Option<(usize, f64)> {
+        let first = self.events.iter().find_map(|e| match e.kind {
+            EventKind::PopupDetected {
+                vehicle,
+                threat,
+                range_m,
+            } if threat == k => Some((vehicle, range_m)),
+            _ => None,
+        })?;
+        (first.1 < self.scenario.threats()[k].critical_radius_m).then_some(first)
+    }
+
     /// Why vehicle `v` has not arrived, in words: the reason it was sent home, else that it
     /// was still flying when the simulation stopped.
     fn missing_reason(&self, v: usize) -> String {
@@ -868,10 +883,20 @@ impl<'a> Sim<'a> {
             .enumerate()
             .find(|(_, c)| **c < 0.0)
         {
+            let threat = &self.scenario.threats()[k];
             problems.push(format!(
-                "breach of the critical area of {} by {:.1} m",
-                self.scenario.threats()[k].id,
-                -c
+                "breach of the critical area of {} by {:.1} m{}",
+                threat.id,
+                -c,
+                self.seen_from_inside(k)
+                    .map(|(v, range_m)| format!(
+                        " ({} appeared {range_m:.0} m from {}, inside its {:.0} m critical \
+                         radius: no path could have avoided it)",
+                        threat.id,
+                        self.vehicle(v).id,
+                        threat.critical_radius_m
+                    ))
+                    .unwrap_or_default()
             ));
         }
         Simulation {

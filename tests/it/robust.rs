@@ -566,3 +566,22 @@ fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
         assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
     }
 }
+
+#[test]
+fn a_popup_that_appears_on_a_vehicle_is_a_named_unavoidable_breach() {
+    // Found by the campaign (cluttered-0, voronoi): P27 appears at 57 s 455 m from U1,
+    // inside its 532 m critical radius. The breach is real and reported, and says why no
+    // plan could have avoided it.
+    let s = generate(Family::Cluttered, 0);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    assert!(
+        sim.status.contains("breach of the critical area of P27")
+            && sim
+                .status
+                .contains("P27 appeared 455 m from U1, inside its 532 m critical radius"),
+        "{}",
+        sim.status
+    );
+}
