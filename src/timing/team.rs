@@ -526,12 +526,18 @@ fn time_member(
     // near-reversal. Rounded first, so stretching sees the flyable length. Kept sharp where
     // the rounding would leave the corridor.
     if turn_ok(radius_of(&section), v.min_turn_radius_m) {
+        let head = section.slice(0.0, departure_m);
+        // The direction flown into the rounded part: the heading, or the turn's last chord.
+        let into = match head.points.as_slice() {
+            [.., a, b] => Some((*b - *a) * (1.0 / a.distance(*b))),
+            _ => heading,
+        };
         let tail = fillet(
             &section.slice(departure_m, f64::INFINITY),
             v.min_turn_radius_m * TURN_MARGIN,
-            None,
+            into,
         );
-        let mut points = section.slice(0.0, departure_m).points;
+        let mut points = head.points;
         points.extend_from_slice(tail.points.get(1..).unwrap_or(&[]));
         let rounded = Polyline::new(points);
         if corridor.admits(&rounded) {
