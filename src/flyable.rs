@@ -9,10 +9,9 @@
 
 use crate::candidates::{Candidate, normalise_costs};
 use crate::field::simplify;
-use crate::gate::{Hazards, check_route, clear_as, turn_ok};
+use crate::gate::{Hazards, TURN_MARGIN, check_route, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Polyline, depart, departure_length, flyable_radius};
 use crate::scenario::{Scenario, Vehicle};
-use crate::timing::{TURN_MARGIN, section_to_entry};
 
 /// Easing tolerances tried, in multiples of the minimum turn radius (the smallest first, so a
 /// path is moved no further than it must be).
@@ -112,7 +111,7 @@ pub fn ease_corners(
     keep_out: &KeepOut,
 ) -> Polyline {
     let wanted = radius_m * TURN_MARGIN;
-    let radius_of = |p: &Polyline| flyable_radius(&section_to_entry(p, circle).0);
+    let radius_of = |p: &Polyline| flyable_radius(&p.split_at_entry(circle).0);
     let own = radius_of(path);
     if turn_ok(own, radius_m) {
         return path.clone();

@@ -26,6 +26,12 @@ pub const TOUCH_M: f64 = 1e-6;
 /// and departure turns keep it; the gate itself asks only that a path not enter.
 pub const TRACKING_MARGIN_M: f64 = 20.0;
 
+/// Stretched and rounded paths turn at this multiple of the minimum turn radius where they
+/// have room: a path that turns at exactly the minimum leaves the tracking law no authority to
+/// correct an error, and the vehicle cuts inside the curve (arriving early). The gate itself asks
+/// only for the minimum.
+pub const TURN_MARGIN: f64 = 1.2;
+
 /// One broken hard constraint.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Violation {
@@ -266,10 +272,7 @@ pub fn check_path(
             });
         }
     }
-    let section = match path.first_entry(&t.detection_circle()) {
-        Some((_, flown)) => path.slice(0.0, flown),
-        None => path.clone(),
-    };
+    let section = path.split_at_entry(&t.detection_circle()).0;
     let radius_m = flyable_radius_leaving(&section, v.heading());
     if !turn_ok(radius_m, v.min_turn_radius_m) {
         out.push(Violation::TurnRadius {

@@ -92,6 +92,27 @@ impl Polyline {
         Polyline::new(distinct(pts))
     }
 
+    /// The path split where it first enters `circle`: the section up to the crossing and the
+    /// rest from it, both holding the crossing point exactly. No crossing: the whole path and
+    /// its last point.
+    pub fn split_at_entry(&self, circle: &Circle) -> (Polyline, Polyline) {
+        let Some((entry, flown)) = self.first_entry(circle) else {
+            return (
+                self.clone(),
+                Polyline::new(self.points.last().copied().into_iter().collect()),
+            );
+        };
+        let (mut head, mut tail) = (self.slice(0.0, flown), self.slice(flown, f64::INFINITY));
+        // The crossing itself, exactly, at the seam.
+        if let Some(last) = head.points.last_mut() {
+            *last = entry;
+        }
+        if let Some(first) = tail.points.first_mut() {
+            *first = entry;
+        }
+        (head, tail)
+    }
+
     /// The first point where the path enters `circle` from outside, with the arc length (m)
     /// flown to reach it; `None` if it never does.
     pub fn first_entry(&self, circle: &Circle) -> Option<(Point, f64)> {

@@ -765,7 +765,7 @@ impl<'a> Sim<'a> {
             return;
         };
         let rest = self.remaining(v);
-        let (section, tail) = crate::timing::section_to_entry(&rest, &circle);
+        let (section, tail) = rest.split_at_entry(&circle);
         let keep_out = self.world.known_keep_out();
         let corridor = Corridor {
             keep_out: &keep_out,

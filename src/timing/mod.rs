@@ -20,7 +20,4 @@ pub use stretch::{
     Corridor, StretchFailure, StretchSettings, Stretched, densify, flyable_radius, insert_loiter,
     stretch,
 };
-pub use team::{
-    SPEED_RESERVE, StretchUsed, TURN_MARGIN, TeamStatus, TimedMember, TimedTeam, coordinate,
-    section_to_entry,
-};
+pub use team::{SPEED_RESERVE, StretchUsed, TeamStatus, TimedMember, TimedTeam, coordinate};

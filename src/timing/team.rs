@@ -9,16 +9,10 @@ use super::stretch::{Corridor, StretchSettings, insert_loiter, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
 use crate::flyable::{depart_as_flown, departure_of};
-use crate::gate::{Hazards, check_path, clear_as, turn_ok};
+use crate::gate::{Hazards, TURN_MARGIN, check_path, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, fillet, flyable_radius_leaving};
 use crate::scenario::{Scenario, StretchMethod, TimingOptions, TotCriterion, Vehicle};
 use std::time::Instant;
-
-/// Stretched and rounded paths turn at this multiple of the minimum turn radius where they
-/// have room: a path that turns at exactly the minimum leaves the tracking law no authority to
-/// correct an error, and the vehicle cuts inside the curve (arriving early). The gate still
-/// asks only for the minimum.
-pub const TURN_MARGIN: f64 = 1.2;
 
 /// Members are timed at most this fraction below their top speed, so that in flight a member
 /// can make up what the turns and the tracking law cost it (a critical member planned at
@@ -188,31 +182,11 @@ fn member_options(
 
 /// Length and spatial exposure of `path` up to its entry into `circle`.
 fn to_entry(path: &Polyline, circle: &Circle, radars: &[crate::cost::Radar]) -> PathTiming {
-    let section = section_to_entry(path, circle).0;
+    let section = path.split_at_entry(circle).0;
     PathTiming {
         length_m: section.length(),
         spatial_exposure: spatial_exposure(&section, radars, ExposureRule::Exact),
     }
-}
-
-/// The path up to its first crossing of `circle` (ending there), and the rest from that
-/// point on. A path that never crosses is all section.
-pub fn section_to_entry(path: &Polyline, circle: &Circle) -> (Polyline, Polyline) {
-    let Some((entry, flown)) = path.first_entry(circle) else {
-        return (
-            path.clone(),
-            Polyline::new(path.points.last().copied().into_iter().collect()),
-        );
-    };
-    let (mut head, mut tail) = (path.slice(0.0, flown), path.slice(flown, f64::INFINITY));
-    // The crossing itself, exactly, at the seam.
-    if let Some(last) = head.points.last_mut() {
-        *last = entry;
-    }
-    if let Some(first) = tail.points.first_mut() {
-        *first = entry;
-    }
-    (head, tail)
 }
 
 fn criterion(c: TotCriterion) -> Criterion {
@@ -506,7 +480,7 @@ fn time_member(
     opts: &TimingOptions,
     radars: &[crate::cost::Radar],
 ) -> Result<TimedMember, ()> {
-    let (mut section, rest) = section_to_entry(&member.path, circle);
+    let (mut section, rest) = member.path.split_at_entry(circle);
     let flight = tot_s - v.start_s;
     let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
     let heading = v.heading();

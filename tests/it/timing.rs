@@ -479,7 +479,7 @@ mod teams {
                     target.position_m,
                     "{name}: end"
                 );
-                let (section, _) = coplan::timing::section_to_entry(&m.path, &circle);
+                let (section, _) = m.path.split_at_entry(&circle);
                 assert!(
                     flyable_radius(&section) >= v.min_turn_radius_m,
                     "{name}: turn radius {}",
