@@ -2,7 +2,7 @@
 //! circle of the minimum turn radius, then straight on along the tangent to a later vertex
 //! (the circle–straight half of a Dubins path).
 
-use super::polyline::{corner_half_tangents, corner_share};
+use super::polyline::{corner_half_tangents_leaving, corner_share};
 use super::{Point, Polyline};
 use std::f64::consts::TAU;
 
@@ -145,11 +145,7 @@ pub fn fillet(path: &Polyline, radius_m: f64, heading: Option<Point>) -> Polylin
     if n < 3 || radius_m.is_nan() || radius_m <= 0.0 {
         return path.clone();
     }
-    let mut half_tan = corner_half_tangents(p);
-    if let Some(h) = heading {
-        let u = p[1] - p[0];
-        half_tan[0] = (0.5 * h.cross(u).atan2(h.dot(u)).abs()).tan();
-    }
+    let half_tan = corner_half_tangents_leaving(p, heading);
     let share = |j: usize, at: usize| corner_share(p, &half_tan, j, at);
     let mut out = vec![p[0]];
     for i in 1..n - 1 {

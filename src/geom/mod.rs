@@ -18,8 +18,7 @@ pub use keepout::KeepOut;
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
 pub use polyline::{
-    Polyline, SAME_POINT_M, corner_half_tangents, corner_share, flyable_radius,
-    flyable_radius_leaving,
+    Polyline, corner_half_tangents, corner_share, flyable_radius, flyable_radius_leaving,
 };
 
 /// Distance from `p` to the segment `a`–`b`, in metres (closed form).

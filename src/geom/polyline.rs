@@ -3,7 +3,7 @@ use serde::{Deserialize, Serialize};
 
 /// Vertices closer than this are one vertex, m: a round-off segment of 1e-12 m has no
 /// direction, and a corner measured against it is meaningless.
-pub const SAME_POINT_M: f64 = 1e-6;
+const SAME_POINT_M: f64 = 1e-6;
 
 /// An open path of straight segments, m. Serialised as `[[x, y], ...]`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -145,11 +145,7 @@ pub fn flyable_radius_leaving(path: &Polyline, heading: Option<Point>) -> f64 {
     if p.len() < 2 {
         return f64::INFINITY;
     }
-    let mut half_tan = corner_half_tangents(p);
-    if let Some(h) = heading {
-        let u = p[1] - p[0];
-        half_tan[0] = (0.5 * h.cross(u).atan2(h.dot(u)).abs()).tan();
-    }
+    let half_tan = corner_half_tangents_leaving(p, heading);
     (0..p.len() - 1)
         .map(|j| {
             let demand = half_tan[j] + half_tan[j + 1];
@@ -171,14 +167,19 @@ fn distinct(mut points: Vec<Point>) -> Vec<Point> {
 /// tan(α/2) at every vertex of `p`, α the turn there (0 at the two ends): a fillet of radius
 /// R at a vertex uses R·tan(α/2) of each neighbouring segment.
 pub fn corner_half_tangents(p: &[Point]) -> Vec<f64> {
+    corner_half_tangents_leaving(p, None)
+}
+
+/// [`corner_half_tangents`] of a path flown from `heading` (a unit vector): the first vertex
+/// is then a corner too, the turn from the heading onto the first segment.
+pub fn corner_half_tangents_leaving(p: &[Point], heading: Option<Point>) -> Vec<f64> {
     let n = p.len();
+    let half_tan = |u: Point, v: Point| (0.5 * u.cross(v).atan2(u.dot(v)).abs()).tan();
     (0..n)
-        .map(|i| {
-            if i == 0 || i + 1 >= n {
-                return 0.0;
-            }
-            let (u, v) = (p[i] - p[i - 1], p[i + 1] - p[i]);
-            (0.5 * u.cross(v).atan2(u.dot(v)).abs()).tan()
+        .map(|i| match (i, heading) {
+            (0, Some(h)) if n > 1 => half_tan(h, p[1] - p[0]),
+            _ if i == 0 || i + 1 >= n => 0.0,
+            _ => half_tan(p[i] - p[i - 1], p[i + 1] - p[i]),
         })
         .collect()
 }

@@ -165,26 +165,15 @@ fn assert_clean(t: &Tally) {
         t.unavoidable.len(),
         t.sim_unexplained.len()
     );
-    assert!(
-        t.breaches.is_empty(),
-        "tracks inside critical areas: {:#?}",
-        t.breaches
-    );
-    assert!(
-        t.sim_unexplained.is_empty(),
-        "flights that failed: {:#?}",
-        t.sim_unexplained
-    );
-    assert!(
-        t.broken.is_empty(),
-        "ok plans that break a constraint: {:#?}",
-        t.broken
-    );
-    assert!(
-        t.both_worse.is_empty(),
-        "`both` worse than one method: {:#?}",
-        t.both_worse
-    );
+    let must_be_empty = [
+        ("tracks inside critical areas", &t.breaches),
+        ("flights that failed", &t.sim_unexplained),
+        ("ok plans that break a constraint", &t.broken),
+        ("`both` worse than one method", &t.both_worse),
+    ];
+    for (what, found) in must_be_empty {
+        assert!(found.is_empty(), "{what}: {found:#?}");
+    }
     // An exit 2 where another method planned and the independent raster finds every team
     // reachable is unjustified: at most 1 % of the scenarios.
     assert!(
