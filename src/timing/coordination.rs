@@ -96,6 +96,18 @@ fn in_window(v: f64, m: &MemberOptions) -> bool {
 /// TOT* of `team` under `criterion` with exposure weight `w`, by exact enumeration of the
 /// window openings (the earliest of equal optima); `None` when no θ suits every member.
 pub fn tot_star(team: &[MemberOptions], w: f64, criterion: Criterion) -> Option<TeamTot> {
+    tot_star_after(team, w, criterion, f64::NEG_INFINITY)
+}
+
+/// [`tot_star`] over θ ≥ `not_before_s` only (s from the common epoch): the floor is one more
+/// point to examine, and Σφ is non-decreasing from it to the next opening, so this is exact
+/// too.
+pub fn tot_star_after(
+    team: &[MemberOptions],
+    w: f64,
+    criterion: Criterion,
+    not_before_s: f64,
+) -> Option<TeamTot> {
     let mut openings: Vec<f64> = team
         .iter()
         .flat_map(|m| {
@@ -103,6 +115,8 @@ pub fn tot_star(team: &[MemberOptions], w: f64, criterion: Criterion) -> Option<
                 .iter()
                 .map(move |p| m.depart_s + p.length_m / m.v_max)
         })
+        .chain(not_before_s.is_finite().then_some(not_before_s))
+        .filter(|&theta| theta >= not_before_s)
         .collect();
     openings.sort_by(f64::total_cmp);
     openings.dedup();

@@ -611,6 +611,16 @@ fn objective(
 /// Most whole turns of one loiter orbit (36 points each).
 pub const MAX_LOITER_TURNS: f64 = 100.0;
 
+/// Sides of a loiter orbit's regular polygon.
+const SIDES: usize = 36;
+
+/// Length of one whole turn of the smallest loiter orbit at `min_radius_m`, m: the regular
+/// 36-gon whose corners can be flown at that radius.
+pub fn loiter_turn_m(min_radius_m: f64) -> f64 {
+    let half = std::f64::consts::PI / SIDES as f64;
+    2.0 * SIDES as f64 * half.tan() * min_radius_m
+}
+
 /// `path` with a loiter orbit inserted that adds `extra_m` exactly: whole turns of a regular
 /// 36-gon (radius ≥ `min_radius_m`/cos(π/36) so its corners can be flown at the minimum turn
 /// radius), tangent to the path at the first vertex or segment midpoint where the orbit is
@@ -625,7 +635,6 @@ pub fn insert_loiter(
     corridor: &Corridor,
 ) -> Option<Polyline> {
     let keep_radius = flyable_radius_leaving(path, heading).min(min_radius_m) * (1.0 - 1e-6);
-    const SIDES: usize = 36;
     let per_turn_unit = 2.0 * SIDES as f64 * (std::f64::consts::PI / SIDES as f64).sin();
     let r_min = min_radius_m / (std::f64::consts::PI / SIDES as f64).cos();
     // At most MAX_LOITER_TURNS whole turns: a longer wait widens the orbit instead of
@@ -633,8 +642,19 @@ pub fn insert_loiter(
     let turns = (extra_m / (per_turn_unit * r_min))
         .floor()
         .min(MAX_LOITER_TURNS);
+    // Failing a place on the path: a vehicle free to start in any direction may begin on
+    // an orbit or an arc through its start (a start near its target leaves no room ahead).
+    let from_start = || {
+        heading
+            .is_none()
+            .then(|| {
+                orbit_from_start(path, extra_m, r_min, keep_radius, corridor)
+                    .or_else(|| arc_from_start(path, extra_m, r_min, keep_radius, corridor))
+            })
+            .flatten()
+    };
     if turns < 1.0 {
-        return None;
+        return from_start();
     }
     let r = extra_m / (turns * per_turn_unit);
     let segs: Vec<(Point, Point)> = path.segments().collect();
@@ -669,7 +689,181 @@ pub fn insert_loiter(
             }
         }
     }
+    from_start()
+}
+
+/// Where [`orbit_from_start`] may put its circle's centre: the angle from straight behind
+/// the start (the direction away from the path's second point), rad, in the order tried.
+const START_ORBIT_OFFSETS: [f64; 7] = [0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5];
+
+/// `path` begun on an orbit through its start, for a vehicle with no initial heading: the
+/// vehicle flies `A` = 2πk + α around the circle (36 equal chords per turn begun, every chord
+/// ≤ 10°) and leaves it on the tangent to the path's second point. The centre lies behind the
+/// start at one of [`START_ORBIT_OFFSETS`] (so the circle reaches little ahead, where a start
+/// near its target has no room); for each, the most whole turns k whose smallest circle
+/// (radius `r_min`) adds no more than `extra_m`, and the radius that adds `extra_m` exactly
+/// by bisection. The first that `corridor` admits and that keeps the path flyable at
+/// `keep_radius`; `None` when none does.
+fn orbit_from_start(
+    path: &Polyline,
+    extra_m: f64,
+    r_min: f64,
+    keep_radius: f64,
+    corridor: &Corridor,
+) -> Option<Polyline> {
+    let (&s, &b) = (path.points.first()?, path.points.get(1)?);
+    let away = s - b;
+    if away.norm() == 0.0 || extra_m <= 0.0 {
+        return None;
+    }
+    let behind = away.y.atan2(away.x);
+    let base = path.length();
+    let max_turns = (extra_m / (std::f64::consts::TAU * r_min))
+        .floor()
+        .min(MAX_LOITER_TURNS);
+    for offset in START_ORBIT_OFFSETS {
+        for side in [1.0, -1.0] {
+            let orbit =
+                |r: f64, turns: f64| start_orbit_path(path, behind + offset, r, side, turns);
+            let added = |r: f64, turns: f64| orbit(r, turns).map(|p| p.length() - base - extra_m);
+            let Some(turns) = (0..=max_turns as usize)
+                .rev()
+                .map(|k| k as f64)
+                .find(|&k| added(r_min, k).is_some_and(|f| f <= 0.0))
+            else {
+                continue;
+            };
+            let r_max = r_min + extra_m;
+            let Some(f_min) = added(r_min, turns) else {
+                continue;
+            };
+            if added(r_max, turns).is_none_or(|f| f < 0.0) {
+                continue;
+            }
+            let r = bisect(|r| added(r, turns).unwrap_or(f64::NAN), r_min, r_max, f_min);
+            let looped = orbit(r, turns);
+            if let Some(p) =
+                looped.filter(|p| exact_and_clear(p, base + extra_m, keep_radius, corridor))
+            {
+                return Some(p);
+            }
+        }
+    }
     None
+}
+
+/// `path` begun on an arc of the circle of radius `r` through its start, for a vehicle
+/// with no initial heading: less than one turn (so shorter waits than
+/// [`orbit_from_start`]'s), its centre swept around the start (sampled at
+/// [`START_ORBIT_SAMPLES`] angles) and each sign change of the added length minus `extra_m`
+/// bisected to the exact length. Of the solutions that `corridor` admits and that keep the
+/// path flyable at `keep_radius`, the one whose circle reaches least far ahead.
+fn arc_from_start(
+    path: &Polyline,
+    extra_m: f64,
+    r: f64,
+    keep_radius: f64,
+    corridor: &Corridor,
+) -> Option<Polyline> {
+    let (&s, &b) = (path.points.first()?, path.points.get(1)?);
+    let ahead = b - s;
+    if ahead.norm() == 0.0 || extra_m <= 0.0 {
+        return None;
+    }
+    let ahead = ahead * (1.0 / ahead.norm());
+    let base = path.length();
+    let angle_of = |j: usize| std::f64::consts::TAU * j as f64 / START_ORBIT_SAMPLES as f64;
+    let mut found: Vec<(f64, Polyline)> = Vec::new();
+    for side in [1.0, -1.0] {
+        let orbit = |angle: f64| start_orbit_path(path, angle, r, side, 0.0);
+        let added = |angle: f64| orbit(angle).map(|p| p.length() - base - extra_m);
+        for j in 0..START_ORBIT_SAMPLES {
+            let (lo, hi) = (angle_of(j), angle_of(j + 1));
+            let (Some(f_lo), Some(f_hi)) = (added(lo), added(hi)) else {
+                continue;
+            };
+            if f_lo.signum() == f_hi.signum() {
+                continue;
+            }
+            let angle = bisect(|a| added(a).unwrap_or(f64::NAN), lo, hi, f_lo);
+            if let Some(looped) =
+                orbit(angle).filter(|p| exact_and_clear(p, base + extra_m, keep_radius, corridor))
+            {
+                found.push((Point::from_angle(angle).dot(ahead), looped));
+            }
+        }
+    }
+    found
+        .into_iter()
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, p)| p)
+}
+
+/// Centre angles sampled by [`arc_from_start`].
+const START_ORBIT_SAMPLES: usize = 72;
+
+/// `looped` has `length_m` (the added length jumps where an arc wraps from 2π to 0, so a
+/// bisection there finds no root), `corridor` admits it and it can be flown at
+/// `keep_radius`.
+fn exact_and_clear(
+    looped: &Polyline,
+    length_m: f64,
+    keep_radius: f64,
+    corridor: &Corridor,
+) -> bool {
+    (looped.length() - length_m).abs() <= 1e-6 * length_m.max(1.0)
+        && corridor.admits(looped)
+        && flyable_radius_leaving(looped, None) >= keep_radius
+}
+
+/// The root of `f` in [`lo`, `hi`] (where `f(lo)` = `f_lo` and `f(hi)` has the other sign) by
+/// bisection to machine precision.
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        let f_mid = f(mid);
+        if f_mid.is_nan() {
+            break;
+        }
+        if f_mid.signum() == f_lo.signum() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// `path` with its start replaced by an orbit: centre at the start + `r`·(cos `angle`,
+/// sin `angle`), flown counter-clockwise (`side` = 1) or clockwise (−1) for `turns` whole
+/// turns and the arc to the tangent point towards the path's second point, in 36 equal
+/// chords per turn begun. `None` when that point lies inside the orbit.
+fn start_orbit_path(
+    path: &Polyline,
+    angle: f64,
+    r: f64,
+    side: f64,
+    turns: f64,
+) -> Option<Polyline> {
+    let (s, b) = (path.points[0], path.points[1]);
+    let centre = s + Point::from_angle(angle) * r;
+    let to_b = b - centre;
+    let d = to_b.norm();
+    if d <= r {
+        return None;
+    }
+    let tau = std::f64::consts::TAU;
+    let from = angle + std::f64::consts::PI;
+    let exit = to_b.y.atan2(to_b.x) - side * (r / d).acos();
+    let arc = (side * (exit - from)).rem_euclid(tau) + turns * tau;
+    let chords = 36 * (turns as usize + 1);
+    let mut points: Vec<Point> = (0..=chords)
+        .map(|j| centre + Point::from_angle(from + side * arc * j as f64 / chords as f64) * r)
+        .collect();
+    points[0] = s;
+    points.extend_from_slice(&path.points[1..]);
+    points.dedup();
+    Some(Polyline::new(points))
 }
 
 fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {

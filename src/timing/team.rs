@@ -3,9 +3,9 @@
 //! turn-radius check and repair. Time is measured to the entry point (the crossing of the
 //! target's detection circle), from the common epoch.
 
-use super::coordination::{Criterion, MemberOptions, PathTiming, tot_star};
+use super::coordination::{Criterion, MemberOptions, PathTiming, tot_star_after};
 use super::entry::{angle_on, redirect, spread_angles};
-use super::stretch::{Corridor, StretchSettings, insert_loiter, stretch};
+use super::stretch::{Corridor, StretchSettings, insert_loiter, loiter_turn_m, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
 use crate::flyable::{depart_as_flown, departure_of};
@@ -253,9 +253,14 @@ fn time_team(
     };
     // Fall back instead of giving up: a candidate that timing or the gate rejects is dropped
     // from its member's options and the team is timed again, until a plan passes or a member
-    // runs out of candidates. Each round removes one candidate, so this ends.
+    // runs out of candidates. A candidate that could not be lengthened first gets one try at
+    // a later TOT, when it can fly a whole loiter orbit (a path that starts near its target
+    // cannot gain less than about an orbit and stay flyable). Each round removes a candidate
+    // or raises the floor once for it, so this ends.
+    let mut not_before_s = f64::NEG_INFINITY;
+    let mut raised = 0;
     loop {
-        match attempt.run(&options) {
+        match attempt.run(&options, not_before_s) {
             Ok((tot_s, critical, members)) => {
                 team.status = TeamStatus::Ok;
                 team.tot_s = Some(tot_s);
@@ -268,6 +273,14 @@ fn time_team(
                 let Some((k, path)) = blocked.culprit else {
                     return team;
                 };
+                if let Some(later) = blocked.orbit_tot_s.filter(|&t| t > not_before_s) {
+                    if raised < MAX_TOT_RAISES {
+                        raised += 1;
+                        not_before_s = later;
+                        continue;
+                    }
+                }
+                (not_before_s, raised) = (f64::NEG_INFINITY, 0);
                 team.rejected.push(format!(
                     "{} {}: {}",
                     vs[k].id, candidates[options[k].index[path]].source, blocked.reason
@@ -280,6 +293,9 @@ fn time_team(
         }
     }
 }
+
+/// How often one candidate may raise its team's TOT floor before it is dropped.
+const MAX_TOT_RAISES: usize = 2;
 
 /// The coordination inputs of the members `vs`, with each member's path timings.
 fn member_options_of(
@@ -313,6 +329,10 @@ struct Blocked {
     status: TeamStatus,
     culprit: Option<(usize, usize)>,
     reason: String,
+    /// The earliest TOT, s, at which the culprit could fly a whole loiter orbit, when its
+    /// failure was one of lengthening (a short path cannot gain less than an orbit and stay
+    /// flyable, so a later TOT may be the repair).
+    orbit_tot_s: Option<f64>,
 }
 
 /// What one attempt at timing a team needs besides the options.
@@ -328,17 +348,22 @@ struct Attempt<'a> {
 impl Attempt<'_> {
     /// TOT* over the options, spread entry points, TOT* again on the fixed paths, then each
     /// member timed and gated. Ok: (TOT*, the critical vehicle, the members).
-    fn run(&self, options: &[Options]) -> Result<(f64, usize, Vec<TimedMember>), Blocked> {
+    fn run(
+        &self,
+        options: &[Options],
+        not_before_s: f64,
+    ) -> Result<(f64, usize, Vec<TimedMember>), Blocked> {
         let scenario = self.scenario;
         let opts = &scenario.planner().timing;
         let circle = scenario.targets()[self.target].detection_circle();
         let crit = criterion(opts.criterion);
         let team = member_options_of(self.vs, options.iter().map(|o| o.timing.clone()), opts);
-        let Some(tot) = tot_star(&team, self.w, crit) else {
+        let Some(tot) = tot_star_after(&team, self.w, crit, not_before_s) else {
             return Err(Blocked {
                 status: TeamStatus::NoCommonTime,
                 culprit: None,
                 reason: "the members' arrival windows do not meet".into(),
+                orbit_tot_s: None,
             });
         };
         let chosen: Vec<usize> = tot.members.iter().map(|m| m.path).collect();
@@ -353,18 +378,21 @@ impl Attempt<'_> {
                 status: TeamStatus::EntryCrowded,
                 culprit: k.map(|k| (k, chosen[k])),
                 reason: "no clear approach to the spread entry point".into(),
+                orbit_tot_s: None,
             })?;
         // TOT* again on the fixed (possibly redirected) paths.
         let radars = scenario.known_radars();
         let fixed = spread
             .iter()
             .map(|(p, _)| vec![to_entry(p, &circle, &radars)]);
-        let Some(tot) = tot_star(&member_options_of(self.vs, fixed, opts), self.w, crit) else {
+        let fixed_team = member_options_of(self.vs, fixed, opts);
+        let Some(tot) = tot_star_after(&fixed_team, self.w, crit, not_before_s) else {
             let k = spread.iter().position(|(_, moved)| *moved);
             return Err(Blocked {
                 status: TeamStatus::NoCommonTime,
                 culprit: k.map(|k| (k, chosen[k])),
                 reason: "the redirected approach leaves no common arrival time".into(),
+                orbit_tot_s: None,
             });
         };
         let corridor = Corridor {
@@ -375,7 +403,17 @@ impl Attempt<'_> {
         };
         let mut members = Vec::new();
         for (k, (path, redirected)) in spread.into_iter().enumerate() {
+            let v = self.vs[k];
+            let section_m = path.split_at_entry(&circle).0.length();
+            let orbit_s = v.start_s
+                + (section_m + loiter_turn_m(v.min_turn_radius_m))
+                    / (v.speed_mps.max * (1.0 - SPEED_RESERVE));
             let blame = |status: TeamStatus, reason: String| Blocked {
+                orbit_tot_s: matches!(
+                    status,
+                    TeamStatus::StretchFailed(_) | TeamStatus::TurnRadius(_)
+                )
+                .then_some(orbit_s),
                 status,
                 culprit: Some((k, chosen[k])),
                 reason,
@@ -387,7 +425,6 @@ impl Attempt<'_> {
                 path,
                 redirected,
             };
-            let v = self.vs[k];
             let m = time_member(v, member, tot.tot_s, &circle, &corridor, opts, &radars).map_err(
                 |()| {
                     blame(
@@ -520,9 +557,19 @@ fn time_member(
     }
     let mut used = StretchUsed::None;
     let unstretched = section.clone();
+    // At the length aimed at, else as long as the speed envelope allows (a whole orbit may
+    // not fit below it).
+    let longest_m = v_max * (1.0 - SPEED_RESERVE) * flight;
     let loiter = |section: &Polyline, target_m: f64| {
-        let extra = target_m - section.length();
-        insert_loiter(section, extra, v.min_turn_radius_m, heading, corridor)
+        [target_m, longest_m].into_iter().find_map(|to_m| {
+            insert_loiter(
+                section,
+                to_m - section.length(),
+                v.min_turn_radius_m,
+                heading,
+                corridor,
+            )
+        })
     };
     let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
     if section.length() < v_min * flight {

@@ -548,6 +548,29 @@ fn a_shallow_approach_to_the_entry_point_does_not_arrive_early() {
 }
 
 #[test]
+fn a_start_beside_its_target_that_must_wait_loiters_at_a_later_tot() {
+    // Found by the long campaign (mixed-1385, mixed-1029, mixed-1052, mixed-1108,
+    // mixed-1115): a member starting a few hundred metres from its detection circle had to
+    // wait less than one loiter orbit; the convex stretch gave a 10–20 m hairpin, no orbit
+    // fitted ahead of the start, and the team failed on the turn radius. The team now moves
+    // TOT* to when the member can fly a whole orbit, placed behind its start.
+    for seed in [1385, 1029, 1052, 1108, 1115] {
+        let s = generate(Family::Mixed, seed);
+        let p = plan(&s, Method::Voronoi);
+        assert!(p.ok(), "{}: {}", s.name(), p.status());
+        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+        assert_eq!(
+            plan_violations(&s, &json),
+            Vec::<String>::new(),
+            "{}",
+            s.name()
+        );
+    }
+    let spreads = planned_and_flown(&generate(Family::Mixed, 1385), Method::Voronoi);
+    assert!(spreads.iter().all(|&d| d <= 1.0), "{spreads:?}");
+}
+
+#[test]
 fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
     // Found by the campaign (cluttered-19, mixed-5): at the 200 m cell the rasterised
     // margins closed the gaps the Voronoi roadmap flew through, the field found no path for

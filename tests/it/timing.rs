@@ -394,8 +394,75 @@ mod stretching {
         assert!((out.length() - seed.length() - extra).abs() < 1e-6);
         assert!(keep_out.path_is_clear(&out));
         assert!(flyable_radius(&out) >= 400.0, "{}", flyable_radius(&out));
-        // Less than one orbit at the minimum radius cannot be loitered.
-        assert!(insert_loiter(&seed, 1000.0, 400.0, None, &c).is_none());
+        // Less than one orbit at the minimum radius cannot be loitered on the path; a vehicle
+        // with a heading cannot begin on an arc either.
+        let east = Some(Point::new(1.0, 0.0));
+        assert!(insert_loiter(&seed, 1000.0, 400.0, east, &c).is_none());
+    }
+
+    /// Distance from `c` to the segment a–b, m (closed form, independent of the library).
+    fn segment_distance(c: Point, a: Point, b: Point) -> f64 {
+        let ab = b - a;
+        let t = ((c - a).dot(ab) / ab.dot(ab)).clamp(0.0, 1.0);
+        c.distance(a + ab * t)
+    }
+
+    /// The smallest radius at which every corner of `p` (no heading at its start) can be
+    /// rounded inside the legs: each leg shared by its two corners' tangent lengths R·tan(θ/2).
+    fn corner_radius(p: &Polyline) -> f64 {
+        let pts = &p.points;
+        let turn = |j: usize| {
+            let (u, w) = (pts[j] - pts[j - 1], pts[j + 1] - pts[j]);
+            (u.cross(w).atan2(u.dot(w)).abs() / 2.0).tan()
+        };
+        (1..pts.len() - 1)
+            .flat_map(|j| {
+                let before = if j > 1 { turn(j - 1) } else { 0.0 };
+                let after = if j + 2 < pts.len() { turn(j + 1) } else { 0.0 };
+                let t = turn(j);
+                [
+                    pts[j - 1].distance(pts[j]) / (t + before),
+                    pts[j].distance(pts[j + 1]) / (t + after),
+                ]
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn a_start_near_its_detection_circle_waits_on_an_orbit_behind_it() {
+        // Found by the campaign (mixed-1385, mixed-1029...): a vehicle with no heading 145 m
+        // from the detection circle it must not enter before the entry point. An orbit
+        // tangent to the path ahead of the start would cross the circle; one through the
+        // start and behind it does not.
+        let detection = Circle::new(Point::new(0.0, 1645.0), 1500.0);
+        let keep_out = KeepOut::default();
+        let mut c = corridor(&keep_out, 1e5);
+        c.avoid = vec![detection];
+        let seed = line(Point::new(0.0, 0.0), Point::new(0.0, 145.0));
+        let r = 391.0;
+        for extra in [3000.0, 2600.0, 9000.0] {
+            let out = insert_loiter(&seed, extra, r, None, &c).expect("an orbit behind the start");
+            assert!((out.length() - seed.length() - extra).abs() < 1e-6 * extra);
+            assert_eq!(out.points[0], seed.points[0]);
+            assert_eq!(out.points.last(), seed.points.last());
+            let nearest = out
+                .segments()
+                .map(|(a, b)| segment_distance(detection.center, a, b))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest >= 1500.0 - 1e-6,
+                "extra {extra}: {nearest} m from the centre"
+            );
+            assert!(
+                corner_radius(&out) >= r,
+                "extra {extra}: {}",
+                corner_radius(&out)
+            );
+        }
+        // Schur's comparison theorem: a curve of length L ≤ 2πR whose curvature is at most
+        // 1/R has a chord of at least 2R·sin(L/2R) (763 m for L = 1400 m), so a flyable path
+        // of 1400 m cannot end 145 m from its start: no loiter, whatever the placement.
+        assert!(insert_loiter(&seed, 1400.0 - 145.0, r, None, &c).is_none());
     }
 
     #[test]
