@@ -785,7 +785,7 @@ impl<'a> Sim<'a> {
         let longer = stretch(&section, target, &corridor, &settings)
             .map(|s| s.path)
             .ok()
-            .or_else(|| insert_loiter(&section, extra_m, r_min, heading, &corridor));
+            .or_else(|| insert_loiter(&section, extra_m..=extra_m, r_min, heading, &corridor));
         if let Some(mut p) = longer {
             p.points
                 .extend_from_slice(tail.points.get(1..).unwrap_or(&[]));

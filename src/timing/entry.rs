@@ -12,6 +12,12 @@ use std::f64::consts::TAU;
 /// neighbours and keeping the best layout whose wrap-around gap is also ≥ s. `None` when
 /// n·s > 2π.
 pub fn spread_angles(natural: &[f64], min_sep: f64) -> Option<Vec<f64>> {
+    spread_angles_weighted(natural, &vec![1.0; natural.len()], min_sep)
+}
+
+/// [`spread_angles`] minimising the displacements squared and weighted by `weights` (one
+/// positive weight per member): a heavy member moves little and the others make room.
+pub fn spread_angles_weighted(natural: &[f64], weights: &[f64], min_sep: f64) -> Option<Vec<f64>> {
     let n = natural.len();
     if n <= 1 {
         return Some(natural.to_vec());
@@ -36,7 +42,8 @@ pub fn spread_angles(natural: &[f64], min_sep: f64) -> Option<Vec<f64>> {
             .enumerate()
             .map(|(k, a)| a - k as f64 * min_sep)
             .collect();
-        let fitted = pava(&shifted);
+        let w: Vec<f64> = (0..n).map(|k| weights[order[(cut + k) % n]]).collect();
+        let fitted = pava(&shifted, &w);
         let theta: Vec<f64> = fitted
             .iter()
             .enumerate()
@@ -45,7 +52,12 @@ pub fn spread_angles(natural: &[f64], min_sep: f64) -> Option<Vec<f64>> {
         if theta[0] + TAU - theta[n - 1] < min_sep - 1e-12 {
             continue;
         }
-        let cost: f64 = theta.iter().zip(&seq).map(|(t, a)| (t - a).powi(2)).sum();
+        let cost: f64 = theta
+            .iter()
+            .zip(&seq)
+            .zip(&w)
+            .map(|((t, a), w)| w * (t - a).powi(2))
+            .sum();
         if best.as_ref().is_none_or(|b| cost < b.0 - 1e-15) {
             let mut out = vec![0.0; n];
             for (k, t) in theta.into_iter().enumerate() {
@@ -57,23 +69,25 @@ pub fn spread_angles(natural: &[f64], min_sep: f64) -> Option<Vec<f64>> {
     best.map(|b| b.1)
 }
 
-/// Least-squares non-decreasing fit (pool-adjacent-violators).
-fn pava(y: &[f64]) -> Vec<f64> {
-    let mut blocks: Vec<(f64, usize)> = Vec::new(); // (mean, size)
-    for &v in y {
-        blocks.push((v, 1));
+/// Weighted least-squares non-decreasing fit of `y` (pool-adjacent-violators).
+fn pava(y: &[f64], w: &[f64]) -> Vec<f64> {
+    // (weighted mean, total weight, members)
+    let mut blocks: Vec<(f64, f64, usize)> = Vec::new();
+    for (&v, &wv) in y.iter().zip(w) {
+        blocks.push((v, wv, 1));
         while blocks.len() > 1 && blocks[blocks.len() - 2].0 > blocks[blocks.len() - 1].0 {
-            let (b, nb) = blocks.pop().unwrap_or((0.0, 0));
+            let (b, wb, nb) = blocks.pop().unwrap_or((0.0, 0.0, 0));
             if let Some(last) = blocks.last_mut() {
-                let total = last.1 + nb;
-                last.0 = (last.0 * last.1 as f64 + b * nb as f64) / total as f64;
+                let total = last.1 + wb;
+                last.0 = (last.0 * last.1 + b * wb) / total;
                 last.1 = total;
+                last.2 += nb;
             }
         }
     }
     blocks
         .into_iter()
-        .flat_map(|(m, k)| std::iter::repeat_n(m, k))
+        .flat_map(|(m, _, k)| std::iter::repeat_n(m, k))
         .collect()
 }
 

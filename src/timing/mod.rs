@@ -15,7 +15,7 @@ mod team;
 pub use coordination::{
     Criterion, MemberChoice, MemberOptions, PathTiming, TeamTot, coordination_cost, tot_star,
 };
-pub use entry::{angle_on, redirect, spread_angles};
+pub use entry::{angle_on, redirect, spread_angles, spread_angles_weighted};
 pub use stretch::{
     Corridor, StretchFailure, StretchSettings, Stretched, densify, flyable_radius, insert_loiter,
     stretch,

@@ -26,6 +26,7 @@ use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use std::collections::BTreeMap;
+use std::ops::RangeInclusive;
 
 /// Where a reshaped section may go.
 #[derive(Debug, Clone)]
@@ -621,44 +622,77 @@ pub fn loiter_turn_m(min_radius_m: f64) -> f64 {
     2.0 * SIDES as f64 * half.tan() * min_radius_m
 }
 
-/// `path` with a loiter orbit inserted that adds `extra_m` exactly: whole turns of a regular
-/// 36-gon (radius ≥ `min_radius_m`/cos(π/36) so its corners can be flown at the minimum turn
-/// radius), tangent to the path at the first vertex or segment midpoint where the orbit is
-/// clear of `corridor` and where the orbit's joins leave the path flyable (from the start
-/// `heading`, a unit vector, when given) at the minimum radius, or at the path's own radius
-/// when that is less. `None` when no place fits or `extra_m` is less than one orbit.
+/// `path` with a loiter orbit inserted that adds a length within `extra_m` (m; the smallest
+/// orbit that does): whole turns of a regular 36-gon (radius ≥ `min_radius_m`/cos(π/36) so
+/// its corners can be flown at the minimum turn radius), tangent to the path at the first
+/// vertex or segment midpoint where the orbit is clear of `corridor` and where the orbit's
+/// joins leave the path flyable (from the start `heading`, a unit vector, when given) at the
+/// minimum radius, or at the path's own radius when that is less. Failing that, for a
+/// vehicle with no heading, an orbit ([`orbit_from_start`]) or an arc ([`arc_from_start`])
+/// through the start. `None` when nothing fits.
 pub fn insert_loiter(
     path: &Polyline,
-    extra_m: f64,
+    extra_m: RangeInclusive<f64>,
     min_radius_m: f64,
     heading: Option<Point>,
     corridor: &Corridor,
 ) -> Option<Polyline> {
+    let (lo, hi) = (*extra_m.start(), *extra_m.end());
+    if !(lo > 0.0 && hi >= lo) {
+        return None;
+    }
     let keep_radius = flyable_radius_leaving(path, heading).min(min_radius_m) * (1.0 - 1e-6);
     let per_turn_unit = 2.0 * SIDES as f64 * (std::f64::consts::PI / SIDES as f64).sin();
-    let r_min = min_radius_m / (std::f64::consts::PI / SIDES as f64).cos();
+    // A hair above the radius whose corners are flown at exactly the minimum, against
+    // round-off.
+    let r_min = min_radius_m / (std::f64::consts::PI / SIDES as f64).cos() * (1.0 + 1e-9);
     // At most MAX_LOITER_TURNS whole turns: a longer wait widens the orbit instead of
-    // repeating it (a slow vehicle would otherwise expand millions of orbit points).
-    let turns = (extra_m / (per_turn_unit * r_min))
-        .floor()
-        .min(MAX_LOITER_TURNS);
-    // Failing a place on the path: a vehicle free to start in any direction may begin on
-    // an orbit or an arc through its start (a start near its target leaves no room ahead).
-    let from_start = || {
+    // repeating it (a slow vehicle would otherwise expand millions of orbit points). First
+    // the orbit that adds the least length (widened to reach it exactly), then the smallest
+    // orbit with as many turns as the band allows (it fits where a wide one does not).
+    let one_turn = per_turn_unit * r_min;
+    let exact = (lo / one_turn).floor().min(MAX_LOITER_TURNS);
+    let most = (hi / one_turn).floor().min(MAX_LOITER_TURNS);
+    let orbits = [
+        (exact, lo / (exact * per_turn_unit)),
+        (most, (lo / (most * per_turn_unit)).max(r_min)),
+    ];
+    let on_path = orbits
+        .into_iter()
+        .filter(|&(turns, _)| turns >= 1.0)
+        .find_map(|(turns, r)| orbit_on_path(path, turns, r, heading, keep_radius, corridor));
+    on_path.or_else(|| {
+        // Failing a place on the path: a vehicle free to start in any direction may begin
+        // on an orbit or an arc through its start (a start near its target leaves no room
+        // ahead).
+        let fit = Fit {
+            base_m: path.length(),
+            lo,
+            hi,
+            keep_radius,
+            corridor,
+        };
         heading
             .is_none()
             .then(|| {
-                orbit_from_start(path, extra_m, r_min, keep_radius, corridor)
-                    .or_else(|| arc_from_start(path, extra_m, r_min, keep_radius, corridor))
+                orbit_from_start(path, r_min, &fit).or_else(|| arc_from_start(path, r_min, &fit))
             })
             .flatten()
-    };
-    if turns < 1.0 {
-        return from_start();
-    }
-    let r = extra_m / (turns * per_turn_unit);
-    let segs: Vec<(Point, Point)> = path.segments().collect();
-    for (k, &(a, b)) in segs.iter().enumerate() {
+    })
+}
+
+/// `path` with `turns` whole turns of the regular 36-gon of radius `r` inserted, tangent to
+/// the path at the first segment midpoint or vertex where the orbit is clear of `corridor`
+/// and the path stays flyable at `keep_radius` (from `heading`, when given).
+fn orbit_on_path(
+    path: &Polyline,
+    turns: f64,
+    r: f64,
+    heading: Option<Point>,
+    keep_radius: f64,
+    corridor: &Corridor,
+) -> Option<Polyline> {
+    for (k, (a, b)) in path.segments().enumerate() {
         let dir = b - a;
         let len = dir.norm();
         if len == 0.0 {
@@ -689,62 +723,84 @@ pub fn insert_loiter(
             }
         }
     }
-    from_start()
+    None
+}
+
+/// What a loiter from the start must satisfy.
+struct Fit<'a> {
+    /// Length of the path without it, m.
+    base_m: f64,
+    /// Least length to add, m.
+    lo: f64,
+    /// Most length to add, m.
+    hi: f64,
+    /// Smallest turn radius the result may need, m.
+    keep_radius: f64,
+    corridor: &'a Corridor<'a>,
+}
+
+impl Fit<'_> {
+    /// `looped` adds a length in [lo, hi] (to round-off: the added length jumps where an arc
+    /// wraps from 2π to 0, so a bisection there finds no root), `corridor` admits it and it
+    /// can be flown at `keep_radius` (no heading at the start).
+    fn admits(&self, looped: &Polyline) -> bool {
+        let added = looped.length() - self.base_m;
+        let tol = 1e-6 * self.hi.max(1.0);
+        added >= self.lo - tol
+            && added <= self.hi + tol
+            && self.corridor.admits(looped)
+            && flyable_radius_leaving(looped, None) >= self.keep_radius
+    }
 }
 
 /// Where [`orbit_from_start`] may put its circle's centre: the angle from straight behind
 /// the start (the direction away from the path's second point), rad, in the order tried.
-const START_ORBIT_OFFSETS: [f64; 7] = [0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5];
+const START_ORBIT_OFFSETS: [f64; 9] = [0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.0, -2.0];
 
 /// `path` begun on an orbit through its start, for a vehicle with no initial heading: the
 /// vehicle flies `A` = 2πk + α around the circle (36 equal chords per turn begun, every chord
 /// ≤ 10°) and leaves it on the tangent to the path's second point. The centre lies behind the
 /// start at one of [`START_ORBIT_OFFSETS`] (so the circle reaches little ahead, where a start
 /// near its target has no room); for each, the most whole turns k whose smallest circle
-/// (radius `r_min`) adds no more than `extra_m`, and the radius that adds `extra_m` exactly
-/// by bisection. The first that `corridor` admits and that keeps the path flyable at
-/// `keep_radius`; `None` when none does.
-fn orbit_from_start(
-    path: &Polyline,
-    extra_m: f64,
-    r_min: f64,
-    keep_radius: f64,
-    corridor: &Corridor,
-) -> Option<Polyline> {
+/// (radius `r_min`) adds at most `fit.hi`, at that radius when it adds at least `fit.lo`,
+/// else at the radius (by bisection) that adds `fit.lo`. The first that `fit` admits.
+fn orbit_from_start(path: &Polyline, r_min: f64, fit: &Fit) -> Option<Polyline> {
     let (&s, &b) = (path.points.first()?, path.points.get(1)?);
     let away = s - b;
-    if away.norm() == 0.0 || extra_m <= 0.0 {
+    if away.norm() == 0.0 {
         return None;
     }
     let behind = away.y.atan2(away.x);
-    let base = path.length();
-    let max_turns = (extra_m / (std::f64::consts::TAU * r_min))
+    let max_turns = (fit.hi / (std::f64::consts::TAU * r_min))
         .floor()
         .min(MAX_LOITER_TURNS);
     for offset in START_ORBIT_OFFSETS {
         for side in [1.0, -1.0] {
             let orbit =
                 |r: f64, turns: f64| start_orbit_path(path, behind + offset, r, side, turns);
-            let added = |r: f64, turns: f64| orbit(r, turns).map(|p| p.length() - base - extra_m);
-            let Some(turns) = (0..=max_turns as usize)
-                .rev()
-                .map(|k| k as f64)
-                .find(|&k| added(r_min, k).is_some_and(|f| f <= 0.0))
-            else {
+            let added = |r: f64, turns: f64| orbit(r, turns).map(|p| p.length() - fit.base_m);
+            let Some((turns, at_min)) = (0..=max_turns as usize).rev().find_map(|k| {
+                let k = k as f64;
+                added(r_min, k).filter(|&a| a <= fit.hi).map(|a| (k, a))
+            }) else {
                 continue;
             };
-            let r_max = r_min + extra_m;
-            let Some(f_min) = added(r_min, turns) else {
-                continue;
+            let r = if at_min >= fit.lo {
+                r_min
+            } else {
+                let r_max = r_min + fit.lo;
+                if added(r_max, turns).is_none_or(|a| a < fit.lo) {
+                    continue;
+                }
+                let short = at_min - fit.lo;
+                bisect(
+                    |r| added(r, turns).map_or(f64::NAN, |a| a - fit.lo),
+                    r_min,
+                    r_max,
+                    short,
+                )
             };
-            if added(r_max, turns).is_none_or(|f| f < 0.0) {
-                continue;
-            }
-            let r = bisect(|r| added(r, turns).unwrap_or(f64::NAN), r_min, r_max, f_min);
-            let looped = orbit(r, turns);
-            if let Some(p) =
-                looped.filter(|p| exact_and_clear(p, base + extra_m, keep_radius, corridor))
-            {
+            if let Some(p) = orbit(r, turns).filter(|p| fit.admits(p)) {
                 return Some(p);
             }
         }
@@ -755,40 +811,31 @@ fn orbit_from_start(
 /// `path` begun on an arc of the circle of radius `r` through its start, for a vehicle
 /// with no initial heading: less than one turn (so shorter waits than
 /// [`orbit_from_start`]'s), its centre swept around the start (sampled at
-/// [`START_ORBIT_SAMPLES`] angles) and each sign change of the added length minus `extra_m`
-/// bisected to the exact length. Of the solutions that `corridor` admits and that keep the
-/// path flyable at `keep_radius`, the one whose circle reaches least far ahead.
-fn arc_from_start(
-    path: &Polyline,
-    extra_m: f64,
-    r: f64,
-    keep_radius: f64,
-    corridor: &Corridor,
-) -> Option<Polyline> {
+/// [`START_ORBIT_SAMPLES`] angles) and each sign change of the added length minus `fit.lo`
+/// bisected. Of the solutions that `fit` admits, the one whose circle reaches least far
+/// ahead.
+fn arc_from_start(path: &Polyline, r: f64, fit: &Fit) -> Option<Polyline> {
     let (&s, &b) = (path.points.first()?, path.points.get(1)?);
     let ahead = b - s;
-    if ahead.norm() == 0.0 || extra_m <= 0.0 {
+    if ahead.norm() == 0.0 {
         return None;
     }
     let ahead = ahead * (1.0 / ahead.norm());
-    let base = path.length();
     let angle_of = |j: usize| std::f64::consts::TAU * j as f64 / START_ORBIT_SAMPLES as f64;
     let mut found: Vec<(f64, Polyline)> = Vec::new();
     for side in [1.0, -1.0] {
         let orbit = |angle: f64| start_orbit_path(path, angle, r, side, 0.0);
-        let added = |angle: f64| orbit(angle).map(|p| p.length() - base - extra_m);
+        let short = |angle: f64| orbit(angle).map(|p| p.length() - fit.base_m - fit.lo);
         for j in 0..START_ORBIT_SAMPLES {
             let (lo, hi) = (angle_of(j), angle_of(j + 1));
-            let (Some(f_lo), Some(f_hi)) = (added(lo), added(hi)) else {
+            let (Some(f_lo), Some(f_hi)) = (short(lo), short(hi)) else {
                 continue;
             };
             if f_lo.signum() == f_hi.signum() {
                 continue;
             }
-            let angle = bisect(|a| added(a).unwrap_or(f64::NAN), lo, hi, f_lo);
-            if let Some(looped) =
-                orbit(angle).filter(|p| exact_and_clear(p, base + extra_m, keep_radius, corridor))
-            {
+            let angle = bisect(|a| short(a).unwrap_or(f64::NAN), lo, hi, f_lo);
+            if let Some(looped) = orbit(angle).filter(|p| fit.admits(p)) {
                 found.push((Point::from_angle(angle).dot(ahead), looped));
             }
         }
@@ -801,20 +848,6 @@ fn arc_from_start(
 
 /// Centre angles sampled by [`arc_from_start`].
 const START_ORBIT_SAMPLES: usize = 72;
-
-/// `looped` has `length_m` (the added length jumps where an arc wraps from 2π to 0, so a
-/// bisection there finds no root), `corridor` admits it and it can be flown at
-/// `keep_radius`.
-fn exact_and_clear(
-    looped: &Polyline,
-    length_m: f64,
-    keep_radius: f64,
-    corridor: &Corridor,
-) -> bool {
-    (looped.length() - length_m).abs() <= 1e-6 * length_m.max(1.0)
-        && corridor.admits(looped)
-        && flyable_radius_leaving(looped, None) >= keep_radius
-}
 
 /// The root of `f` in [`lo`, `hi`] (where `f(lo)` = `f_lo` and `f(hi)` has the other sign) by
 /// bisection to machine precision.

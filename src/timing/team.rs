@@ -4,7 +4,7 @@
 //! target's detection circle), from the common epoch.
 
 use super::coordination::{Criterion, MemberOptions, PathTiming, tot_star_after};
-use super::entry::{angle_on, redirect, spread_angles};
+use super::entry::{angle_on, redirect, spread_angles_weighted};
 use super::stretch::{Corridor, StretchSettings, insert_loiter, loiter_turn_m, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
@@ -405,8 +405,9 @@ impl Attempt<'_> {
         for (k, (path, redirected)) in spread.into_iter().enumerate() {
             let v = self.vs[k];
             let section_m = path.split_at_entry(&circle).0.length();
+            // With 1 % to spare, so the orbit lies inside the speed envelope, not on its edge.
             let orbit_s = v.start_s
-                + (section_m + loiter_turn_m(v.min_turn_radius_m))
+                + (section_m + 1.01 * loiter_turn_m(v.min_turn_radius_m))
                     / (v.speed_mps.max * (1.0 - SPEED_RESERVE));
             let blame = |status: TeamStatus, reason: String| Blocked {
                 orbit_tot_s: matches!(
@@ -452,9 +453,14 @@ impl Attempt<'_> {
     }
 }
 
+/// Weight of a member's displacement once its redirection was blocked: the others make room.
+const PINNED: f64 = 1e6;
+
 /// Each member's path with its entry point spread from the others (and whether it was
-/// redirected). `Err(None)` when the circle cannot hold the team at the configured
-/// separation, `Err(Some(k))` when member `k`'s redirected approach is blocked.
+/// redirected). A member whose redirected approach is blocked (by a keep-out, the area or
+/// the circle itself) is pinned near its natural entry and the others are spread around it.
+/// `Err(None)` when the circle cannot hold the team at the configured separation,
+/// `Err(Some(k))` when member `k`'s approach is blocked even when pinned.
 fn spread_members(
     chosen: &[&Polyline],
     vs: &[&Vehicle],
@@ -471,25 +477,33 @@ fn spread_members(
         })
         .collect();
     let sep = opts.entry_separation_deg.to_radians();
-    let spread = spread_angles(&natural, sep).ok_or(None)?;
-    chosen
-        .iter()
-        .zip(natural.iter().zip(&spread))
-        .enumerate()
-        .map(|(k, (path, (&a, &b)))| {
-            let v = vs[k];
-            let moved = angle_gap(a, b) > 1e-9;
-            if !moved {
-                return Ok(((*path).clone(), false));
-            }
-            [1.0, 2.0, 0.5, 4.0, 0.25]
-                .iter()
-                .find_map(|f| redirect(path, circle, b, opts.approach_m * f, keep_out))
-                // A redirection that cuts into the departure turn begins it again.
-                .map(|p| (depart_as_flown(v, &p, &clear_as(hazards, &p)), true))
-                .ok_or(Some(k))
-        })
-        .collect()
+    let mut weights = vec![1.0; chosen.len()];
+    loop {
+        let spread = spread_angles_weighted(&natural, &weights, sep).ok_or(None)?;
+        let placed = chosen
+            .iter()
+            .zip(natural.iter().zip(&spread))
+            .enumerate()
+            .map(|(k, (path, (&a, &b)))| {
+                if angle_gap(a, b) <= 1e-9 {
+                    return Ok(((*path).clone(), false));
+                }
+                let admits = clear_as(hazards, path);
+                [1.0, 2.0, 0.5, 4.0, 0.25]
+                    .iter()
+                    .filter_map(|f| redirect(path, circle, b, opts.approach_m * f, keep_out))
+                    .find(|p| admits(p))
+                    // A redirection that cuts into the departure turn begins it again.
+                    .map(|p| (depart_as_flown(vs[k], &p, &clear_as(hazards, &p)), true))
+                    .ok_or(k)
+            })
+            .collect::<Result<Vec<_>, usize>>();
+        match placed {
+            Ok(paths) => return Ok(paths),
+            Err(k) if weights[k] < PINNED => weights[k] = PINNED,
+            Err(k) => return Err(Some(k)),
+        }
+    }
 }
 
 /// |a − b| on the circle, rad.
@@ -557,19 +571,13 @@ fn time_member(
     }
     let mut used = StretchUsed::None;
     let unstretched = section.clone();
-    // At the length aimed at, else as long as the speed envelope allows (a whole orbit may
+    // From the length aimed at to as long as the speed envelope allows (a whole orbit may
     // not fit below it).
     let longest_m = v_max * (1.0 - SPEED_RESERVE) * flight;
     let loiter = |section: &Polyline, target_m: f64| {
-        [target_m, longest_m].into_iter().find_map(|to_m| {
-            insert_loiter(
-                section,
-                to_m - section.length(),
-                v.min_turn_radius_m,
-                heading,
-                corridor,
-            )
-        })
+        let l = section.length();
+        let extra = (target_m - l)..=(longest_m - l).max(target_m - l);
+        insert_loiter(section, extra, v.min_turn_radius_m, heading, corridor)
     };
     let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
     if section.length() < v_min * flight {

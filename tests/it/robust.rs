@@ -112,7 +112,7 @@ fn a_loiter_orbit_for_a_very_long_wait_stays_a_few_thousand_points() {
     };
     let path = Polyline::new(vec![Point::new(0.0, 0.0), Point::new(10_000.0, 0.0)]);
     // 10⁷ m of waiting at R = 200 m would be ~8000 turns, 290 000 points, expanded naively.
-    let p = coplan::timing::insert_loiter(&path, 1e7, 200.0, None, &corridor).expect("fits");
+    let p = coplan::timing::insert_loiter(&path, 1e7..=1e7, 200.0, None, &corridor).expect("fits");
     assert!(p.points.len() <= 36 * 100 + 4, "{} points", p.points.len());
     let added = p.length() - path.length();
     assert!((added - 1e7).abs() < 1e-3 * 1e7, "added {added} m");
@@ -568,6 +568,25 @@ fn a_start_beside_its_target_that_must_wait_loiters_at_a_later_tot() {
     }
     let spreads = planned_and_flown(&generate(Family::Mixed, 1385), Method::Voronoi);
     assert!(spreads.iter().all(|&d| d <= 1.0), "{spreads:?}");
+}
+
+#[test]
+fn a_spread_entry_outside_the_area_or_blocked_pins_that_member_and_spreads_the_others() {
+    // Found by the long campaign: the spread sent mixed-1074's U6 to an entry point outside
+    // the area (the detection circle crosses the edge) and teams-1330's U2 to one it could
+    // not approach; the team failed although the other members could make room.
+    for (family, seed) in [(Family::Mixed, 1074), (Family::Teams, 1330)] {
+        let s = generate(family, seed);
+        let p = plan(&s, Method::Voronoi);
+        assert!(p.ok(), "{}: {}", s.name(), p.status());
+        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+        assert_eq!(
+            plan_violations(&s, &json),
+            Vec::<String>::new(),
+            "{}",
+            s.name()
+        );
+    }
 }
 
 #[test]

@@ -157,7 +157,7 @@ fn exact_enumeration_equals_a_fine_grid_scan_on_200_random_instances() {
 mod entry {
     use crate::support::xorshift;
     use coplan::geom::{Circle, KeepOut, Point, Polyline};
-    use coplan::timing::{angle_on, redirect, spread_angles};
+    use coplan::timing::{angle_on, redirect, spread_angles, spread_angles_weighted};
     use std::f64::consts::{PI, TAU};
 
     fn gap(a: f64, b: f64) -> f64 {
@@ -177,6 +177,20 @@ mod entry {
         let out = spread_angles(&[0.1, TAU - 0.1], s).unwrap();
         assert!((gap(out[0], out[1]) - s).abs() < 1e-12);
         assert!((gap(out[0], 0.1) - 0.15).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_heavy_member_stays_and_the_other_makes_room() {
+        // Two members 0.2 rad apart, 0.5 rad wanted. Closed form of the weighted fit: the
+        // shifted angles (1.0, 1.2 − 0.5) pool at their weighted mean m, then θ = (m, m + s).
+        let (s, w) = (0.5, 1e6);
+        let out = spread_angles_weighted(&[1.0, 1.2], &[w, 1.0], s).unwrap();
+        let m = (w * 1.0 + 0.7) / (w + 1.0);
+        assert!((out[0] - m).abs() < 1e-12, "{out:?}");
+        assert!((out[1] - (m + s)).abs() < 1e-12, "{out:?}");
+        // Equal weights are the unweighted spread.
+        let even = spread_angles_weighted(&[1.0, 1.2], &[1.0, 1.0], s).unwrap();
+        assert_eq!(even, spread_angles(&[1.0, 1.2], s).unwrap());
     }
 
     #[test]
@@ -390,14 +404,14 @@ mod stretching {
             Point::new(10_000.0, 0.0),
         ]);
         let extra = 7000.0;
-        let out = insert_loiter(&seed, extra, 400.0, None, &c).unwrap();
+        let out = insert_loiter(&seed, extra..=extra, 400.0, None, &c).unwrap();
         assert!((out.length() - seed.length() - extra).abs() < 1e-6);
         assert!(keep_out.path_is_clear(&out));
         assert!(flyable_radius(&out) >= 400.0, "{}", flyable_radius(&out));
         // Less than one orbit at the minimum radius cannot be loitered on the path; a vehicle
         // with a heading cannot begin on an arc either.
         let east = Some(Point::new(1.0, 0.0));
-        assert!(insert_loiter(&seed, 1000.0, 400.0, east, &c).is_none());
+        assert!(insert_loiter(&seed, 1000.0..=1000.0, 400.0, east, &c).is_none());
     }
 
     /// Distance from `c` to the segment a–b, m (closed form, independent of the library).
@@ -441,7 +455,8 @@ mod stretching {
         let seed = line(Point::new(0.0, 0.0), Point::new(0.0, 145.0));
         let r = 391.0;
         for extra in [3000.0, 2600.0, 9000.0] {
-            let out = insert_loiter(&seed, extra, r, None, &c).expect("an orbit behind the start");
+            let out = insert_loiter(&seed, extra..=extra, r, None, &c)
+                .expect("an orbit behind the start");
             assert!((out.length() - seed.length() - extra).abs() < 1e-6 * extra);
             assert_eq!(out.points[0], seed.points[0]);
             assert_eq!(out.points.last(), seed.points.last());
@@ -462,7 +477,7 @@ mod stretching {
         // Schur's comparison theorem: a curve of length L ≤ 2πR whose curvature is at most
         // 1/R has a chord of at least 2R·sin(L/2R) (763 m for L = 1400 m), so a flyable path
         // of 1400 m cannot end 145 m from its start: no loiter, whatever the placement.
-        assert!(insert_loiter(&seed, 1400.0 - 145.0, r, None, &c).is_none());
+        assert!(insert_loiter(&seed, 1255.0..=1255.0, r, None, &c).is_none());
     }
 
     #[test]
