@@ -11,8 +11,9 @@
 pub mod replan;
 pub mod track;
 
-use crate::gate::{Hazards, check_route, clear_as};
-use crate::geom::{Circle, KeepOut, Point, Polyline, depart};
+use crate::flyable::ease_corners;
+use crate::gate::{Hazards, check_route, clear_as, turn_ok};
+use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
 use crate::plan::Plan;
 use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
 use crate::timing::{Corridor, StretchSettings, insert_loiter, stretch};
@@ -653,25 +654,64 @@ impl<'a> Sim<'a> {
         let masses = o.chain_masses as usize;
         let chain = || chain_of_masses(&rest, popup, threats, keep_out, masses, 2.0 * r_min);
         let scan = || scanning_route(pose, &rest, popup, keep_out, r_min);
-        // Each strategy's path begins with the turn from the vehicle's current heading, and
-        // counts only when that whole path passes the gate: clear of everything known now (the
-        // detected pop-ups included) and in the area; else the next strategy is tried.
+        // Each strategy's path (a graph or grid path with its corners too sharp for the turn
+        // radius eased, as the plan's candidates are) begins with the turn from the vehicle's
+        // current heading, and counts only when that whole path passes the gate: clear of
+        // everything known now (the detected pop-ups included) and in the area; else the
+        // next strategy is tried.
         let hazards = Hazards::known(&self.world);
+        let circle = self.flights[v]
+            .target
+            .map(|t| self.world.targets()[t].detection_circle());
+        let heading = Some(Point::from_angle(pose.heading));
+        // Easing keeps out of the pop-up's danger area too, which the replanners avoid.
+        let mut ease_keep_out = keep_out.clone();
+        ease_keep_out.circles.push(popup.danger_circle());
         let tag = |p: Option<Polyline>, name: &str| {
-            p.map(|p| depart(&p, pose.heading, r_min, clear_as(&hazards, &p)))
-                .filter(|p| check_route(&hazards, p).is_empty())
-                .map(|p| (p, name.to_string()))
+            let p = p?;
+            // The chain of masses and the scanning route are smooth where they bend round
+            // the pop-up; easing would replace their arcs by chords the vehicle cuts inside.
+            let graph = matches!(name, "voronoi" | "rediffusion");
+            let p = match circle {
+                Some(c) if graph => ease_corners(&p, r_min, &c, &ease_keep_out),
+                _ => p,
+            };
+            let p = depart(&p, pose.heading, r_min, clear_as(&hazards, &p));
+            check_route(&hazards, &p)
+                .is_empty()
+                .then(|| (p, name.to_string()))
+        };
+        // Whether the section to the entry point can be flown at the turn radius (a corner
+        // that cannot is cut short in flight, through whatever lies inside it).
+        let flyable = |(p, _): &(Polyline, String)| {
+            circle.is_none_or(|c| {
+                turn_ok(
+                    flyable_radius_leaving(&p.split_at_entry(&c).0, heading),
+                    r_min,
+                )
+            })
+        };
+        // Of the roadmap's paths, the first flyable one that passes the gate, else the first
+        // that passes.
+        let voronoi = || {
+            let gated: Vec<_> = self
+                .voronoi(v)
+                .into_iter()
+                .filter_map(|p| tag(Some(p), "voronoi"))
+                .collect();
+            let first_flyable = gated.iter().position(&flyable).unwrap_or(0);
+            gated.into_iter().nth(first_flyable)
         };
         match o.replan {
             ReplanStrategy::ChainOfMasses => tag(chain(), "chain_of_masses"),
             ReplanStrategy::Scanning => tag(scan(), "scanning"),
             ReplanStrategy::Rediffusion => tag(self.rediffusion(v), "rediffusion"),
-            ReplanStrategy::Voronoi => tag(self.voronoi(v), "voronoi"),
+            ReplanStrategy::Voronoi => voronoi(),
             ReplanStrategy::Auto => tag(chain(), "chain_of_masses")
                 .or_else(|| tag(scan(), "scanning"))
                 .or_else(|| match self.plan.method {
                     Method::Field => tag(self.rediffusion(v), "rediffusion"),
-                    _ => tag(self.voronoi(v), "voronoi"),
+                    _ => voronoi(),
                 }),
         }
     }
@@ -700,17 +740,23 @@ impl<'a> Sim<'a> {
             .next()
     }
 
-    /// Voronoi replanning: the roadmap rebuilt with the pop-up, from where the vehicle is.
-    fn voronoi(&self, v: usize) -> Option<Polyline> {
-        let t = self.flights[v].target?;
-        let s = self.state_scenario(&[v], &[t])?;
+    /// Voronoi replanning: the roadmap rebuilt with the pop-up, from where the vehicle is;
+    /// its k shortest paths, shortest first.
+    fn voronoi(&self, v: usize) -> Vec<Polyline> {
+        let Some(s) = self.flights[v]
+            .target
+            .and_then(|t| self.state_scenario(&[v], &[t]))
+        else {
+            return Vec::new();
+        };
         let roadmap = crate::roadmap::Roadmap::build(&s);
-        roadmap
+        let mut found: Vec<crate::candidates::Candidate> = roadmap
             .candidates(&s)
             .into_iter()
             .flat_map(|p| p.candidates)
-            .min_by(|a, b| a.length_m.total_cmp(&b.length_m))
-            .map(|c| c.path)
+            .collect();
+        found.sort_by(|a, b| a.length_m.total_cmp(&b.length_m));
+        found.into_iter().map(|c| c.path).collect()
     }
 
     /// Keeps each team's TOT* when every flying member can still make it; else the earliest

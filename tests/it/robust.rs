@@ -590,6 +590,26 @@ fn a_spread_entry_outside_the_area_or_blocked_pins_that_member_and_spreads_the_o
 }
 
 #[test]
+fn a_replanned_roadmap_path_too_sharp_to_fly_is_not_flown_through_an_obstacle() {
+    // Found by the long campaign (obstacles-1047): after a pop-up, the simulator took the
+    // shortest path of the rebuilt roadmap, whose 150° corner 143 m from obstacle O2 needed
+    // a 177 m turn radius (minimum 360 m); U2 cut the corner through O2. The roadmap's
+    // paths are now eased like the plan's candidates and the first flyable one is flown.
+    let s = generate(Family::Obstacles, 1047);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    assert!(
+        sim.events
+            .iter()
+            .any(|e| matches!(e.kind, coplan::sim::EventKind::Replanned { .. })),
+        "the pop-up forces a replanning"
+    );
+    assert_eq!(crate::twin::track_breaches(&s, &sim), Vec::<String>::new());
+    assert_eq!(sim.status, "ok");
+}
+
+#[test]
 fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
     // Found by the campaign (cluttered-19, mixed-5): at the 200 m cell the rasterised
     // margins closed the gaps the Voronoi roadmap flew through, the field found no path for
