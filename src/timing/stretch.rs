@@ -670,6 +670,10 @@ pub fn insert_loiter(
             lo,
             hi,
             keep_radius,
+            margin_m: corridor
+                .keep_out
+                .circle_clearance(path)
+                .min(TRACKING_MARGIN_M),
             corridor,
         };
         heading
@@ -736,19 +740,24 @@ struct Fit<'a> {
     hi: f64,
     /// Smallest turn radius the result may need, m.
     keep_radius: f64,
+    /// Least clearance from the critical areas, m: [`TRACKING_MARGIN_M`], or the path's own
+    /// when that is less.
+    margin_m: f64,
     corridor: &'a Corridor<'a>,
 }
 
 impl Fit<'_> {
     /// `looped` adds a length in [lo, hi] (to round-off: the added length jumps where an arc
-    /// wraps from 2π to 0, so a bisection there finds no root), `corridor` admits it and it
-    /// can be flown at `keep_radius` (no heading at the start).
+    /// wraps from 2π to 0, so a bisection there finds no root), `corridor` admits it with
+    /// `margin_m` from the critical areas, and it can be flown at `keep_radius` (no heading
+    /// at the start).
     fn admits(&self, looped: &Polyline) -> bool {
         let added = looped.length() - self.base_m;
         let tol = 1e-6 * self.hi.max(1.0);
         added >= self.lo - tol
             && added <= self.hi + tol
             && self.corridor.admits(looped)
+            && self.corridor.keep_out.circle_clearance(looped) >= self.margin_m - 1e-6
             && flyable_radius_leaving(looped, None) >= self.keep_radius
     }
 }
@@ -899,18 +908,29 @@ fn start_orbit_path(
     Some(Polyline::new(points))
 }
 
+/// The whole orbit lies in the area, outside the avoided discs, and [`TRACKING_MARGIN_M`]
+/// from every keep-out region (an orbit is flown near the minimum radius, where the
+/// tracking law drifts outwards: a campaign orbit without the margin was flown 12 m into a
+/// critical area).
 fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
     let (c, r) = (orbit.center, orbit.radius);
+    let kept = r + TRACKING_MARGIN_M;
     c.x - r >= corridor.area_min.x
         && c.y - r >= corridor.area_min.y
         && c.x + r <= corridor.area_max.x
         && c.y + r <= corridor.area_max.y
         && corridor
-            .circles()
+            .keep_out
+            .circles
+            .iter()
+            .all(|k| c.distance(k.center) >= kept + k.radius)
+        && corridor
+            .avoid
+            .iter()
             .all(|k| c.distance(k.center) >= r + k.radius)
         && corridor
             .keep_out
             .polygons
             .iter()
-            .all(|p| !p.contains(c) && p.boundary_distance(c) >= r)
+            .all(|p| !p.contains(c) && p.boundary_distance(c) >= kept)
 }

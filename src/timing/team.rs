@@ -574,10 +574,19 @@ fn time_member(
     // From the length aimed at to as long as the speed envelope allows (a whole orbit may
     // not fit below it).
     let longest_m = v_max * (1.0 - SPEED_RESERVE) * flight;
+    // At TURN_MARGIN × the minimum radius where an orbit fits, else at the minimum.
     let loiter = |section: &Polyline, target_m: f64| {
         let l = section.length();
         let extra = (target_m - l)..=(longest_m - l).max(target_m - l);
-        insert_loiter(section, extra, v.min_turn_radius_m, heading, corridor)
+        [TURN_MARGIN, 1.0].into_iter().find_map(|k| {
+            insert_loiter(
+                section,
+                extra.clone(),
+                k * v.min_turn_radius_m,
+                heading,
+                corridor,
+            )
+        })
     };
     let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
     if section.length() < v_min * flight {

@@ -610,6 +610,23 @@ fn a_replanned_roadmap_path_too_sharp_to_fly_is_not_flown_through_an_obstacle() 
 }
 
 #[test]
+fn a_loiter_orbit_keeps_the_tracking_margin_and_is_flown_clear() {
+    // Found by the long campaign (mixed-1053, -1073, -1260): orbits at exactly the minimum
+    // radius placed tangent to a critical area were flown 12 m into it (the tracking law
+    // drifts outwards at R_min), and arrivals spread over 1.4–2 s. Orbits now keep 20 m and
+    // are flown at 1.2 R_min where they fit.
+    for seed in [1053, 1073, 1260] {
+        let s = generate(Family::Mixed, seed);
+        let spreads = planned_and_flown(&s, Method::Voronoi);
+        assert!(
+            spreads.iter().all(|&d| d <= 1.0),
+            "{}: {spreads:?}",
+            s.name()
+        );
+    }
+}
+
+#[test]
 fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
     // Found by the campaign (cluttered-19, mixed-5): at the 200 m cell the rasterised
     // margins closed the gaps the Voronoi roadmap flew through, the field found no path for
