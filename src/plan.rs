@@ -175,10 +175,10 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
     out.stages.push(Stage {
         name: "assign",
         ok,
-        status: if ok {
-            "ok".into()
-        } else {
-            assign_reason(a.status, &out.candidates)
+        status: match a.status {
+            AssignStatus::Optimal => "ok".into(),
+            AssignStatus::Feasible { gap } => unproven(gap, a.unresolved),
+            _ => assign_reason(a.status, &out.candidates),
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
     });
@@ -272,6 +272,21 @@ fn candidate_stage(name: &'static str, missing: &[String], t0: Instant) -> Stage
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
     }
+}
+
+/// The status of an assignment that is feasible but not proven optimal: the gap, why, and
+/// how to do better.
+fn unproven(gap: f64, unresolved: usize) -> String {
+    let why = if unresolved > 0 {
+        format!("{unresolved} node LP(s) clarabel could not settle")
+    } else {
+        "stopped at the node or time limit; raise [planner.assign] node_limit or time_limit_s"
+            .to_string()
+    };
+    format!(
+        "feasible, not proven optimal (gap {:.3} %): {why}",
+        gap * 100.0
+    )
 }
 
 fn assign_reason(status: AssignStatus, candidates: &[Candidate]) -> String {

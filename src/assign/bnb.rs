@@ -1,8 +1,15 @@
 //! Branch and bound around the LP relaxation: deterministic cost perturbation against the
 //! centre-of-face solutions of an interior-point solver, a rounding heuristic for an early
 //! incumbent, most-fractional branching, depth first, pruning on bound, node and time limits.
+//!
+//! Sound: a node is discarded only with a proof (an LP optimum at full accuracy above the
+//! incumbent, or a full-accuracy infeasibility certificate). A node LP that fails, stops at
+//! its iteration limit or is solved only to reduced accuracy is solved again at
+//! [`LpAccuracy::Strict`]; if that does not settle it either, the node is kept *unresolved*
+//! with its parent's bound, which then counts in the global bound, and the search can no
+//! longer end `Optimal` unless the incumbent beats that bound.
 
-use super::lp::{LpOutcome, solve_lp};
+use super::lp::{LpAccuracy, LpOutcome, solve_lp, solve_lp_with};
 use super::milp::Milp;
 use std::time::{Duration, Instant};
 
@@ -17,6 +24,30 @@ pub struct BnbSettings {
     pub node_limit: usize,
     /// Wall-clock limit.
     pub time_limit: Duration,
+    /// For soundness tests only: make node LPs fail, as if clarabel had, at this rate.
+    pub inject_failures: Option<FailureInjection>,
+}
+
+/// Deterministic failures of node LPs, to test that the search stays sound: node `k` fails
+/// (at every accuracy) when a hash of (`seed`, `k`) falls below `rate` (0–1). The root never
+/// fails.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FailureInjection {
+    /// Seed of the hash.
+    pub seed: u64,
+    /// Share of the node LPs that fail.
+    pub rate: f64,
+}
+
+impl FailureInjection {
+    fn fails(&self, node: usize) -> bool {
+        // splitmix64 of (seed, node): well mixed, the same on every machine.
+        let mut z = self.seed ^ (node as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        node > 1 && ((z >> 11) as f64 / (1u64 << 53) as f64) < self.rate
+    }
 }
 
 impl Default for BnbSettings {
@@ -26,6 +57,7 @@ impl Default for BnbSettings {
             perturbation: 1e-6,
             node_limit: 20_000,
             time_limit: Duration::from_secs(30),
+            inject_failures: None,
         }
     }
 }
@@ -60,6 +92,41 @@ pub struct BnbResult {
     pub nodes: usize,
     /// Clarabel iterations over all LPs.
     pub lp_iterations: u64,
+    /// Nodes whose LP could not be settled even at strict accuracy and whose parent's bound
+    /// is below the incumbent: kept in the bound, never explored.
+    pub unresolved: usize,
+}
+
+/// What a node's LP proved.
+enum NodeLp {
+    /// An optimum at full accuracy (perturbed costs) and its point.
+    Solved { objective: f64, x: Vec<f64> },
+    /// Infeasible, with a full-accuracy certificate.
+    Infeasible,
+    /// Neither, at either accuracy.
+    Unresolved,
+}
+
+/// The node's LP at the default accuracy, again at strict accuracy when that did not settle
+/// it; adds clarabel's iterations to `iters`.
+fn solve_node(p: &Milp, node: &Node, iters: &mut u64, failed: bool) -> NodeLp {
+    for accuracy in [LpAccuracy::Default, LpAccuracy::Strict] {
+        let (lp, n) = solve_lp_with(p, &node.lower, &node.upper, accuracy);
+        *iters += u64::from(n);
+        match lp {
+            _ if failed => {}
+            LpOutcome::Optimal {
+                objective,
+                x,
+                reduced_accuracy: false,
+            } => return NodeLp::Solved { objective, x },
+            LpOutcome::Infeasible {
+                reduced_accuracy: false,
+            } => return NodeLp::Infeasible,
+            _ => {}
+        }
+    }
+    NodeLp::Unresolved
 }
 
 struct Node {
@@ -80,8 +147,11 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
         bound: f64::NEG_INFINITY,
         nodes: 0,
         lp_iterations: 0,
+        unresolved: 0,
     };
     let mut best = f64::INFINITY; // incumbent, perturbed costs
+    // Parents' bounds of the nodes whose LP could not be settled.
+    let mut unresolved: Vec<f64> = Vec::new();
     let mut stack = vec![Node {
         lower: milp.lower.clone(),
         upper: milp.upper.clone(),
@@ -89,7 +159,7 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
     }];
     let mut root_bound = None;
     while let Some(node) = stack.pop() {
-        if node.parent_bound >= best - 1e-12 * best.abs().max(1.0) {
+        if pruned_by(node.parent_bound, best) {
             continue;
         }
         if out.nodes >= s.node_limit || start.elapsed() > s.time_limit {
@@ -97,21 +167,23 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
             break;
         }
         out.nodes += 1;
-        let (lp, iters) = solve_lp(&perturbed, &node.lower, &node.upper);
-        out.lp_iterations += u64::from(iters);
-        let (obj, x) = match lp {
-            LpOutcome::Optimal { objective, x, .. } => (objective, x),
-            LpOutcome::Infeasible => continue,
+        let failed = s.inject_failures.is_some_and(|f| f.fails(out.nodes));
+        let (obj, x) = match solve_node(&perturbed, &node, &mut out.lp_iterations, failed) {
+            NodeLp::Solved { objective, x } => (objective, x),
+            NodeLp::Infeasible => continue,
             // Every variable is bounded, so a root LP that is neither optimal nor infeasible
             // (unbounded, limit, numerical error) is a numerical failure.
-            _ if out.nodes == 1 => {
+            NodeLp::Unresolved if out.nodes == 1 => {
                 out.status = BnbStatus::NumericalFailure;
                 return out;
             }
-            _ => continue, // a failed node LP is dropped (counted in `nodes`)
+            NodeLp::Unresolved => {
+                unresolved.push(node.parent_bound);
+                continue;
+            }
         };
         root_bound.get_or_insert(obj);
-        if obj >= best - 1e-12 * best.abs().max(1.0) {
+        if pruned_by(obj, best) {
             continue;
         }
         if out.nodes == 1 {
@@ -123,12 +195,15 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
         }
         match most_fractional(milp, &x, s.integrality_tol) {
             None => {
-                // Integral: confirm with the integers fixed, continuous part re-optimised.
-                if let Some((o, xr)) = fix_and_solve(milp, &perturbed, &x, &mut out.lp_iterations) {
-                    if o < best {
+                // Integral: confirm with the integers fixed, continuous part re-optimised. A
+                // point that cannot be confirmed leaves the node unsettled at its own bound.
+                match fix_and_solve(milp, &perturbed, &x, &mut out.lp_iterations) {
+                    Some((o, xr)) if o < best => {
                         best = o;
                         out.x = Some(xr);
                     }
+                    Some(_) => {}
+                    None => unresolved.push(obj),
                 }
             }
             Some(j) => {
@@ -156,34 +231,50 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
             }
         }
     }
-    finish(milp, out, &stack, best, root_bound)
+    let open: Vec<f64> = stack.iter().map(|n| n.parent_bound).collect();
+    finish(milp, out, &open, &unresolved, best, root_bound)
 }
 
+/// A node with this LP bound cannot beat the incumbent `best` (perturbed costs; never
+/// without an incumbent).
+fn pruned_by(bound: f64, best: f64) -> bool {
+    best.is_finite() && bound >= best - 1e-12 * best.abs().max(1.0)
+}
+
+/// Status and bound from the nodes left: `open` (not explored, at a limit) and `unresolved`
+/// (explored, LP unsettled), each by its bound; those at or above the incumbent `best` are
+/// pruned by it, so they prove nothing is missing.
 fn finish(
     milp: &Milp,
     mut out: BnbResult,
-    open: &[Node],
+    open: &[f64],
+    unresolved: &[f64],
     best: f64,
     root: Option<f64>,
 ) -> BnbResult {
     if let Some(x) = &out.x {
         out.objective = milp.objective(x);
     }
-    let open_bound = open
+    let below = |b: &&f64| !pruned_by(**b, best);
+    let open: Vec<f64> = open.iter().filter(below).copied().collect();
+    let unresolved: Vec<f64> = unresolved.iter().filter(below).copied().collect();
+    out.unresolved = unresolved.len();
+    let left_bound = open
         .iter()
-        .map(|n| n.parent_bound)
-        .fold(f64::INFINITY, f64::min);
-    out.status = match (&out.x, open.is_empty()) {
-        (Some(_), true) => BnbStatus::Optimal,
-        (None, true) => BnbStatus::Infeasible,
-        (Some(_), false) => BnbStatus::FeasibleAtLimit,
-        (None, false) => BnbStatus::LimitNoSolution,
+        .chain(&unresolved)
+        .fold(f64::INFINITY, |m, &b| m.min(b));
+    out.status = match (&out.x, open.is_empty(), unresolved.is_empty()) {
+        (Some(_), true, true) => BnbStatus::Optimal,
+        (None, true, true) => BnbStatus::Infeasible,
+        (Some(_), _, _) => BnbStatus::FeasibleAtLimit,
+        (None, false, _) => BnbStatus::LimitNoSolution,
+        (None, true, false) => BnbStatus::NumericalFailure,
     };
     // The bound is on the perturbed problem; the perturbation is below 1e-6 relative.
-    out.bound = if open.is_empty() {
+    out.bound = if open.is_empty() && unresolved.is_empty() {
         out.objective
     } else {
-        open_bound.min(best).max(root.unwrap_or(f64::NEG_INFINITY))
+        left_bound.min(best).max(root.unwrap_or(f64::NEG_INFINITY))
     };
     out
 }

@@ -22,8 +22,11 @@ pub enum LpOutcome {
         /// Only to reduced accuracy (`AlmostSolved`).
         reduced_accuracy: bool,
     },
-    /// Primal infeasible (or almost).
-    Infeasible,
+    /// Primal infeasible (or, with `reduced_accuracy`, almost).
+    Infeasible {
+        /// Only to reduced accuracy (`AlmostPrimalInfeasible`): no proof.
+        reduced_accuracy: bool,
+    },
     /// Dual infeasible: unbounded below (or almost).
     Unbounded,
     /// Iteration or time limit.
@@ -36,16 +39,36 @@ pub enum LpOutcome {
 /// clarabel's `load_from_file` in Rust, Python or Julia).
 pub fn save_clarabel_json(milp: &Milp, file: &mut std::fs::File) -> std::io::Result<()> {
     use clarabel::solver::SolverJSONReadWrite;
-    match setup(milp, &milp.lower, &milp.upper) {
+    match setup(milp, &milp.lower, &milp.upper, LpAccuracy::Default) {
         Ok(solver) => solver.save_to_file(file),
         Err(e) => Err(std::io::Error::other(e)),
     }
 }
 
-/// LP relaxation of `milp` with variable bounds `lower`, `upper`; also returns clarabel's
-/// iteration count.
+/// How hard clarabel is pushed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LpAccuracy {
+    /// Clarabel's default tolerances, 200 iterations.
+    #[default]
+    Default,
+    /// For a retry: tolerances 100× tighter, more equilibration, 1000 iterations.
+    Strict,
+}
+
+/// LP relaxation of `milp` with variable bounds `lower`, `upper` at the default accuracy;
+/// also returns clarabel's iteration count.
 pub fn solve_lp(milp: &Milp, lower: &[f64], upper: &[f64]) -> (LpOutcome, u32) {
-    let mut solver = match setup(milp, lower, upper) {
+    solve_lp_with(milp, lower, upper, LpAccuracy::Default)
+}
+
+/// [`solve_lp`] at `accuracy`.
+pub fn solve_lp_with(
+    milp: &Milp,
+    lower: &[f64],
+    upper: &[f64],
+    accuracy: LpAccuracy,
+) -> (LpOutcome, u32) {
+    let mut solver = match setup(milp, lower, upper, accuracy) {
         Ok(s) => s,
         Err(e) => return (LpOutcome::Failed(e), 0),
     };
@@ -59,7 +82,9 @@ pub fn solve_lp(milp: &Milp, lower: &[f64], upper: &[f64]) -> (LpOutcome, u32) {
             reduced_accuracy: sol.status == SolverStatus::AlmostSolved,
         },
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-            LpOutcome::Infeasible
+            LpOutcome::Infeasible {
+                reduced_accuracy: sol.status == SolverStatus::AlmostPrimalInfeasible,
+            }
         }
         SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => LpOutcome::Unbounded,
         SolverStatus::MaxIterations | SolverStatus::MaxTime => LpOutcome::Limit,
@@ -69,7 +94,12 @@ pub fn solve_lp(milp: &Milp, lower: &[f64], upper: &[f64]) -> (LpOutcome, u32) {
 }
 
 /// The clarabel solver of the LP with these bounds.
-fn setup(milp: &Milp, lower: &[f64], upper: &[f64]) -> Result<DefaultSolver<f64>, String> {
+fn setup(
+    milp: &Milp,
+    lower: &[f64],
+    upper: &[f64],
+    accuracy: LpAccuracy,
+) -> Result<DefaultSolver<f64>, String> {
     let n = milp.len();
     let (mut eq, mut ineq): (Vec<SparseRow>, Vec<SparseRow>) = (Vec::new(), Vec::new());
     for r in &milp.rows {
@@ -112,10 +142,22 @@ fn setup(milp: &Milp, lower: &[f64], upper: &[f64]) -> Result<DefaultSolver<f64>
     if n_ineq > 0 {
         cones.push(SupportedConeT::NonnegativeConeT(n_ineq));
     }
-    let settings = DefaultSettings {
-        verbose: false,
-        max_iter: 200,
-        ..DefaultSettings::default()
+    let base = DefaultSettings::<f64>::default();
+    let settings = match accuracy {
+        LpAccuracy::Default => DefaultSettings {
+            verbose: false,
+            max_iter: 200,
+            ..base
+        },
+        LpAccuracy::Strict => DefaultSettings {
+            verbose: false,
+            max_iter: 1000,
+            tol_gap_abs: base.tol_gap_abs * 1e-2,
+            tol_gap_rel: base.tol_gap_rel * 1e-2,
+            tol_feas: base.tol_feas * 1e-2,
+            equilibrate_max_iter: 50,
+            ..base
+        },
     };
     DefaultSolver::new(&p, &milp.cost, &a, &b, &cones, settings)
         .map_err(|e| format!("clarabel setup: {e}"))

@@ -10,9 +10,9 @@ mod lp;
 mod milp;
 mod model;
 
-pub use bnb::{BnbSettings, BnbStatus};
+pub use bnb::{BnbResult, BnbSettings, BnbStatus, FailureInjection, branch_and_bound};
 pub use export::to_mps;
-pub use lp::{LpOutcome, save_clarabel_json, solve_lp};
+pub use lp::{LpAccuracy, LpOutcome, save_clarabel_json, solve_lp, solve_lp_with};
 pub use milp::{Milp, Row, Sense};
 pub use model::{AssignModel, AssignOption, AssignProblem, AssignTarget, Scales, build};
 
@@ -68,6 +68,9 @@ pub struct Assignment {
     pub nodes: usize,
     /// Clarabel iterations, all LPs.
     pub lp_iterations: u64,
+    /// Nodes whose LP could not be settled even at strict accuracy, kept in the bound
+    /// unexplored (an assignment with any is never `Optimal`).
+    pub unresolved: usize,
     /// Wall time, ms (not deterministic).
     pub wall_ms: f64,
 }
@@ -125,7 +128,7 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         time_limit: Duration::try_from_secs_f64(opts.time_limit_s).unwrap_or(Duration::MAX),
         ..BnbSettings::default()
     };
-    let r = bnb::branch_and_bound(&model.milp, &settings);
+    let r = branch_and_bound(&model.milp, &settings);
     let chosen = (0..problem.vehicles)
         .map(|v| {
             let x = r.x.as_ref()?;
@@ -153,6 +156,7 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         gap,
         nodes: r.nodes,
         lp_iterations: r.lp_iterations,
+        unresolved: r.unresolved,
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
     }
 }

@@ -52,12 +52,13 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     );
     print_choice(s, &problem, &candidates, &result.chosen);
     outln!(
-        "objective {:.6}  bound {:.6}  gap {:.2e}  nodes {}  LP iterations {}  wall {:.1} ms",
+        "objective {:.6}  bound {:.6}  gap {:.2e}  nodes {}  LP iterations {}  unresolved {}  wall {:.1} ms",
         result.objective,
         result.bound,
         result.gap,
         result.nodes,
         result.lp_iterations,
+        result.unresolved,
         result.wall_ms
     );
     let model = build(&problem, &opts);

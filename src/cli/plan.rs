@@ -28,6 +28,13 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     }
     outln!("  {:<8} {:>8.1} ms", "total", p.total_ms());
     outln!("wrote {} ({})", dir.display(), files.join(", "));
+    if let Some(st) = p
+        .stages
+        .iter()
+        .find(|st| st.name == "assign" && st.ok && st.status != "ok")
+    {
+        eprintln!("coplan: warning: {}: {}", st.name, st.status);
+    }
     Ok(if p.ok() {
         ExitCode::SUCCESS
     } else {

@@ -72,6 +72,7 @@ struct AssignmentJson {
     gap: f64,
     nodes: usize,
     lp_iterations: u64,
+    unresolved_nodes: usize,
 }
 
 #[derive(Debug, Serialize)]
@@ -156,6 +157,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
             gap: a.gap,
             nodes: a.nodes,
             lp_iterations: a.lp_iterations,
+            unresolved_nodes: a.unresolved,
         }),
         stages: plan
             .stages

@@ -181,7 +181,7 @@ fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
     let _ = writeln!(
         md,
         "## Assignment\n\nObjective `{:?}` with weights length {}, exposure {}, vehicles per target {}, targets attacked {}: \
-         status **{}**, objective {:.6}, bound {:.6}, gap {:.2e}, {} branch-and-bound node(s), {} LP iterations.\n",
+         status **{}**, objective {:.6}, bound {:.6}, gap {:.2e}, {} branch-and-bound node(s), {} LP iterations, {} unresolved node(s).\n",
         o.objective,
         o.weights.length,
         o.weights.exposure,
@@ -192,7 +192,8 @@ fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
         a.bound,
         a.gap,
         a.nodes,
-        a.lp_iterations
+        a.lp_iterations,
+        a.unresolved
     );
     let _ = writeln!(
         md,

@@ -3,7 +3,8 @@
 
 use crate::support::xorshift;
 use coplan::assign::{
-    AssignOption, AssignProblem, AssignStatus, AssignTarget, assign, build, to_mps,
+    AssignOption, AssignProblem, AssignStatus, AssignTarget, BnbSettings, BnbStatus,
+    FailureInjection, assign, branch_and_bound, build, to_mps,
 };
 use coplan::scenario::{AssignOptions, AssignWeights};
 
@@ -159,6 +160,64 @@ fn equals_brute_force_on_300_random_instances() {
     assert!(
         infeasible > 10 && infeasible < 200,
         "{infeasible} infeasible cases: the generator lost its variety"
+    );
+}
+
+#[test]
+fn node_lps_that_fail_at_random_never_give_a_wrong_optimal() {
+    // The search used to drop a node whose LP failed (`_ => continue`) and could still end
+    // "optimal". Failing 20–60 % of the node LPs at random, every "optimal" must equal brute
+    // force, "infeasible" must be true, and the bound must never pass the true optimum.
+    let mut next = xorshift(0x5eed_0013);
+    let (mut unsettled, mut optimal) = (0, 0);
+    for case in 0..300 {
+        let p = random_problem(&mut next);
+        let opts = AssignOptions {
+            attack_all: case % 3 != 0,
+            timing: case % 4 != 0,
+            ..AssignOptions::default()
+        };
+        let best = brute_force(&p, &opts);
+        let milp = build(&p, &opts).milp;
+        let settings = BnbSettings {
+            inject_failures: Some(FailureInjection {
+                seed: case,
+                rate: [0.2, 0.4, 0.6][case as usize % 3],
+            }),
+            ..BnbSettings::default()
+        };
+        let r = branch_and_bound(&milp, &settings);
+        unsettled += usize::from(r.unresolved > 0);
+        match (r.status, best) {
+            (BnbStatus::Optimal, Some(b)) => {
+                optimal += 1;
+                assert_eq!(r.unresolved, 0, "case {case}");
+                assert!(
+                    (r.objective - b).abs() <= 1e-3,
+                    "case {case}: {} vs {b}",
+                    r.objective
+                );
+            }
+            (BnbStatus::Optimal, None) => panic!("case {case}: optimal on an infeasible problem"),
+            (BnbStatus::Infeasible, Some(b)) => panic!("case {case}: infeasible, optimum {b}"),
+            (BnbStatus::FeasibleAtLimit, Some(b)) => {
+                assert!(r.unresolved > 0, "case {case}: no limit was reached");
+                assert!(r.objective >= b - 1e-3, "case {case}: beats brute force");
+                assert!(
+                    r.bound <= b + 1e-3,
+                    "case {case}: bound {} above {b}",
+                    r.bound
+                );
+            }
+            (BnbStatus::FeasibleAtLimit, None) => panic!("case {case}: a point on nothing"),
+            (_, Some(b)) => assert!(r.bound <= b + 1e-3, "case {case}: bound {}", r.bound),
+            _ => {}
+        }
+    }
+    // The injection must bite, and must not make every search fail.
+    assert!(
+        unsettled >= 10 && optimal > 50,
+        "{unsettled} unsettled, {optimal} optimal"
     );
 }
 
