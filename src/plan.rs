@@ -177,7 +177,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         ok,
         status: match a.status {
             AssignStatus::Optimal => "ok".into(),
-            AssignStatus::Feasible { gap } => unproven(gap, a.unresolved),
+            AssignStatus::Feasible { gap } => unproven(gap, &a),
             _ => assign_reason(a.status, &out.candidates),
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
@@ -276,12 +276,14 @@ fn candidate_stage(name: &'static str, missing: &[String], t0: Instant) -> Stage
 
 /// The status of an assignment that is feasible but not proven optimal: the gap, why, and
 /// how to do better.
-fn unproven(gap: f64, unresolved: usize) -> String {
-    let why = if unresolved > 0 {
-        format!("{unresolved} node LP(s) clarabel could not settle")
-    } else {
-        "stopped at the node or time limit; raise [planner.assign] node_limit or time_limit_s"
-            .to_string()
+fn unproven(gap: f64, a: &Assignment) -> String {
+    let why = match a.stopped_by {
+        Some(limit) => format!(
+            "stopped at the {0} ({1} nodes); raise [planner.assign] {0}",
+            limit.option(),
+            a.nodes
+        ),
+        None => format!("{} node LP(s) clarabel could not settle", a.unresolved),
     };
     format!(
         "feasible, not proven optimal (gap {:.3} %): {why}",

@@ -26,7 +26,8 @@ pub fn check_then_plan(data: &[u8]) {
     l.max_roadmap_work = l.max_roadmap_work.min(2e5);
     l.max_sim_steps = l.max_sim_steps.min(2e6);
     file.planner.assign.node_limit = file.planner.assign.node_limit.min(2000);
-    file.planner.assign.time_limit_s = file.planner.assign.time_limit_s.min(2.0);
+    file.planner.assign.time_limit_s =
+        Some(file.planner.assign.time_limit_s.map_or(2.0, |t| t.min(2.0)));
     let side = file.area.width().max(file.area.height());
     file.planner.grid_cell_m = file.planner.grid_cell_m.max(side / 48.0);
     file.planner.field.snapshot_steps.truncate(1);

@@ -22,7 +22,7 @@ pub struct BnbSettings {
     pub perturbation: f64,
     /// Most nodes explored.
     pub node_limit: usize,
-    /// Wall-clock limit.
+    /// Wall-clock limit (default none: results then do not depend on the machine).
     pub time_limit: Duration,
     /// For soundness tests only: make node LPs fail, as if clarabel had, at this rate.
     pub inject_failures: Option<FailureInjection>,
@@ -56,7 +56,7 @@ impl Default for BnbSettings {
             integrality_tol: 1e-4,
             perturbation: 1e-6,
             node_limit: 20_000,
-            time_limit: Duration::from_secs(30),
+            time_limit: Duration::MAX,
             inject_failures: None,
         }
     }
@@ -95,6 +95,17 @@ pub struct BnbResult {
     /// Nodes whose LP could not be settled even at strict accuracy and whose parent's bound
     /// is below the incumbent: kept in the bound, never explored.
     pub unresolved: usize,
+    /// The limit that stopped the search, if one did.
+    pub stopped_by: Option<BnbLimit>,
+}
+
+/// A limit of the search.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BnbLimit {
+    /// [`BnbSettings::node_limit`].
+    Nodes,
+    /// [`BnbSettings::time_limit`].
+    Time,
 }
 
 /// What a node's LP proved.
@@ -148,6 +159,7 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
         nodes: 0,
         lp_iterations: 0,
         unresolved: 0,
+        stopped_by: None,
     };
     let mut best = f64::INFINITY; // incumbent, perturbed costs
     // Parents' bounds of the nodes whose LP could not be settled.
@@ -163,6 +175,11 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
             continue;
         }
         if out.nodes >= s.node_limit || start.elapsed() > s.time_limit {
+            out.stopped_by = Some(if out.nodes >= s.node_limit {
+                BnbLimit::Nodes
+            } else {
+                BnbLimit::Time
+            });
             stack.push(node);
             break;
         }

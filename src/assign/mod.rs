@@ -10,7 +10,7 @@ mod lp;
 mod milp;
 mod model;
 
-pub use bnb::{BnbResult, BnbSettings, BnbStatus, FailureInjection, branch_and_bound};
+pub use bnb::{BnbLimit, BnbResult, BnbSettings, BnbStatus, FailureInjection, branch_and_bound};
 pub use export::to_mps;
 pub use lp::{LpAccuracy, LpOutcome, save_clarabel_json, solve_lp, solve_lp_with};
 pub use milp::{Milp, Row, Sense};
@@ -36,6 +36,16 @@ pub enum AssignStatus {
     Limit,
     /// The LP relaxation failed numerically.
     NumericalFailure,
+}
+
+impl BnbLimit {
+    /// The option that sets it: `node_limit`, `time_limit_s`.
+    pub fn option(&self) -> &'static str {
+        match self {
+            Self::Nodes => "node_limit",
+            Self::Time => "time_limit_s",
+        }
+    }
 }
 
 impl AssignStatus {
@@ -71,6 +81,8 @@ pub struct Assignment {
     /// Nodes whose LP could not be settled even at strict accuracy, kept in the bound
     /// unexplored (an assignment with any is never `Optimal`).
     pub unresolved: usize,
+    /// The limit that stopped the search, if one did.
+    pub stopped_by: Option<BnbLimit>,
     /// Wall time, ms (not deterministic).
     pub wall_ms: f64,
 }
@@ -125,7 +137,9 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
     let model = build(problem, opts);
     let settings = BnbSettings {
         node_limit: opts.node_limit as usize,
-        time_limit: Duration::try_from_secs_f64(opts.time_limit_s).unwrap_or(Duration::MAX),
+        time_limit: opts.time_limit_s.map_or(Duration::MAX, |t| {
+            Duration::try_from_secs_f64(t).unwrap_or(Duration::MAX)
+        }),
         ..BnbSettings::default()
     };
     let r = branch_and_bound(&model.milp, &settings);
@@ -157,6 +171,7 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         nodes: r.nodes,
         lp_iterations: r.lp_iterations,
         unresolved: r.unresolved,
+        stopped_by: r.stopped_by,
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
     }
 }

@@ -73,6 +73,8 @@ struct AssignmentJson {
     nodes: usize,
     lp_iterations: u64,
     unresolved_nodes: usize,
+    /// `node_limit` or `time_limit_s` when that stopped the search.
+    stopped_by: Option<&'static str>,
 }
 
 #[derive(Debug, Serialize)]
@@ -158,6 +160,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
             nodes: a.nodes,
             lp_iterations: a.lp_iterations,
             unresolved_nodes: a.unresolved,
+            stopped_by: a.stopped_by.map(|l| l.option()),
         }),
         stages: plan
             .stages

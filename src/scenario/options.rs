@@ -165,8 +165,10 @@ pub struct AssignOptions {
     pub satisficing: Option<f64>,
     /// Branch-and-bound node limit. Default 20 000.
     pub node_limit: u32,
-    /// Branch-and-bound time limit, s. Default 30.
-    pub time_limit_s: f64,
+    /// Branch-and-bound wall-time limit, s. Default none: the node limit alone stops the
+    /// search, so the same input gives the same assignment on every machine.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_limit_s: Option<f64>,
 }
 
 impl Default for AssignOptions {
@@ -178,7 +180,7 @@ impl Default for AssignOptions {
             timing: true,
             satisficing: None,
             node_limit: 20_000,
-            time_limit_s: 30.0,
+            time_limit_s: None,
         }
     }
 }

@@ -443,14 +443,14 @@ impl Validator {
                 "give q ≥ 0 (acceptability ≥ q·rejectability)",
             );
         }
-        if a.time_limit_s <= 0.0 {
+        if let Some(limit) = a.time_limit_s.filter(|&t| t <= 0.0) {
             self.push(
                 Rule::OutOfRange,
                 "planner.assign",
                 "time_limit_s",
-                num(a.time_limit_s),
+                num(limit),
                 "must be positive",
-                "give a time limit in seconds",
+                "give a time limit in seconds, or leave it out for none",
             );
         }
     }
@@ -655,7 +655,7 @@ impl Validator {
                 ("weights.vehicles", a.weights.vehicles, 0.0, 1e6),
                 ("weights.targets", a.weights.targets, 0.0, 1e6),
                 ("satisficing", a.satisficing.unwrap_or(0.0), 0.0, 1e6),
-                ("time_limit_s", a.time_limit_s, 0.0, 1e6),
+                ("time_limit_s", a.time_limit_s.unwrap_or(1.0), 0.0, 1e6),
             ],
         );
         self.in_ranges(

@@ -459,3 +459,45 @@ fn mps_export_is_well_formed() {
         held
     );
 }
+
+#[test]
+fn a_search_stopped_by_its_node_limit_says_so_and_repeats_exactly() {
+    // A min-max assignment that needs more than 5 nodes: stopped there, it is "feasible"
+    // with the limit named, never "ok" or "optimal", and the same input gives the same
+    // plan.json (the default has no wall-time limit).
+    use coplan::plan::plan_with;
+    use coplan::scenario::{Method, Objective};
+    let s = coplan::Scenario::load(&crate::support::problem("two_targets.toml")).unwrap();
+    let opts = AssignOptions {
+        objective: Objective::MinmaxLength,
+        node_limit: 5,
+        ..s.planner().assign.clone()
+    };
+    let p = plan_with(&s, Method::Voronoi, &opts);
+    let a = p.assignment.as_ref().unwrap();
+    assert!(
+        matches!(a.status, AssignStatus::Feasible { .. }),
+        "{:?}",
+        a.status
+    );
+    assert_eq!(a.stopped_by, Some(coplan::assign::BnbLimit::Nodes));
+    let stage = p.stages.iter().find(|st| st.name == "assign").unwrap();
+    assert!(stage.ok, "a feasible assignment is still timed");
+    assert!(
+        stage.status.starts_with("feasible") && stage.status.contains("node_limit"),
+        "{}",
+        stage.status
+    );
+    let json = |p: &coplan::plan::Plan| {
+        let v: serde_json::Value = serde_json::from_str(&coplan::report::plan_json(&s, p)).unwrap();
+        let mut v = v;
+        v.as_object_mut().unwrap().remove("timings_ms");
+        for st in v["stages"].as_array_mut().unwrap() {
+            st.as_object_mut().unwrap().remove("wall_ms");
+        }
+        v
+    };
+    let first = json(&p);
+    assert_eq!(first["assignment"]["stopped_by"], "node_limit");
+    assert_eq!(first, json(&plan_with(&s, Method::Voronoi, &opts)));
+}

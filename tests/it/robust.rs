@@ -59,7 +59,7 @@ fn stretching_a_one_point_section_fails_cleanly() {
 #[test]
 fn assign_time_limit_of_1e20_is_rejected_not_a_duration_panic() {
     let mut f = base_file();
-    f.planner.assign.time_limit_s = 1e20;
+    f.planner.assign.time_limit_s = Some(1e20);
     assert_single(f, Rule::OutOfRange, "time_limit_s");
 }
 
