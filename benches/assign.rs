@@ -1,10 +1,11 @@
 //! The assignment MILP: 3 vehicles × 1 target × 10 candidates, 20 × 5 × 10 with team sizes and
-//! timing (1000 binaries), and the growth to 50 × 10 × 10. Prints nodes and LP iterations.
+//! timing (1000 binaries), and the growth to 50 × 10 × 10, weighted; 20 × 5 × 10 with the two
+//! min-max objectives (threshold search). Prints nodes and LP iterations.
 
 mod common;
 
 use coplan::assign::{AssignOption, AssignProblem, AssignStatus, AssignTarget, assign};
-use coplan::scenario::AssignOptions;
+use coplan::scenario::{AssignOptions, Objective};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -49,18 +50,24 @@ fn instance(vehicles: usize, targets: usize, k: usize) -> AssignProblem {
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("assign");
     g.sample_size(10);
-    for (v, t, k) in [
-        (3, 1, 10),
-        (20, 5, 10),
-        (30, 6, 10),
-        (40, 8, 10),
-        (50, 10, 10),
+    let weighted = Objective::Weighted;
+    for (v, t, k, objective) in [
+        (3, 1, 10, weighted),
+        (20, 5, 10, weighted),
+        (30, 6, 10, weighted),
+        (40, 8, 10, weighted),
+        (50, 10, 10, weighted),
+        (20, 5, 10, Objective::MinmaxLength),
+        (20, 5, 10, Objective::MinmaxArrival),
     ] {
         let p = instance(v, t, k);
-        let opts = AssignOptions::default();
+        let opts = AssignOptions {
+            objective,
+            ..AssignOptions::default()
+        };
         let a = assign(&p, &opts);
         println!(
-            "{v} vehicles × {t} targets × {k} candidates ({} binaries): {:?}, {} nodes, {} LP iterations, {:.1} ms",
+            "{v} vehicles × {t} targets × {k} candidates ({} binaries), {objective:?}: {:?}, {} nodes, {} LP iterations, {:.1} ms",
             p.options.len() + t,
             a.status,
             a.nodes,
@@ -72,7 +79,7 @@ fn bench(c: &mut Criterion) {
             AssignStatus::Optimal | AssignStatus::Feasible { .. }
         ));
         g.bench_with_input(
-            BenchmarkId::from_parameter(format!("{v}x{t}x{k}")),
+            BenchmarkId::from_parameter(format!("{v}x{t}x{k}-{objective:?}")),
             &p,
             |b, p| b.iter(|| assign(black_box(p), &opts)),
         );

@@ -39,7 +39,15 @@ pub enum LpOutcome {
 /// clarabel's `load_from_file` in Rust, Python or Julia).
 pub fn save_clarabel_json(milp: &Milp, file: &mut std::fs::File) -> std::io::Result<()> {
     use clarabel::solver::SolverJSONReadWrite;
-    match setup(milp, &milp.lower, &milp.upper, LpAccuracy::Default) {
+    let infeasible = || std::io::Error::other("the root LP is infeasible by its fixed variables");
+    let reduced = Reduced::new(milp, &milp.lower, &milp.upper, false).map_err(|()| infeasible())?;
+    match setup(
+        milp,
+        &reduced,
+        &milp.lower,
+        &milp.upper,
+        LpAccuracy::Default,
+    ) {
         Ok(solver) => solver.save_to_file(file),
         Err(e) => Err(std::io::Error::other(e)),
     }
@@ -62,13 +70,39 @@ pub fn solve_lp(milp: &Milp, lower: &[f64], upper: &[f64]) -> (LpOutcome, u32) {
 }
 
 /// [`solve_lp`] at `accuracy`.
+///
+/// Variables fixed by their bounds (most of them deep in the search, and every option above
+/// a threshold) are substituted out before clarabel sees the LP: each costs clarabel a
+/// column and an equality row otherwise, and the KKT system is the time of a node. A row left
+/// with no free variable is checked exactly: violated, it proves the LP infeasible.
 pub fn solve_lp_with(
     milp: &Milp,
     lower: &[f64],
     upper: &[f64],
     accuracy: LpAccuracy,
 ) -> (LpOutcome, u32) {
-    let mut solver = match setup(milp, lower, upper, accuracy) {
+    let reduced = match Reduced::new(milp, lower, upper, true) {
+        Ok(r) => r,
+        Err(()) => {
+            return (
+                LpOutcome::Infeasible {
+                    reduced_accuracy: false,
+                },
+                0,
+            );
+        }
+    };
+    if reduced.free.is_empty() {
+        let objective = milp.objective(&reduced.fixed);
+        let x = reduced.fixed;
+        let optimal = LpOutcome::Optimal {
+            objective,
+            x,
+            reduced_accuracy: false,
+        };
+        return (optimal, 0);
+    }
+    let mut solver = match setup(milp, &reduced, lower, upper, accuracy) {
         Ok(s) => s,
         Err(e) => return (LpOutcome::Failed(e), 0),
     };
@@ -76,11 +110,14 @@ pub fn solve_lp_with(
     let iterations = solver.info.iterations;
     let sol = &solver.solution;
     let outcome = match sol.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => LpOutcome::Optimal {
-            objective: milp.objective(&sol.x),
-            x: sol.x.clone(),
-            reduced_accuracy: sol.status == SolverStatus::AlmostSolved,
-        },
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            let x = reduced.expand(&sol.x);
+            LpOutcome::Optimal {
+                objective: milp.objective(&x),
+                x,
+                reduced_accuracy: sol.status == SolverStatus::AlmostSolved,
+            }
+        }
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
             LpOutcome::Infeasible {
                 reduced_accuracy: sol.status == SolverStatus::AlmostPrimalInfeasible,
@@ -93,34 +130,100 @@ pub fn solve_lp_with(
     (outcome, iterations)
 }
 
-/// The clarabel solver of the LP with these bounds.
+/// The LP over its free variables: the fixed ones substituted into the rows.
+struct Reduced {
+    /// Original index of each free variable.
+    free: Vec<usize>,
+    /// Every variable at its fixed value (0 for the free ones).
+    fixed: Vec<f64>,
+    /// Equalities and ≤ rows over compact indices.
+    eq: Vec<SparseRow>,
+    ineq: Vec<SparseRow>,
+}
+
+impl Reduced {
+    /// `Err` when a row with no free variable left is violated (beyond 1e-9 of its scale).
+    /// With `substitute` false every variable stays a column and a fixed one gets the row
+    /// x = value instead (the LP as written, for export).
+    fn new(milp: &Milp, lower: &[f64], upper: &[f64], substitute: bool) -> Result<Self, ()> {
+        let n = milp.len();
+        let mut index = vec![None; n];
+        let mut free = Vec::new();
+        let mut fixed = vec![0.0; n];
+        let (mut eq, mut ineq) = (Vec::new(), Vec::new());
+        for j in 0..n {
+            if lower[j] == upper[j] && substitute {
+                fixed[j] = lower[j];
+            } else {
+                if lower[j] == upper[j] {
+                    // As two opposite inequalities a fixed variable would leave the
+                    // interior-point method no strictly feasible point.
+                    eq.push((vec![(free.len(), 1.0)], lower[j]));
+                }
+                index[j] = Some(free.len());
+                free.push(j);
+            }
+        }
+        for r in &milp.rows {
+            let sign = if r.sense == Sense::Ge { -1.0 } else { 1.0 };
+            let mut rhs = sign * r.rhs;
+            let mut coeffs = Vec::new();
+            let mut scale = r.rhs.abs().max(1.0);
+            for &(j, a) in &r.coeffs {
+                match index[j] {
+                    Some(k) => coeffs.push((k, sign * a)),
+                    None => {
+                        rhs -= sign * a * fixed[j];
+                        scale = scale.max((a * fixed[j]).abs());
+                    }
+                }
+            }
+            let tol = 1e-9 * scale;
+            match (coeffs.is_empty(), r.sense) {
+                (true, Sense::Eq) if rhs.abs() > tol => return Err(()),
+                (true, Sense::Le | Sense::Ge) if rhs < -tol => return Err(()),
+                (true, _) => {}
+                (false, Sense::Eq) => eq.push((coeffs, rhs)),
+                (false, _) => ineq.push((coeffs, rhs)),
+            }
+        }
+        Ok(Self {
+            free,
+            fixed,
+            eq,
+            ineq,
+        })
+    }
+
+    /// The full point from the free variables' values.
+    fn expand(&self, free_x: &[f64]) -> Vec<f64> {
+        let mut x = self.fixed.clone();
+        for (k, &j) in self.free.iter().enumerate() {
+            x[j] = free_x[k];
+        }
+        x
+    }
+}
+
+/// The clarabel solver of the reduced LP (the free variables' bounds as rows).
 fn setup(
     milp: &Milp,
+    reduced: &Reduced,
     lower: &[f64],
     upper: &[f64],
     accuracy: LpAccuracy,
 ) -> Result<DefaultSolver<f64>, String> {
-    let n = milp.len();
-    let (mut eq, mut ineq): (Vec<SparseRow>, Vec<SparseRow>) = (Vec::new(), Vec::new());
-    for r in &milp.rows {
-        match r.sense {
-            Sense::Eq => eq.push((r.coeffs.clone(), r.rhs)),
-            Sense::Le => ineq.push((r.coeffs.clone(), r.rhs)),
-            Sense::Ge => ineq.push((r.coeffs.iter().map(|&(j, a)| (j, -a)).collect(), -r.rhs)),
-        }
-    }
-    for j in 0..n {
-        // A fixed variable is an equality: as two opposite inequalities it would leave the
-        // interior-point method no strictly feasible point, and it misreports infeasibility.
+    let n = reduced.free.len();
+    let (eq, mut ineq) = (reduced.eq.clone(), reduced.ineq.clone());
+    for (k, &j) in reduced.free.iter().enumerate() {
         if lower[j] == upper[j] {
-            eq.push((vec![(j, 1.0)], lower[j]));
             continue;
         }
         if upper[j].is_finite() {
-            ineq.push((vec![(j, 1.0)], upper[j]));
+            ineq.push((vec![(k, 1.0)], upper[j]));
         }
         if lower[j].is_finite() {
-            ineq.push((vec![(j, -1.0)], -lower[j]));
+            ineq.push((vec![(k, -1.0)], -lower[j]));
         }
     }
     let (n_eq, n_ineq) = (eq.len(), ineq.len());
@@ -159,6 +262,7 @@ fn setup(
             ..base
         },
     };
-    DefaultSolver::new(&p, &milp.cost, &a, &b, &cones, settings)
+    let cost: Vec<f64> = reduced.free.iter().map(|&j| milp.cost[j]).collect();
+    DefaultSolver::new(&p, &cost, &a, &b, &cones, settings)
         .map_err(|e| format!("clarabel setup: {e}"))
 }

@@ -9,12 +9,14 @@ mod export;
 mod lp;
 mod milp;
 mod model;
+mod threshold;
 
 pub use bnb::{BnbLimit, BnbResult, BnbSettings, BnbStatus, FailureInjection, branch_and_bound};
 pub use export::to_mps;
 pub use lp::{LpAccuracy, LpOutcome, save_clarabel_json, solve_lp, solve_lp_with};
 pub use milp::{Milp, Row, Sense};
 pub use model::{AssignModel, AssignOption, AssignProblem, AssignTarget, Scales, build};
+pub use threshold::{Bottleneck, threshold_search};
 
 use crate::candidates::Candidate;
 use crate::scenario::{AssignOptions, Scenario};
@@ -142,7 +144,14 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         }),
         ..BnbSettings::default()
     };
-    let r = branch_and_bound(&model.milp, &settings);
+    // Min-max objectives by threshold search (exact, and far fewer nodes), the plain search
+    // when a sub-search cannot be proven. Satisficing ties the terms together, so not there.
+    let threshold = model
+        .bottleneck
+        .as_ref()
+        .filter(|_| opts.satisficing.is_none())
+        .and_then(|b| threshold::threshold_search(&model.milp, b, &settings));
+    let r = threshold.unwrap_or_else(|| branch_and_bound(&model.milp, &settings));
     let chosen = (0..problem.vehicles)
         .map(|v| {
             let x = r.x.as_ref()?;

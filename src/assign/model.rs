@@ -6,6 +6,7 @@
 //! W_{m,k} ∈ {0,1} and, for bottleneck objectives, B.
 
 use super::milp::{Milp, Sense};
+use super::threshold::Bottleneck;
 use crate::scenario::{AssignOptions, Objective};
 
 /// One option: a candidate path of a vehicle to a target, with what the model needs of it.
@@ -87,6 +88,8 @@ pub struct AssignModel {
     /// Per target (when timing is on): the breakpoint variables W_k ("TOT ≥ θ_k") and θ_k, s;
     /// the first W_k at 1 gives the team's earliest common arrival.
     pub tot: Vec<Vec<(usize, f64)>>,
+    /// The bottleneck variable and rows, for the min-max objectives.
+    pub bottleneck: Option<Bottleneck>,
 }
 
 /// Builds the MILP of `p` under `opts`.
@@ -146,13 +149,17 @@ pub fn build(p: &AssignProblem, opts: &AssignOptions) -> AssignModel {
             Vec::new()
         });
     }
-    if bottleneck {
-        bottleneck_rows(&mut m, p, &x, opts, &sc);
-    }
+    let bottleneck = bottleneck.then(|| bottleneck_rows(&mut m, p, &x, opts, &sc));
     if let Some(q) = opts.satisficing {
         satisficing_row(&mut m, q, &x, &y);
     }
-    AssignModel { milp: m, x, y, tot }
+    AssignModel {
+        milp: m,
+        x,
+        y,
+        tot,
+        bottleneck,
+    }
 }
 
 fn options_of<'a>(
@@ -263,7 +270,7 @@ fn bottleneck_rows(
     x: &[usize],
     opts: &AssignOptions,
     sc: &super::model::Scales,
-) {
+) -> Bottleneck {
     let b = m.var(
         "bottleneck".into(),
         opts.weights.length,
@@ -271,6 +278,7 @@ fn bottleneck_rows(
         f64::INFINITY,
         false,
     );
+    let mut options = Vec::new();
     for (i, o) in p.options.iter().enumerate() {
         let value = match opts.objective {
             Objective::MinmaxArrival => o.window_s[0] / sc.arrival,
@@ -282,7 +290,9 @@ fn bottleneck_rows(
             Sense::Le,
             0.0,
         );
+        options.push((x[i], value));
     }
+    Bottleneck { var: b, options }
 }
 
 /// Satisficing (Beard & McLain): acceptability ≥ q·rejectability, with acceptability the

@@ -6,7 +6,7 @@ use coplan::assign::{
     AssignOption, AssignProblem, AssignStatus, AssignTarget, BnbSettings, BnbStatus,
     FailureInjection, assign, branch_and_bound, build, to_mps,
 };
-use coplan::scenario::{AssignOptions, AssignWeights};
+use coplan::scenario::{AssignOptions, AssignWeights, Objective};
 
 /// A random instance: 2–6 vehicles, 1–3 targets, 1–3 candidates per pair; lengths drawn from
 /// a small set so exact ties are common.
@@ -78,9 +78,17 @@ fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> O
         total -= w.targets * t.priority / sc.priority;
     }
     for &i in choice.iter().flatten() {
-        total += w.length * p.options[i].length_m / sc.length
-            + w.exposure * p.options[i].exposure / sc.exposure;
+        total += w.exposure * p.options[i].exposure / sc.exposure;
     }
+    let values = choice.iter().flatten().map(|&i| match o.objective {
+        Objective::Weighted | Objective::MinmaxLength => p.options[i].length_m / sc.length,
+        Objective::MinmaxArrival => p.options[i].window_s[0] / sc.arrival,
+    });
+    total += w.length
+        * match o.objective {
+            Objective::Weighted => values.sum::<f64>(),
+            _ => values.fold(0.0, f64::max),
+        };
     Some(total)
 }
 
@@ -161,6 +169,50 @@ fn equals_brute_force_on_300_random_instances() {
         infeasible > 10 && infeasible < 200,
         "{infeasible} infeasible cases: the generator lost its variety"
     );
+}
+
+#[test]
+fn min_max_objectives_by_threshold_search_equal_brute_force_and_the_plain_search() {
+    // The threshold search (exact by its interval proofs) against enumeration and against the
+    // plain branch and bound on the bottleneck model, on 300 instances of each objective.
+    let mut next = xorshift(0x5eed_0b07);
+    for objective in [Objective::MinmaxLength, Objective::MinmaxArrival] {
+        let mut feasible = 0;
+        for case in 0..300 {
+            let p = random_problem(&mut next);
+            let opts = AssignOptions {
+                objective,
+                attack_all: case % 3 != 0,
+                timing: case % 4 != 0,
+                ..AssignOptions::default()
+            };
+            let a = assign(&p, &opts);
+            let plain = branch_and_bound(&build(&p, &opts).milp, &BnbSettings::default());
+            match brute_force(&p, &opts) {
+                None => {
+                    assert_eq!(a.status, AssignStatus::Infeasible, "{objective:?} {case}");
+                    assert_eq!(plain.status, BnbStatus::Infeasible, "{objective:?} {case}");
+                }
+                Some(best) => {
+                    feasible += 1;
+                    assert_eq!(a.status, AssignStatus::Optimal, "{objective:?} {case}");
+                    assert!(
+                        (a.objective - best).abs() <= 1e-6 * best.abs().max(1.0),
+                        "{objective:?} {case}: threshold {} vs brute force {best}",
+                        a.objective
+                    );
+                    assert!(
+                        (plain.objective - best).abs() <= 1e-6 * best.abs().max(1.0),
+                        "{objective:?} {case}: plain {} vs brute force {best}",
+                        plain.objective
+                    );
+                    let own = evaluate(&p, &opts, &a.chosen).expect("its choice is feasible");
+                    assert!((own - a.objective).abs() <= 1e-6, "{objective:?} {case}");
+                }
+            }
+        }
+        assert!(feasible > 100, "{objective:?}: {feasible} feasible cases");
+    }
 }
 
 #[test]
