@@ -46,6 +46,22 @@ fn random_problem(next: &mut impl FnMut() -> u64) -> AssignProblem {
     }
 }
 
+/// The `case`-th instance of a random campaign: with and without attack-all and timing.
+fn random_case(
+    next: &mut impl FnMut() -> u64,
+    case: u64,
+    objective: Objective,
+) -> (AssignProblem, AssignOptions) {
+    let p = random_problem(next);
+    let opts = AssignOptions {
+        objective,
+        attack_all: case % 3 != 0,
+        timing: case % 4 != 0,
+        ..AssignOptions::default()
+    };
+    (p, opts)
+}
+
 /// The objective of one choice per vehicle (None: not sent), or None when infeasible —
 /// written from the model's definition, independently of the MILP.
 fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> Option<f64> {
@@ -136,12 +152,7 @@ fn equals_brute_force_on_300_random_instances() {
     let mut next = xorshift(0x5eed_0001);
     let mut infeasible = 0;
     for case in 0..300 {
-        let p = random_problem(&mut next);
-        let opts = AssignOptions {
-            attack_all: case % 3 != 0,
-            timing: case % 4 != 0,
-            ..AssignOptions::default()
-        };
+        let (p, opts) = random_case(&mut next, case, Objective::Weighted);
         let a = assign(&p, &opts);
         match brute_force(&p, &opts) {
             None => {
@@ -179,13 +190,7 @@ fn min_max_objectives_by_threshold_search_equal_brute_force_and_the_plain_search
     for objective in [Objective::MinmaxLength, Objective::MinmaxArrival] {
         let mut feasible = 0;
         for case in 0..300 {
-            let p = random_problem(&mut next);
-            let opts = AssignOptions {
-                objective,
-                attack_all: case % 3 != 0,
-                timing: case % 4 != 0,
-                ..AssignOptions::default()
-            };
+            let (p, opts) = random_case(&mut next, case, objective);
             let a = assign(&p, &opts);
             let plain = branch_and_bound(&build(&p, &opts).milp, &BnbSettings::default());
             match brute_force(&p, &opts) {
@@ -223,12 +228,7 @@ fn node_lps_that_fail_at_random_never_give_a_wrong_optimal() {
     let mut next = xorshift(0x5eed_0013);
     let (mut unsettled, mut optimal) = (0, 0);
     for case in 0..300 {
-        let p = random_problem(&mut next);
-        let opts = AssignOptions {
-            attack_all: case % 3 != 0,
-            timing: case % 4 != 0,
-            ..AssignOptions::default()
-        };
+        let (p, opts) = random_case(&mut next, case, Objective::Weighted);
         let best = brute_force(&p, &opts);
         let milp = build(&p, &opts).milp;
         let settings = BnbSettings {

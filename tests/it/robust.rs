@@ -466,13 +466,31 @@ fn a_round_off_vertex_at_the_entry_point_is_not_a_zero_radius_corner() {
     assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
 }
 
-/// Plans `s` with `method`, checks it with the twin, flies it and returns the arrival spread
-/// of every team, s.
-fn planned_and_flown(s: &Scenario, method: Method) -> Vec<f64> {
+/// The flight of `s`'s Voronoi plan, which must be OK.
+fn voronoi_flight(s: &Scenario) -> coplan::sim::Simulation {
+    let p = plan(s, Method::Voronoi);
+    assert!(p.ok(), "{}: {}", s.name(), p.status());
+    coplan::sim::simulate(s, &p)
+}
+
+/// Plans `s` with `method`, which must be OK and pass the twin.
+fn planned_clean(s: &Scenario, method: Method) -> coplan::plan::Plan {
     let p = plan(s, method);
     assert!(p.ok(), "{} {method:?}: {}", s.name(), p.status());
     let json = serde_json::from_str(&coplan::report::plan_json(s, &p)).unwrap();
-    assert_eq!(plan_violations(s, &json), Vec::<String>::new());
+    assert_eq!(
+        plan_violations(s, &json),
+        Vec::<String>::new(),
+        "{}",
+        s.name()
+    );
+    p
+}
+
+/// Plans `s` with `method`, checks it with the twin, flies it and returns the arrival spread
+/// of every team, s.
+fn planned_and_flown(s: &Scenario, method: Method) -> Vec<f64> {
+    let p = planned_clean(s, method);
     let sim = coplan::sim::simulate(s, &p);
     assert_eq!(sim.status, "ok", "{} {method:?}", s.name());
     sim.teams
@@ -556,15 +574,7 @@ fn a_start_beside_its_target_that_must_wait_loiters_at_a_later_tot() {
     // TOT* to when the member can fly a whole orbit, placed behind its start.
     for seed in [1385, 1029, 1052, 1108, 1115] {
         let s = generate(Family::Mixed, seed);
-        let p = plan(&s, Method::Voronoi);
-        assert!(p.ok(), "{}: {}", s.name(), p.status());
-        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
-        assert_eq!(
-            plan_violations(&s, &json),
-            Vec::<String>::new(),
-            "{}",
-            s.name()
-        );
+        planned_clean(&s, Method::Voronoi);
     }
     let spreads = planned_and_flown(&generate(Family::Mixed, 1385), Method::Voronoi);
     assert!(spreads.iter().all(|&d| d <= 1.0), "{spreads:?}");
@@ -577,15 +587,7 @@ fn a_spread_entry_outside_the_area_or_blocked_pins_that_member_and_spreads_the_o
     // not approach; the team failed although the other members could make room.
     for (family, seed) in [(Family::Mixed, 1074), (Family::Teams, 1330)] {
         let s = generate(family, seed);
-        let p = plan(&s, Method::Voronoi);
-        assert!(p.ok(), "{}: {}", s.name(), p.status());
-        let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
-        assert_eq!(
-            plan_violations(&s, &json),
-            Vec::<String>::new(),
-            "{}",
-            s.name()
-        );
+        planned_clean(&s, Method::Voronoi);
     }
 }
 
@@ -596,9 +598,7 @@ fn a_replanned_roadmap_path_too_sharp_to_fly_is_not_flown_through_an_obstacle() 
     // a 177 m turn radius (minimum 360 m); U2 cut the corner through O2. The roadmap's
     // paths are now eased like the plan's candidates and the first flyable one is flown.
     let s = generate(Family::Obstacles, 1047);
-    let p = plan(&s, Method::Voronoi);
-    assert!(p.ok(), "{}", p.status());
-    let sim = coplan::sim::simulate(&s, &p);
+    let sim = voronoi_flight(&s);
     assert!(
         sim.events
             .iter()
@@ -652,9 +652,7 @@ fn a_popup_that_appears_on_a_vehicle_is_a_named_unavoidable_breach() {
     // inside its 532 m critical radius. The breach is real and reported, and says why no
     // plan could have avoided it.
     let s = generate(Family::Cluttered, 0);
-    let p = plan(&s, Method::Voronoi);
-    assert!(p.ok(), "{}", p.status());
-    let sim = coplan::sim::simulate(&s, &p);
+    let sim = voronoi_flight(&s);
     assert!(
         sim.status.contains("breach of the critical area of P27")
             && sim
