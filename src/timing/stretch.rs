@@ -650,7 +650,7 @@ pub fn insert_loiter(
     // repeating it (a slow vehicle would otherwise expand millions of orbit points). First
     // the orbit that adds the least length (widened to reach it exactly), then the smallest
     // orbit with as many turns as the band allows (it fits where a wide one does not).
-    let one_turn = per_turn_unit * r_min;
+    let one_turn = loiter_turn_m(min_radius_m) * (1.0 + 1e-9);
     let exact = (lo / one_turn).floor().min(MAX_LOITER_TURNS);
     let most = (hi / one_turn).floor().min(MAX_LOITER_TURNS);
     let orbits = [
