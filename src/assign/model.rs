@@ -8,9 +8,10 @@
 use super::milp::{Milp, Sense};
 use super::threshold::Bottleneck;
 use crate::scenario::{AssignOptions, Objective};
+use serde::{Deserialize, Serialize};
 
 /// One option: a candidate path of a vehicle to a target, with what the model needs of it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AssignOption {
     /// Vehicle index.
     pub vehicle: usize,
@@ -20,12 +21,28 @@ pub struct AssignOption {
     pub length_m: f64,
     /// Exposure at nominal speed, s·km⁻⁴.
     pub exposure: f64,
-    /// Arrival window at the detection circle from the common epoch, s: [earliest, latest].
+    /// Arrival window at the detection circle from the common epoch, s: [earliest, latest]
+    /// (latest +∞ when paths may be stretched; `null` in JSON, which has no infinity).
+    #[serde(with = "open_ended")]
     pub window_s: [f64; 2],
 }
 
+/// A window `[a, b]` in JSON with an infinite end as `null`.
+mod open_ended {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(w: &[f64; 2], s: S) -> Result<S::Ok, S::Error> {
+        w.map(|v| v.is_finite().then_some(v)).serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 2], D::Error> {
+        let [a, b] = <[Option<f64>; 2]>::deserialize(d)?;
+        Ok([a.unwrap_or(f64::NEG_INFINITY), b.unwrap_or(f64::INFINITY)])
+    }
+}
+
 /// A target as the model needs it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AssignTarget {
     /// Priority (≥ 0).
     pub priority: f64,
@@ -36,7 +53,7 @@ pub struct AssignTarget {
 }
 
 /// The assignment problem in plain data (tests and other tools build it directly).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AssignProblem {
     /// Number of vehicles.
     pub vehicles: usize,
@@ -86,7 +103,8 @@ pub struct AssignModel {
     /// Variable y of each target.
     pub y: Vec<usize>,
     /// Per target (when timing is on): the breakpoint variables W_k ("TOT ≥ θ_k") and θ_k, s;
-    /// the first W_k at 1 gives the team's earliest common arrival.
+    /// the first W_k at 1 is a time over target every member's window holds (the dominated
+    /// breakpoints are left out, see `breakpoints`).
     pub tot: Vec<Vec<(usize, f64)>>,
     /// The bottleneck variable and rows, for the min-max objectives.
     pub bottleneck: Option<Bottleneck>,
@@ -216,7 +234,8 @@ fn team_rows(
 /// W_last = y): the breakpoints inside a window are a contiguous range lo..=hi, so the row is
 /// x_o ≤ W_hi − W_{lo−1}, two nonzeros however many breakpoints there are. Exact, and far
 /// tighter than t ≥ a·x, t ≤ b + M(1 − x), under which a two-target instance ran 16 000 nodes
-/// without an incumbent. Returns the (W_k, θ_k) pairs.
+/// without an incumbent. Only the breakpoints `breakpoints` keeps are written. Returns the
+/// (W_k, θ_k) pairs.
 fn timing_rows(
     m: &mut Milp,
     p: &AssignProblem,
@@ -225,9 +244,7 @@ fn timing_rows(
     j: usize,
 ) -> Vec<(usize, f64)> {
     let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
-    let mut thetas: Vec<f64> = members.iter().map(|&i| p.options[i].window_s[0]).collect();
-    thetas.sort_by(f64::total_cmp);
-    thetas.dedup();
+    let thetas = breakpoints(members.iter().map(|&i| p.options[i].window_s));
     let w: Vec<usize> = (0..thetas.len())
         .map(|k| m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true))
         .collect();
@@ -261,6 +278,34 @@ fn timing_rows(
         m.row(format!("window_x{i}"), row, Sense::Le, 0.0);
     }
     w.into_iter().zip(thetas).collect()
+}
+
+/// The breakpoints a team's time over target needs, of the members' `windows`: the distinct
+/// earliest arrivals θ_0 < θ_1 < …, less every θ_k at which no window closes before θ_{k+1}.
+/// Such a θ_k is dominated: a window that holds θ_k (a ≤ θ_k ≤ b) has b ≥ θ_{k+1}, so it holds
+/// θ_{k+1} too, and a team with a common point at θ_k has one at θ_{k+1}; by induction at a
+/// breakpoint kept (the last always is). Exact, and with open-ended windows (stretching on)
+/// one breakpoint is left of hundreds.
+fn breakpoints(windows: impl Iterator<Item = [f64; 2]> + Clone) -> Vec<f64> {
+    let mut thetas: Vec<f64> = windows.clone().map(|w| w[0]).collect();
+    thetas.sort_by(f64::total_cmp);
+    thetas.dedup();
+    let mut closes: Vec<f64> = windows.map(|w| w[1]).collect();
+    closes.sort_by(f64::total_cmp);
+    let kept: Vec<f64> = thetas
+        .iter()
+        .enumerate()
+        .filter(|&(k, &theta)| {
+            let Some(&next) = thetas.get(k + 1) else {
+                return true;
+            };
+            // Some window's end b in [θ_k, θ_{k+1}).
+            let first = closes.partition_point(|&b| b < theta);
+            closes.get(first).is_some_and(|&b| b < next)
+        })
+        .map(|(_, &theta)| theta)
+        .collect();
+    kept
 }
 
 /// B ≥ (normalised length or earliest arrival)·x for every option; B costs w_length.
