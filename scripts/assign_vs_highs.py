@@ -34,7 +34,7 @@ def coplan(scenario: pathlib.Path, objective: str, mps: pathlib.Path):
         [COPLAN, "assign", str(scenario), "--method", "both", "--objective", objective,
          "--export-mps", str(mps)],
         capture_output=True, text=True, check=False)
-    status = re.search(r"objective \S+\): (\w+)", out.stdout)
+    status = re.search(r"^assignment .*\): (\w+)$", out.stdout, re.M)
     numbers = re.search(r"^objective (\S+) .* wall (\S+) ms", out.stdout, re.M)
     if not status or not numbers:
         return None

@@ -107,6 +107,8 @@ pub enum Rule {
     InsideDetection,
     /// An array stands where the format wants a table (`{ min = …, max = … }`).
     NotATable,
+    /// The option names a part this build leaves out (a cargo feature not enabled).
+    NotBuilt,
 }
 
 /// At most 80 characters of a value echoed from the input (an id of 100 000 characters must

@@ -177,7 +177,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         ok,
         status: match a.status {
             AssignStatus::Optimal => "ok".into(),
-            AssignStatus::Feasible { gap } => unproven(gap, &a),
+            AssignStatus::Feasible { .. } => a.unproven().unwrap_or_default(),
             _ => assign_reason(a.status, &out.candidates),
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
@@ -274,23 +274,6 @@ fn candidate_stage(name: &'static str, missing: &[String], t0: Instant) -> Stage
     }
 }
 
-/// The status of an assignment that is feasible but not proven optimal: the gap, why, and
-/// how to do better.
-fn unproven(gap: f64, a: &Assignment) -> String {
-    let why = match a.stopped_by {
-        Some(limit) => format!(
-            "stopped at the {0} ({1} nodes); raise [planner.assign] {0}",
-            limit.option(),
-            a.nodes
-        ),
-        None => format!("{} node LP(s) clarabel could not settle", a.unresolved),
-    };
-    format!(
-        "feasible, not proven optimal (gap {:.3} %): {why}",
-        gap * 100.0
-    )
-}
-
 fn assign_reason(status: AssignStatus, candidates: &[Candidate]) -> String {
     match status {
         AssignStatus::Infeasible if candidates.is_empty() => {
@@ -301,6 +284,9 @@ fn assign_reason(status: AssignStatus, candidates: &[Candidate]) -> String {
         }
         AssignStatus::Limit => "stopped at the node or time limit without an assignment".into(),
         AssignStatus::NumericalFailure => "the LP relaxation failed numerically".into(),
+        AssignStatus::Unavailable => {
+            "planner.assign.solver names a solver this build leaves out (cargo feature)".into()
+        }
         AssignStatus::Optimal | AssignStatus::Feasible { .. } => "ok".into(),
     }
 }

@@ -6,6 +6,8 @@
 
 mod bnb;
 mod export;
+#[cfg(feature = "highs")]
+mod highs;
 mod lp;
 mod milp;
 mod model;
@@ -13,13 +15,16 @@ mod threshold;
 
 pub use bnb::{BnbLimit, BnbResult, BnbSettings, BnbStatus, FailureInjection, branch_and_bound};
 pub use export::to_mps;
+#[cfg(feature = "highs")]
+pub use highs::solve_highs;
 pub use lp::{LpAccuracy, LpOutcome, save_clarabel_json, solve_lp, solve_lp_with};
 pub use milp::{Milp, Row, Sense};
 pub use model::{AssignModel, AssignOption, AssignProblem, AssignTarget, Scales, build};
 pub use threshold::{Bottleneck, threshold_search};
 
 use crate::candidates::Candidate;
-use crate::scenario::{AssignOptions, Scenario};
+use crate::scenario::{AssignOptions, MilpSolver, Scenario};
+use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
 
 /// How the assignment went.
@@ -38,6 +43,9 @@ pub enum AssignStatus {
     Limit,
     /// The LP relaxation failed numerically.
     NumericalFailure,
+    /// The chosen solver is not in this build ([`MilpSolver::Highs`] without the cargo
+    /// feature `highs`; scenario validation rejects that, a hand-built `AssignOptions` may not).
+    Unavailable,
 }
 
 impl BnbLimit {
@@ -51,7 +59,8 @@ impl BnbLimit {
 }
 
 impl AssignStatus {
-    /// The name used in files: `optimal`, `feasible`, `infeasible`, `limit`, `numerical`.
+    /// The name used in files: `optimal`, `feasible`, `infeasible`, `limit`, `numerical`,
+    /// `unavailable`.
     pub fn as_str(&self) -> &'static str {
         match self {
             Self::Optimal => "optimal",
@@ -59,6 +68,7 @@ impl AssignStatus {
             Self::Infeasible => "infeasible",
             Self::Limit => "limit",
             Self::NumericalFailure => "numerical",
+            Self::Unavailable => "unavailable",
         }
     }
 }
@@ -87,6 +97,73 @@ pub struct Assignment {
     pub stopped_by: Option<BnbLimit>,
     /// Wall time, ms (not deterministic).
     pub wall_ms: f64,
+}
+
+/// One kept assignment instance (`instances/assign/NAME.json`, beside `NAME.mps`): the
+/// problem in plain data and the options it is solved under, so coplan's solver (which
+/// needs the model's structure for its threshold search) and any MPS reader solve the same
+/// model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AssignInstance {
+    /// Its name (the MPS `NAME`).
+    pub name: String,
+    /// The objective, weights, limits and solver.
+    pub options: AssignOptions,
+    /// The problem.
+    pub problem: AssignProblem,
+}
+
+impl AssignInstance {
+    /// The model as free MPS, exactly as `coplan assign --export-mps` writes it.
+    pub fn mps(&self) -> String {
+        to_mps(&build(&self.problem, &self.options).milp, &self.name)
+    }
+
+    /// The same problem under `objective`, named `NAME-OBJECTIVE` (`mixed-7-minmax-length`).
+    pub fn with_objective(&self, objective: crate::scenario::Objective) -> Self {
+        Self {
+            name: format!("{}-{}", self.name, objective.as_str()),
+            options: AssignOptions {
+                objective,
+                ..self.options.clone()
+            },
+            problem: self.problem.clone(),
+        }
+    }
+
+    /// Solves it with `solver`.
+    pub fn solve(&self, solver: MilpSolver) -> Assignment {
+        assign(
+            &self.problem,
+            &AssignOptions {
+                solver,
+                ..self.options.clone()
+            },
+        )
+    }
+}
+
+impl Assignment {
+    /// For a feasible assignment not proven optimal: the gap, why, and how to do better
+    /// (`feasible, not proven optimal (gap 0.412 %): stopped at the node_limit (20000 nodes);
+    /// raise [planner.assign] node_limit`). `None` for any other status.
+    pub fn unproven(&self) -> Option<String> {
+        let AssignStatus::Feasible { gap } = self.status else {
+            return None;
+        };
+        let why = match self.stopped_by {
+            Some(limit) => format!(
+                "stopped at the {0} ({1} nodes); raise [planner.assign] {0}",
+                limit.option(),
+                self.nodes
+            ),
+            None => format!("{} node LP(s) clarabel could not settle", self.unresolved),
+        };
+        Some(format!(
+            "feasible, not proven optimal (gap {:.3} %): {why}",
+            gap * 100.0
+        ))
+    }
 }
 
 impl AssignProblem {
@@ -144,14 +221,20 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         }),
         ..BnbSettings::default()
     };
-    // Min-max objectives by threshold search (exact, and far fewer nodes), the plain search
-    // when a sub-search cannot be proven. Satisficing ties the terms together, so not there.
-    let threshold = model
-        .bottleneck
-        .as_ref()
-        .filter(|_| opts.satisficing.is_none())
-        .and_then(|b| threshold::threshold_search(&model.milp, b, &settings));
-    let r = threshold.unwrap_or_else(|| branch_and_bound(&model.milp, &settings));
+    let Some(r) = solve(&model, opts, &settings) else {
+        return Assignment {
+            status: AssignStatus::Unavailable,
+            chosen: vec![None; problem.vehicles],
+            objective: f64::INFINITY,
+            bound: f64::NEG_INFINITY,
+            gap: f64::INFINITY,
+            nodes: 0,
+            lp_iterations: 0,
+            unresolved: 0,
+            stopped_by: None,
+            wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+        };
+    };
     let chosen = (0..problem.vehicles)
         .map(|v| {
             let x = r.x.as_ref()?;
@@ -182,5 +265,26 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         unresolved: r.unresolved,
         stopped_by: r.stopped_by,
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
+/// The model solved by the chosen solver; `None` when that solver is not in this build.
+fn solve(model: &AssignModel, opts: &AssignOptions, settings: &BnbSettings) -> Option<BnbResult> {
+    match opts.solver {
+        MilpSolver::Coplan => {
+            // Min-max objectives by threshold search (exact, and far fewer nodes), the plain
+            // search when a sub-search cannot be proven. Satisficing ties the terms together,
+            // so not there.
+            let threshold = model
+                .bottleneck
+                .as_ref()
+                .filter(|_| opts.satisficing.is_none())
+                .and_then(|b| threshold::threshold_search(&model.milp, b, settings));
+            Some(threshold.unwrap_or_else(|| branch_and_bound(&model.milp, settings)))
+        }
+        #[cfg(feature = "highs")]
+        MilpSolver::Highs => Some(highs::solve_highs(&model.milp, settings)),
+        #[cfg(not(feature = "highs"))]
+        MilpSolver::Highs => None,
     }
 }

@@ -26,6 +26,10 @@ pub struct AssignArgs {
     /// Satisficing: acceptability ≥ Q·rejectability.
     #[arg(long, value_name = "Q")]
     pub satisficing: Option<f64>,
+    /// The MILP solver (default: the scenario's `planner.assign.solver`); `highs` needs a
+    /// build with `--features highs`.
+    #[arg(long, value_parser = ["coplan", "highs"])]
+    pub solver: Option<String>,
     /// Ignore timing compatibility.
     #[arg(long)]
     pub no_timing: bool,
@@ -44,10 +48,11 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     let problem = AssignProblem::from_candidates(s, &candidates);
     let result = assign(&problem, &opts);
     outln!(
-        "assignment ({} candidates, method {}, objective {:?}): {}",
+        "assignment ({} candidates, method {}, objective {}, solver {}): {}",
         candidates.len(),
         method.as_str(),
-        opts.objective,
+        opts.objective.as_str(),
+        opts.solver.as_str(),
         result.status.as_str()
     );
     print_choice(s, &problem, &candidates, &result.chosen);
@@ -73,8 +78,11 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
             .with_context(|| format!("cannot write {}", path.display()))?;
         outln!("wrote {}", path.display());
     }
+    if let Some(note) = result.unproven() {
+        eprintln!("coplan: warning: assign: {note}");
+    }
     Ok(match result.status {
-        AssignStatus::Optimal => ExitCode::SUCCESS,
+        AssignStatus::Optimal | AssignStatus::Feasible { .. } => ExitCode::SUCCESS,
         _ => ExitCode::from(2),
     })
 }
@@ -82,11 +90,9 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
 fn options(s: &Scenario, args: &AssignArgs) -> Result<AssignOptions> {
     let mut o = s.planner().assign.clone();
     if let Some(obj) = &args.objective {
-        o.objective = match obj.as_str() {
-            "minmax-length" => Objective::MinmaxLength,
-            "minmax-arrival" => Objective::MinmaxArrival,
-            _ => Objective::Weighted,
-        };
+        o.objective = Objective::parse(obj).with_context(|| {
+            format!("--objective {obj:?}: give weighted, minmax-length or minmax-arrival")
+        })?;
     }
     if let Some(w) = &args.weights {
         let v: Vec<f64> = w

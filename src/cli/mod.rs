@@ -110,6 +110,10 @@ pub struct ReportArgs {
     /// Candidate generator(s) (default: the scenario's `planner.method`).
     #[arg(long, value_parser = ["field", "voronoi", "both"])]
     pub method: Option<String>,
+    /// The assignment's MILP solver (default: the scenario's `planner.assign.solver`);
+    /// `highs` needs a build with `--features highs`.
+    #[arg(long, value_parser = ["coplan", "highs"])]
+    pub solver: Option<String>,
 }
 
 /// Parses the command line and runs the subcommand.
@@ -126,11 +130,20 @@ fn dispatch() -> Result<ExitCode> {
         Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
         Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
-        Command::Assign(args) => assign::run(&load(args.scenario.as_deref())?, &args),
+        Command::Assign(args) => {
+            let s = with_solver(load(args.scenario.as_deref())?, args.solver.as_deref())?;
+            assign::run(&s, &args)
+        }
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
-        Command::Plan(args) => plan::run(&load(args.scenario.as_deref())?, &args),
+        Command::Plan(args) => {
+            let s = with_solver(load(args.scenario.as_deref())?, args.solver.as_deref())?;
+            plan::run(&s, &args)
+        }
         Command::Compare(args) => compare::run(&load(args.scenario.as_deref())?, &args),
-        Command::Simulate(args) => simulate::run(&load(args.scenario.as_deref())?, &args),
+        Command::Simulate(args) => {
+            let s = with_solver(load(args.scenario.as_deref())?, args.solver.as_deref())?;
+            simulate::run(&s, &args)
+        }
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
         Command::Generate(args) => generate::run(&args),
     }
@@ -142,6 +155,27 @@ fn load(path: Option<&Path>) -> Result<Scenario> {
         Some(p) => Scenario::load(p)?,
         None => Scenario::paper()?,
     })
+}
+
+/// `s` with `planner.assign.solver` set by `--solver NAME` (unchanged without it).
+fn with_solver(s: Scenario, name: Option<&str>) -> Result<Scenario> {
+    use coplan::scenario::MilpSolver;
+    let solver = match name {
+        None => return Ok(s),
+        Some("highs") => MilpSolver::Highs,
+        Some(_) => MilpSolver::Coplan,
+    };
+    if !solver.available() {
+        anyhow::bail!(
+            "--solver {}: this coplan was built without the `highs` feature; rebuild with \
+             `cargo build --release --features highs` (needs cmake, a C++ compiler and libclang), \
+             or use --solver coplan",
+            solver.as_str()
+        );
+    }
+    let mut file = s.file().clone();
+    file.planner.assign.solver = solver;
+    Ok(Scenario::new(file, s.name())?)
 }
 
 /// The generator named on the command line, or the scenario's `planner.method`.

@@ -66,6 +66,8 @@ struct CandidateJson<'a> {
 
 #[derive(Debug, Serialize)]
 struct AssignmentJson {
+    /// `coplan` or `highs`.
+    solver: &'static str,
     status: &'static str,
     objective: f64,
     bound: f64,
@@ -153,6 +155,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
         unassigned,
         candidates: plan.candidates.iter().map(candidate_json).collect(),
         assignment: plan.assignment.as_ref().map(|a| AssignmentJson {
+            solver: scenario.planner().assign.solver.as_str(),
             status: a.status.as_str(),
             objective: a.objective,
             bound: a.bound,

@@ -180,14 +180,18 @@ fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
     let attacked = plan.teams.len();
     let _ = writeln!(
         md,
-        "## Assignment\n\nObjective `{:?}` with weights length {}, exposure {}, vehicles per target {}, targets attacked {}: \
-         status **{}**, objective {:.6}, bound {:.6}, gap {:.2e}, {} branch-and-bound node(s), {} LP iterations, {} unresolved node(s).\n",
-        o.objective,
+        "## Assignment\n\nObjective `{}` with weights length {}, exposure {}, vehicles per target {}, targets attacked {}, solved by `{}`: \
+         status **{}**{}, objective {:.6}, bound {:.6}, gap {:.2e}, {} branch-and-bound node(s), {} LP iterations, {} unresolved node(s).\n",
+        o.objective.as_str(),
         o.weights.length,
         o.weights.exposure,
         o.weights.vehicles,
         o.weights.targets,
+        o.solver.as_str(),
         a.status.as_str(),
+        a.stopped_by
+            .map(|l| format!(" (stopped at the {})", l.option()))
+            .unwrap_or_default(),
         a.objective,
         a.bound,
         a.gap,

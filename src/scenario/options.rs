@@ -121,6 +121,61 @@ pub enum Objective {
     MinmaxArrival,
 }
 
+impl Objective {
+    /// Every objective, in a fixed order.
+    pub const ALL: [Objective; 3] = [
+        Objective::Weighted,
+        Objective::MinmaxLength,
+        Objective::MinmaxArrival,
+    ];
+
+    /// The name used in files and on the command line: `weighted`, `minmax-length`,
+    /// `minmax-arrival`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Weighted => "weighted",
+            Self::MinmaxLength => "minmax-length",
+            Self::MinmaxArrival => "minmax-arrival",
+        }
+    }
+
+    /// The objective of that name.
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|o| o.as_str() == name)
+    }
+}
+
+/// The solver of the assignment MILP (`[planner.assign] solver`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MilpSolver {
+    /// coplan's own branch and bound over clarabel LPs, with the threshold search for the
+    /// min-max objectives (default).
+    #[default]
+    Coplan,
+    /// HiGHS, the reference solver, on the same model: only in a build with the cargo
+    /// feature `highs` (scenario validation says so otherwise).
+    Highs,
+}
+
+impl MilpSolver {
+    /// The name used in files and on the command line: `coplan`, `highs`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Coplan => "coplan",
+            Self::Highs => "highs",
+        }
+    }
+
+    /// Whether this build can run it (`highs` needs the cargo feature of that name).
+    pub fn available(&self) -> bool {
+        match self {
+            Self::Coplan => true,
+            Self::Highs => cfg!(feature = "highs"),
+        }
+    }
+}
+
 /// Weights of the four objective terms (dimensionless; each term is normalised).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -169,6 +224,8 @@ pub struct AssignOptions {
     /// search, so the same input gives the same assignment on every machine.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_limit_s: Option<f64>,
+    /// The MILP solver. Default `coplan`.
+    pub solver: MilpSolver,
 }
 
 impl Default for AssignOptions {
@@ -181,6 +238,7 @@ impl Default for AssignOptions {
             satisficing: None,
             node_limit: 20_000,
             time_limit_s: None,
+            solver: MilpSolver::Coplan,
         }
     }
 }

@@ -453,6 +453,17 @@ impl Validator {
                 "give a time limit in seconds, or leave it out for none",
             );
         }
+        if !a.solver.available() {
+            self.push(
+                Rule::NotBuilt,
+                "planner.assign",
+                "solver",
+                format!("{:?}", a.solver.as_str()),
+                "is not in this build of coplan",
+                "build with `cargo build --release --features highs` (needs cmake, a C++ compiler \
+                 and libclang), or use solver = \"coplan\"",
+            );
+        }
     }
 
     fn sim_options(&mut self, file: &ScenarioFile) {

@@ -390,3 +390,80 @@ fn timing_prints_tot_and_draws_one_coordination_curve_per_member() {
         .unwrap();
     assert_eq!(walled.status.code(), Some(2));
 }
+
+#[cfg(not(feature = "highs"))]
+#[test]
+fn solver_highs_without_the_feature_is_refused_with_the_fix() {
+    // On the command line (plan and assign) and in a scenario file, exit 1 naming the build
+    // that has it.
+    for args in [
+        &["assign", "--solver", "highs"][..],
+        &["plan", "--solver", "highs"],
+    ] {
+        let out = coplan().args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--features highs"), "{args:?}: {err}");
+    }
+    let dir = tempdir();
+    let path = dir.join("highs.toml");
+    std::fs::write(
+        &path,
+        format!("{BASE}\n[planner.assign]\nsolver = \"highs\"\n"),
+    )
+    .unwrap();
+    let out = coplan().arg("check").arg(&path).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("solver") && err.contains("--features highs"),
+        "{err}"
+    );
+}
+
+#[cfg(feature = "highs")]
+#[test]
+fn assign_and_plan_with_solver_highs_give_coplans_optimum() {
+    let objective_line = |solver: &str| {
+        let out = coplan()
+            .args(["assign", "problems/two_targets.toml", "--method", "both"])
+            .args(["--objective", "minmax-arrival", "--solver", solver])
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert_eq!(out.status.code(), Some(0), "{solver}: {text}");
+        assert!(
+            text.contains(&format!("solver {solver}): optimal")),
+            "{text}"
+        );
+        let line = text.lines().find(|l| l.starts_with("objective ")).unwrap();
+        line.split_whitespace()
+            .nth(1)
+            .unwrap()
+            .parse::<f64>()
+            .unwrap()
+    };
+    let (ours, highs) = (objective_line("coplan"), objective_line("highs"));
+    assert!(
+        (ours - highs).abs() <= 1e-6 * highs.abs().max(1.0),
+        "{ours} vs {highs}"
+    );
+    let dir = tempdir();
+    let out = coplan()
+        .args([
+            "plan",
+            "problems/two_targets.toml",
+            "--solver",
+            "highs",
+            "-o",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
