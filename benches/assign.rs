@@ -1,11 +1,15 @@
 //! The assignment MILP: 3 vehicles × 1 target × 10 candidates, 20 × 5 × 10 with team sizes and
 //! timing (1000 binaries), and the growth to 50 × 10 × 10, weighted; 20 × 5 × 10 with the two
-//! min-max objectives (threshold search). Prints nodes and LP iterations.
+//! min-max objectives (threshold search); problems/two_targets.toml's candidate table (both
+//! generators) under every objective. Prints nodes and LP iterations. Built with
+//! `--features highs`, every instance is also solved by HiGHS, side by side
+//! (`assign/coplan/…` beside `assign/highs/…`).
 
 mod common;
 
+use coplan::Scenario;
 use coplan::assign::{AssignOption, AssignProblem, AssignStatus, AssignTarget, assign};
-use coplan::scenario::{AssignOptions, Objective};
+use coplan::scenario::{AssignOptions, Method, MilpSolver, Objective};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -47,11 +51,27 @@ fn instance(vehicles: usize, targets: usize, k: usize) -> AssignProblem {
     }
 }
 
+/// The solvers of this build.
+fn solvers() -> Vec<MilpSolver> {
+    [MilpSolver::Coplan, MilpSolver::Highs]
+        .into_iter()
+        .filter(MilpSolver::available)
+        .collect()
+}
+
+/// problems/two_targets.toml's candidate table, both generators, as the plan builds it.
+fn two_targets() -> AssignProblem {
+    let s = Scenario::load(std::path::Path::new("problems/two_targets.toml"))
+        .expect("problems/two_targets.toml");
+    let plan = coplan::plan::plan(&s, Method::Both);
+    AssignProblem::from_candidates(&s, &plan.candidates)
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("assign");
     g.sample_size(10);
     let weighted = Objective::Weighted;
-    for (v, t, k, objective) in [
+    let mut cases: Vec<(String, AssignProblem, Objective)> = [
         (3, 1, 10, weighted),
         (20, 5, 10, weighted),
         (30, 6, 10, weighted),
@@ -59,30 +79,41 @@ fn bench(c: &mut Criterion) {
         (50, 10, 10, weighted),
         (20, 5, 10, Objective::MinmaxLength),
         (20, 5, 10, Objective::MinmaxArrival),
-    ] {
-        let p = instance(v, t, k);
-        let opts = AssignOptions {
-            objective,
-            ..AssignOptions::default()
-        };
-        let a = assign(&p, &opts);
-        println!(
-            "{v} vehicles × {t} targets × {k} candidates ({} binaries), {objective:?}: {:?}, {} nodes, {} LP iterations, {:.1} ms",
-            p.options.len() + t,
-            a.status,
-            a.nodes,
-            a.lp_iterations,
-            a.wall_ms
-        );
-        assert!(matches!(
-            a.status,
-            AssignStatus::Optimal | AssignStatus::Feasible { .. }
-        ));
-        g.bench_with_input(
-            BenchmarkId::from_parameter(format!("{v}x{t}x{k}-{objective:?}")),
-            &p,
-            |b, p| b.iter(|| assign(black_box(p), &opts)),
-        );
+    ]
+    .into_iter()
+    .map(|(v, t, k, o)| (format!("{v}x{t}x{k}"), instance(v, t, k), o))
+    .collect();
+    let table = two_targets();
+    cases.extend(Objective::ALL.map(|o| ("two_targets-both".to_owned(), table.clone(), o)));
+    for (name, p, objective) in &cases {
+        for solver in solvers() {
+            let opts = AssignOptions {
+                objective: *objective,
+                solver,
+                ..AssignOptions::default()
+            };
+            let a = assign(p, &opts);
+            println!(
+                "{name} ({} options), {}, {}: {}, objective {:.9}, {} nodes, {} LP iterations, {:.1} ms",
+                p.options.len(),
+                objective.as_str(),
+                solver.as_str(),
+                a.status.as_str(),
+                a.objective,
+                a.nodes,
+                a.lp_iterations,
+                a.wall_ms
+            );
+            assert!(matches!(
+                a.status,
+                AssignStatus::Optimal | AssignStatus::Feasible { .. }
+            ));
+            g.bench_with_input(
+                BenchmarkId::new(solver.as_str(), format!("{name}-{}", objective.as_str())),
+                p,
+                |b, p| b.iter(|| assign(black_box(p), &opts)),
+            );
+        }
     }
     g.finish();
 }

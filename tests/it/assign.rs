@@ -6,13 +6,22 @@ use coplan::assign::{
     AssignOption, AssignProblem, AssignStatus, AssignTarget, BnbSettings, BnbStatus,
     FailureInjection, assign, branch_and_bound, build, to_mps,
 };
-use coplan::scenario::{AssignOptions, AssignWeights, Objective};
+use coplan::scenario::{AssignOptions, AssignWeights, MilpSolver, Objective};
 
-/// A random instance: 2–6 vehicles, 1–3 targets, 1–3 candidates per pair; lengths drawn from
+/// A random instance: 2–6 vehicles, 1–3 targets, 0–3 candidates per pair; lengths drawn from
 /// a small set so exact ties are common.
 fn random_problem(next: &mut impl FnMut() -> u64) -> AssignProblem {
-    let vehicles = 2 + (next() % 5) as usize;
-    let n_targets = 1 + (next() % 3) as usize;
+    random_problem_of(next, 6, 3)
+}
+
+/// A random instance of 2–`max_vehicles` vehicles and 1–`max_targets` targets.
+fn random_problem_of(
+    next: &mut impl FnMut() -> u64,
+    max_vehicles: u64,
+    max_targets: u64,
+) -> AssignProblem {
+    let vehicles = 2 + (next() % (max_vehicles - 1)) as usize;
+    let n_targets = 1 + (next() % max_targets) as usize;
     let targets = (0..n_targets)
         .map(|_| {
             let team_min = 1 + (next() % 2) as u32;
@@ -552,4 +561,151 @@ fn a_search_stopped_by_its_node_limit_says_so_and_repeats_exactly() {
     let first = json(&p);
     assert_eq!(first["assignment"]["stopped_by"], "node_limit");
     assert_eq!(first, json(&plan_with(&s, Method::Voronoi, &opts)));
+}
+
+/// The kept instance set: `instances/assign/optima.csv` (instance, problem, objective,
+/// optimum by HiGHS, HiGHS's nodes) beside PROBLEM.json and INSTANCE.mps.
+fn kept_instances() -> Vec<(coplan::assign::AssignInstance, f64)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("instances/assign");
+    let csv = std::fs::read_to_string(dir.join("optima.csv")).expect("instances/assign/optima.csv");
+    let mut problems = std::collections::BTreeMap::new();
+    csv.lines()
+        .skip(1)
+        .map(|line| {
+            let f: Vec<&str> = line.split(',').collect();
+            let base = problems.entry(f[1].to_owned()).or_insert_with(|| {
+                let text = std::fs::read_to_string(dir.join(format!("{}.json", f[1]))).unwrap();
+                serde_json::from_str::<coplan::assign::AssignInstance>(&text).unwrap()
+            });
+            let instance = base.with_objective(Objective::parse(f[2]).expect(f[2]));
+            assert_eq!(instance.name, f[0]);
+            let mps = std::fs::read_to_string(dir.join(format!("{}.mps", f[0]))).unwrap();
+            assert!(
+                instance.mps() == mps,
+                "{}.mps is not the model of {}.json: re-create the set (instances/assign/README.md)",
+                f[0],
+                f[1]
+            );
+            (instance, f[3].parse::<f64>().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn the_kept_instance_set_is_the_models_coplan_solves_and_their_optima_hold() {
+    // Every MPS file of the set is byte for byte the model of its JSON problem, and coplan's
+    // solver proves the optimum HiGHS recorded for it (to 1e-6 relative), on ≥ 50 instances
+    // of every objective.
+    let kept = kept_instances();
+    for objective in Objective::ALL {
+        let n = kept
+            .iter()
+            .filter(|(i, _)| i.options.objective == objective)
+            .count();
+        assert!(n >= 50, "{}: only {n} kept instances", objective.as_str());
+    }
+    for (instance, optimum) in &kept {
+        let a = instance.solve(MilpSolver::Coplan);
+        assert_eq!(a.status, AssignStatus::Optimal, "{}", instance.name);
+        assert!(
+            (a.objective - optimum).abs() <= 1e-6 * optimum.abs().max(1.0),
+            "{}: coplan {} vs HiGHS {optimum}",
+            instance.name,
+            a.objective
+        );
+    }
+}
+
+#[test]
+fn an_instance_round_trips_through_json_with_its_open_ended_windows() {
+    let mut next = xorshift(0x5eed_0a50);
+    let mut problem = random_problem(&mut next);
+    problem.options[0].window_s[1] = f64::INFINITY;
+    let instance = coplan::assign::AssignInstance {
+        name: "round-trip".into(),
+        options: AssignOptions::default(),
+        problem,
+    };
+    let text = serde_json::to_string(&instance).unwrap();
+    assert!(
+        text.contains("null"),
+        "an infinite end is written as null: {text}"
+    );
+    let back: coplan::assign::AssignInstance = serde_json::from_str(&text).unwrap();
+    assert_eq!(back, instance);
+}
+
+#[cfg(not(feature = "highs"))]
+#[test]
+fn highs_in_a_build_without_the_feature_is_a_status_not_a_wrong_answer() {
+    let mut next = xorshift(0x5eed_0a51);
+    let p = random_problem(&mut next);
+    let opts = AssignOptions {
+        solver: MilpSolver::Highs,
+        ..AssignOptions::default()
+    };
+    let a = assign(&p, &opts);
+    assert_eq!(a.status, AssignStatus::Unavailable);
+    assert!(a.chosen.iter().all(Option::is_none));
+}
+
+/// coplan's solver and HiGHS on `cases` random instances of `objective` (larger than brute
+/// force can take: up to 12 vehicles and 4 targets, satisficing on every fifth).
+#[cfg(feature = "highs")]
+fn both_solvers_agree(objective: Objective, seed: u64, cases: u64) {
+    let mut next = xorshift(seed);
+    let mut proven = 0;
+    for case in 0..cases {
+        let p = random_problem_of(&mut next, 12, 4);
+        let opts = AssignOptions {
+            objective,
+            attack_all: case % 3 != 0,
+            timing: case % 4 != 0,
+            satisficing: (case % 5 == 0).then_some(0.5),
+            ..AssignOptions::default()
+        };
+        let ours = assign(&p, &opts);
+        let highs = assign(
+            &p,
+            &AssignOptions {
+                solver: MilpSolver::Highs,
+                ..opts.clone()
+            },
+        );
+        let what = format!("{} case {case}", objective.as_str());
+        assert_eq!(ours.status, highs.status, "{what}: {p:?}");
+        if ours.status == AssignStatus::Optimal {
+            proven += 1;
+            let scale = highs.objective.abs().max(1.0);
+            assert!(
+                (ours.objective - highs.objective).abs() <= 1e-6 * scale,
+                "{what}: coplan {} vs HiGHS {}",
+                ours.objective,
+                highs.objective
+            );
+        }
+    }
+    assert!(
+        proven >= cases / 2,
+        "{what}: only {proven} feasible",
+        what = objective.as_str()
+    );
+}
+
+#[cfg(feature = "highs")]
+#[test]
+fn coplan_and_highs_agree_on_300_random_weighted_instances() {
+    both_solvers_agree(Objective::Weighted, 0x5eed_4001, 300);
+}
+
+#[cfg(feature = "highs")]
+#[test]
+fn coplan_and_highs_agree_on_300_random_minmax_length_instances() {
+    both_solvers_agree(Objective::MinmaxLength, 0x5eed_4002, 300);
+}
+
+#[cfg(feature = "highs")]
+#[test]
+fn coplan_and_highs_agree_on_300_random_minmax_arrival_instances() {
+    both_solvers_agree(Objective::MinmaxArrival, 0x5eed_4003, 300);
 }

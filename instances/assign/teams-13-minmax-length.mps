@@ -1,0 +1,2083 @@
+NAME teams-13-minmax-length
+ROWS
+ N obj
+ L one_v0
+ L one_v1
+ L one_v2
+ L one_v3
+ L one_v4
+ L one_v5
+ L teammax_t0
+ L teammin_t0
+ E slots_t0
+ E tot_t0
+ L window_x0
+ L window_x1
+ L window_x2
+ L window_x3
+ L window_x4
+ L window_x5
+ L window_x6
+ L window_x7
+ L window_x8
+ L window_x9
+ L window_x10
+ L window_x11
+ L window_x12
+ L window_x13
+ L window_x14
+ L window_x15
+ L window_x16
+ L window_x17
+ L window_x18
+ L window_x19
+ L window_x20
+ L window_x21
+ L window_x22
+ L window_x23
+ L window_x24
+ L window_x25
+ L window_x26
+ L window_x27
+ L window_x28
+ L window_x29
+ L window_x30
+ L window_x31
+ L window_x32
+ L window_x33
+ L window_x34
+ L window_x35
+ L window_x36
+ L window_x37
+ L window_x38
+ L window_x39
+ L window_x40
+ L window_x41
+ L window_x42
+ L window_x43
+ L window_x44
+ L window_x45
+ L window_x46
+ L window_x47
+ L window_x48
+ L window_x49
+ L window_x50
+ L window_x51
+ L window_x52
+ L window_x53
+ L window_x108
+ L window_x109
+ L window_x110
+ L window_x111
+ L window_x112
+ L window_x113
+ L window_x114
+ L window_x115
+ L window_x116
+ L window_x117
+ L window_x118
+ L window_x119
+ L window_x120
+ L window_x121
+ L window_x122
+ L window_x123
+ L window_x124
+ L window_x125
+ L window_x126
+ L window_x127
+ L window_x128
+ L window_x129
+ L window_x130
+ L window_x131
+ L window_x132
+ L window_x133
+ L window_x134
+ L window_x135
+ L window_x136
+ L window_x137
+ L teammax_t1
+ L teammin_t1
+ E slots_t1
+ E tot_t1
+ L window_x54
+ L window_x55
+ L window_x56
+ L window_x57
+ L window_x58
+ L window_x59
+ L window_x60
+ L window_x61
+ L window_x62
+ L window_x63
+ L window_x64
+ L window_x65
+ L window_x66
+ L window_x67
+ L window_x68
+ L window_x69
+ L window_x70
+ L window_x71
+ L window_x72
+ L window_x73
+ L window_x74
+ L window_x75
+ L window_x76
+ L window_x77
+ L window_x78
+ L window_x79
+ L window_x80
+ L window_x81
+ L window_x82
+ L window_x83
+ L window_x84
+ L window_x85
+ L window_x86
+ L window_x87
+ L window_x88
+ L window_x89
+ L window_x90
+ L window_x91
+ L window_x92
+ L window_x93
+ L window_x94
+ L window_x95
+ L window_x96
+ L window_x97
+ L window_x98
+ L window_x99
+ L window_x100
+ L window_x101
+ L window_x102
+ L window_x103
+ L window_x104
+ L window_x105
+ L window_x106
+ L window_x107
+ L window_x138
+ L window_x139
+ L window_x140
+ L window_x141
+ L window_x142
+ L window_x143
+ L window_x144
+ L window_x145
+ L window_x146
+ L window_x147
+ L window_x148
+ L window_x149
+ L window_x150
+ L window_x151
+ L window_x152
+ L window_x153
+ L window_x154
+ L window_x155
+ L window_x156
+ L window_x157
+ L window_x158
+ L window_x159
+ L window_x160
+ L window_x161
+ L window_x162
+ L window_x163
+ L window_x164
+ L window_x165
+ L window_x166
+ L window_x167
+ L bottleneck_x0
+ L bottleneck_x1
+ L bottleneck_x2
+ L bottleneck_x3
+ L bottleneck_x4
+ L bottleneck_x5
+ L bottleneck_x6
+ L bottleneck_x7
+ L bottleneck_x8
+ L bottleneck_x9
+ L bottleneck_x10
+ L bottleneck_x11
+ L bottleneck_x12
+ L bottleneck_x13
+ L bottleneck_x14
+ L bottleneck_x15
+ L bottleneck_x16
+ L bottleneck_x17
+ L bottleneck_x18
+ L bottleneck_x19
+ L bottleneck_x20
+ L bottleneck_x21
+ L bottleneck_x22
+ L bottleneck_x23
+ L bottleneck_x24
+ L bottleneck_x25
+ L bottleneck_x26
+ L bottleneck_x27
+ L bottleneck_x28
+ L bottleneck_x29
+ L bottleneck_x30
+ L bottleneck_x31
+ L bottleneck_x32
+ L bottleneck_x33
+ L bottleneck_x34
+ L bottleneck_x35
+ L bottleneck_x36
+ L bottleneck_x37
+ L bottleneck_x38
+ L bottleneck_x39
+ L bottleneck_x40
+ L bottleneck_x41
+ L bottleneck_x42
+ L bottleneck_x43
+ L bottleneck_x44
+ L bottleneck_x45
+ L bottleneck_x46
+ L bottleneck_x47
+ L bottleneck_x48
+ L bottleneck_x49
+ L bottleneck_x50
+ L bottleneck_x51
+ L bottleneck_x52
+ L bottleneck_x53
+ L bottleneck_x54
+ L bottleneck_x55
+ L bottleneck_x56
+ L bottleneck_x57
+ L bottleneck_x58
+ L bottleneck_x59
+ L bottleneck_x60
+ L bottleneck_x61
+ L bottleneck_x62
+ L bottleneck_x63
+ L bottleneck_x64
+ L bottleneck_x65
+ L bottleneck_x66
+ L bottleneck_x67
+ L bottleneck_x68
+ L bottleneck_x69
+ L bottleneck_x70
+ L bottleneck_x71
+ L bottleneck_x72
+ L bottleneck_x73
+ L bottleneck_x74
+ L bottleneck_x75
+ L bottleneck_x76
+ L bottleneck_x77
+ L bottleneck_x78
+ L bottleneck_x79
+ L bottleneck_x80
+ L bottleneck_x81
+ L bottleneck_x82
+ L bottleneck_x83
+ L bottleneck_x84
+ L bottleneck_x85
+ L bottleneck_x86
+ L bottleneck_x87
+ L bottleneck_x88
+ L bottleneck_x89
+ L bottleneck_x90
+ L bottleneck_x91
+ L bottleneck_x92
+ L bottleneck_x93
+ L bottleneck_x94
+ L bottleneck_x95
+ L bottleneck_x96
+ L bottleneck_x97
+ L bottleneck_x98
+ L bottleneck_x99
+ L bottleneck_x100
+ L bottleneck_x101
+ L bottleneck_x102
+ L bottleneck_x103
+ L bottleneck_x104
+ L bottleneck_x105
+ L bottleneck_x106
+ L bottleneck_x107
+ L bottleneck_x108
+ L bottleneck_x109
+ L bottleneck_x110
+ L bottleneck_x111
+ L bottleneck_x112
+ L bottleneck_x113
+ L bottleneck_x114
+ L bottleneck_x115
+ L bottleneck_x116
+ L bottleneck_x117
+ L bottleneck_x118
+ L bottleneck_x119
+ L bottleneck_x120
+ L bottleneck_x121
+ L bottleneck_x122
+ L bottleneck_x123
+ L bottleneck_x124
+ L bottleneck_x125
+ L bottleneck_x126
+ L bottleneck_x127
+ L bottleneck_x128
+ L bottleneck_x129
+ L bottleneck_x130
+ L bottleneck_x131
+ L bottleneck_x132
+ L bottleneck_x133
+ L bottleneck_x134
+ L bottleneck_x135
+ L bottleneck_x136
+ L bottleneck_x137
+ L bottleneck_x138
+ L bottleneck_x139
+ L bottleneck_x140
+ L bottleneck_x141
+ L bottleneck_x142
+ L bottleneck_x143
+ L bottleneck_x144
+ L bottleneck_x145
+ L bottleneck_x146
+ L bottleneck_x147
+ L bottleneck_x148
+ L bottleneck_x149
+ L bottleneck_x150
+ L bottleneck_x151
+ L bottleneck_x152
+ L bottleneck_x153
+ L bottleneck_x154
+ L bottleneck_x155
+ L bottleneck_x156
+ L bottleneck_x157
+ L bottleneck_x158
+ L bottleneck_x159
+ L bottleneck_x160
+ L bottleneck_x161
+ L bottleneck_x162
+ L bottleneck_x163
+ L bottleneck_x164
+ L bottleneck_x165
+ L bottleneck_x166
+ L bottleneck_x167
+COLUMNS
+ MARKER 'MARKER' 'INTORG'
+ x0_v0_t0 obj 0.3940143803223866
+ x0_v0_t0 one_v0 1.0
+ x0_v0_t0 teammax_t0 1.0
+ x0_v0_t0 teammin_t0 -1.0
+ x0_v0_t0 slots_t0 -1.0
+ x0_v0_t0 window_x0 1.0
+ x0_v0_t0 bottleneck_x0 0.7587350594057085
+ x1_v0_t0 obj 0.396571812527057
+ x1_v0_t0 one_v0 1.0
+ x1_v0_t0 teammax_t0 1.0
+ x1_v0_t0 teammin_t0 -1.0
+ x1_v0_t0 slots_t0 -1.0
+ x1_v0_t0 window_x1 1.0
+ x1_v0_t0 bottleneck_x1 0.7368776983549425
+ x2_v0_t0 obj 0.4545679890650665
+ x2_v0_t0 one_v0 1.0
+ x2_v0_t0 teammax_t0 1.0
+ x2_v0_t0 teammin_t0 -1.0
+ x2_v0_t0 slots_t0 -1.0
+ x2_v0_t0 window_x2 1.0
+ x2_v0_t0 bottleneck_x2 0.7463949567900754
+ x3_v0_t0 obj 0.39973698139769526
+ x3_v0_t0 one_v0 1.0
+ x3_v0_t0 teammax_t0 1.0
+ x3_v0_t0 teammin_t0 -1.0
+ x3_v0_t0 slots_t0 -1.0
+ x3_v0_t0 window_x3 1.0
+ x3_v0_t0 bottleneck_x3 0.7565917219047927
+ x4_v0_t0 obj 0.4119793516420931
+ x4_v0_t0 one_v0 1.0
+ x4_v0_t0 teammax_t0 1.0
+ x4_v0_t0 teammin_t0 -1.0
+ x4_v0_t0 slots_t0 -1.0
+ x4_v0_t0 window_x4 1.0
+ x4_v0_t0 bottleneck_x4 0.7530785308779279
+ x5_v0_t0 obj 0.7586991032820601
+ x5_v0_t0 one_v0 1.0
+ x5_v0_t0 teammax_t0 1.0
+ x5_v0_t0 teammin_t0 -1.0
+ x5_v0_t0 slots_t0 -1.0
+ x5_v0_t0 window_x5 1.0
+ x5_v0_t0 bottleneck_x5 0.8238521379411747
+ x6_v0_t0 obj 0.4513778264949573
+ x6_v0_t0 one_v0 1.0
+ x6_v0_t0 teammax_t0 1.0
+ x6_v0_t0 teammin_t0 -1.0
+ x6_v0_t0 slots_t0 -1.0
+ x6_v0_t0 window_x6 1.0
+ x6_v0_t0 bottleneck_x6 0.746804727717859
+ x7_v1_t0 obj 0.11679212230239196
+ x7_v1_t0 one_v1 1.0
+ x7_v1_t0 teammax_t0 1.0
+ x7_v1_t0 teammin_t0 -1.0
+ x7_v1_t0 slots_t0 -1.0
+ x7_v1_t0 window_x7 1.0
+ x7_v1_t0 bottleneck_x7 0.8753802109068521
+ x8_v1_t0 obj 0.11679212230239196
+ x8_v1_t0 one_v1 1.0
+ x8_v1_t0 teammax_t0 1.0
+ x8_v1_t0 teammin_t0 -1.0
+ x8_v1_t0 slots_t0 -1.0
+ x8_v1_t0 window_x8 1.0
+ x8_v1_t0 bottleneck_x8 0.8753802109068521
+ x9_v1_t0 obj 0.11679212230239196
+ x9_v1_t0 one_v1 1.0
+ x9_v1_t0 teammax_t0 1.0
+ x9_v1_t0 teammin_t0 -1.0
+ x9_v1_t0 slots_t0 -1.0
+ x9_v1_t0 window_x9 1.0
+ x9_v1_t0 bottleneck_x9 0.8753802109068521
+ x10_v1_t0 obj 0.11679212230239196
+ x10_v1_t0 one_v1 1.0
+ x10_v1_t0 teammax_t0 1.0
+ x10_v1_t0 teammin_t0 -1.0
+ x10_v1_t0 slots_t0 -1.0
+ x10_v1_t0 window_x10 1.0
+ x10_v1_t0 bottleneck_x10 0.8753802109068521
+ x11_v1_t0 obj 0.11679212230239196
+ x11_v1_t0 one_v1 1.0
+ x11_v1_t0 teammax_t0 1.0
+ x11_v1_t0 teammin_t0 -1.0
+ x11_v1_t0 slots_t0 -1.0
+ x11_v1_t0 window_x11 1.0
+ x11_v1_t0 bottleneck_x11 0.8753802109068521
+ x12_v1_t0 obj 0.11679212230239196
+ x12_v1_t0 one_v1 1.0
+ x12_v1_t0 teammax_t0 1.0
+ x12_v1_t0 teammin_t0 -1.0
+ x12_v1_t0 slots_t0 -1.0
+ x12_v1_t0 window_x12 1.0
+ x12_v1_t0 bottleneck_x12 0.8753802109068521
+ x13_v1_t0 obj 0.11679212230239196
+ x13_v1_t0 one_v1 1.0
+ x13_v1_t0 teammax_t0 1.0
+ x13_v1_t0 teammin_t0 -1.0
+ x13_v1_t0 slots_t0 -1.0
+ x13_v1_t0 window_x13 1.0
+ x13_v1_t0 bottleneck_x13 0.8753802109068521
+ x14_v1_t0 obj 0.11679212230239196
+ x14_v1_t0 one_v1 1.0
+ x14_v1_t0 teammax_t0 1.0
+ x14_v1_t0 teammin_t0 -1.0
+ x14_v1_t0 slots_t0 -1.0
+ x14_v1_t0 window_x14 1.0
+ x14_v1_t0 bottleneck_x14 0.8753802109068521
+ x15_v1_t0 obj 0.11679212230239196
+ x15_v1_t0 one_v1 1.0
+ x15_v1_t0 teammax_t0 1.0
+ x15_v1_t0 teammin_t0 -1.0
+ x15_v1_t0 slots_t0 -1.0
+ x15_v1_t0 window_x15 1.0
+ x15_v1_t0 bottleneck_x15 0.8753802109068521
+ x16_v1_t0 obj 0.11679212230239196
+ x16_v1_t0 one_v1 1.0
+ x16_v1_t0 teammax_t0 1.0
+ x16_v1_t0 teammin_t0 -1.0
+ x16_v1_t0 slots_t0 -1.0
+ x16_v1_t0 window_x16 1.0
+ x16_v1_t0 bottleneck_x16 0.8753802109068521
+ x17_v2_t0 obj 0.25202154434102625
+ x17_v2_t0 one_v2 1.0
+ x17_v2_t0 teammax_t0 1.0
+ x17_v2_t0 teammin_t0 -1.0
+ x17_v2_t0 slots_t0 -1.0
+ x17_v2_t0 window_x17 1.0
+ x17_v2_t0 bottleneck_x17 1.0
+ x18_v2_t0 obj 0.25202154434102625
+ x18_v2_t0 one_v2 1.0
+ x18_v2_t0 teammax_t0 1.0
+ x18_v2_t0 teammin_t0 -1.0
+ x18_v2_t0 slots_t0 -1.0
+ x18_v2_t0 window_x18 1.0
+ x18_v2_t0 bottleneck_x18 1.0
+ x19_v2_t0 obj 0.25202154434102625
+ x19_v2_t0 one_v2 1.0
+ x19_v2_t0 teammax_t0 1.0
+ x19_v2_t0 teammin_t0 -1.0
+ x19_v2_t0 slots_t0 -1.0
+ x19_v2_t0 window_x19 1.0
+ x19_v2_t0 bottleneck_x19 1.0
+ x20_v2_t0 obj 0.25202154434102625
+ x20_v2_t0 one_v2 1.0
+ x20_v2_t0 teammax_t0 1.0
+ x20_v2_t0 teammin_t0 -1.0
+ x20_v2_t0 slots_t0 -1.0
+ x20_v2_t0 window_x20 1.0
+ x20_v2_t0 bottleneck_x20 1.0
+ x21_v2_t0 obj 0.25202154434102625
+ x21_v2_t0 one_v2 1.0
+ x21_v2_t0 teammax_t0 1.0
+ x21_v2_t0 teammin_t0 -1.0
+ x21_v2_t0 slots_t0 -1.0
+ x21_v2_t0 window_x21 1.0
+ x21_v2_t0 bottleneck_x21 1.0
+ x22_v2_t0 obj 0.25202154434102625
+ x22_v2_t0 one_v2 1.0
+ x22_v2_t0 teammax_t0 1.0
+ x22_v2_t0 teammin_t0 -1.0
+ x22_v2_t0 slots_t0 -1.0
+ x22_v2_t0 window_x22 1.0
+ x22_v2_t0 bottleneck_x22 1.0
+ x23_v2_t0 obj 0.25202154434102625
+ x23_v2_t0 one_v2 1.0
+ x23_v2_t0 teammax_t0 1.0
+ x23_v2_t0 teammin_t0 -1.0
+ x23_v2_t0 slots_t0 -1.0
+ x23_v2_t0 window_x23 1.0
+ x23_v2_t0 bottleneck_x23 1.0
+ x24_v2_t0 obj 0.25202154434102625
+ x24_v2_t0 one_v2 1.0
+ x24_v2_t0 teammax_t0 1.0
+ x24_v2_t0 teammin_t0 -1.0
+ x24_v2_t0 slots_t0 -1.0
+ x24_v2_t0 window_x24 1.0
+ x24_v2_t0 bottleneck_x24 1.0
+ x25_v2_t0 obj 0.25202154434102625
+ x25_v2_t0 one_v2 1.0
+ x25_v2_t0 teammax_t0 1.0
+ x25_v2_t0 teammin_t0 -1.0
+ x25_v2_t0 slots_t0 -1.0
+ x25_v2_t0 window_x25 1.0
+ x25_v2_t0 bottleneck_x25 1.0
+ x26_v3_t0 obj 0.21848928912687915
+ x26_v3_t0 one_v3 1.0
+ x26_v3_t0 teammax_t0 1.0
+ x26_v3_t0 teammin_t0 -1.0
+ x26_v3_t0 slots_t0 -1.0
+ x26_v3_t0 window_x26 1.0
+ x26_v3_t0 bottleneck_x26 0.9594819473107746
+ x27_v3_t0 obj 0.21848928912687915
+ x27_v3_t0 one_v3 1.0
+ x27_v3_t0 teammax_t0 1.0
+ x27_v3_t0 teammin_t0 -1.0
+ x27_v3_t0 slots_t0 -1.0
+ x27_v3_t0 window_x27 1.0
+ x27_v3_t0 bottleneck_x27 0.9594819473107746
+ x28_v3_t0 obj 0.21848928912687915
+ x28_v3_t0 one_v3 1.0
+ x28_v3_t0 teammax_t0 1.0
+ x28_v3_t0 teammin_t0 -1.0
+ x28_v3_t0 slots_t0 -1.0
+ x28_v3_t0 window_x28 1.0
+ x28_v3_t0 bottleneck_x28 0.9594819473107746
+ x29_v3_t0 obj 0.21848928912687915
+ x29_v3_t0 one_v3 1.0
+ x29_v3_t0 teammax_t0 1.0
+ x29_v3_t0 teammin_t0 -1.0
+ x29_v3_t0 slots_t0 -1.0
+ x29_v3_t0 window_x29 1.0
+ x29_v3_t0 bottleneck_x29 0.9594819473107746
+ x30_v3_t0 obj 0.21848928912687915
+ x30_v3_t0 one_v3 1.0
+ x30_v3_t0 teammax_t0 1.0
+ x30_v3_t0 teammin_t0 -1.0
+ x30_v3_t0 slots_t0 -1.0
+ x30_v3_t0 window_x30 1.0
+ x30_v3_t0 bottleneck_x30 0.9594819473107746
+ x31_v3_t0 obj 0.21848928912687915
+ x31_v3_t0 one_v3 1.0
+ x31_v3_t0 teammax_t0 1.0
+ x31_v3_t0 teammin_t0 -1.0
+ x31_v3_t0 slots_t0 -1.0
+ x31_v3_t0 window_x31 1.0
+ x31_v3_t0 bottleneck_x31 0.9594819473107746
+ x32_v3_t0 obj 0.21848928912687915
+ x32_v3_t0 one_v3 1.0
+ x32_v3_t0 teammax_t0 1.0
+ x32_v3_t0 teammin_t0 -1.0
+ x32_v3_t0 slots_t0 -1.0
+ x32_v3_t0 window_x32 1.0
+ x32_v3_t0 bottleneck_x32 0.9594819473107746
+ x33_v3_t0 obj 0.21848928912687915
+ x33_v3_t0 one_v3 1.0
+ x33_v3_t0 teammax_t0 1.0
+ x33_v3_t0 teammin_t0 -1.0
+ x33_v3_t0 slots_t0 -1.0
+ x33_v3_t0 window_x33 1.0
+ x33_v3_t0 bottleneck_x33 0.9594819473107746
+ x34_v3_t0 obj 0.21848928912687915
+ x34_v3_t0 one_v3 1.0
+ x34_v3_t0 teammax_t0 1.0
+ x34_v3_t0 teammin_t0 -1.0
+ x34_v3_t0 slots_t0 -1.0
+ x34_v3_t0 window_x34 1.0
+ x34_v3_t0 bottleneck_x34 0.9594819473107746
+ x35_v3_t0 obj 0.21848928912687915
+ x35_v3_t0 one_v3 1.0
+ x35_v3_t0 teammax_t0 1.0
+ x35_v3_t0 teammin_t0 -1.0
+ x35_v3_t0 slots_t0 -1.0
+ x35_v3_t0 window_x35 1.0
+ x35_v3_t0 bottleneck_x35 0.9594819473107746
+ x36_v4_t0 obj 1.0
+ x36_v4_t0 one_v4 1.0
+ x36_v4_t0 teammax_t0 1.0
+ x36_v4_t0 teammin_t0 -1.0
+ x36_v4_t0 slots_t0 -1.0
+ x36_v4_t0 window_x36 1.0
+ x36_v4_t0 bottleneck_x36 0.8898298625451377
+ x37_v4_t0 obj 1.0
+ x37_v4_t0 one_v4 1.0
+ x37_v4_t0 teammax_t0 1.0
+ x37_v4_t0 teammin_t0 -1.0
+ x37_v4_t0 slots_t0 -1.0
+ x37_v4_t0 window_x37 1.0
+ x37_v4_t0 bottleneck_x37 0.8898298625451377
+ x38_v4_t0 obj 1.0
+ x38_v4_t0 one_v4 1.0
+ x38_v4_t0 teammax_t0 1.0
+ x38_v4_t0 teammin_t0 -1.0
+ x38_v4_t0 slots_t0 -1.0
+ x38_v4_t0 window_x38 1.0
+ x38_v4_t0 bottleneck_x38 0.8898298625451377
+ x39_v4_t0 obj 1.0
+ x39_v4_t0 one_v4 1.0
+ x39_v4_t0 teammax_t0 1.0
+ x39_v4_t0 teammin_t0 -1.0
+ x39_v4_t0 slots_t0 -1.0
+ x39_v4_t0 window_x39 1.0
+ x39_v4_t0 bottleneck_x39 0.8898298625451377
+ x40_v4_t0 obj 1.0
+ x40_v4_t0 one_v4 1.0
+ x40_v4_t0 teammax_t0 1.0
+ x40_v4_t0 teammin_t0 -1.0
+ x40_v4_t0 slots_t0 -1.0
+ x40_v4_t0 window_x40 1.0
+ x40_v4_t0 bottleneck_x40 0.8898298625451377
+ x41_v4_t0 obj 1.0
+ x41_v4_t0 one_v4 1.0
+ x41_v4_t0 teammax_t0 1.0
+ x41_v4_t0 teammin_t0 -1.0
+ x41_v4_t0 slots_t0 -1.0
+ x41_v4_t0 window_x41 1.0
+ x41_v4_t0 bottleneck_x41 0.8898298625451377
+ x42_v4_t0 obj 1.0
+ x42_v4_t0 one_v4 1.0
+ x42_v4_t0 teammax_t0 1.0
+ x42_v4_t0 teammin_t0 -1.0
+ x42_v4_t0 slots_t0 -1.0
+ x42_v4_t0 window_x42 1.0
+ x42_v4_t0 bottleneck_x42 0.8898298625451377
+ x43_v4_t0 obj 1.0
+ x43_v4_t0 one_v4 1.0
+ x43_v4_t0 teammax_t0 1.0
+ x43_v4_t0 teammin_t0 -1.0
+ x43_v4_t0 slots_t0 -1.0
+ x43_v4_t0 window_x43 1.0
+ x43_v4_t0 bottleneck_x43 0.8898298625451377
+ x44_v5_t0 obj 0.14383381690431155
+ x44_v5_t0 one_v5 1.0
+ x44_v5_t0 teammax_t0 1.0
+ x44_v5_t0 teammin_t0 -1.0
+ x44_v5_t0 slots_t0 -1.0
+ x44_v5_t0 window_x44 1.0
+ x44_v5_t0 bottleneck_x44 0.9361512124101719
+ x45_v5_t0 obj 0.14383381690431155
+ x45_v5_t0 one_v5 1.0
+ x45_v5_t0 teammax_t0 1.0
+ x45_v5_t0 teammin_t0 -1.0
+ x45_v5_t0 slots_t0 -1.0
+ x45_v5_t0 window_x45 1.0
+ x45_v5_t0 bottleneck_x45 0.9361512124101719
+ x46_v5_t0 obj 0.14383381690431155
+ x46_v5_t0 one_v5 1.0
+ x46_v5_t0 teammax_t0 1.0
+ x46_v5_t0 teammin_t0 -1.0
+ x46_v5_t0 slots_t0 -1.0
+ x46_v5_t0 window_x46 1.0
+ x46_v5_t0 bottleneck_x46 0.9361512124101719
+ x47_v5_t0 obj 0.14383381690431155
+ x47_v5_t0 one_v5 1.0
+ x47_v5_t0 teammax_t0 1.0
+ x47_v5_t0 teammin_t0 -1.0
+ x47_v5_t0 slots_t0 -1.0
+ x47_v5_t0 window_x47 1.0
+ x47_v5_t0 bottleneck_x47 0.9361512124101719
+ x48_v5_t0 obj 0.14383381690431155
+ x48_v5_t0 one_v5 1.0
+ x48_v5_t0 teammax_t0 1.0
+ x48_v5_t0 teammin_t0 -1.0
+ x48_v5_t0 slots_t0 -1.0
+ x48_v5_t0 window_x48 1.0
+ x48_v5_t0 bottleneck_x48 0.9361512124101719
+ x49_v5_t0 obj 0.14383381690431155
+ x49_v5_t0 one_v5 1.0
+ x49_v5_t0 teammax_t0 1.0
+ x49_v5_t0 teammin_t0 -1.0
+ x49_v5_t0 slots_t0 -1.0
+ x49_v5_t0 window_x49 1.0
+ x49_v5_t0 bottleneck_x49 0.9361512124101719
+ x50_v5_t0 obj 0.14383381690431155
+ x50_v5_t0 one_v5 1.0
+ x50_v5_t0 teammax_t0 1.0
+ x50_v5_t0 teammin_t0 -1.0
+ x50_v5_t0 slots_t0 -1.0
+ x50_v5_t0 window_x50 1.0
+ x50_v5_t0 bottleneck_x50 0.9361512124101719
+ x51_v5_t0 obj 0.1332461053217246
+ x51_v5_t0 one_v5 1.0
+ x51_v5_t0 teammax_t0 1.0
+ x51_v5_t0 teammin_t0 -1.0
+ x51_v5_t0 slots_t0 -1.0
+ x51_v5_t0 window_x51 1.0
+ x51_v5_t0 bottleneck_x51 0.9410176387364669
+ x52_v5_t0 obj 0.14383381690431155
+ x52_v5_t0 one_v5 1.0
+ x52_v5_t0 teammax_t0 1.0
+ x52_v5_t0 teammin_t0 -1.0
+ x52_v5_t0 slots_t0 -1.0
+ x52_v5_t0 window_x52 1.0
+ x52_v5_t0 bottleneck_x52 0.9361512124101719
+ x53_v5_t0 obj 0.14383381690431155
+ x53_v5_t0 one_v5 1.0
+ x53_v5_t0 teammax_t0 1.0
+ x53_v5_t0 teammin_t0 -1.0
+ x53_v5_t0 slots_t0 -1.0
+ x53_v5_t0 window_x53 1.0
+ x53_v5_t0 bottleneck_x53 0.9361512124101719
+ x54_v0_t1 obj 0.3934220210135773
+ x54_v0_t1 one_v0 1.0
+ x54_v0_t1 teammax_t1 1.0
+ x54_v0_t1 teammin_t1 -1.0
+ x54_v0_t1 slots_t1 -1.0
+ x54_v0_t1 window_x54 1.0
+ x54_v0_t1 bottleneck_x54 0.713367394389417
+ x55_v0_t1 obj 0.40121357780509703
+ x55_v0_t1 one_v0 1.0
+ x55_v0_t1 teammax_t1 1.0
+ x55_v0_t1 teammin_t1 -1.0
+ x55_v0_t1 slots_t1 -1.0
+ x55_v0_t1 window_x55 1.0
+ x55_v0_t1 bottleneck_x55 0.7091484158519084
+ x56_v0_t1 obj 0.387269974951036
+ x56_v0_t1 one_v0 1.0
+ x56_v0_t1 teammax_t1 1.0
+ x56_v0_t1 teammin_t1 -1.0
+ x56_v0_t1 slots_t1 -1.0
+ x56_v0_t1 window_x56 1.0
+ x56_v0_t1 bottleneck_x56 0.7143312833094603
+ x57_v0_t1 obj 0.3946709775786799
+ x57_v0_t1 one_v0 1.0
+ x57_v0_t1 teammax_t1 1.0
+ x57_v0_t1 teammin_t1 -1.0
+ x57_v0_t1 slots_t1 -1.0
+ x57_v0_t1 window_x57 1.0
+ x57_v0_t1 bottleneck_x57 0.7131604879938016
+ x58_v0_t1 obj 0.39865867646367675
+ x58_v0_t1 one_v0 1.0
+ x58_v0_t1 teammax_t1 1.0
+ x58_v0_t1 teammin_t1 -1.0
+ x58_v0_t1 slots_t1 -1.0
+ x58_v0_t1 window_x58 1.0
+ x58_v0_t1 bottleneck_x58 0.7126155969347814
+ x59_v0_t1 obj 0.6283924541410281
+ x59_v0_t1 one_v0 1.0
+ x59_v0_t1 teammax_t1 1.0
+ x59_v0_t1 teammin_t1 -1.0
+ x59_v0_t1 slots_t1 -1.0
+ x59_v0_t1 window_x59 1.0
+ x59_v0_t1 bottleneck_x59 0.7998083364702744
+ x60_v0_t1 obj 0.39946815519435525
+ x60_v0_t1 one_v0 1.0
+ x60_v0_t1 teammax_t1 1.0
+ x60_v0_t1 teammin_t1 -1.0
+ x60_v0_t1 slots_t1 -1.0
+ x60_v0_t1 window_x60 1.0
+ x60_v0_t1 bottleneck_x60 0.712650407642683
+ x61_v1_t1 obj 0.18273638794774202
+ x61_v1_t1 one_v1 1.0
+ x61_v1_t1 teammax_t1 1.0
+ x61_v1_t1 teammin_t1 -1.0
+ x61_v1_t1 slots_t1 -1.0
+ x61_v1_t1 window_x61 1.0
+ x61_v1_t1 bottleneck_x61 0.8164730030940777
+ x62_v1_t1 obj 0.18273638794774202
+ x62_v1_t1 one_v1 1.0
+ x62_v1_t1 teammax_t1 1.0
+ x62_v1_t1 teammin_t1 -1.0
+ x62_v1_t1 slots_t1 -1.0
+ x62_v1_t1 window_x62 1.0
+ x62_v1_t1 bottleneck_x62 0.8164730030940777
+ x63_v1_t1 obj 0.18273638794774202
+ x63_v1_t1 one_v1 1.0
+ x63_v1_t1 teammax_t1 1.0
+ x63_v1_t1 teammin_t1 -1.0
+ x63_v1_t1 slots_t1 -1.0
+ x63_v1_t1 window_x63 1.0
+ x63_v1_t1 bottleneck_x63 0.8164730030940777
+ x64_v1_t1 obj 0.18273638794774202
+ x64_v1_t1 one_v1 1.0
+ x64_v1_t1 teammax_t1 1.0
+ x64_v1_t1 teammin_t1 -1.0
+ x64_v1_t1 slots_t1 -1.0
+ x64_v1_t1 window_x64 1.0
+ x64_v1_t1 bottleneck_x64 0.8164730030940777
+ x65_v1_t1 obj 0.18273638794774202
+ x65_v1_t1 one_v1 1.0
+ x65_v1_t1 teammax_t1 1.0
+ x65_v1_t1 teammin_t1 -1.0
+ x65_v1_t1 slots_t1 -1.0
+ x65_v1_t1 window_x65 1.0
+ x65_v1_t1 bottleneck_x65 0.8164730030940777
+ x66_v1_t1 obj 0.18273638794774202
+ x66_v1_t1 one_v1 1.0
+ x66_v1_t1 teammax_t1 1.0
+ x66_v1_t1 teammin_t1 -1.0
+ x66_v1_t1 slots_t1 -1.0
+ x66_v1_t1 window_x66 1.0
+ x66_v1_t1 bottleneck_x66 0.8164730030940777
+ x67_v1_t1 obj 0.18273638794774202
+ x67_v1_t1 one_v1 1.0
+ x67_v1_t1 teammax_t1 1.0
+ x67_v1_t1 teammin_t1 -1.0
+ x67_v1_t1 slots_t1 -1.0
+ x67_v1_t1 window_x67 1.0
+ x67_v1_t1 bottleneck_x67 0.8164730030940777
+ x68_v1_t1 obj 0.18273638794774202
+ x68_v1_t1 one_v1 1.0
+ x68_v1_t1 teammax_t1 1.0
+ x68_v1_t1 teammin_t1 -1.0
+ x68_v1_t1 slots_t1 -1.0
+ x68_v1_t1 window_x68 1.0
+ x68_v1_t1 bottleneck_x68 0.8164730030940777
+ x69_v1_t1 obj 0.18273638794774202
+ x69_v1_t1 one_v1 1.0
+ x69_v1_t1 teammax_t1 1.0
+ x69_v1_t1 teammin_t1 -1.0
+ x69_v1_t1 slots_t1 -1.0
+ x69_v1_t1 window_x69 1.0
+ x69_v1_t1 bottleneck_x69 0.8164730030940777
+ x70_v1_t1 obj 0.18273638794774202
+ x70_v1_t1 one_v1 1.0
+ x70_v1_t1 teammax_t1 1.0
+ x70_v1_t1 teammin_t1 -1.0
+ x70_v1_t1 slots_t1 -1.0
+ x70_v1_t1 window_x70 1.0
+ x70_v1_t1 bottleneck_x70 0.8164730030940777
+ x71_v2_t1 obj 0.7183337680464386
+ x71_v2_t1 one_v2 1.0
+ x71_v2_t1 teammax_t1 1.0
+ x71_v2_t1 teammin_t1 -1.0
+ x71_v2_t1 slots_t1 -1.0
+ x71_v2_t1 window_x71 1.0
+ x71_v2_t1 bottleneck_x71 0.9248190306887744
+ x72_v2_t1 obj 0.7183337680464386
+ x72_v2_t1 one_v2 1.0
+ x72_v2_t1 teammax_t1 1.0
+ x72_v2_t1 teammin_t1 -1.0
+ x72_v2_t1 slots_t1 -1.0
+ x72_v2_t1 window_x72 1.0
+ x72_v2_t1 bottleneck_x72 0.9248190306887744
+ x73_v2_t1 obj 0.7183337680464386
+ x73_v2_t1 one_v2 1.0
+ x73_v2_t1 teammax_t1 1.0
+ x73_v2_t1 teammin_t1 -1.0
+ x73_v2_t1 slots_t1 -1.0
+ x73_v2_t1 window_x73 1.0
+ x73_v2_t1 bottleneck_x73 0.9248190306887744
+ x74_v2_t1 obj 0.7183337680464386
+ x74_v2_t1 one_v2 1.0
+ x74_v2_t1 teammax_t1 1.0
+ x74_v2_t1 teammin_t1 -1.0
+ x74_v2_t1 slots_t1 -1.0
+ x74_v2_t1 window_x74 1.0
+ x74_v2_t1 bottleneck_x74 0.9248190306887744
+ x75_v2_t1 obj 0.7183337680464386
+ x75_v2_t1 one_v2 1.0
+ x75_v2_t1 teammax_t1 1.0
+ x75_v2_t1 teammin_t1 -1.0
+ x75_v2_t1 slots_t1 -1.0
+ x75_v2_t1 window_x75 1.0
+ x75_v2_t1 bottleneck_x75 0.9248190306887744
+ x76_v2_t1 obj 0.7183337680464386
+ x76_v2_t1 one_v2 1.0
+ x76_v2_t1 teammax_t1 1.0
+ x76_v2_t1 teammin_t1 -1.0
+ x76_v2_t1 slots_t1 -1.0
+ x76_v2_t1 window_x76 1.0
+ x76_v2_t1 bottleneck_x76 0.9248190306887744
+ x77_v2_t1 obj 0.7183337680464386
+ x77_v2_t1 one_v2 1.0
+ x77_v2_t1 teammax_t1 1.0
+ x77_v2_t1 teammin_t1 -1.0
+ x77_v2_t1 slots_t1 -1.0
+ x77_v2_t1 window_x77 1.0
+ x77_v2_t1 bottleneck_x77 0.9248190306887744
+ x78_v2_t1 obj 0.7183337680464386
+ x78_v2_t1 one_v2 1.0
+ x78_v2_t1 teammax_t1 1.0
+ x78_v2_t1 teammin_t1 -1.0
+ x78_v2_t1 slots_t1 -1.0
+ x78_v2_t1 window_x78 1.0
+ x78_v2_t1 bottleneck_x78 0.9248190306887744
+ x79_v2_t1 obj 0.7183337680464386
+ x79_v2_t1 one_v2 1.0
+ x79_v2_t1 teammax_t1 1.0
+ x79_v2_t1 teammin_t1 -1.0
+ x79_v2_t1 slots_t1 -1.0
+ x79_v2_t1 window_x79 1.0
+ x79_v2_t1 bottleneck_x79 0.9248190306887744
+ x80_v3_t1 obj 0.4608873730834683
+ x80_v3_t1 one_v3 1.0
+ x80_v3_t1 teammax_t1 1.0
+ x80_v3_t1 teammin_t1 -1.0
+ x80_v3_t1 slots_t1 -1.0
+ x80_v3_t1 window_x80 1.0
+ x80_v3_t1 bottleneck_x80 0.8922513617546648
+ x81_v3_t1 obj 0.4608873730834683
+ x81_v3_t1 one_v3 1.0
+ x81_v3_t1 teammax_t1 1.0
+ x81_v3_t1 teammin_t1 -1.0
+ x81_v3_t1 slots_t1 -1.0
+ x81_v3_t1 window_x81 1.0
+ x81_v3_t1 bottleneck_x81 0.8922513617546648
+ x82_v3_t1 obj 0.4608873730834683
+ x82_v3_t1 one_v3 1.0
+ x82_v3_t1 teammax_t1 1.0
+ x82_v3_t1 teammin_t1 -1.0
+ x82_v3_t1 slots_t1 -1.0
+ x82_v3_t1 window_x82 1.0
+ x82_v3_t1 bottleneck_x82 0.8922513617546648
+ x83_v3_t1 obj 0.4608873730834683
+ x83_v3_t1 one_v3 1.0
+ x83_v3_t1 teammax_t1 1.0
+ x83_v3_t1 teammin_t1 -1.0
+ x83_v3_t1 slots_t1 -1.0
+ x83_v3_t1 window_x83 1.0
+ x83_v3_t1 bottleneck_x83 0.8922513617546648
+ x84_v3_t1 obj 0.4608873730834683
+ x84_v3_t1 one_v3 1.0
+ x84_v3_t1 teammax_t1 1.0
+ x84_v3_t1 teammin_t1 -1.0
+ x84_v3_t1 slots_t1 -1.0
+ x84_v3_t1 window_x84 1.0
+ x84_v3_t1 bottleneck_x84 0.8922513617546648
+ x85_v3_t1 obj 0.4608873730834683
+ x85_v3_t1 one_v3 1.0
+ x85_v3_t1 teammax_t1 1.0
+ x85_v3_t1 teammin_t1 -1.0
+ x85_v3_t1 slots_t1 -1.0
+ x85_v3_t1 window_x85 1.0
+ x85_v3_t1 bottleneck_x85 0.8922513617546648
+ x86_v3_t1 obj 0.4608873730834683
+ x86_v3_t1 one_v3 1.0
+ x86_v3_t1 teammax_t1 1.0
+ x86_v3_t1 teammin_t1 -1.0
+ x86_v3_t1 slots_t1 -1.0
+ x86_v3_t1 window_x86 1.0
+ x86_v3_t1 bottleneck_x86 0.8922513617546648
+ x87_v3_t1 obj 0.4608873730834683
+ x87_v3_t1 one_v3 1.0
+ x87_v3_t1 teammax_t1 1.0
+ x87_v3_t1 teammin_t1 -1.0
+ x87_v3_t1 slots_t1 -1.0
+ x87_v3_t1 window_x87 1.0
+ x87_v3_t1 bottleneck_x87 0.8922513617546648
+ x88_v3_t1 obj 0.4608873730834683
+ x88_v3_t1 one_v3 1.0
+ x88_v3_t1 teammax_t1 1.0
+ x88_v3_t1 teammin_t1 -1.0
+ x88_v3_t1 slots_t1 -1.0
+ x88_v3_t1 window_x88 1.0
+ x88_v3_t1 bottleneck_x88 0.8922513617546648
+ x89_v3_t1 obj 0.4608873730834683
+ x89_v3_t1 one_v3 1.0
+ x89_v3_t1 teammax_t1 1.0
+ x89_v3_t1 teammin_t1 -1.0
+ x89_v3_t1 slots_t1 -1.0
+ x89_v3_t1 window_x89 1.0
+ x89_v3_t1 bottleneck_x89 0.8922513617546648
+ x90_v4_t1 obj 0.7253054414742456
+ x90_v4_t1 one_v4 1.0
+ x90_v4_t1 teammax_t1 1.0
+ x90_v4_t1 teammin_t1 -1.0
+ x90_v4_t1 slots_t1 -1.0
+ x90_v4_t1 window_x90 1.0
+ x90_v4_t1 bottleneck_x90 0.8542668091024388
+ x91_v4_t1 obj 0.7253054414742456
+ x91_v4_t1 one_v4 1.0
+ x91_v4_t1 teammax_t1 1.0
+ x91_v4_t1 teammin_t1 -1.0
+ x91_v4_t1 slots_t1 -1.0
+ x91_v4_t1 window_x91 1.0
+ x91_v4_t1 bottleneck_x91 0.8542668091024388
+ x92_v4_t1 obj 0.7253054414742456
+ x92_v4_t1 one_v4 1.0
+ x92_v4_t1 teammax_t1 1.0
+ x92_v4_t1 teammin_t1 -1.0
+ x92_v4_t1 slots_t1 -1.0
+ x92_v4_t1 window_x92 1.0
+ x92_v4_t1 bottleneck_x92 0.8542668091024388
+ x93_v4_t1 obj 0.7253054414742456
+ x93_v4_t1 one_v4 1.0
+ x93_v4_t1 teammax_t1 1.0
+ x93_v4_t1 teammin_t1 -1.0
+ x93_v4_t1 slots_t1 -1.0
+ x93_v4_t1 window_x93 1.0
+ x93_v4_t1 bottleneck_x93 0.8542668091024388
+ x94_v4_t1 obj 0.7253054414742456
+ x94_v4_t1 one_v4 1.0
+ x94_v4_t1 teammax_t1 1.0
+ x94_v4_t1 teammin_t1 -1.0
+ x94_v4_t1 slots_t1 -1.0
+ x94_v4_t1 window_x94 1.0
+ x94_v4_t1 bottleneck_x94 0.8542668091024388
+ x95_v4_t1 obj 0.7253054414742456
+ x95_v4_t1 one_v4 1.0
+ x95_v4_t1 teammax_t1 1.0
+ x95_v4_t1 teammin_t1 -1.0
+ x95_v4_t1 slots_t1 -1.0
+ x95_v4_t1 window_x95 1.0
+ x95_v4_t1 bottleneck_x95 0.8542668091024388
+ x96_v4_t1 obj 0.7253054414742456
+ x96_v4_t1 one_v4 1.0
+ x96_v4_t1 teammax_t1 1.0
+ x96_v4_t1 teammin_t1 -1.0
+ x96_v4_t1 slots_t1 -1.0
+ x96_v4_t1 window_x96 1.0
+ x96_v4_t1 bottleneck_x96 0.8542668091024388
+ x97_v4_t1 obj 0.7253054414742456
+ x97_v4_t1 one_v4 1.0
+ x97_v4_t1 teammax_t1 1.0
+ x97_v4_t1 teammin_t1 -1.0
+ x97_v4_t1 slots_t1 -1.0
+ x97_v4_t1 window_x97 1.0
+ x97_v4_t1 bottleneck_x97 0.8542668091024388
+ x98_v5_t1 obj 0.2738332909864041
+ x98_v5_t1 one_v5 1.0
+ x98_v5_t1 teammax_t1 1.0
+ x98_v5_t1 teammin_t1 -1.0
+ x98_v5_t1 slots_t1 -1.0
+ x98_v5_t1 window_x98 1.0
+ x98_v5_t1 bottleneck_x98 0.8718806318417265
+ x99_v5_t1 obj 0.2738332909864041
+ x99_v5_t1 one_v5 1.0
+ x99_v5_t1 teammax_t1 1.0
+ x99_v5_t1 teammin_t1 -1.0
+ x99_v5_t1 slots_t1 -1.0
+ x99_v5_t1 window_x99 1.0
+ x99_v5_t1 bottleneck_x99 0.8718806318417265
+ x100_v5_t1 obj 0.2738332909864041
+ x100_v5_t1 one_v5 1.0
+ x100_v5_t1 teammax_t1 1.0
+ x100_v5_t1 teammin_t1 -1.0
+ x100_v5_t1 slots_t1 -1.0
+ x100_v5_t1 window_x100 1.0
+ x100_v5_t1 bottleneck_x100 0.8718806318417265
+ x101_v5_t1 obj 0.2738332909864041
+ x101_v5_t1 one_v5 1.0
+ x101_v5_t1 teammax_t1 1.0
+ x101_v5_t1 teammin_t1 -1.0
+ x101_v5_t1 slots_t1 -1.0
+ x101_v5_t1 window_x101 1.0
+ x101_v5_t1 bottleneck_x101 0.8718806318417265
+ x102_v5_t1 obj 0.2738332909864041
+ x102_v5_t1 one_v5 1.0
+ x102_v5_t1 teammax_t1 1.0
+ x102_v5_t1 teammin_t1 -1.0
+ x102_v5_t1 slots_t1 -1.0
+ x102_v5_t1 window_x102 1.0
+ x102_v5_t1 bottleneck_x102 0.8718806318417265
+ x103_v5_t1 obj 0.2738332909864041
+ x103_v5_t1 one_v5 1.0
+ x103_v5_t1 teammax_t1 1.0
+ x103_v5_t1 teammin_t1 -1.0
+ x103_v5_t1 slots_t1 -1.0
+ x103_v5_t1 window_x103 1.0
+ x103_v5_t1 bottleneck_x103 0.8718806318417265
+ x104_v5_t1 obj 0.2738332909864041
+ x104_v5_t1 one_v5 1.0
+ x104_v5_t1 teammax_t1 1.0
+ x104_v5_t1 teammin_t1 -1.0
+ x104_v5_t1 slots_t1 -1.0
+ x104_v5_t1 window_x104 1.0
+ x104_v5_t1 bottleneck_x104 0.8718806318417265
+ x105_v5_t1 obj 0.09242350236507518
+ x105_v5_t1 one_v5 1.0
+ x105_v5_t1 teammax_t1 1.0
+ x105_v5_t1 teammin_t1 -1.0
+ x105_v5_t1 slots_t1 -1.0
+ x105_v5_t1 window_x105 1.0
+ x105_v5_t1 bottleneck_x105 0.8999671136487953
+ x106_v5_t1 obj 0.2738332909864041
+ x106_v5_t1 one_v5 1.0
+ x106_v5_t1 teammax_t1 1.0
+ x106_v5_t1 teammin_t1 -1.0
+ x106_v5_t1 slots_t1 -1.0
+ x106_v5_t1 window_x106 1.0
+ x106_v5_t1 bottleneck_x106 0.8718806318417265
+ x107_v5_t1 obj 0.2738332909864041
+ x107_v5_t1 one_v5 1.0
+ x107_v5_t1 teammax_t1 1.0
+ x107_v5_t1 teammin_t1 -1.0
+ x107_v5_t1 slots_t1 -1.0
+ x107_v5_t1 window_x107 1.0
+ x107_v5_t1 bottleneck_x107 0.8718806318417265
+ x108_v0_t0 obj 0.4274067556233285
+ x108_v0_t0 one_v0 1.0
+ x108_v0_t0 teammax_t0 1.0
+ x108_v0_t0 teammin_t0 -1.0
+ x108_v0_t0 slots_t0 -1.0
+ x108_v0_t0 window_x108 1.0
+ x108_v0_t0 bottleneck_x108 0.743671193426774
+ x109_v0_t0 obj 0.4274067556233285
+ x109_v0_t0 one_v0 1.0
+ x109_v0_t0 teammax_t0 1.0
+ x109_v0_t0 teammin_t0 -1.0
+ x109_v0_t0 slots_t0 -1.0
+ x109_v0_t0 window_x109 1.0
+ x109_v0_t0 bottleneck_x109 0.743671193426774
+ x110_v0_t0 obj 0.4274067556233285
+ x110_v0_t0 one_v0 1.0
+ x110_v0_t0 teammax_t0 1.0
+ x110_v0_t0 teammin_t0 -1.0
+ x110_v0_t0 slots_t0 -1.0
+ x110_v0_t0 window_x110 1.0
+ x110_v0_t0 bottleneck_x110 0.743671193426774
+ x111_v0_t0 obj 0.4274067556233285
+ x111_v0_t0 one_v0 1.0
+ x111_v0_t0 teammax_t0 1.0
+ x111_v0_t0 teammin_t0 -1.0
+ x111_v0_t0 slots_t0 -1.0
+ x111_v0_t0 window_x111 1.0
+ x111_v0_t0 bottleneck_x111 0.743671193426774
+ x112_v0_t0 obj 0.4287091402552687
+ x112_v0_t0 one_v0 1.0
+ x112_v0_t0 teammax_t0 1.0
+ x112_v0_t0 teammin_t0 -1.0
+ x112_v0_t0 slots_t0 -1.0
+ x112_v0_t0 window_x112 1.0
+ x112_v0_t0 bottleneck_x112 0.7435398745874668
+ x113_v1_t0 obj 0.11679212230239196
+ x113_v1_t0 one_v1 1.0
+ x113_v1_t0 teammax_t0 1.0
+ x113_v1_t0 teammin_t0 -1.0
+ x113_v1_t0 slots_t0 -1.0
+ x113_v1_t0 window_x113 1.0
+ x113_v1_t0 bottleneck_x113 0.8753802109068521
+ x114_v1_t0 obj 0.11679212230239196
+ x114_v1_t0 one_v1 1.0
+ x114_v1_t0 teammax_t0 1.0
+ x114_v1_t0 teammin_t0 -1.0
+ x114_v1_t0 slots_t0 -1.0
+ x114_v1_t0 window_x114 1.0
+ x114_v1_t0 bottleneck_x114 0.8753802109068521
+ x115_v1_t0 obj 0.11679212230239196
+ x115_v1_t0 one_v1 1.0
+ x115_v1_t0 teammax_t0 1.0
+ x115_v1_t0 teammin_t0 -1.0
+ x115_v1_t0 slots_t0 -1.0
+ x115_v1_t0 window_x115 1.0
+ x115_v1_t0 bottleneck_x115 0.8753802109068521
+ x116_v1_t0 obj 0.11679212230239196
+ x116_v1_t0 one_v1 1.0
+ x116_v1_t0 teammax_t0 1.0
+ x116_v1_t0 teammin_t0 -1.0
+ x116_v1_t0 slots_t0 -1.0
+ x116_v1_t0 window_x116 1.0
+ x116_v1_t0 bottleneck_x116 0.8753802109068521
+ x117_v1_t0 obj 0.11679212230239196
+ x117_v1_t0 one_v1 1.0
+ x117_v1_t0 teammax_t0 1.0
+ x117_v1_t0 teammin_t0 -1.0
+ x117_v1_t0 slots_t0 -1.0
+ x117_v1_t0 window_x117 1.0
+ x117_v1_t0 bottleneck_x117 0.8753802109068521
+ x118_v2_t0 obj 0.25202154434102625
+ x118_v2_t0 one_v2 1.0
+ x118_v2_t0 teammax_t0 1.0
+ x118_v2_t0 teammin_t0 -1.0
+ x118_v2_t0 slots_t0 -1.0
+ x118_v2_t0 window_x118 1.0
+ x118_v2_t0 bottleneck_x118 1.0
+ x119_v2_t0 obj 0.25202154434102625
+ x119_v2_t0 one_v2 1.0
+ x119_v2_t0 teammax_t0 1.0
+ x119_v2_t0 teammin_t0 -1.0
+ x119_v2_t0 slots_t0 -1.0
+ x119_v2_t0 window_x119 1.0
+ x119_v2_t0 bottleneck_x119 1.0
+ x120_v2_t0 obj 0.25202154434102625
+ x120_v2_t0 one_v2 1.0
+ x120_v2_t0 teammax_t0 1.0
+ x120_v2_t0 teammin_t0 -1.0
+ x120_v2_t0 slots_t0 -1.0
+ x120_v2_t0 window_x120 1.0
+ x120_v2_t0 bottleneck_x120 1.0
+ x121_v2_t0 obj 0.25202154434102625
+ x121_v2_t0 one_v2 1.0
+ x121_v2_t0 teammax_t0 1.0
+ x121_v2_t0 teammin_t0 -1.0
+ x121_v2_t0 slots_t0 -1.0
+ x121_v2_t0 window_x121 1.0
+ x121_v2_t0 bottleneck_x121 1.0
+ x122_v2_t0 obj 0.25202154434102625
+ x122_v2_t0 one_v2 1.0
+ x122_v2_t0 teammax_t0 1.0
+ x122_v2_t0 teammin_t0 -1.0
+ x122_v2_t0 slots_t0 -1.0
+ x122_v2_t0 window_x122 1.0
+ x122_v2_t0 bottleneck_x122 1.0
+ x123_v3_t0 obj 0.21848928912687915
+ x123_v3_t0 one_v3 1.0
+ x123_v3_t0 teammax_t0 1.0
+ x123_v3_t0 teammin_t0 -1.0
+ x123_v3_t0 slots_t0 -1.0
+ x123_v3_t0 window_x123 1.0
+ x123_v3_t0 bottleneck_x123 0.9594819473107746
+ x124_v3_t0 obj 0.21848928912687915
+ x124_v3_t0 one_v3 1.0
+ x124_v3_t0 teammax_t0 1.0
+ x124_v3_t0 teammin_t0 -1.0
+ x124_v3_t0 slots_t0 -1.0
+ x124_v3_t0 window_x124 1.0
+ x124_v3_t0 bottleneck_x124 0.9594819473107746
+ x125_v3_t0 obj 0.21848928912687915
+ x125_v3_t0 one_v3 1.0
+ x125_v3_t0 teammax_t0 1.0
+ x125_v3_t0 teammin_t0 -1.0
+ x125_v3_t0 slots_t0 -1.0
+ x125_v3_t0 window_x125 1.0
+ x125_v3_t0 bottleneck_x125 0.9594819473107746
+ x126_v3_t0 obj 0.21848928912687915
+ x126_v3_t0 one_v3 1.0
+ x126_v3_t0 teammax_t0 1.0
+ x126_v3_t0 teammin_t0 -1.0
+ x126_v3_t0 slots_t0 -1.0
+ x126_v3_t0 window_x126 1.0
+ x126_v3_t0 bottleneck_x126 0.9594819473107746
+ x127_v3_t0 obj 0.21848928912687915
+ x127_v3_t0 one_v3 1.0
+ x127_v3_t0 teammax_t0 1.0
+ x127_v3_t0 teammin_t0 -1.0
+ x127_v3_t0 slots_t0 -1.0
+ x127_v3_t0 window_x127 1.0
+ x127_v3_t0 bottleneck_x127 0.9594819473107746
+ x128_v4_t0 obj 1.0
+ x128_v4_t0 one_v4 1.0
+ x128_v4_t0 teammax_t0 1.0
+ x128_v4_t0 teammin_t0 -1.0
+ x128_v4_t0 slots_t0 -1.0
+ x128_v4_t0 window_x128 1.0
+ x128_v4_t0 bottleneck_x128 0.8898298625451377
+ x129_v4_t0 obj 1.0
+ x129_v4_t0 one_v4 1.0
+ x129_v4_t0 teammax_t0 1.0
+ x129_v4_t0 teammin_t0 -1.0
+ x129_v4_t0 slots_t0 -1.0
+ x129_v4_t0 window_x129 1.0
+ x129_v4_t0 bottleneck_x129 0.8898298625451377
+ x130_v4_t0 obj 1.0
+ x130_v4_t0 one_v4 1.0
+ x130_v4_t0 teammax_t0 1.0
+ x130_v4_t0 teammin_t0 -1.0
+ x130_v4_t0 slots_t0 -1.0
+ x130_v4_t0 window_x130 1.0
+ x130_v4_t0 bottleneck_x130 0.8898298625451377
+ x131_v4_t0 obj 1.0
+ x131_v4_t0 one_v4 1.0
+ x131_v4_t0 teammax_t0 1.0
+ x131_v4_t0 teammin_t0 -1.0
+ x131_v4_t0 slots_t0 -1.0
+ x131_v4_t0 window_x131 1.0
+ x131_v4_t0 bottleneck_x131 0.8898298625451377
+ x132_v4_t0 obj 1.0
+ x132_v4_t0 one_v4 1.0
+ x132_v4_t0 teammax_t0 1.0
+ x132_v4_t0 teammin_t0 -1.0
+ x132_v4_t0 slots_t0 -1.0
+ x132_v4_t0 window_x132 1.0
+ x132_v4_t0 bottleneck_x132 0.8898298625451377
+ x133_v5_t0 obj 0.14383381690431155
+ x133_v5_t0 one_v5 1.0
+ x133_v5_t0 teammax_t0 1.0
+ x133_v5_t0 teammin_t0 -1.0
+ x133_v5_t0 slots_t0 -1.0
+ x133_v5_t0 window_x133 1.0
+ x133_v5_t0 bottleneck_x133 0.9361512124101719
+ x134_v5_t0 obj 0.14383381690431155
+ x134_v5_t0 one_v5 1.0
+ x134_v5_t0 teammax_t0 1.0
+ x134_v5_t0 teammin_t0 -1.0
+ x134_v5_t0 slots_t0 -1.0
+ x134_v5_t0 window_x134 1.0
+ x134_v5_t0 bottleneck_x134 0.9361512124101719
+ x135_v5_t0 obj 0.14383381690431155
+ x135_v5_t0 one_v5 1.0
+ x135_v5_t0 teammax_t0 1.0
+ x135_v5_t0 teammin_t0 -1.0
+ x135_v5_t0 slots_t0 -1.0
+ x135_v5_t0 window_x135 1.0
+ x135_v5_t0 bottleneck_x135 0.9361512124101719
+ x136_v5_t0 obj 0.14383381690431155
+ x136_v5_t0 one_v5 1.0
+ x136_v5_t0 teammax_t0 1.0
+ x136_v5_t0 teammin_t0 -1.0
+ x136_v5_t0 slots_t0 -1.0
+ x136_v5_t0 window_x136 1.0
+ x136_v5_t0 bottleneck_x136 0.9361512124101719
+ x137_v5_t0 obj 0.14383381690431155
+ x137_v5_t0 one_v5 1.0
+ x137_v5_t0 teammax_t0 1.0
+ x137_v5_t0 teammin_t0 -1.0
+ x137_v5_t0 slots_t0 -1.0
+ x137_v5_t0 window_x137 1.0
+ x137_v5_t0 bottleneck_x137 0.9361512124101719
+ x138_v0_t1 obj 0.6283924541410281
+ x138_v0_t1 one_v0 1.0
+ x138_v0_t1 teammax_t1 1.0
+ x138_v0_t1 teammin_t1 -1.0
+ x138_v0_t1 slots_t1 -1.0
+ x138_v0_t1 window_x138 1.0
+ x138_v0_t1 bottleneck_x138 0.7998083364702744
+ x139_v0_t1 obj 0.36710487648190016
+ x139_v0_t1 one_v0 1.0
+ x139_v0_t1 teammax_t1 1.0
+ x139_v0_t1 teammin_t1 -1.0
+ x139_v0_t1 slots_t1 -1.0
+ x139_v0_t1 window_x139 1.0
+ x139_v0_t1 bottleneck_x139 0.7460945871141432
+ x140_v0_t1 obj 0.36710487648190016
+ x140_v0_t1 one_v0 1.0
+ x140_v0_t1 teammax_t1 1.0
+ x140_v0_t1 teammin_t1 -1.0
+ x140_v0_t1 slots_t1 -1.0
+ x140_v0_t1 window_x140 1.0
+ x140_v0_t1 bottleneck_x140 0.7460945871141432
+ x141_v0_t1 obj 0.36710487648190016
+ x141_v0_t1 one_v0 1.0
+ x141_v0_t1 teammax_t1 1.0
+ x141_v0_t1 teammin_t1 -1.0
+ x141_v0_t1 slots_t1 -1.0
+ x141_v0_t1 window_x141 1.0
+ x141_v0_t1 bottleneck_x141 0.7460945871141432
+ x142_v0_t1 obj 0.36710487648190016
+ x142_v0_t1 one_v0 1.0
+ x142_v0_t1 teammax_t1 1.0
+ x142_v0_t1 teammin_t1 -1.0
+ x142_v0_t1 slots_t1 -1.0
+ x142_v0_t1 window_x142 1.0
+ x142_v0_t1 bottleneck_x142 0.7460945871141432
+ x143_v1_t1 obj 0.18273638794774202
+ x143_v1_t1 one_v1 1.0
+ x143_v1_t1 teammax_t1 1.0
+ x143_v1_t1 teammin_t1 -1.0
+ x143_v1_t1 slots_t1 -1.0
+ x143_v1_t1 window_x143 1.0
+ x143_v1_t1 bottleneck_x143 0.8164730030940777
+ x144_v1_t1 obj 0.18273638794774202
+ x144_v1_t1 one_v1 1.0
+ x144_v1_t1 teammax_t1 1.0
+ x144_v1_t1 teammin_t1 -1.0
+ x144_v1_t1 slots_t1 -1.0
+ x144_v1_t1 window_x144 1.0
+ x144_v1_t1 bottleneck_x144 0.8164730030940777
+ x145_v1_t1 obj 0.18273638794774202
+ x145_v1_t1 one_v1 1.0
+ x145_v1_t1 teammax_t1 1.0
+ x145_v1_t1 teammin_t1 -1.0
+ x145_v1_t1 slots_t1 -1.0
+ x145_v1_t1 window_x145 1.0
+ x145_v1_t1 bottleneck_x145 0.8164730030940777
+ x146_v1_t1 obj 0.18273638794774202
+ x146_v1_t1 one_v1 1.0
+ x146_v1_t1 teammax_t1 1.0
+ x146_v1_t1 teammin_t1 -1.0
+ x146_v1_t1 slots_t1 -1.0
+ x146_v1_t1 window_x146 1.0
+ x146_v1_t1 bottleneck_x146 0.8164730030940777
+ x147_v1_t1 obj 0.18273638794774202
+ x147_v1_t1 one_v1 1.0
+ x147_v1_t1 teammax_t1 1.0
+ x147_v1_t1 teammin_t1 -1.0
+ x147_v1_t1 slots_t1 -1.0
+ x147_v1_t1 window_x147 1.0
+ x147_v1_t1 bottleneck_x147 0.8164730030940777
+ x148_v2_t1 obj 0.7183337680464386
+ x148_v2_t1 one_v2 1.0
+ x148_v2_t1 teammax_t1 1.0
+ x148_v2_t1 teammin_t1 -1.0
+ x148_v2_t1 slots_t1 -1.0
+ x148_v2_t1 window_x148 1.0
+ x148_v2_t1 bottleneck_x148 0.9248190306887744
+ x149_v2_t1 obj 0.7183337680464386
+ x149_v2_t1 one_v2 1.0
+ x149_v2_t1 teammax_t1 1.0
+ x149_v2_t1 teammin_t1 -1.0
+ x149_v2_t1 slots_t1 -1.0
+ x149_v2_t1 window_x149 1.0
+ x149_v2_t1 bottleneck_x149 0.9248190306887744
+ x150_v2_t1 obj 0.7183337680464386
+ x150_v2_t1 one_v2 1.0
+ x150_v2_t1 teammax_t1 1.0
+ x150_v2_t1 teammin_t1 -1.0
+ x150_v2_t1 slots_t1 -1.0
+ x150_v2_t1 window_x150 1.0
+ x150_v2_t1 bottleneck_x150 0.9248190306887744
+ x151_v2_t1 obj 0.7183337680464386
+ x151_v2_t1 one_v2 1.0
+ x151_v2_t1 teammax_t1 1.0
+ x151_v2_t1 teammin_t1 -1.0
+ x151_v2_t1 slots_t1 -1.0
+ x151_v2_t1 window_x151 1.0
+ x151_v2_t1 bottleneck_x151 0.9248190306887744
+ x152_v2_t1 obj 0.7183337680464386
+ x152_v2_t1 one_v2 1.0
+ x152_v2_t1 teammax_t1 1.0
+ x152_v2_t1 teammin_t1 -1.0
+ x152_v2_t1 slots_t1 -1.0
+ x152_v2_t1 window_x152 1.0
+ x152_v2_t1 bottleneck_x152 0.9248190306887744
+ x153_v3_t1 obj 0.4608873730834683
+ x153_v3_t1 one_v3 1.0
+ x153_v3_t1 teammax_t1 1.0
+ x153_v3_t1 teammin_t1 -1.0
+ x153_v3_t1 slots_t1 -1.0
+ x153_v3_t1 window_x153 1.0
+ x153_v3_t1 bottleneck_x153 0.8922513617546648
+ x154_v3_t1 obj 0.4608873730834683
+ x154_v3_t1 one_v3 1.0
+ x154_v3_t1 teammax_t1 1.0
+ x154_v3_t1 teammin_t1 -1.0
+ x154_v3_t1 slots_t1 -1.0
+ x154_v3_t1 window_x154 1.0
+ x154_v3_t1 bottleneck_x154 0.8922513617546648
+ x155_v3_t1 obj 0.4608873730834683
+ x155_v3_t1 one_v3 1.0
+ x155_v3_t1 teammax_t1 1.0
+ x155_v3_t1 teammin_t1 -1.0
+ x155_v3_t1 slots_t1 -1.0
+ x155_v3_t1 window_x155 1.0
+ x155_v3_t1 bottleneck_x155 0.8922513617546648
+ x156_v3_t1 obj 0.4608873730834683
+ x156_v3_t1 one_v3 1.0
+ x156_v3_t1 teammax_t1 1.0
+ x156_v3_t1 teammin_t1 -1.0
+ x156_v3_t1 slots_t1 -1.0
+ x156_v3_t1 window_x156 1.0
+ x156_v3_t1 bottleneck_x156 0.8922513617546648
+ x157_v3_t1 obj 0.4608873730834683
+ x157_v3_t1 one_v3 1.0
+ x157_v3_t1 teammax_t1 1.0
+ x157_v3_t1 teammin_t1 -1.0
+ x157_v3_t1 slots_t1 -1.0
+ x157_v3_t1 window_x157 1.0
+ x157_v3_t1 bottleneck_x157 0.8922513617546648
+ x158_v4_t1 obj 0.7253054414742456
+ x158_v4_t1 one_v4 1.0
+ x158_v4_t1 teammax_t1 1.0
+ x158_v4_t1 teammin_t1 -1.0
+ x158_v4_t1 slots_t1 -1.0
+ x158_v4_t1 window_x158 1.0
+ x158_v4_t1 bottleneck_x158 0.8542668091024388
+ x159_v4_t1 obj 0.7253054414742456
+ x159_v4_t1 one_v4 1.0
+ x159_v4_t1 teammax_t1 1.0
+ x159_v4_t1 teammin_t1 -1.0
+ x159_v4_t1 slots_t1 -1.0
+ x159_v4_t1 window_x159 1.0
+ x159_v4_t1 bottleneck_x159 0.8542668091024388
+ x160_v4_t1 obj 0.7253054414742456
+ x160_v4_t1 one_v4 1.0
+ x160_v4_t1 teammax_t1 1.0
+ x160_v4_t1 teammin_t1 -1.0
+ x160_v4_t1 slots_t1 -1.0
+ x160_v4_t1 window_x160 1.0
+ x160_v4_t1 bottleneck_x160 0.8542668091024388
+ x161_v4_t1 obj 0.7253054414742456
+ x161_v4_t1 one_v4 1.0
+ x161_v4_t1 teammax_t1 1.0
+ x161_v4_t1 teammin_t1 -1.0
+ x161_v4_t1 slots_t1 -1.0
+ x161_v4_t1 window_x161 1.0
+ x161_v4_t1 bottleneck_x161 0.8542668091024388
+ x162_v4_t1 obj 0.7253054414742456
+ x162_v4_t1 one_v4 1.0
+ x162_v4_t1 teammax_t1 1.0
+ x162_v4_t1 teammin_t1 -1.0
+ x162_v4_t1 slots_t1 -1.0
+ x162_v4_t1 window_x162 1.0
+ x162_v4_t1 bottleneck_x162 0.8542668091024388
+ x163_v5_t1 obj 0.2738332909864041
+ x163_v5_t1 one_v5 1.0
+ x163_v5_t1 teammax_t1 1.0
+ x163_v5_t1 teammin_t1 -1.0
+ x163_v5_t1 slots_t1 -1.0
+ x163_v5_t1 window_x163 1.0
+ x163_v5_t1 bottleneck_x163 0.8718806318417265
+ x164_v5_t1 obj 0.2738332909864041
+ x164_v5_t1 one_v5 1.0
+ x164_v5_t1 teammax_t1 1.0
+ x164_v5_t1 teammin_t1 -1.0
+ x164_v5_t1 slots_t1 -1.0
+ x164_v5_t1 window_x164 1.0
+ x164_v5_t1 bottleneck_x164 0.8718806318417265
+ x165_v5_t1 obj 0.2738332909864041
+ x165_v5_t1 one_v5 1.0
+ x165_v5_t1 teammax_t1 1.0
+ x165_v5_t1 teammin_t1 -1.0
+ x165_v5_t1 slots_t1 -1.0
+ x165_v5_t1 window_x165 1.0
+ x165_v5_t1 bottleneck_x165 0.8718806318417265
+ x166_v5_t1 obj 0.2738332909864041
+ x166_v5_t1 one_v5 1.0
+ x166_v5_t1 teammax_t1 1.0
+ x166_v5_t1 teammin_t1 -1.0
+ x166_v5_t1 slots_t1 -1.0
+ x166_v5_t1 window_x166 1.0
+ x166_v5_t1 bottleneck_x166 0.8718806318417265
+ x167_v5_t1 obj 0.2738332909864041
+ x167_v5_t1 one_v5 1.0
+ x167_v5_t1 teammax_t1 1.0
+ x167_v5_t1 teammin_t1 -1.0
+ x167_v5_t1 slots_t1 -1.0
+ x167_v5_t1 window_x167 1.0
+ x167_v5_t1 bottleneck_x167 0.8718806318417265
+ y0 obj -5.0
+ y0 teammax_t0 -2.0
+ y0 teammin_t0 2.0
+ y0 tot_t0 -1.0
+ y1 obj -5.0
+ y1 teammax_t1 -3.0
+ y1 teammin_t1 1.0
+ y1 tot_t1 -1.0
+ MARKER 'MARKER' 'INTEND'
+ z_t0_1 obj -1.0
+ z_t0_1 slots_t0 1.0
+ z_t0_2 obj -0.5
+ z_t0_2 slots_t0 1.0
+ MARKER 'MARKER' 'INTORG'
+ tot_t0_0 obj 0.0
+ tot_t0_0 tot_t0 1.0
+ tot_t0_0 window_x0 -1.0
+ tot_t0_0 window_x1 -1.0
+ tot_t0_0 window_x2 -1.0
+ tot_t0_0 window_x3 -1.0
+ tot_t0_0 window_x4 -1.0
+ tot_t0_0 window_x5 -1.0
+ tot_t0_0 window_x6 -1.0
+ tot_t0_0 window_x7 -1.0
+ tot_t0_0 window_x8 -1.0
+ tot_t0_0 window_x9 -1.0
+ tot_t0_0 window_x10 -1.0
+ tot_t0_0 window_x11 -1.0
+ tot_t0_0 window_x12 -1.0
+ tot_t0_0 window_x13 -1.0
+ tot_t0_0 window_x14 -1.0
+ tot_t0_0 window_x15 -1.0
+ tot_t0_0 window_x16 -1.0
+ tot_t0_0 window_x17 -1.0
+ tot_t0_0 window_x18 -1.0
+ tot_t0_0 window_x19 -1.0
+ tot_t0_0 window_x20 -1.0
+ tot_t0_0 window_x21 -1.0
+ tot_t0_0 window_x22 -1.0
+ tot_t0_0 window_x23 -1.0
+ tot_t0_0 window_x24 -1.0
+ tot_t0_0 window_x25 -1.0
+ tot_t0_0 window_x26 -1.0
+ tot_t0_0 window_x27 -1.0
+ tot_t0_0 window_x28 -1.0
+ tot_t0_0 window_x29 -1.0
+ tot_t0_0 window_x30 -1.0
+ tot_t0_0 window_x31 -1.0
+ tot_t0_0 window_x32 -1.0
+ tot_t0_0 window_x33 -1.0
+ tot_t0_0 window_x34 -1.0
+ tot_t0_0 window_x35 -1.0
+ tot_t0_0 window_x36 -1.0
+ tot_t0_0 window_x37 -1.0
+ tot_t0_0 window_x38 -1.0
+ tot_t0_0 window_x39 -1.0
+ tot_t0_0 window_x40 -1.0
+ tot_t0_0 window_x41 -1.0
+ tot_t0_0 window_x42 -1.0
+ tot_t0_0 window_x43 -1.0
+ tot_t0_0 window_x44 -1.0
+ tot_t0_0 window_x45 -1.0
+ tot_t0_0 window_x46 -1.0
+ tot_t0_0 window_x47 -1.0
+ tot_t0_0 window_x48 -1.0
+ tot_t0_0 window_x49 -1.0
+ tot_t0_0 window_x50 -1.0
+ tot_t0_0 window_x51 -1.0
+ tot_t0_0 window_x52 -1.0
+ tot_t0_0 window_x53 -1.0
+ tot_t0_0 window_x108 -1.0
+ tot_t0_0 window_x109 -1.0
+ tot_t0_0 window_x110 -1.0
+ tot_t0_0 window_x111 -1.0
+ tot_t0_0 window_x112 -1.0
+ tot_t0_0 window_x113 -1.0
+ tot_t0_0 window_x114 -1.0
+ tot_t0_0 window_x115 -1.0
+ tot_t0_0 window_x116 -1.0
+ tot_t0_0 window_x117 -1.0
+ tot_t0_0 window_x118 -1.0
+ tot_t0_0 window_x119 -1.0
+ tot_t0_0 window_x120 -1.0
+ tot_t0_0 window_x121 -1.0
+ tot_t0_0 window_x122 -1.0
+ tot_t0_0 window_x123 -1.0
+ tot_t0_0 window_x124 -1.0
+ tot_t0_0 window_x125 -1.0
+ tot_t0_0 window_x126 -1.0
+ tot_t0_0 window_x127 -1.0
+ tot_t0_0 window_x128 -1.0
+ tot_t0_0 window_x129 -1.0
+ tot_t0_0 window_x130 -1.0
+ tot_t0_0 window_x131 -1.0
+ tot_t0_0 window_x132 -1.0
+ tot_t0_0 window_x133 -1.0
+ tot_t0_0 window_x134 -1.0
+ tot_t0_0 window_x135 -1.0
+ tot_t0_0 window_x136 -1.0
+ tot_t0_0 window_x137 -1.0
+ MARKER 'MARKER' 'INTEND'
+ z_t1_1 obj -1.0
+ z_t1_1 slots_t1 1.0
+ z_t1_2 obj -0.5
+ z_t1_2 slots_t1 1.0
+ z_t1_3 obj -0.3333333333333333
+ z_t1_3 slots_t1 1.0
+ MARKER 'MARKER' 'INTORG'
+ tot_t1_0 obj 0.0
+ tot_t1_0 tot_t1 1.0
+ tot_t1_0 window_x54 -1.0
+ tot_t1_0 window_x55 -1.0
+ tot_t1_0 window_x56 -1.0
+ tot_t1_0 window_x57 -1.0
+ tot_t1_0 window_x58 -1.0
+ tot_t1_0 window_x59 -1.0
+ tot_t1_0 window_x60 -1.0
+ tot_t1_0 window_x61 -1.0
+ tot_t1_0 window_x62 -1.0
+ tot_t1_0 window_x63 -1.0
+ tot_t1_0 window_x64 -1.0
+ tot_t1_0 window_x65 -1.0
+ tot_t1_0 window_x66 -1.0
+ tot_t1_0 window_x67 -1.0
+ tot_t1_0 window_x68 -1.0
+ tot_t1_0 window_x69 -1.0
+ tot_t1_0 window_x70 -1.0
+ tot_t1_0 window_x71 -1.0
+ tot_t1_0 window_x72 -1.0
+ tot_t1_0 window_x73 -1.0
+ tot_t1_0 window_x74 -1.0
+ tot_t1_0 window_x75 -1.0
+ tot_t1_0 window_x76 -1.0
+ tot_t1_0 window_x77 -1.0
+ tot_t1_0 window_x78 -1.0
+ tot_t1_0 window_x79 -1.0
+ tot_t1_0 window_x80 -1.0
+ tot_t1_0 window_x81 -1.0
+ tot_t1_0 window_x82 -1.0
+ tot_t1_0 window_x83 -1.0
+ tot_t1_0 window_x84 -1.0
+ tot_t1_0 window_x85 -1.0
+ tot_t1_0 window_x86 -1.0
+ tot_t1_0 window_x87 -1.0
+ tot_t1_0 window_x88 -1.0
+ tot_t1_0 window_x89 -1.0
+ tot_t1_0 window_x90 -1.0
+ tot_t1_0 window_x91 -1.0
+ tot_t1_0 window_x92 -1.0
+ tot_t1_0 window_x93 -1.0
+ tot_t1_0 window_x94 -1.0
+ tot_t1_0 window_x95 -1.0
+ tot_t1_0 window_x96 -1.0
+ tot_t1_0 window_x97 -1.0
+ tot_t1_0 window_x98 -1.0
+ tot_t1_0 window_x99 -1.0
+ tot_t1_0 window_x100 -1.0
+ tot_t1_0 window_x101 -1.0
+ tot_t1_0 window_x102 -1.0
+ tot_t1_0 window_x103 -1.0
+ tot_t1_0 window_x104 -1.0
+ tot_t1_0 window_x105 -1.0
+ tot_t1_0 window_x106 -1.0
+ tot_t1_0 window_x107 -1.0
+ tot_t1_0 window_x138 -1.0
+ tot_t1_0 window_x139 -1.0
+ tot_t1_0 window_x140 -1.0
+ tot_t1_0 window_x141 -1.0
+ tot_t1_0 window_x142 -1.0
+ tot_t1_0 window_x143 -1.0
+ tot_t1_0 window_x144 -1.0
+ tot_t1_0 window_x145 -1.0
+ tot_t1_0 window_x146 -1.0
+ tot_t1_0 window_x147 -1.0
+ tot_t1_0 window_x148 -1.0
+ tot_t1_0 window_x149 -1.0
+ tot_t1_0 window_x150 -1.0
+ tot_t1_0 window_x151 -1.0
+ tot_t1_0 window_x152 -1.0
+ tot_t1_0 window_x153 -1.0
+ tot_t1_0 window_x154 -1.0
+ tot_t1_0 window_x155 -1.0
+ tot_t1_0 window_x156 -1.0
+ tot_t1_0 window_x157 -1.0
+ tot_t1_0 window_x158 -1.0
+ tot_t1_0 window_x159 -1.0
+ tot_t1_0 window_x160 -1.0
+ tot_t1_0 window_x161 -1.0
+ tot_t1_0 window_x162 -1.0
+ tot_t1_0 window_x163 -1.0
+ tot_t1_0 window_x164 -1.0
+ tot_t1_0 window_x165 -1.0
+ tot_t1_0 window_x166 -1.0
+ tot_t1_0 window_x167 -1.0
+ MARKER 'MARKER' 'INTEND'
+ bottleneck obj 1.0
+ bottleneck bottleneck_x0 -1.0
+ bottleneck bottleneck_x1 -1.0
+ bottleneck bottleneck_x2 -1.0
+ bottleneck bottleneck_x3 -1.0
+ bottleneck bottleneck_x4 -1.0
+ bottleneck bottleneck_x5 -1.0
+ bottleneck bottleneck_x6 -1.0
+ bottleneck bottleneck_x7 -1.0
+ bottleneck bottleneck_x8 -1.0
+ bottleneck bottleneck_x9 -1.0
+ bottleneck bottleneck_x10 -1.0
+ bottleneck bottleneck_x11 -1.0
+ bottleneck bottleneck_x12 -1.0
+ bottleneck bottleneck_x13 -1.0
+ bottleneck bottleneck_x14 -1.0
+ bottleneck bottleneck_x15 -1.0
+ bottleneck bottleneck_x16 -1.0
+ bottleneck bottleneck_x17 -1.0
+ bottleneck bottleneck_x18 -1.0
+ bottleneck bottleneck_x19 -1.0
+ bottleneck bottleneck_x20 -1.0
+ bottleneck bottleneck_x21 -1.0
+ bottleneck bottleneck_x22 -1.0
+ bottleneck bottleneck_x23 -1.0
+ bottleneck bottleneck_x24 -1.0
+ bottleneck bottleneck_x25 -1.0
+ bottleneck bottleneck_x26 -1.0
+ bottleneck bottleneck_x27 -1.0
+ bottleneck bottleneck_x28 -1.0
+ bottleneck bottleneck_x29 -1.0
+ bottleneck bottleneck_x30 -1.0
+ bottleneck bottleneck_x31 -1.0
+ bottleneck bottleneck_x32 -1.0
+ bottleneck bottleneck_x33 -1.0
+ bottleneck bottleneck_x34 -1.0
+ bottleneck bottleneck_x35 -1.0
+ bottleneck bottleneck_x36 -1.0
+ bottleneck bottleneck_x37 -1.0
+ bottleneck bottleneck_x38 -1.0
+ bottleneck bottleneck_x39 -1.0
+ bottleneck bottleneck_x40 -1.0
+ bottleneck bottleneck_x41 -1.0
+ bottleneck bottleneck_x42 -1.0
+ bottleneck bottleneck_x43 -1.0
+ bottleneck bottleneck_x44 -1.0
+ bottleneck bottleneck_x45 -1.0
+ bottleneck bottleneck_x46 -1.0
+ bottleneck bottleneck_x47 -1.0
+ bottleneck bottleneck_x48 -1.0
+ bottleneck bottleneck_x49 -1.0
+ bottleneck bottleneck_x50 -1.0
+ bottleneck bottleneck_x51 -1.0
+ bottleneck bottleneck_x52 -1.0
+ bottleneck bottleneck_x53 -1.0
+ bottleneck bottleneck_x54 -1.0
+ bottleneck bottleneck_x55 -1.0
+ bottleneck bottleneck_x56 -1.0
+ bottleneck bottleneck_x57 -1.0
+ bottleneck bottleneck_x58 -1.0
+ bottleneck bottleneck_x59 -1.0
+ bottleneck bottleneck_x60 -1.0
+ bottleneck bottleneck_x61 -1.0
+ bottleneck bottleneck_x62 -1.0
+ bottleneck bottleneck_x63 -1.0
+ bottleneck bottleneck_x64 -1.0
+ bottleneck bottleneck_x65 -1.0
+ bottleneck bottleneck_x66 -1.0
+ bottleneck bottleneck_x67 -1.0
+ bottleneck bottleneck_x68 -1.0
+ bottleneck bottleneck_x69 -1.0
+ bottleneck bottleneck_x70 -1.0
+ bottleneck bottleneck_x71 -1.0
+ bottleneck bottleneck_x72 -1.0
+ bottleneck bottleneck_x73 -1.0
+ bottleneck bottleneck_x74 -1.0
+ bottleneck bottleneck_x75 -1.0
+ bottleneck bottleneck_x76 -1.0
+ bottleneck bottleneck_x77 -1.0
+ bottleneck bottleneck_x78 -1.0
+ bottleneck bottleneck_x79 -1.0
+ bottleneck bottleneck_x80 -1.0
+ bottleneck bottleneck_x81 -1.0
+ bottleneck bottleneck_x82 -1.0
+ bottleneck bottleneck_x83 -1.0
+ bottleneck bottleneck_x84 -1.0
+ bottleneck bottleneck_x85 -1.0
+ bottleneck bottleneck_x86 -1.0
+ bottleneck bottleneck_x87 -1.0
+ bottleneck bottleneck_x88 -1.0
+ bottleneck bottleneck_x89 -1.0
+ bottleneck bottleneck_x90 -1.0
+ bottleneck bottleneck_x91 -1.0
+ bottleneck bottleneck_x92 -1.0
+ bottleneck bottleneck_x93 -1.0
+ bottleneck bottleneck_x94 -1.0
+ bottleneck bottleneck_x95 -1.0
+ bottleneck bottleneck_x96 -1.0
+ bottleneck bottleneck_x97 -1.0
+ bottleneck bottleneck_x98 -1.0
+ bottleneck bottleneck_x99 -1.0
+ bottleneck bottleneck_x100 -1.0
+ bottleneck bottleneck_x101 -1.0
+ bottleneck bottleneck_x102 -1.0
+ bottleneck bottleneck_x103 -1.0
+ bottleneck bottleneck_x104 -1.0
+ bottleneck bottleneck_x105 -1.0
+ bottleneck bottleneck_x106 -1.0
+ bottleneck bottleneck_x107 -1.0
+ bottleneck bottleneck_x108 -1.0
+ bottleneck bottleneck_x109 -1.0
+ bottleneck bottleneck_x110 -1.0
+ bottleneck bottleneck_x111 -1.0
+ bottleneck bottleneck_x112 -1.0
+ bottleneck bottleneck_x113 -1.0
+ bottleneck bottleneck_x114 -1.0
+ bottleneck bottleneck_x115 -1.0
+ bottleneck bottleneck_x116 -1.0
+ bottleneck bottleneck_x117 -1.0
+ bottleneck bottleneck_x118 -1.0
+ bottleneck bottleneck_x119 -1.0
+ bottleneck bottleneck_x120 -1.0
+ bottleneck bottleneck_x121 -1.0
+ bottleneck bottleneck_x122 -1.0
+ bottleneck bottleneck_x123 -1.0
+ bottleneck bottleneck_x124 -1.0
+ bottleneck bottleneck_x125 -1.0
+ bottleneck bottleneck_x126 -1.0
+ bottleneck bottleneck_x127 -1.0
+ bottleneck bottleneck_x128 -1.0
+ bottleneck bottleneck_x129 -1.0
+ bottleneck bottleneck_x130 -1.0
+ bottleneck bottleneck_x131 -1.0
+ bottleneck bottleneck_x132 -1.0
+ bottleneck bottleneck_x133 -1.0
+ bottleneck bottleneck_x134 -1.0
+ bottleneck bottleneck_x135 -1.0
+ bottleneck bottleneck_x136 -1.0
+ bottleneck bottleneck_x137 -1.0
+ bottleneck bottleneck_x138 -1.0
+ bottleneck bottleneck_x139 -1.0
+ bottleneck bottleneck_x140 -1.0
+ bottleneck bottleneck_x141 -1.0
+ bottleneck bottleneck_x142 -1.0
+ bottleneck bottleneck_x143 -1.0
+ bottleneck bottleneck_x144 -1.0
+ bottleneck bottleneck_x145 -1.0
+ bottleneck bottleneck_x146 -1.0
+ bottleneck bottleneck_x147 -1.0
+ bottleneck bottleneck_x148 -1.0
+ bottleneck bottleneck_x149 -1.0
+ bottleneck bottleneck_x150 -1.0
+ bottleneck bottleneck_x151 -1.0
+ bottleneck bottleneck_x152 -1.0
+ bottleneck bottleneck_x153 -1.0
+ bottleneck bottleneck_x154 -1.0
+ bottleneck bottleneck_x155 -1.0
+ bottleneck bottleneck_x156 -1.0
+ bottleneck bottleneck_x157 -1.0
+ bottleneck bottleneck_x158 -1.0
+ bottleneck bottleneck_x159 -1.0
+ bottleneck bottleneck_x160 -1.0
+ bottleneck bottleneck_x161 -1.0
+ bottleneck bottleneck_x162 -1.0
+ bottleneck bottleneck_x163 -1.0
+ bottleneck bottleneck_x164 -1.0
+ bottleneck bottleneck_x165 -1.0
+ bottleneck bottleneck_x166 -1.0
+ bottleneck bottleneck_x167 -1.0
+RHS
+ rhs one_v0 1.0
+ rhs one_v1 1.0
+ rhs one_v2 1.0
+ rhs one_v3 1.0
+ rhs one_v4 1.0
+ rhs one_v5 1.0
+BOUNDS
+ BV bnd x0_v0_t0
+ BV bnd x1_v0_t0
+ BV bnd x2_v0_t0
+ BV bnd x3_v0_t0
+ BV bnd x4_v0_t0
+ BV bnd x5_v0_t0
+ BV bnd x6_v0_t0
+ BV bnd x7_v1_t0
+ BV bnd x8_v1_t0
+ BV bnd x9_v1_t0
+ BV bnd x10_v1_t0
+ BV bnd x11_v1_t0
+ BV bnd x12_v1_t0
+ BV bnd x13_v1_t0
+ BV bnd x14_v1_t0
+ BV bnd x15_v1_t0
+ BV bnd x16_v1_t0
+ BV bnd x17_v2_t0
+ BV bnd x18_v2_t0
+ BV bnd x19_v2_t0
+ BV bnd x20_v2_t0
+ BV bnd x21_v2_t0
+ BV bnd x22_v2_t0
+ BV bnd x23_v2_t0
+ BV bnd x24_v2_t0
+ BV bnd x25_v2_t0
+ BV bnd x26_v3_t0
+ BV bnd x27_v3_t0
+ BV bnd x28_v3_t0
+ BV bnd x29_v3_t0
+ BV bnd x30_v3_t0
+ BV bnd x31_v3_t0
+ BV bnd x32_v3_t0
+ BV bnd x33_v3_t0
+ BV bnd x34_v3_t0
+ BV bnd x35_v3_t0
+ BV bnd x36_v4_t0
+ BV bnd x37_v4_t0
+ BV bnd x38_v4_t0
+ BV bnd x39_v4_t0
+ BV bnd x40_v4_t0
+ BV bnd x41_v4_t0
+ BV bnd x42_v4_t0
+ BV bnd x43_v4_t0
+ BV bnd x44_v5_t0
+ BV bnd x45_v5_t0
+ BV bnd x46_v5_t0
+ BV bnd x47_v5_t0
+ BV bnd x48_v5_t0
+ BV bnd x49_v5_t0
+ BV bnd x50_v5_t0
+ BV bnd x51_v5_t0
+ BV bnd x52_v5_t0
+ BV bnd x53_v5_t0
+ BV bnd x54_v0_t1
+ BV bnd x55_v0_t1
+ BV bnd x56_v0_t1
+ BV bnd x57_v0_t1
+ BV bnd x58_v0_t1
+ BV bnd x59_v0_t1
+ BV bnd x60_v0_t1
+ BV bnd x61_v1_t1
+ BV bnd x62_v1_t1
+ BV bnd x63_v1_t1
+ BV bnd x64_v1_t1
+ BV bnd x65_v1_t1
+ BV bnd x66_v1_t1
+ BV bnd x67_v1_t1
+ BV bnd x68_v1_t1
+ BV bnd x69_v1_t1
+ BV bnd x70_v1_t1
+ BV bnd x71_v2_t1
+ BV bnd x72_v2_t1
+ BV bnd x73_v2_t1
+ BV bnd x74_v2_t1
+ BV bnd x75_v2_t1
+ BV bnd x76_v2_t1
+ BV bnd x77_v2_t1
+ BV bnd x78_v2_t1
+ BV bnd x79_v2_t1
+ BV bnd x80_v3_t1
+ BV bnd x81_v3_t1
+ BV bnd x82_v3_t1
+ BV bnd x83_v3_t1
+ BV bnd x84_v3_t1
+ BV bnd x85_v3_t1
+ BV bnd x86_v3_t1
+ BV bnd x87_v3_t1
+ BV bnd x88_v3_t1
+ BV bnd x89_v3_t1
+ BV bnd x90_v4_t1
+ BV bnd x91_v4_t1
+ BV bnd x92_v4_t1
+ BV bnd x93_v4_t1
+ BV bnd x94_v4_t1
+ BV bnd x95_v4_t1
+ BV bnd x96_v4_t1
+ BV bnd x97_v4_t1
+ BV bnd x98_v5_t1
+ BV bnd x99_v5_t1
+ BV bnd x100_v5_t1
+ BV bnd x101_v5_t1
+ BV bnd x102_v5_t1
+ BV bnd x103_v5_t1
+ BV bnd x104_v5_t1
+ BV bnd x105_v5_t1
+ BV bnd x106_v5_t1
+ BV bnd x107_v5_t1
+ BV bnd x108_v0_t0
+ BV bnd x109_v0_t0
+ BV bnd x110_v0_t0
+ BV bnd x111_v0_t0
+ BV bnd x112_v0_t0
+ BV bnd x113_v1_t0
+ BV bnd x114_v1_t0
+ BV bnd x115_v1_t0
+ BV bnd x116_v1_t0
+ BV bnd x117_v1_t0
+ BV bnd x118_v2_t0
+ BV bnd x119_v2_t0
+ BV bnd x120_v2_t0
+ BV bnd x121_v2_t0
+ BV bnd x122_v2_t0
+ BV bnd x123_v3_t0
+ BV bnd x124_v3_t0
+ BV bnd x125_v3_t0
+ BV bnd x126_v3_t0
+ BV bnd x127_v3_t0
+ BV bnd x128_v4_t0
+ BV bnd x129_v4_t0
+ BV bnd x130_v4_t0
+ BV bnd x131_v4_t0
+ BV bnd x132_v4_t0
+ BV bnd x133_v5_t0
+ BV bnd x134_v5_t0
+ BV bnd x135_v5_t0
+ BV bnd x136_v5_t0
+ BV bnd x137_v5_t0
+ BV bnd x138_v0_t1
+ BV bnd x139_v0_t1
+ BV bnd x140_v0_t1
+ BV bnd x141_v0_t1
+ BV bnd x142_v0_t1
+ BV bnd x143_v1_t1
+ BV bnd x144_v1_t1
+ BV bnd x145_v1_t1
+ BV bnd x146_v1_t1
+ BV bnd x147_v1_t1
+ BV bnd x148_v2_t1
+ BV bnd x149_v2_t1
+ BV bnd x150_v2_t1
+ BV bnd x151_v2_t1
+ BV bnd x152_v2_t1
+ BV bnd x153_v3_t1
+ BV bnd x154_v3_t1
+ BV bnd x155_v3_t1
+ BV bnd x156_v3_t1
+ BV bnd x157_v3_t1
+ BV bnd x158_v4_t1
+ BV bnd x159_v4_t1
+ BV bnd x160_v4_t1
+ BV bnd x161_v4_t1
+ BV bnd x162_v4_t1
+ BV bnd x163_v5_t1
+ BV bnd x164_v5_t1
+ BV bnd x165_v5_t1
+ BV bnd x166_v5_t1
+ BV bnd x167_v5_t1
+ LO bnd y0 1.0
+ UP bnd y0 1.0
+ LO bnd y1 1.0
+ UP bnd y1 1.0
+ UP bnd z_t0_1 1.0
+ UP bnd z_t0_2 1.0
+ BV bnd tot_t0_0
+ UP bnd z_t1_1 1.0
+ UP bnd z_t1_2 1.0
+ UP bnd z_t1_3 1.0
+ BV bnd tot_t1_0
+ENDATA

@@ -1,0 +1,2079 @@
+NAME teams-37-minmax-arrival
+ROWS
+ N obj
+ L one_v0
+ L one_v1
+ L one_v2
+ L one_v3
+ L teammax_t0
+ L teammin_t0
+ E slots_t0
+ E tot_t0
+ L window_x0
+ L window_x1
+ L window_x2
+ L window_x3
+ L window_x4
+ L window_x5
+ L window_x6
+ L window_x7
+ L window_x8
+ L window_x9
+ L window_x10
+ L window_x11
+ L window_x12
+ L window_x13
+ L window_x14
+ L window_x15
+ L window_x16
+ L window_x17
+ L window_x18
+ L window_x19
+ L window_x20
+ L window_x21
+ L window_x22
+ L window_x23
+ L window_x24
+ L window_x25
+ L window_x26
+ L window_x27
+ L window_x28
+ L window_x29
+ L window_x30
+ L window_x31
+ L window_x32
+ L window_x33
+ L window_x105
+ L window_x106
+ L window_x107
+ L window_x108
+ L window_x109
+ L window_x110
+ L window_x111
+ L window_x112
+ L window_x113
+ L window_x114
+ L window_x115
+ L window_x116
+ L window_x117
+ L window_x118
+ L window_x119
+ L window_x120
+ L window_x121
+ L window_x122
+ L window_x123
+ L window_x124
+ L teammax_t1
+ L teammin_t1
+ E slots_t1
+ E tot_t1
+ L window_x34
+ L window_x35
+ L window_x36
+ L window_x37
+ L window_x38
+ L window_x39
+ L window_x40
+ L window_x41
+ L window_x42
+ L window_x43
+ L window_x44
+ L window_x45
+ L window_x46
+ L window_x47
+ L window_x48
+ L window_x49
+ L window_x50
+ L window_x51
+ L window_x52
+ L window_x53
+ L window_x54
+ L window_x55
+ L window_x56
+ L window_x57
+ L window_x58
+ L window_x59
+ L window_x60
+ L window_x61
+ L window_x62
+ L window_x63
+ L window_x64
+ L window_x65
+ L window_x66
+ L window_x67
+ L window_x68
+ L window_x125
+ L window_x126
+ L window_x127
+ L window_x128
+ L window_x129
+ L window_x130
+ L window_x131
+ L window_x132
+ L window_x133
+ L window_x134
+ L window_x135
+ L window_x136
+ L window_x137
+ L window_x138
+ L window_x139
+ L window_x140
+ L window_x141
+ L window_x142
+ L window_x143
+ L window_x144
+ L teammax_t2
+ L teammin_t2
+ E slots_t2
+ E tot_t2
+ L window_x69
+ L window_x70
+ L window_x71
+ L window_x72
+ L window_x73
+ L window_x74
+ L window_x75
+ L window_x76
+ L window_x77
+ L window_x78
+ L window_x79
+ L window_x80
+ L window_x81
+ L window_x82
+ L window_x83
+ L window_x84
+ L window_x85
+ L window_x86
+ L window_x87
+ L window_x88
+ L window_x89
+ L window_x90
+ L window_x91
+ L window_x92
+ L window_x93
+ L window_x94
+ L window_x95
+ L window_x96
+ L window_x97
+ L window_x98
+ L window_x99
+ L window_x100
+ L window_x101
+ L window_x102
+ L window_x103
+ L window_x104
+ L window_x145
+ L window_x146
+ L window_x147
+ L window_x148
+ L window_x149
+ L window_x150
+ L window_x151
+ L window_x152
+ L window_x153
+ L window_x154
+ L window_x155
+ L window_x156
+ L window_x157
+ L window_x158
+ L window_x159
+ L window_x160
+ L window_x161
+ L window_x162
+ L window_x163
+ L window_x164
+ L bottleneck_x0
+ L bottleneck_x1
+ L bottleneck_x2
+ L bottleneck_x3
+ L bottleneck_x4
+ L bottleneck_x5
+ L bottleneck_x6
+ L bottleneck_x7
+ L bottleneck_x8
+ L bottleneck_x9
+ L bottleneck_x10
+ L bottleneck_x11
+ L bottleneck_x12
+ L bottleneck_x13
+ L bottleneck_x14
+ L bottleneck_x15
+ L bottleneck_x16
+ L bottleneck_x17
+ L bottleneck_x18
+ L bottleneck_x19
+ L bottleneck_x20
+ L bottleneck_x21
+ L bottleneck_x22
+ L bottleneck_x23
+ L bottleneck_x24
+ L bottleneck_x25
+ L bottleneck_x26
+ L bottleneck_x27
+ L bottleneck_x28
+ L bottleneck_x29
+ L bottleneck_x30
+ L bottleneck_x31
+ L bottleneck_x32
+ L bottleneck_x33
+ L bottleneck_x34
+ L bottleneck_x35
+ L bottleneck_x36
+ L bottleneck_x37
+ L bottleneck_x38
+ L bottleneck_x39
+ L bottleneck_x40
+ L bottleneck_x41
+ L bottleneck_x42
+ L bottleneck_x43
+ L bottleneck_x44
+ L bottleneck_x45
+ L bottleneck_x46
+ L bottleneck_x47
+ L bottleneck_x48
+ L bottleneck_x49
+ L bottleneck_x50
+ L bottleneck_x51
+ L bottleneck_x52
+ L bottleneck_x53
+ L bottleneck_x54
+ L bottleneck_x55
+ L bottleneck_x56
+ L bottleneck_x57
+ L bottleneck_x58
+ L bottleneck_x59
+ L bottleneck_x60
+ L bottleneck_x61
+ L bottleneck_x62
+ L bottleneck_x63
+ L bottleneck_x64
+ L bottleneck_x65
+ L bottleneck_x66
+ L bottleneck_x67
+ L bottleneck_x68
+ L bottleneck_x69
+ L bottleneck_x70
+ L bottleneck_x71
+ L bottleneck_x72
+ L bottleneck_x73
+ L bottleneck_x74
+ L bottleneck_x75
+ L bottleneck_x76
+ L bottleneck_x77
+ L bottleneck_x78
+ L bottleneck_x79
+ L bottleneck_x80
+ L bottleneck_x81
+ L bottleneck_x82
+ L bottleneck_x83
+ L bottleneck_x84
+ L bottleneck_x85
+ L bottleneck_x86
+ L bottleneck_x87
+ L bottleneck_x88
+ L bottleneck_x89
+ L bottleneck_x90
+ L bottleneck_x91
+ L bottleneck_x92
+ L bottleneck_x93
+ L bottleneck_x94
+ L bottleneck_x95
+ L bottleneck_x96
+ L bottleneck_x97
+ L bottleneck_x98
+ L bottleneck_x99
+ L bottleneck_x100
+ L bottleneck_x101
+ L bottleneck_x102
+ L bottleneck_x103
+ L bottleneck_x104
+ L bottleneck_x105
+ L bottleneck_x106
+ L bottleneck_x107
+ L bottleneck_x108
+ L bottleneck_x109
+ L bottleneck_x110
+ L bottleneck_x111
+ L bottleneck_x112
+ L bottleneck_x113
+ L bottleneck_x114
+ L bottleneck_x115
+ L bottleneck_x116
+ L bottleneck_x117
+ L bottleneck_x118
+ L bottleneck_x119
+ L bottleneck_x120
+ L bottleneck_x121
+ L bottleneck_x122
+ L bottleneck_x123
+ L bottleneck_x124
+ L bottleneck_x125
+ L bottleneck_x126
+ L bottleneck_x127
+ L bottleneck_x128
+ L bottleneck_x129
+ L bottleneck_x130
+ L bottleneck_x131
+ L bottleneck_x132
+ L bottleneck_x133
+ L bottleneck_x134
+ L bottleneck_x135
+ L bottleneck_x136
+ L bottleneck_x137
+ L bottleneck_x138
+ L bottleneck_x139
+ L bottleneck_x140
+ L bottleneck_x141
+ L bottleneck_x142
+ L bottleneck_x143
+ L bottleneck_x144
+ L bottleneck_x145
+ L bottleneck_x146
+ L bottleneck_x147
+ L bottleneck_x148
+ L bottleneck_x149
+ L bottleneck_x150
+ L bottleneck_x151
+ L bottleneck_x152
+ L bottleneck_x153
+ L bottleneck_x154
+ L bottleneck_x155
+ L bottleneck_x156
+ L bottleneck_x157
+ L bottleneck_x158
+ L bottleneck_x159
+ L bottleneck_x160
+ L bottleneck_x161
+ L bottleneck_x162
+ L bottleneck_x163
+ L bottleneck_x164
+COLUMNS
+ MARKER 'MARKER' 'INTORG'
+ x0_v0_t0 obj 0.15967526360361226
+ x0_v0_t0 one_v0 1.0
+ x0_v0_t0 teammax_t0 1.0
+ x0_v0_t0 teammin_t0 -1.0
+ x0_v0_t0 slots_t0 -1.0
+ x0_v0_t0 window_x0 1.0
+ x0_v0_t0 bottleneck_x0 1.0
+ x1_v0_t0 obj 0.15967526360361226
+ x1_v0_t0 one_v0 1.0
+ x1_v0_t0 teammax_t0 1.0
+ x1_v0_t0 teammin_t0 -1.0
+ x1_v0_t0 slots_t0 -1.0
+ x1_v0_t0 window_x1 1.0
+ x1_v0_t0 bottleneck_x1 1.0
+ x2_v0_t0 obj 0.15967526360361226
+ x2_v0_t0 one_v0 1.0
+ x2_v0_t0 teammax_t0 1.0
+ x2_v0_t0 teammin_t0 -1.0
+ x2_v0_t0 slots_t0 -1.0
+ x2_v0_t0 window_x2 1.0
+ x2_v0_t0 bottleneck_x2 1.0
+ x3_v0_t0 obj 0.15967526360361226
+ x3_v0_t0 one_v0 1.0
+ x3_v0_t0 teammax_t0 1.0
+ x3_v0_t0 teammin_t0 -1.0
+ x3_v0_t0 slots_t0 -1.0
+ x3_v0_t0 window_x3 1.0
+ x3_v0_t0 bottleneck_x3 1.0
+ x4_v0_t0 obj 0.15967526360361226
+ x4_v0_t0 one_v0 1.0
+ x4_v0_t0 teammax_t0 1.0
+ x4_v0_t0 teammin_t0 -1.0
+ x4_v0_t0 slots_t0 -1.0
+ x4_v0_t0 window_x4 1.0
+ x4_v0_t0 bottleneck_x4 1.0
+ x5_v0_t0 obj 0.15967526360361226
+ x5_v0_t0 one_v0 1.0
+ x5_v0_t0 teammax_t0 1.0
+ x5_v0_t0 teammin_t0 -1.0
+ x5_v0_t0 slots_t0 -1.0
+ x5_v0_t0 window_x5 1.0
+ x5_v0_t0 bottleneck_x5 1.0
+ x6_v0_t0 obj 0.15967526360361226
+ x6_v0_t0 one_v0 1.0
+ x6_v0_t0 teammax_t0 1.0
+ x6_v0_t0 teammin_t0 -1.0
+ x6_v0_t0 slots_t0 -1.0
+ x6_v0_t0 window_x6 1.0
+ x6_v0_t0 bottleneck_x6 1.0
+ x7_v1_t0 obj 0.0191618824156414
+ x7_v1_t0 one_v1 1.0
+ x7_v1_t0 teammax_t0 1.0
+ x7_v1_t0 teammin_t0 -1.0
+ x7_v1_t0 slots_t0 -1.0
+ x7_v1_t0 window_x7 1.0
+ x7_v1_t0 bottleneck_x7 0.5621534074232764
+ x8_v1_t0 obj 0.01931071798013181
+ x8_v1_t0 one_v1 1.0
+ x8_v1_t0 teammax_t0 1.0
+ x8_v1_t0 teammin_t0 -1.0
+ x8_v1_t0 slots_t0 -1.0
+ x8_v1_t0 window_x8 1.0
+ x8_v1_t0 bottleneck_x8 0.5591864322540718
+ x9_v1_t0 obj 0.020045843216846552
+ x9_v1_t0 one_v1 1.0
+ x9_v1_t0 teammax_t0 1.0
+ x9_v1_t0 teammin_t0 -1.0
+ x9_v1_t0 slots_t0 -1.0
+ x9_v1_t0 window_x9 1.0
+ x9_v1_t0 bottleneck_x9 0.5608415495234625
+ x10_v1_t0 obj 0.019430838089835915
+ x10_v1_t0 one_v1 1.0
+ x10_v1_t0 teammax_t0 1.0
+ x10_v1_t0 teammin_t0 -1.0
+ x10_v1_t0 slots_t0 -1.0
+ x10_v1_t0 window_x10 1.0
+ x10_v1_t0 bottleneck_x10 0.5617636645984648
+ x11_v1_t0 obj 0.01926442584233809
+ x11_v1_t0 one_v1 1.0
+ x11_v1_t0 teammax_t0 1.0
+ x11_v1_t0 teammin_t0 -1.0
+ x11_v1_t0 slots_t0 -1.0
+ x11_v1_t0 window_x11 1.0
+ x11_v1_t0 bottleneck_x11 0.5620129181076317
+ x12_v1_t0 obj 0.01941125549378996
+ x12_v1_t0 one_v1 1.0
+ x12_v1_t0 teammax_t0 1.0
+ x12_v1_t0 teammin_t0 -1.0
+ x12_v1_t0 slots_t0 -1.0
+ x12_v1_t0 window_x12 1.0
+ x12_v1_t0 bottleneck_x12 0.5617284517644016
+ x13_v1_t0 obj 0.019444817066166672
+ x13_v1_t0 one_v1 1.0
+ x13_v1_t0 teammax_t0 1.0
+ x13_v1_t0 teammin_t0 -1.0
+ x13_v1_t0 slots_t0 -1.0
+ x13_v1_t0 window_x13 1.0
+ x13_v1_t0 bottleneck_x13 0.5616643736833653
+ x14_v1_t0 obj 0.02099211032352571
+ x14_v1_t0 one_v1 1.0
+ x14_v1_t0 teammax_t0 1.0
+ x14_v1_t0 teammin_t0 -1.0
+ x14_v1_t0 slots_t0 -1.0
+ x14_v1_t0 window_x14 1.0
+ x14_v1_t0 bottleneck_x14 0.5594236103958814
+ x15_v1_t0 obj 0.03984498939065885
+ x15_v1_t0 one_v1 1.0
+ x15_v1_t0 teammax_t0 1.0
+ x15_v1_t0 teammin_t0 -1.0
+ x15_v1_t0 slots_t0 -1.0
+ x15_v1_t0 window_x15 1.0
+ x15_v1_t0 bottleneck_x15 0.8512733959442625
+ x16_v1_t0 obj 0.020658436454918824
+ x16_v1_t0 one_v1 1.0
+ x16_v1_t0 teammax_t0 1.0
+ x16_v1_t0 teammin_t0 -1.0
+ x16_v1_t0 slots_t0 -1.0
+ x16_v1_t0 window_x16 1.0
+ x16_v1_t0 bottleneck_x16 0.5599761129367269
+ x17_v2_t0 obj 0.014388463476320555
+ x17_v2_t0 one_v2 1.0
+ x17_v2_t0 teammax_t0 1.0
+ x17_v2_t0 teammin_t0 -1.0
+ x17_v2_t0 slots_t0 -1.0
+ x17_v2_t0 window_x17 1.0
+ x17_v2_t0 bottleneck_x17 0.5275792922834146
+ x18_v2_t0 obj 0.014503196563510116
+ x18_v2_t0 one_v2 1.0
+ x18_v2_t0 teammax_t0 1.0
+ x18_v2_t0 teammin_t0 -1.0
+ x18_v2_t0 slots_t0 -1.0
+ x18_v2_t0 window_x18 1.0
+ x18_v2_t0 bottleneck_x18 0.5256439816986977
+ x19_v2_t0 obj 0.014596656641971895
+ x19_v2_t0 one_v2 1.0
+ x19_v2_t0 teammax_t0 1.0
+ x19_v2_t0 teammin_t0 -1.0
+ x19_v2_t0 slots_t0 -1.0
+ x19_v2_t0 window_x19 1.0
+ x19_v2_t0 bottleneck_x19 0.527244159774723
+ x20_v2_t0 obj 0.014913962489351654
+ x20_v2_t0 one_v2 1.0
+ x20_v2_t0 teammax_t0 1.0
+ x20_v2_t0 teammin_t0 -1.0
+ x20_v2_t0 slots_t0 -1.0
+ x20_v2_t0 window_x20 1.0
+ x20_v2_t0 bottleneck_x20 0.5267287586871653
+ x21_v2_t0 obj 0.014405801690889349
+ x21_v2_t0 one_v2 1.0
+ x21_v2_t0 teammax_t0 1.0
+ x21_v2_t0 teammin_t0 -1.0
+ x21_v2_t0 slots_t0 -1.0
+ x21_v2_t0 window_x21 1.0
+ x21_v2_t0 bottleneck_x21 0.5275626941566811
+ x22_v2_t0 obj 0.014390654820012201
+ x22_v2_t0 one_v2 1.0
+ x22_v2_t0 teammax_t0 1.0
+ x22_v2_t0 teammin_t0 -1.0
+ x22_v2_t0 slots_t0 -1.0
+ x22_v2_t0 window_x22 1.0
+ x22_v2_t0 bottleneck_x22 0.5275802431066672
+ x23_v2_t0 obj 0.01454379679787882
+ x23_v2_t0 one_v2 1.0
+ x23_v2_t0 teammax_t0 1.0
+ x23_v2_t0 teammin_t0 -1.0
+ x23_v2_t0 slots_t0 -1.0
+ x23_v2_t0 window_x23 1.0
+ x23_v2_t0 bottleneck_x23 0.527315652344521
+ x24_v2_t0 obj 0.01523653932274416
+ x24_v2_t0 one_v2 1.0
+ x24_v2_t0 teammax_t0 1.0
+ x24_v2_t0 teammin_t0 -1.0
+ x24_v2_t0 slots_t0 -1.0
+ x24_v2_t0 window_x24 1.0
+ x24_v2_t0 bottleneck_x24 0.5262212915732144
+ x25_v2_t0 obj 0.015137481210734627
+ x25_v2_t0 one_v2 1.0
+ x25_v2_t0 teammax_t0 1.0
+ x25_v2_t0 teammin_t0 -1.0
+ x25_v2_t0 slots_t0 -1.0
+ x25_v2_t0 window_x25 1.0
+ x25_v2_t0 bottleneck_x25 0.526363705769156
+ x26_v3_t0 obj 0.022124090177214728
+ x26_v3_t0 one_v3 1.0
+ x26_v3_t0 teammax_t0 1.0
+ x26_v3_t0 teammin_t0 -1.0
+ x26_v3_t0 slots_t0 -1.0
+ x26_v3_t0 window_x26 1.0
+ x26_v3_t0 bottleneck_x26 0.8611993212810946
+ x27_v3_t0 obj 0.022438707691131283
+ x27_v3_t0 one_v3 1.0
+ x27_v3_t0 teammax_t0 1.0
+ x27_v3_t0 teammin_t0 -1.0
+ x27_v3_t0 slots_t0 -1.0
+ x27_v3_t0 window_x27 1.0
+ x27_v3_t0 bottleneck_x27 0.8575822587705939
+ x28_v3_t0 obj 0.023155583476526607
+ x28_v3_t0 one_v3 1.0
+ x28_v3_t0 teammax_t0 1.0
+ x28_v3_t0 teammin_t0 -1.0
+ x28_v3_t0 slots_t0 -1.0
+ x28_v3_t0 window_x28 1.0
+ x28_v3_t0 bottleneck_x28 0.8596514992959888
+ x29_v3_t0 obj 0.02223654141451189
+ x29_v3_t0 one_v3 1.0
+ x29_v3_t0 teammax_t0 1.0
+ x29_v3_t0 teammin_t0 -1.0
+ x29_v3_t0 slots_t0 -1.0
+ x29_v3_t0 window_x29 1.0
+ x29_v3_t0 bottleneck_x29 0.8610384390341124
+ x30_v3_t0 obj 0.022155438865897256
+ x30_v3_t0 one_v3 1.0
+ x30_v3_t0 teammax_t0 1.0
+ x30_v3_t0 teammin_t0 -1.0
+ x30_v3_t0 slots_t0 -1.0
+ x30_v3_t0 window_x30 1.0
+ x30_v3_t0 bottleneck_x30 0.8611444749951437
+ x31_v3_t0 obj 0.02203210500161568
+ x31_v3_t0 one_v3 1.0
+ x31_v3_t0 teammax_t0 1.0
+ x31_v3_t0 teammin_t0 -1.0
+ x31_v3_t0 slots_t0 -1.0
+ x31_v3_t0 window_x31 1.0
+ x31_v3_t0 bottleneck_x31 0.8613459543658641
+ x32_v3_t0 obj 0.024075739276982925
+ x32_v3_t0 one_v3 1.0
+ x32_v3_t0 teammax_t0 1.0
+ x32_v3_t0 teammin_t0 -1.0
+ x32_v3_t0 slots_t0 -1.0
+ x32_v3_t0 window_x32 1.0
+ x32_v3_t0 bottleneck_x32 0.8583576756546533
+ x33_v3_t0 obj 0.0233082535515138
+ x33_v3_t0 one_v3 1.0
+ x33_v3_t0 teammax_t0 1.0
+ x33_v3_t0 teammin_t0 -1.0
+ x33_v3_t0 slots_t0 -1.0
+ x33_v3_t0 window_x33 1.0
+ x33_v3_t0 bottleneck_x33 0.8594064404743307
+ x34_v0_t1 obj 0.09404295310176311
+ x34_v0_t1 one_v0 1.0
+ x34_v0_t1 teammax_t1 1.0
+ x34_v0_t1 teammin_t1 -1.0
+ x34_v0_t1 slots_t1 -1.0
+ x34_v0_t1 window_x34 1.0
+ x34_v0_t1 bottleneck_x34 0.7426869422023455
+ x35_v0_t1 obj 0.21345197917885853
+ x35_v0_t1 one_v0 1.0
+ x35_v0_t1 teammax_t1 1.0
+ x35_v0_t1 teammin_t1 -1.0
+ x35_v0_t1 slots_t1 -1.0
+ x35_v0_t1 window_x35 1.0
+ x35_v0_t1 bottleneck_x35 0.7163185127733023
+ x36_v0_t1 obj 0.09013820067323762
+ x36_v0_t1 one_v0 1.0
+ x36_v0_t1 teammax_t1 1.0
+ x36_v0_t1 teammin_t1 -1.0
+ x36_v0_t1 slots_t1 -1.0
+ x36_v0_t1 window_x36 1.0
+ x36_v0_t1 bottleneck_x36 0.7439755124946512
+ x37_v0_t1 obj 0.09095291200078483
+ x37_v0_t1 one_v0 1.0
+ x37_v0_t1 teammax_t1 1.0
+ x37_v0_t1 teammin_t1 -1.0
+ x37_v0_t1 slots_t1 -1.0
+ x37_v0_t1 window_x37 1.0
+ x37_v0_t1 bottleneck_x37 0.7436767976894356
+ x38_v0_t1 obj 0.09546074204230659
+ x38_v0_t1 one_v0 1.0
+ x38_v0_t1 teammax_t1 1.0
+ x38_v0_t1 teammin_t1 -1.0
+ x38_v0_t1 slots_t1 -1.0
+ x38_v0_t1 window_x38 1.0
+ x38_v0_t1 bottleneck_x38 0.7422269338160192
+ x39_v0_t1 obj 0.09415234732201833
+ x39_v0_t1 one_v0 1.0
+ x39_v0_t1 teammax_t1 1.0
+ x39_v0_t1 teammin_t1 -1.0
+ x39_v0_t1 slots_t1 -1.0
+ x39_v0_t1 window_x39 1.0
+ x39_v0_t1 bottleneck_x39 0.7425156589664684
+ x40_v0_t1 obj 0.09446548089122603
+ x40_v0_t1 one_v0 1.0
+ x40_v0_t1 teammax_t1 1.0
+ x40_v0_t1 teammin_t1 -1.0
+ x40_v0_t1 slots_t1 -1.0
+ x40_v0_t1 window_x40 1.0
+ x40_v0_t1 bottleneck_x40 0.7423835076388914
+ x41_v1_t1 obj 0.021805373243836267
+ x41_v1_t1 one_v1 1.0
+ x41_v1_t1 teammax_t1 1.0
+ x41_v1_t1 teammin_t1 -1.0
+ x41_v1_t1 slots_t1 -1.0
+ x41_v1_t1 window_x41 1.0
+ x41_v1_t1 bottleneck_x41 0.41794737136681626
+ x42_v1_t1 obj 0.021805373243836267
+ x42_v1_t1 one_v1 1.0
+ x42_v1_t1 teammax_t1 1.0
+ x42_v1_t1 teammin_t1 -1.0
+ x42_v1_t1 slots_t1 -1.0
+ x42_v1_t1 window_x42 1.0
+ x42_v1_t1 bottleneck_x42 0.41794737136681626
+ x43_v1_t1 obj 0.021805373243836267
+ x43_v1_t1 one_v1 1.0
+ x43_v1_t1 teammax_t1 1.0
+ x43_v1_t1 teammin_t1 -1.0
+ x43_v1_t1 slots_t1 -1.0
+ x43_v1_t1 window_x43 1.0
+ x43_v1_t1 bottleneck_x43 0.41794737136681626
+ x44_v1_t1 obj 0.021805373243836267
+ x44_v1_t1 one_v1 1.0
+ x44_v1_t1 teammax_t1 1.0
+ x44_v1_t1 teammin_t1 -1.0
+ x44_v1_t1 slots_t1 -1.0
+ x44_v1_t1 window_x44 1.0
+ x44_v1_t1 bottleneck_x44 0.41794737136681626
+ x45_v1_t1 obj 0.021805373243836267
+ x45_v1_t1 one_v1 1.0
+ x45_v1_t1 teammax_t1 1.0
+ x45_v1_t1 teammin_t1 -1.0
+ x45_v1_t1 slots_t1 -1.0
+ x45_v1_t1 window_x45 1.0
+ x45_v1_t1 bottleneck_x45 0.41794737136681626
+ x46_v1_t1 obj 0.021805373243836267
+ x46_v1_t1 one_v1 1.0
+ x46_v1_t1 teammax_t1 1.0
+ x46_v1_t1 teammin_t1 -1.0
+ x46_v1_t1 slots_t1 -1.0
+ x46_v1_t1 window_x46 1.0
+ x46_v1_t1 bottleneck_x46 0.41794737136681626
+ x47_v1_t1 obj 0.021805373243836267
+ x47_v1_t1 one_v1 1.0
+ x47_v1_t1 teammax_t1 1.0
+ x47_v1_t1 teammin_t1 -1.0
+ x47_v1_t1 slots_t1 -1.0
+ x47_v1_t1 window_x47 1.0
+ x47_v1_t1 bottleneck_x47 0.41794737136681626
+ x48_v1_t1 obj 0.021805373243836267
+ x48_v1_t1 one_v1 1.0
+ x48_v1_t1 teammax_t1 1.0
+ x48_v1_t1 teammin_t1 -1.0
+ x48_v1_t1 slots_t1 -1.0
+ x48_v1_t1 window_x48 1.0
+ x48_v1_t1 bottleneck_x48 0.41794737136681626
+ x49_v1_t1 obj 0.025459703473832637
+ x49_v1_t1 one_v1 1.0
+ x49_v1_t1 teammax_t1 1.0
+ x49_v1_t1 teammin_t1 -1.0
+ x49_v1_t1 slots_t1 -1.0
+ x49_v1_t1 window_x49 1.0
+ x49_v1_t1 bottleneck_x49 0.4722945400599727
+ x50_v1_t1 obj 0.021805373243836267
+ x50_v1_t1 one_v1 1.0
+ x50_v1_t1 teammax_t1 1.0
+ x50_v1_t1 teammin_t1 -1.0
+ x50_v1_t1 slots_t1 -1.0
+ x50_v1_t1 window_x50 1.0
+ x50_v1_t1 bottleneck_x50 0.41794737136681626
+ x51_v2_t1 obj 0.01693377877550331
+ x51_v2_t1 one_v2 1.0
+ x51_v2_t1 teammax_t1 1.0
+ x51_v2_t1 teammin_t1 -1.0
+ x51_v2_t1 slots_t1 -1.0
+ x51_v2_t1 window_x51 1.0
+ x51_v2_t1 bottleneck_x51 0.4186073597769355
+ x52_v2_t1 obj 0.023300016434957785
+ x52_v2_t1 one_v2 1.0
+ x52_v2_t1 teammax_t1 1.0
+ x52_v2_t1 teammin_t1 -1.0
+ x52_v2_t1 slots_t1 -1.0
+ x52_v2_t1 window_x52 1.0
+ x52_v2_t1 bottleneck_x52 0.4074380209994137
+ x53_v2_t1 obj 0.023300016434957785
+ x53_v2_t1 one_v2 1.0
+ x53_v2_t1 teammax_t1 1.0
+ x53_v2_t1 teammin_t1 -1.0
+ x53_v2_t1 slots_t1 -1.0
+ x53_v2_t1 window_x53 1.0
+ x53_v2_t1 bottleneck_x53 0.4074380209994137
+ x54_v2_t1 obj 0.023300016434957785
+ x54_v2_t1 one_v2 1.0
+ x54_v2_t1 teammax_t1 1.0
+ x54_v2_t1 teammin_t1 -1.0
+ x54_v2_t1 slots_t1 -1.0
+ x54_v2_t1 window_x54 1.0
+ x54_v2_t1 bottleneck_x54 0.4074380209994137
+ x55_v2_t1 obj 0.023300016434957785
+ x55_v2_t1 one_v2 1.0
+ x55_v2_t1 teammax_t1 1.0
+ x55_v2_t1 teammin_t1 -1.0
+ x55_v2_t1 slots_t1 -1.0
+ x55_v2_t1 window_x55 1.0
+ x55_v2_t1 bottleneck_x55 0.4074380209994137
+ x56_v2_t1 obj 0.023300016434957785
+ x56_v2_t1 one_v2 1.0
+ x56_v2_t1 teammax_t1 1.0
+ x56_v2_t1 teammin_t1 -1.0
+ x56_v2_t1 slots_t1 -1.0
+ x56_v2_t1 window_x56 1.0
+ x56_v2_t1 bottleneck_x56 0.4074380209994137
+ x57_v2_t1 obj 0.023300016434957785
+ x57_v2_t1 one_v2 1.0
+ x57_v2_t1 teammax_t1 1.0
+ x57_v2_t1 teammin_t1 -1.0
+ x57_v2_t1 slots_t1 -1.0
+ x57_v2_t1 window_x57 1.0
+ x57_v2_t1 bottleneck_x57 0.4074380209994137
+ x58_v2_t1 obj 0.023300016434957785
+ x58_v2_t1 one_v2 1.0
+ x58_v2_t1 teammax_t1 1.0
+ x58_v2_t1 teammin_t1 -1.0
+ x58_v2_t1 slots_t1 -1.0
+ x58_v2_t1 window_x58 1.0
+ x58_v2_t1 bottleneck_x58 0.4074380209994137
+ x59_v2_t1 obj 0.023300016434957785
+ x59_v2_t1 one_v2 1.0
+ x59_v2_t1 teammax_t1 1.0
+ x59_v2_t1 teammin_t1 -1.0
+ x59_v2_t1 slots_t1 -1.0
+ x59_v2_t1 window_x59 1.0
+ x59_v2_t1 bottleneck_x59 0.4074380209994137
+ x60_v3_t1 obj 0.050416494134563845
+ x60_v3_t1 one_v3 1.0
+ x60_v3_t1 teammax_t1 1.0
+ x60_v3_t1 teammin_t1 -1.0
+ x60_v3_t1 slots_t1 -1.0
+ x60_v3_t1 window_x60 1.0
+ x60_v3_t1 bottleneck_x60 0.6440578906083988
+ x61_v3_t1 obj 0.050416494134563845
+ x61_v3_t1 one_v3 1.0
+ x61_v3_t1 teammax_t1 1.0
+ x61_v3_t1 teammin_t1 -1.0
+ x61_v3_t1 slots_t1 -1.0
+ x61_v3_t1 window_x61 1.0
+ x61_v3_t1 bottleneck_x61 0.6440578906083988
+ x62_v3_t1 obj 0.050416494134563845
+ x62_v3_t1 one_v3 1.0
+ x62_v3_t1 teammax_t1 1.0
+ x62_v3_t1 teammin_t1 -1.0
+ x62_v3_t1 slots_t1 -1.0
+ x62_v3_t1 window_x62 1.0
+ x62_v3_t1 bottleneck_x62 0.6440578906083988
+ x63_v3_t1 obj 0.050416494134563845
+ x63_v3_t1 one_v3 1.0
+ x63_v3_t1 teammax_t1 1.0
+ x63_v3_t1 teammin_t1 -1.0
+ x63_v3_t1 slots_t1 -1.0
+ x63_v3_t1 window_x63 1.0
+ x63_v3_t1 bottleneck_x63 0.6440578906083988
+ x64_v3_t1 obj 0.025082926083663595
+ x64_v3_t1 one_v3 1.0
+ x64_v3_t1 teammax_t1 1.0
+ x64_v3_t1 teammin_t1 -1.0
+ x64_v3_t1 slots_t1 -1.0
+ x64_v3_t1 window_x64 1.0
+ x64_v3_t1 bottleneck_x64 0.6885909953556716
+ x65_v3_t1 obj 0.050416494134563845
+ x65_v3_t1 one_v3 1.0
+ x65_v3_t1 teammax_t1 1.0
+ x65_v3_t1 teammin_t1 -1.0
+ x65_v3_t1 slots_t1 -1.0
+ x65_v3_t1 window_x65 1.0
+ x65_v3_t1 bottleneck_x65 0.6440578906083988
+ x66_v3_t1 obj 0.050416494134563845
+ x66_v3_t1 one_v3 1.0
+ x66_v3_t1 teammax_t1 1.0
+ x66_v3_t1 teammin_t1 -1.0
+ x66_v3_t1 slots_t1 -1.0
+ x66_v3_t1 window_x66 1.0
+ x66_v3_t1 bottleneck_x66 0.6440578906083988
+ x67_v3_t1 obj 0.050416494134563845
+ x67_v3_t1 one_v3 1.0
+ x67_v3_t1 teammax_t1 1.0
+ x67_v3_t1 teammin_t1 -1.0
+ x67_v3_t1 slots_t1 -1.0
+ x67_v3_t1 window_x67 1.0
+ x67_v3_t1 bottleneck_x67 0.6440578906083988
+ x68_v3_t1 obj 0.050416494134563845
+ x68_v3_t1 one_v3 1.0
+ x68_v3_t1 teammax_t1 1.0
+ x68_v3_t1 teammin_t1 -1.0
+ x68_v3_t1 slots_t1 -1.0
+ x68_v3_t1 window_x68 1.0
+ x68_v3_t1 bottleneck_x68 0.6440578906083988
+ x69_v0_t2 obj 0.2367963491539576
+ x69_v0_t2 one_v0 1.0
+ x69_v0_t2 teammax_t2 1.0
+ x69_v0_t2 teammin_t2 -1.0
+ x69_v0_t2 slots_t2 -1.0
+ x69_v0_t2 window_x69 1.0
+ x69_v0_t2 bottleneck_x69 0.7604445971456374
+ x70_v0_t2 obj 0.21470159865654856
+ x70_v0_t2 one_v0 1.0
+ x70_v0_t2 teammax_t2 1.0
+ x70_v0_t2 teammin_t2 -1.0
+ x70_v0_t2 slots_t2 -1.0
+ x70_v0_t2 window_x70 1.0
+ x70_v0_t2 bottleneck_x70 0.7236806962323428
+ x71_v0_t2 obj 0.21567826120569927
+ x71_v0_t2 one_v0 1.0
+ x71_v0_t2 teammax_t2 1.0
+ x71_v0_t2 teammin_t2 -1.0
+ x71_v0_t2 slots_t2 -1.0
+ x71_v0_t2 window_x71 1.0
+ x71_v0_t2 bottleneck_x71 0.7624296615168611
+ x72_v0_t2 obj 0.22017159335907815
+ x72_v0_t2 one_v0 1.0
+ x72_v0_t2 teammax_t2 1.0
+ x72_v0_t2 teammin_t2 -1.0
+ x72_v0_t2 slots_t2 -1.0
+ x72_v0_t2 window_x72 1.0
+ x72_v0_t2 bottleneck_x72 0.7619480826425478
+ x73_v0_t2 obj 0.2451353654230273
+ x73_v0_t2 one_v0 1.0
+ x73_v0_t2 teammax_t2 1.0
+ x73_v0_t2 teammin_t2 -1.0
+ x73_v0_t2 slots_t2 -1.0
+ x73_v0_t2 window_x73 1.0
+ x73_v0_t2 bottleneck_x73 0.7597012702125278
+ x74_v0_t2 obj 0.238909204816733
+ x74_v0_t2 one_v0 1.0
+ x74_v0_t2 teammax_t2 1.0
+ x74_v0_t2 teammin_t2 -1.0
+ x74_v0_t2 slots_t2 -1.0
+ x74_v0_t2 window_x74 1.0
+ x74_v0_t2 bottleneck_x74 0.7601024707008464
+ x75_v0_t2 obj 0.24122659706116575
+ x75_v0_t2 one_v0 1.0
+ x75_v0_t2 teammax_t2 1.0
+ x75_v0_t2 teammin_t2 -1.0
+ x75_v0_t2 slots_t2 -1.0
+ x75_v0_t2 window_x75 1.0
+ x75_v0_t2 bottleneck_x75 0.7598645616948475
+ x76_v1_t2 obj 0.06771903236216383
+ x76_v1_t2 one_v1 1.0
+ x76_v1_t2 teammax_t2 1.0
+ x76_v1_t2 teammin_t2 -1.0
+ x76_v1_t2 slots_t2 -1.0
+ x76_v1_t2 window_x76 1.0
+ x76_v1_t2 bottleneck_x76 0.43251920474419453
+ x77_v1_t2 obj 0.06771903236216383
+ x77_v1_t2 one_v1 1.0
+ x77_v1_t2 teammax_t2 1.0
+ x77_v1_t2 teammin_t2 -1.0
+ x77_v1_t2 slots_t2 -1.0
+ x77_v1_t2 window_x77 1.0
+ x77_v1_t2 bottleneck_x77 0.43251920474419453
+ x78_v1_t2 obj 0.06771903236216383
+ x78_v1_t2 one_v1 1.0
+ x78_v1_t2 teammax_t2 1.0
+ x78_v1_t2 teammin_t2 -1.0
+ x78_v1_t2 slots_t2 -1.0
+ x78_v1_t2 window_x78 1.0
+ x78_v1_t2 bottleneck_x78 0.43251920474419453
+ x79_v1_t2 obj 0.06771903236216383
+ x79_v1_t2 one_v1 1.0
+ x79_v1_t2 teammax_t2 1.0
+ x79_v1_t2 teammin_t2 -1.0
+ x79_v1_t2 slots_t2 -1.0
+ x79_v1_t2 window_x79 1.0
+ x79_v1_t2 bottleneck_x79 0.43251920474419453
+ x80_v1_t2 obj 0.06771903236216383
+ x80_v1_t2 one_v1 1.0
+ x80_v1_t2 teammax_t2 1.0
+ x80_v1_t2 teammin_t2 -1.0
+ x80_v1_t2 slots_t2 -1.0
+ x80_v1_t2 window_x80 1.0
+ x80_v1_t2 bottleneck_x80 0.43251920474419453
+ x81_v1_t2 obj 0.06771903236216383
+ x81_v1_t2 one_v1 1.0
+ x81_v1_t2 teammax_t2 1.0
+ x81_v1_t2 teammin_t2 -1.0
+ x81_v1_t2 slots_t2 -1.0
+ x81_v1_t2 window_x81 1.0
+ x81_v1_t2 bottleneck_x81 0.43251920474419453
+ x82_v1_t2 obj 0.06771903236216383
+ x82_v1_t2 one_v1 1.0
+ x82_v1_t2 teammax_t2 1.0
+ x82_v1_t2 teammin_t2 -1.0
+ x82_v1_t2 slots_t2 -1.0
+ x82_v1_t2 window_x82 1.0
+ x82_v1_t2 bottleneck_x82 0.43251920474419453
+ x83_v1_t2 obj 0.06771903236216383
+ x83_v1_t2 one_v1 1.0
+ x83_v1_t2 teammax_t2 1.0
+ x83_v1_t2 teammin_t2 -1.0
+ x83_v1_t2 slots_t2 -1.0
+ x83_v1_t2 window_x83 1.0
+ x83_v1_t2 bottleneck_x83 0.43251920474419453
+ x84_v1_t2 obj 0.06771903236216383
+ x84_v1_t2 one_v1 1.0
+ x84_v1_t2 teammax_t2 1.0
+ x84_v1_t2 teammin_t2 -1.0
+ x84_v1_t2 slots_t2 -1.0
+ x84_v1_t2 window_x84 1.0
+ x84_v1_t2 bottleneck_x84 0.43251920474419453
+ x85_v1_t2 obj 0.0243799992536826
+ x85_v1_t2 one_v1 1.0
+ x85_v1_t2 teammax_t2 1.0
+ x85_v1_t2 teammin_t2 -1.0
+ x85_v1_t2 slots_t2 -1.0
+ x85_v1_t2 window_x85 1.0
+ x85_v1_t2 bottleneck_x85 0.5076948777980452
+ x86_v1_t2 obj 0.06771903236216383
+ x86_v1_t2 one_v1 1.0
+ x86_v1_t2 teammax_t2 1.0
+ x86_v1_t2 teammin_t2 -1.0
+ x86_v1_t2 slots_t2 -1.0
+ x86_v1_t2 window_x86 1.0
+ x86_v1_t2 bottleneck_x86 0.43251920474419453
+ x87_v2_t2 obj 0.015626561477748917
+ x87_v2_t2 one_v2 1.0
+ x87_v2_t2 teammax_t2 1.0
+ x87_v2_t2 teammin_t2 -1.0
+ x87_v2_t2 slots_t2 -1.0
+ x87_v2_t2 window_x87 1.0
+ x87_v2_t2 bottleneck_x87 0.4503982750707405
+ x88_v2_t2 obj 0.13900775349454572
+ x88_v2_t2 one_v2 1.0
+ x88_v2_t2 teammax_t2 1.0
+ x88_v2_t2 teammin_t2 -1.0
+ x88_v2_t2 slots_t2 -1.0
+ x88_v2_t2 window_x88 1.0
+ x88_v2_t2 bottleneck_x88 0.40710184665687255
+ x89_v2_t2 obj 0.17171041683377655
+ x89_v2_t2 one_v2 1.0
+ x89_v2_t2 teammax_t2 1.0
+ x89_v2_t2 teammin_t2 -1.0
+ x89_v2_t2 slots_t2 -1.0
+ x89_v2_t2 window_x89 1.0
+ x89_v2_t2 bottleneck_x89 0.4064186456286913
+ x90_v2_t2 obj 0.08080961305623366
+ x90_v2_t2 one_v2 1.0
+ x90_v2_t2 teammax_t2 1.0
+ x90_v2_t2 teammin_t2 -1.0
+ x90_v2_t2 slots_t2 -1.0
+ x90_v2_t2 window_x90 1.0
+ x90_v2_t2 bottleneck_x90 0.4107324460782915
+ x91_v2_t2 obj 0.09537029211651504
+ x91_v2_t2 one_v2 1.0
+ x91_v2_t2 teammax_t2 1.0
+ x91_v2_t2 teammin_t2 -1.0
+ x91_v2_t2 slots_t2 -1.0
+ x91_v2_t2 window_x91 1.0
+ x91_v2_t2 bottleneck_x91 0.4092552830004842
+ x92_v2_t2 obj 0.11756360431933112
+ x92_v2_t2 one_v2 1.0
+ x92_v2_t2 teammax_t2 1.0
+ x92_v2_t2 teammin_t2 -1.0
+ x92_v2_t2 slots_t2 -1.0
+ x92_v2_t2 window_x92 1.0
+ x92_v2_t2 bottleneck_x92 0.4078882473083611
+ x93_v2_t2 obj 0.12636573650747446
+ x93_v2_t2 one_v2 1.0
+ x93_v2_t2 teammax_t2 1.0
+ x93_v2_t2 teammin_t2 -1.0
+ x93_v2_t2 slots_t2 -1.0
+ x93_v2_t2 window_x93 1.0
+ x93_v2_t2 bottleneck_x93 0.4075203788256573
+ x94_v2_t2 obj 0.13622098579247854
+ x94_v2_t2 one_v2 1.0
+ x94_v2_t2 teammax_t2 1.0
+ x94_v2_t2 teammin_t2 -1.0
+ x94_v2_t2 slots_t2 -1.0
+ x94_v2_t2 window_x94 1.0
+ x94_v2_t2 bottleneck_x94 0.4071860110732048
+ x95_v2_t2 obj 0.16391086172870392
+ x95_v2_t2 one_v2 1.0
+ x95_v2_t2 teammax_t2 1.0
+ x95_v2_t2 teammin_t2 -1.0
+ x95_v2_t2 slots_t2 -1.0
+ x95_v2_t2 window_x95 1.0
+ x95_v2_t2 bottleneck_x95 0.4065439644832282
+ x96_v3_t2 obj 0.2214691488665224
+ x96_v3_t2 one_v3 1.0
+ x96_v3_t2 teammax_t2 1.0
+ x96_v3_t2 teammin_t2 -1.0
+ x96_v3_t2 slots_t2 -1.0
+ x96_v3_t2 window_x96 1.0
+ x96_v3_t2 bottleneck_x96 0.6421084257565014
+ x97_v3_t2 obj 0.12961035247415684
+ x97_v3_t2 one_v3 1.0
+ x97_v3_t2 teammax_t2 1.0
+ x97_v3_t2 teammin_t2 -1.0
+ x97_v3_t2 slots_t2 -1.0
+ x97_v3_t2 window_x97 1.0
+ x97_v3_t2 bottleneck_x97 0.6495280343688972
+ x98_v3_t2 obj 0.21432729696800515
+ x98_v3_t2 one_v3 1.0
+ x98_v3_t2 teammax_t2 1.0
+ x98_v3_t2 teammin_t2 -1.0
+ x98_v3_t2 slots_t2 -1.0
+ x98_v3_t2 window_x98 1.0
+ x98_v3_t2 bottleneck_x98 0.6426267363636466
+ x99_v3_t2 obj 0.16519540514302328
+ x99_v3_t2 one_v3 1.0
+ x99_v3_t2 teammax_t2 1.0
+ x99_v3_t2 teammin_t2 -1.0
+ x99_v3_t2 slots_t2 -1.0
+ x99_v3_t2 window_x99 1.0
+ x99_v3_t2 bottleneck_x99 0.6475996724384723
+ x100_v3_t2 obj 0.02308504431222633
+ x100_v3_t2 one_v3 1.0
+ x100_v3_t2 teammax_t2 1.0
+ x100_v3_t2 teammin_t2 -1.0
+ x100_v3_t2 slots_t2 -1.0
+ x100_v3_t2 window_x100 1.0
+ x100_v3_t2 bottleneck_x100 0.7371435899400913
+ x101_v3_t2 obj 0.2213073309488848
+ x101_v3_t2 one_v3 1.0
+ x101_v3_t2 teammax_t2 1.0
+ x101_v3_t2 teammin_t2 -1.0
+ x101_v3_t2 slots_t2 -1.0
+ x101_v3_t2 window_x101 1.0
+ x101_v3_t2 bottleneck_x101 0.6421196309299403
+ x102_v3_t2 obj 0.23433030860608747
+ x102_v3_t2 one_v3 1.0
+ x102_v3_t2 teammax_t2 1.0
+ x102_v3_t2 teammin_t2 -1.0
+ x102_v3_t2 slots_t2 -1.0
+ x102_v3_t2 window_x102 1.0
+ x102_v3_t2 bottleneck_x102 0.6412649973478891
+ x103_v3_t2 obj 0.13953439079531982
+ x103_v3_t2 one_v3 1.0
+ x103_v3_t2 teammax_t2 1.0
+ x103_v3_t2 teammin_t2 -1.0
+ x103_v3_t2 slots_t2 -1.0
+ x103_v3_t2 window_x103 1.0
+ x103_v3_t2 bottleneck_x103 0.6518736855884673
+ x104_v3_t2 obj 0.24671780787560063
+ x104_v3_t2 one_v3 1.0
+ x104_v3_t2 teammax_t2 1.0
+ x104_v3_t2 teammin_t2 -1.0
+ x104_v3_t2 slots_t2 -1.0
+ x104_v3_t2 window_x104 1.0
+ x104_v3_t2 bottleneck_x104 0.6405445533443066
+ x105_v0_t0 obj 0.15967526360361226
+ x105_v0_t0 one_v0 1.0
+ x105_v0_t0 teammax_t0 1.0
+ x105_v0_t0 teammin_t0 -1.0
+ x105_v0_t0 slots_t0 -1.0
+ x105_v0_t0 window_x105 1.0
+ x105_v0_t0 bottleneck_x105 1.0
+ x106_v0_t0 obj 0.15967526360361226
+ x106_v0_t0 one_v0 1.0
+ x106_v0_t0 teammax_t0 1.0
+ x106_v0_t0 teammin_t0 -1.0
+ x106_v0_t0 slots_t0 -1.0
+ x106_v0_t0 window_x106 1.0
+ x106_v0_t0 bottleneck_x106 1.0
+ x107_v0_t0 obj 0.15967526360361226
+ x107_v0_t0 one_v0 1.0
+ x107_v0_t0 teammax_t0 1.0
+ x107_v0_t0 teammin_t0 -1.0
+ x107_v0_t0 slots_t0 -1.0
+ x107_v0_t0 window_x107 1.0
+ x107_v0_t0 bottleneck_x107 1.0
+ x108_v0_t0 obj 0.15967526360361226
+ x108_v0_t0 one_v0 1.0
+ x108_v0_t0 teammax_t0 1.0
+ x108_v0_t0 teammin_t0 -1.0
+ x108_v0_t0 slots_t0 -1.0
+ x108_v0_t0 window_x108 1.0
+ x108_v0_t0 bottleneck_x108 1.0
+ x109_v0_t0 obj 0.15967526360361226
+ x109_v0_t0 one_v0 1.0
+ x109_v0_t0 teammax_t0 1.0
+ x109_v0_t0 teammin_t0 -1.0
+ x109_v0_t0 slots_t0 -1.0
+ x109_v0_t0 window_x109 1.0
+ x109_v0_t0 bottleneck_x109 1.0
+ x110_v1_t0 obj 0.022978341425855763
+ x110_v1_t0 one_v1 1.0
+ x110_v1_t0 teammax_t0 1.0
+ x110_v1_t0 teammin_t0 -1.0
+ x110_v1_t0 slots_t0 -1.0
+ x110_v1_t0 window_x110 1.0
+ x110_v1_t0 bottleneck_x110 0.5518731106995596
+ x111_v1_t0 obj 0.021405457786498393
+ x111_v1_t0 one_v1 1.0
+ x111_v1_t0 teammax_t0 1.0
+ x111_v1_t0 teammin_t0 -1.0
+ x111_v1_t0 slots_t0 -1.0
+ x111_v1_t0 window_x111 1.0
+ x111_v1_t0 bottleneck_x111 0.5860239013773036
+ x112_v1_t0 obj 0.022978341425855763
+ x112_v1_t0 one_v1 1.0
+ x112_v1_t0 teammax_t0 1.0
+ x112_v1_t0 teammin_t0 -1.0
+ x112_v1_t0 slots_t0 -1.0
+ x112_v1_t0 window_x112 1.0
+ x112_v1_t0 bottleneck_x112 0.5518731106995596
+ x113_v1_t0 obj 0.022978341425855763
+ x113_v1_t0 one_v1 1.0
+ x113_v1_t0 teammax_t0 1.0
+ x113_v1_t0 teammin_t0 -1.0
+ x113_v1_t0 slots_t0 -1.0
+ x113_v1_t0 window_x113 1.0
+ x113_v1_t0 bottleneck_x113 0.5518731106995596
+ x114_v1_t0 obj 0.021405457786498393
+ x114_v1_t0 one_v1 1.0
+ x114_v1_t0 teammax_t0 1.0
+ x114_v1_t0 teammin_t0 -1.0
+ x114_v1_t0 slots_t0 -1.0
+ x114_v1_t0 window_x114 1.0
+ x114_v1_t0 bottleneck_x114 0.5860239013773036
+ x115_v2_t0 obj 0.01900981433430012
+ x115_v2_t0 one_v2 1.0
+ x115_v2_t0 teammax_t0 1.0
+ x115_v2_t0 teammin_t0 -1.0
+ x115_v2_t0 slots_t0 -1.0
+ x115_v2_t0 window_x115 1.0
+ x115_v2_t0 bottleneck_x115 0.5198674766839868
+ x116_v2_t0 obj 0.018700960244270617
+ x116_v2_t0 one_v2 1.0
+ x116_v2_t0 teammax_t0 1.0
+ x116_v2_t0 teammin_t0 -1.0
+ x116_v2_t0 slots_t0 -1.0
+ x116_v2_t0 window_x116 1.0
+ x116_v2_t0 bottleneck_x116 0.5354651816546331
+ x117_v2_t0 obj 0.01900981433430012
+ x117_v2_t0 one_v2 1.0
+ x117_v2_t0 teammax_t0 1.0
+ x117_v2_t0 teammin_t0 -1.0
+ x117_v2_t0 slots_t0 -1.0
+ x117_v2_t0 window_x117 1.0
+ x117_v2_t0 bottleneck_x117 0.5198674766839868
+ x118_v2_t0 obj 0.019566512403574488
+ x118_v2_t0 one_v2 1.0
+ x118_v2_t0 teammax_t0 1.0
+ x118_v2_t0 teammin_t0 -1.0
+ x118_v2_t0 slots_t0 -1.0
+ x118_v2_t0 window_x118 1.0
+ x118_v2_t0 bottleneck_x118 0.5382401288060464
+ x119_v2_t0 obj 0.01900981433430012
+ x119_v2_t0 one_v2 1.0
+ x119_v2_t0 teammax_t0 1.0
+ x119_v2_t0 teammin_t0 -1.0
+ x119_v2_t0 slots_t0 -1.0
+ x119_v2_t0 window_x119 1.0
+ x119_v2_t0 bottleneck_x119 0.5198674766839868
+ x120_v3_t0 obj 0.0270716925350812
+ x120_v3_t0 one_v3 1.0
+ x120_v3_t0 teammax_t0 1.0
+ x120_v3_t0 teammin_t0 -1.0
+ x120_v3_t0 slots_t0 -1.0
+ x120_v3_t0 window_x120 1.0
+ x120_v3_t0 bottleneck_x120 0.8490109601072653
+ x121_v3_t0 obj 0.0270716925350812
+ x121_v3_t0 one_v3 1.0
+ x121_v3_t0 teammax_t0 1.0
+ x121_v3_t0 teammin_t0 -1.0
+ x121_v3_t0 slots_t0 -1.0
+ x121_v3_t0 window_x121 1.0
+ x121_v3_t0 bottleneck_x121 0.8490109601072653
+ x122_v3_t0 obj 0.0270716925350812
+ x122_v3_t0 one_v3 1.0
+ x122_v3_t0 teammax_t0 1.0
+ x122_v3_t0 teammin_t0 -1.0
+ x122_v3_t0 slots_t0 -1.0
+ x122_v3_t0 window_x122 1.0
+ x122_v3_t0 bottleneck_x122 0.8490109601072653
+ x123_v3_t0 obj 0.026303136422543928
+ x123_v3_t0 one_v3 1.0
+ x123_v3_t0 teammax_t0 1.0
+ x123_v3_t0 teammin_t0 -1.0
+ x123_v3_t0 slots_t0 -1.0
+ x123_v3_t0 window_x123 1.0
+ x123_v3_t0 bottleneck_x123 0.8836663183006341
+ x124_v3_t0 obj 0.0270716925350812
+ x124_v3_t0 one_v3 1.0
+ x124_v3_t0 teammax_t0 1.0
+ x124_v3_t0 teammin_t0 -1.0
+ x124_v3_t0 slots_t0 -1.0
+ x124_v3_t0 window_x124 1.0
+ x124_v3_t0 bottleneck_x124 0.8490109601072653
+ x125_v0_t1 obj 0.026825955794151746
+ x125_v0_t1 one_v0 1.0
+ x125_v0_t1 teammax_t1 1.0
+ x125_v0_t1 teammin_t1 -1.0
+ x125_v0_t1 slots_t1 -1.0
+ x125_v0_t1 window_x125 1.0
+ x125_v0_t1 bottleneck_x125 0.8980927239342801
+ x126_v0_t1 obj 0.026825955794151746
+ x126_v0_t1 one_v0 1.0
+ x126_v0_t1 teammax_t1 1.0
+ x126_v0_t1 teammin_t1 -1.0
+ x126_v0_t1 slots_t1 -1.0
+ x126_v0_t1 window_x126 1.0
+ x126_v0_t1 bottleneck_x126 0.8980927239342801
+ x127_v0_t1 obj 0.28997813240723086
+ x127_v0_t1 one_v0 1.0
+ x127_v0_t1 teammax_t1 1.0
+ x127_v0_t1 teammin_t1 -1.0
+ x127_v0_t1 slots_t1 -1.0
+ x127_v0_t1 window_x127 1.0
+ x127_v0_t1 bottleneck_x127 0.777928114466499
+ x128_v0_t1 obj 0.026825955794151746
+ x128_v0_t1 one_v0 1.0
+ x128_v0_t1 teammax_t1 1.0
+ x128_v0_t1 teammin_t1 -1.0
+ x128_v0_t1 slots_t1 -1.0
+ x128_v0_t1 window_x128 1.0
+ x128_v0_t1 bottleneck_x128 0.8980927239342801
+ x129_v0_t1 obj 1.0
+ x129_v0_t1 one_v0 1.0
+ x129_v0_t1 teammax_t1 1.0
+ x129_v0_t1 teammin_t1 -1.0
+ x129_v0_t1 slots_t1 -1.0
+ x129_v0_t1 window_x129 1.0
+ x129_v0_t1 bottleneck_x129 0.9190248782298983
+ x130_v1_t1 obj 0.021805373243836267
+ x130_v1_t1 one_v1 1.0
+ x130_v1_t1 teammax_t1 1.0
+ x130_v1_t1 teammin_t1 -1.0
+ x130_v1_t1 slots_t1 -1.0
+ x130_v1_t1 window_x130 1.0
+ x130_v1_t1 bottleneck_x130 0.41794737136681626
+ x131_v1_t1 obj 0.021805373243836267
+ x131_v1_t1 one_v1 1.0
+ x131_v1_t1 teammax_t1 1.0
+ x131_v1_t1 teammin_t1 -1.0
+ x131_v1_t1 slots_t1 -1.0
+ x131_v1_t1 window_x131 1.0
+ x131_v1_t1 bottleneck_x131 0.41794737136681626
+ x132_v1_t1 obj 0.021550043453684765
+ x132_v1_t1 one_v1 1.0
+ x132_v1_t1 teammax_t1 1.0
+ x132_v1_t1 teammin_t1 -1.0
+ x132_v1_t1 slots_t1 -1.0
+ x132_v1_t1 window_x132 1.0
+ x132_v1_t1 bottleneck_x132 0.5123986760406384
+ x133_v1_t1 obj 0.021805373243836267
+ x133_v1_t1 one_v1 1.0
+ x133_v1_t1 teammax_t1 1.0
+ x133_v1_t1 teammin_t1 -1.0
+ x133_v1_t1 slots_t1 -1.0
+ x133_v1_t1 window_x133 1.0
+ x133_v1_t1 bottleneck_x133 0.41794737136681626
+ x134_v1_t1 obj 0.021805373243836267
+ x134_v1_t1 one_v1 1.0
+ x134_v1_t1 teammax_t1 1.0
+ x134_v1_t1 teammin_t1 -1.0
+ x134_v1_t1 slots_t1 -1.0
+ x134_v1_t1 window_x134 1.0
+ x134_v1_t1 bottleneck_x134 0.41794737136681626
+ x135_v2_t1 obj 0.023300016434957785
+ x135_v2_t1 one_v2 1.0
+ x135_v2_t1 teammax_t1 1.0
+ x135_v2_t1 teammin_t1 -1.0
+ x135_v2_t1 slots_t1 -1.0
+ x135_v2_t1 window_x135 1.0
+ x135_v2_t1 bottleneck_x135 0.4074380209994137
+ x136_v2_t1 obj 0.023300016434957785
+ x136_v2_t1 one_v2 1.0
+ x136_v2_t1 teammax_t1 1.0
+ x136_v2_t1 teammin_t1 -1.0
+ x136_v2_t1 slots_t1 -1.0
+ x136_v2_t1 window_x136 1.0
+ x136_v2_t1 bottleneck_x136 0.4074380209994137
+ x137_v2_t1 obj 0.016850612071978358
+ x137_v2_t1 one_v2 1.0
+ x137_v2_t1 teammax_t1 1.0
+ x137_v2_t1 teammin_t1 -1.0
+ x137_v2_t1 slots_t1 -1.0
+ x137_v2_t1 window_x137 1.0
+ x137_v2_t1 bottleneck_x137 0.4522493826909726
+ x138_v2_t1 obj 0.023300016434957785
+ x138_v2_t1 one_v2 1.0
+ x138_v2_t1 teammax_t1 1.0
+ x138_v2_t1 teammin_t1 -1.0
+ x138_v2_t1 slots_t1 -1.0
+ x138_v2_t1 window_x138 1.0
+ x138_v2_t1 bottleneck_x138 0.4074380209994137
+ x139_v2_t1 obj 0.023300016434957785
+ x139_v2_t1 one_v2 1.0
+ x139_v2_t1 teammax_t1 1.0
+ x139_v2_t1 teammin_t1 -1.0
+ x139_v2_t1 slots_t1 -1.0
+ x139_v2_t1 window_x139 1.0
+ x139_v2_t1 bottleneck_x139 0.4074380209994137
+ x140_v3_t1 obj 0.050416494134563845
+ x140_v3_t1 one_v3 1.0
+ x140_v3_t1 teammax_t1 1.0
+ x140_v3_t1 teammin_t1 -1.0
+ x140_v3_t1 slots_t1 -1.0
+ x140_v3_t1 window_x140 1.0
+ x140_v3_t1 bottleneck_x140 0.6440578906083988
+ x141_v3_t1 obj 0.050416494134563845
+ x141_v3_t1 one_v3 1.0
+ x141_v3_t1 teammax_t1 1.0
+ x141_v3_t1 teammin_t1 -1.0
+ x141_v3_t1 slots_t1 -1.0
+ x141_v3_t1 window_x141 1.0
+ x141_v3_t1 bottleneck_x141 0.6440578906083988
+ x142_v3_t1 obj 0.050416494134563845
+ x142_v3_t1 one_v3 1.0
+ x142_v3_t1 teammax_t1 1.0
+ x142_v3_t1 teammin_t1 -1.0
+ x142_v3_t1 slots_t1 -1.0
+ x142_v3_t1 window_x142 1.0
+ x142_v3_t1 bottleneck_x142 0.6440578906083988
+ x143_v3_t1 obj 0.050416494134563845
+ x143_v3_t1 one_v3 1.0
+ x143_v3_t1 teammax_t1 1.0
+ x143_v3_t1 teammin_t1 -1.0
+ x143_v3_t1 slots_t1 -1.0
+ x143_v3_t1 window_x143 1.0
+ x143_v3_t1 bottleneck_x143 0.6440578906083988
+ x144_v3_t1 obj 0.050416494134563845
+ x144_v3_t1 one_v3 1.0
+ x144_v3_t1 teammax_t1 1.0
+ x144_v3_t1 teammin_t1 -1.0
+ x144_v3_t1 slots_t1 -1.0
+ x144_v3_t1 window_x144 1.0
+ x144_v3_t1 bottleneck_x144 0.6440578906083988
+ x145_v0_t2 obj 0.28192803923874876
+ x145_v0_t2 one_v0 1.0
+ x145_v0_t2 teammax_t2 1.0
+ x145_v0_t2 teammin_t2 -1.0
+ x145_v0_t2 slots_t2 -1.0
+ x145_v0_t2 window_x145 1.0
+ x145_v0_t2 bottleneck_x145 0.6748215426602873
+ x146_v0_t2 obj 0.026673461310601804
+ x146_v0_t2 one_v0 1.0
+ x146_v0_t2 teammax_t2 1.0
+ x146_v0_t2 teammin_t2 -1.0
+ x146_v0_t2 slots_t2 -1.0
+ x146_v0_t2 window_x146 1.0
+ x146_v0_t2 bottleneck_x146 0.9604176897895804
+ x147_v0_t2 obj 0.026673461310601804
+ x147_v0_t2 one_v0 1.0
+ x147_v0_t2 teammax_t2 1.0
+ x147_v0_t2 teammin_t2 -1.0
+ x147_v0_t2 slots_t2 -1.0
+ x147_v0_t2 window_x147 1.0
+ x147_v0_t2 bottleneck_x147 0.9604176897895804
+ x148_v0_t2 obj 0.026673461310601804
+ x148_v0_t2 one_v0 1.0
+ x148_v0_t2 teammax_t2 1.0
+ x148_v0_t2 teammin_t2 -1.0
+ x148_v0_t2 slots_t2 -1.0
+ x148_v0_t2 window_x148 1.0
+ x148_v0_t2 bottleneck_x148 0.9604176897895804
+ x149_v0_t2 obj 0.9960047696187659
+ x149_v0_t2 one_v0 1.0
+ x149_v0_t2 teammax_t2 1.0
+ x149_v0_t2 teammin_t2 -1.0
+ x149_v0_t2 slots_t2 -1.0
+ x149_v0_t2 window_x149 1.0
+ x149_v0_t2 bottleneck_x149 0.701950536514563
+ x150_v1_t2 obj 0.06771903236216383
+ x150_v1_t2 one_v1 1.0
+ x150_v1_t2 teammax_t2 1.0
+ x150_v1_t2 teammin_t2 -1.0
+ x150_v1_t2 slots_t2 -1.0
+ x150_v1_t2 window_x150 1.0
+ x150_v1_t2 bottleneck_x150 0.43251920474419453
+ x151_v1_t2 obj 0.06771903236216383
+ x151_v1_t2 one_v1 1.0
+ x151_v1_t2 teammax_t2 1.0
+ x151_v1_t2 teammin_t2 -1.0
+ x151_v1_t2 slots_t2 -1.0
+ x151_v1_t2 window_x151 1.0
+ x151_v1_t2 bottleneck_x151 0.43251920474419453
+ x152_v1_t2 obj 0.02141047223145262
+ x152_v1_t2 one_v1 1.0
+ x152_v1_t2 teammax_t2 1.0
+ x152_v1_t2 teammin_t2 -1.0
+ x152_v1_t2 slots_t2 -1.0
+ x152_v1_t2 window_x152 1.0
+ x152_v1_t2 bottleneck_x152 0.5694567433729557
+ x153_v1_t2 obj 0.06771903236216383
+ x153_v1_t2 one_v1 1.0
+ x153_v1_t2 teammax_t2 1.0
+ x153_v1_t2 teammin_t2 -1.0
+ x153_v1_t2 slots_t2 -1.0
+ x153_v1_t2 window_x153 1.0
+ x153_v1_t2 bottleneck_x153 0.43251920474419453
+ x154_v1_t2 obj 0.023823623239754947
+ x154_v1_t2 one_v1 1.0
+ x154_v1_t2 teammax_t2 1.0
+ x154_v1_t2 teammin_t2 -1.0
+ x154_v1_t2 slots_t2 -1.0
+ x154_v1_t2 window_x154 1.0
+ x154_v1_t2 bottleneck_x154 0.5695654636785707
+ x155_v2_t2 obj 0.02237952801423138
+ x155_v2_t2 one_v2 1.0
+ x155_v2_t2 teammax_t2 1.0
+ x155_v2_t2 teammin_t2 -1.0
+ x155_v2_t2 slots_t2 -1.0
+ x155_v2_t2 window_x155 1.0
+ x155_v2_t2 bottleneck_x155 0.4502549353320896
+ x156_v2_t2 obj 0.01674296890711958
+ x156_v2_t2 one_v2 1.0
+ x156_v2_t2 teammax_t2 1.0
+ x156_v2_t2 teammin_t2 -1.0
+ x156_v2_t2 slots_t2 -1.0
+ x156_v2_t2 window_x156 1.0
+ x156_v2_t2 bottleneck_x156 0.4958098426973654
+ x157_v2_t2 obj 0.02237952801423138
+ x157_v2_t2 one_v2 1.0
+ x157_v2_t2 teammax_t2 1.0
+ x157_v2_t2 teammin_t2 -1.0
+ x157_v2_t2 slots_t2 -1.0
+ x157_v2_t2 window_x157 1.0
+ x157_v2_t2 bottleneck_x157 0.4502549353320896
+ x158_v2_t2 obj 0.02424065101409853
+ x158_v2_t2 one_v2 1.0
+ x158_v2_t2 teammax_t2 1.0
+ x158_v2_t2 teammin_t2 -1.0
+ x158_v2_t2 slots_t2 -1.0
+ x158_v2_t2 window_x158 1.0
+ x158_v2_t2 bottleneck_x158 0.45033793685573104
+ x159_v2_t2 obj 0.018604091906986732
+ x159_v2_t2 one_v2 1.0
+ x159_v2_t2 teammax_t2 1.0
+ x159_v2_t2 teammin_t2 -1.0
+ x159_v2_t2 slots_t2 -1.0
+ x159_v2_t2 window_x159 1.0
+ x159_v2_t2 bottleneck_x159 0.4958928442210068
+ x160_v3_t2 obj 0.043424038447006014
+ x160_v3_t2 one_v3 1.0
+ x160_v3_t2 teammax_t2 1.0
+ x160_v3_t2 teammin_t2 -1.0
+ x160_v3_t2 slots_t2 -1.0
+ x160_v3_t2 window_x160 1.0
+ x160_v3_t2 bottleneck_x160 0.7101113905378943
+ x161_v3_t2 obj 0.043424038447006014
+ x161_v3_t2 one_v3 1.0
+ x161_v3_t2 teammax_t2 1.0
+ x161_v3_t2 teammin_t2 -1.0
+ x161_v3_t2 slots_t2 -1.0
+ x161_v3_t2 window_x161 1.0
+ x161_v3_t2 bottleneck_x161 0.7101113905378943
+ x162_v3_t2 obj 0.043424038447006014
+ x162_v3_t2 one_v3 1.0
+ x162_v3_t2 teammax_t2 1.0
+ x162_v3_t2 teammin_t2 -1.0
+ x162_v3_t2 slots_t2 -1.0
+ x162_v3_t2 window_x162 1.0
+ x162_v3_t2 bottleneck_x162 0.7101113905378943
+ x163_v3_t2 obj 0.046162036706425956
+ x163_v3_t2 one_v3 1.0
+ x163_v3_t2 teammax_t2 1.0
+ x163_v3_t2 teammin_t2 -1.0
+ x163_v3_t2 slots_t2 -1.0
+ x163_v3_t2 window_x163 1.0
+ x163_v3_t2 bottleneck_x163 0.7102379338444296
+ x164_v3_t2 obj 0.046162036706425956
+ x164_v3_t2 one_v3 1.0
+ x164_v3_t2 teammax_t2 1.0
+ x164_v3_t2 teammin_t2 -1.0
+ x164_v3_t2 slots_t2 -1.0
+ x164_v3_t2 window_x164 1.0
+ x164_v3_t2 bottleneck_x164 0.7102379338444296
+ y0 obj -2.5
+ y0 teammax_t0 -4.0
+ y0 teammin_t0 1.0
+ y0 tot_t0 -1.0
+ y1 obj -2.5
+ y1 teammax_t1 -4.0
+ y1 teammin_t1 2.0
+ y1 tot_t1 -1.0
+ y2 obj -5.0
+ y2 teammax_t2 -4.0
+ y2 teammin_t2 1.0
+ y2 tot_t2 -1.0
+ MARKER 'MARKER' 'INTEND'
+ z_t0_1 obj -1.0
+ z_t0_1 slots_t0 1.0
+ z_t0_2 obj -0.5
+ z_t0_2 slots_t0 1.0
+ z_t0_3 obj -0.3333333333333333
+ z_t0_3 slots_t0 1.0
+ z_t0_4 obj -0.25
+ z_t0_4 slots_t0 1.0
+ MARKER 'MARKER' 'INTORG'
+ tot_t0_0 obj 0.0
+ tot_t0_0 tot_t0 1.0
+ tot_t0_0 window_x0 -1.0
+ tot_t0_0 window_x1 -1.0
+ tot_t0_0 window_x2 -1.0
+ tot_t0_0 window_x3 -1.0
+ tot_t0_0 window_x4 -1.0
+ tot_t0_0 window_x5 -1.0
+ tot_t0_0 window_x6 -1.0
+ tot_t0_0 window_x7 -1.0
+ tot_t0_0 window_x8 -1.0
+ tot_t0_0 window_x9 -1.0
+ tot_t0_0 window_x10 -1.0
+ tot_t0_0 window_x11 -1.0
+ tot_t0_0 window_x12 -1.0
+ tot_t0_0 window_x13 -1.0
+ tot_t0_0 window_x14 -1.0
+ tot_t0_0 window_x15 -1.0
+ tot_t0_0 window_x16 -1.0
+ tot_t0_0 window_x17 -1.0
+ tot_t0_0 window_x18 -1.0
+ tot_t0_0 window_x19 -1.0
+ tot_t0_0 window_x20 -1.0
+ tot_t0_0 window_x21 -1.0
+ tot_t0_0 window_x22 -1.0
+ tot_t0_0 window_x23 -1.0
+ tot_t0_0 window_x24 -1.0
+ tot_t0_0 window_x25 -1.0
+ tot_t0_0 window_x26 -1.0
+ tot_t0_0 window_x27 -1.0
+ tot_t0_0 window_x28 -1.0
+ tot_t0_0 window_x29 -1.0
+ tot_t0_0 window_x30 -1.0
+ tot_t0_0 window_x31 -1.0
+ tot_t0_0 window_x32 -1.0
+ tot_t0_0 window_x33 -1.0
+ tot_t0_0 window_x105 -1.0
+ tot_t0_0 window_x106 -1.0
+ tot_t0_0 window_x107 -1.0
+ tot_t0_0 window_x108 -1.0
+ tot_t0_0 window_x109 -1.0
+ tot_t0_0 window_x110 -1.0
+ tot_t0_0 window_x111 -1.0
+ tot_t0_0 window_x112 -1.0
+ tot_t0_0 window_x113 -1.0
+ tot_t0_0 window_x114 -1.0
+ tot_t0_0 window_x115 -1.0
+ tot_t0_0 window_x116 -1.0
+ tot_t0_0 window_x117 -1.0
+ tot_t0_0 window_x118 -1.0
+ tot_t0_0 window_x119 -1.0
+ tot_t0_0 window_x120 -1.0
+ tot_t0_0 window_x121 -1.0
+ tot_t0_0 window_x122 -1.0
+ tot_t0_0 window_x123 -1.0
+ tot_t0_0 window_x124 -1.0
+ MARKER 'MARKER' 'INTEND'
+ z_t1_1 obj -1.0
+ z_t1_1 slots_t1 1.0
+ z_t1_2 obj -0.5
+ z_t1_2 slots_t1 1.0
+ z_t1_3 obj -0.3333333333333333
+ z_t1_3 slots_t1 1.0
+ z_t1_4 obj -0.25
+ z_t1_4 slots_t1 1.0
+ MARKER 'MARKER' 'INTORG'
+ tot_t1_0 obj 0.0
+ tot_t1_0 tot_t1 1.0
+ tot_t1_0 window_x34 -1.0
+ tot_t1_0 window_x35 -1.0
+ tot_t1_0 window_x36 -1.0
+ tot_t1_0 window_x37 -1.0
+ tot_t1_0 window_x38 -1.0
+ tot_t1_0 window_x39 -1.0
+ tot_t1_0 window_x40 -1.0
+ tot_t1_0 window_x41 -1.0
+ tot_t1_0 window_x42 -1.0
+ tot_t1_0 window_x43 -1.0
+ tot_t1_0 window_x44 -1.0
+ tot_t1_0 window_x45 -1.0
+ tot_t1_0 window_x46 -1.0
+ tot_t1_0 window_x47 -1.0
+ tot_t1_0 window_x48 -1.0
+ tot_t1_0 window_x49 -1.0
+ tot_t1_0 window_x50 -1.0
+ tot_t1_0 window_x51 -1.0
+ tot_t1_0 window_x52 -1.0
+ tot_t1_0 window_x53 -1.0
+ tot_t1_0 window_x54 -1.0
+ tot_t1_0 window_x55 -1.0
+ tot_t1_0 window_x56 -1.0
+ tot_t1_0 window_x57 -1.0
+ tot_t1_0 window_x58 -1.0
+ tot_t1_0 window_x59 -1.0
+ tot_t1_0 window_x60 -1.0
+ tot_t1_0 window_x61 -1.0
+ tot_t1_0 window_x62 -1.0
+ tot_t1_0 window_x63 -1.0
+ tot_t1_0 window_x64 -1.0
+ tot_t1_0 window_x65 -1.0
+ tot_t1_0 window_x66 -1.0
+ tot_t1_0 window_x67 -1.0
+ tot_t1_0 window_x68 -1.0
+ tot_t1_0 window_x125 -1.0
+ tot_t1_0 window_x126 -1.0
+ tot_t1_0 window_x127 -1.0
+ tot_t1_0 window_x128 -1.0
+ tot_t1_0 window_x129 -1.0
+ tot_t1_0 window_x130 -1.0
+ tot_t1_0 window_x131 -1.0
+ tot_t1_0 window_x132 -1.0
+ tot_t1_0 window_x133 -1.0
+ tot_t1_0 window_x134 -1.0
+ tot_t1_0 window_x135 -1.0
+ tot_t1_0 window_x136 -1.0
+ tot_t1_0 window_x137 -1.0
+ tot_t1_0 window_x138 -1.0
+ tot_t1_0 window_x139 -1.0
+ tot_t1_0 window_x140 -1.0
+ tot_t1_0 window_x141 -1.0
+ tot_t1_0 window_x142 -1.0
+ tot_t1_0 window_x143 -1.0
+ tot_t1_0 window_x144 -1.0
+ MARKER 'MARKER' 'INTEND'
+ z_t2_1 obj -1.0
+ z_t2_1 slots_t2 1.0
+ z_t2_2 obj -0.5
+ z_t2_2 slots_t2 1.0
+ z_t2_3 obj -0.3333333333333333
+ z_t2_3 slots_t2 1.0
+ z_t2_4 obj -0.25
+ z_t2_4 slots_t2 1.0
+ MARKER 'MARKER' 'INTORG'
+ tot_t2_0 obj 0.0
+ tot_t2_0 tot_t2 1.0
+ tot_t2_0 window_x69 -1.0
+ tot_t2_0 window_x70 -1.0
+ tot_t2_0 window_x71 -1.0
+ tot_t2_0 window_x72 -1.0
+ tot_t2_0 window_x73 -1.0
+ tot_t2_0 window_x74 -1.0
+ tot_t2_0 window_x75 -1.0
+ tot_t2_0 window_x76 -1.0
+ tot_t2_0 window_x77 -1.0
+ tot_t2_0 window_x78 -1.0
+ tot_t2_0 window_x79 -1.0
+ tot_t2_0 window_x80 -1.0
+ tot_t2_0 window_x81 -1.0
+ tot_t2_0 window_x82 -1.0
+ tot_t2_0 window_x83 -1.0
+ tot_t2_0 window_x84 -1.0
+ tot_t2_0 window_x85 -1.0
+ tot_t2_0 window_x86 -1.0
+ tot_t2_0 window_x87 -1.0
+ tot_t2_0 window_x88 -1.0
+ tot_t2_0 window_x89 -1.0
+ tot_t2_0 window_x90 -1.0
+ tot_t2_0 window_x91 -1.0
+ tot_t2_0 window_x92 -1.0
+ tot_t2_0 window_x93 -1.0
+ tot_t2_0 window_x94 -1.0
+ tot_t2_0 window_x95 -1.0
+ tot_t2_0 window_x96 -1.0
+ tot_t2_0 window_x97 -1.0
+ tot_t2_0 window_x98 -1.0
+ tot_t2_0 window_x99 -1.0
+ tot_t2_0 window_x100 -1.0
+ tot_t2_0 window_x101 -1.0
+ tot_t2_0 window_x102 -1.0
+ tot_t2_0 window_x103 -1.0
+ tot_t2_0 window_x104 -1.0
+ tot_t2_0 window_x145 -1.0
+ tot_t2_0 window_x146 -1.0
+ tot_t2_0 window_x147 -1.0
+ tot_t2_0 window_x148 -1.0
+ tot_t2_0 window_x149 -1.0
+ tot_t2_0 window_x150 -1.0
+ tot_t2_0 window_x151 -1.0
+ tot_t2_0 window_x152 -1.0
+ tot_t2_0 window_x153 -1.0
+ tot_t2_0 window_x154 -1.0
+ tot_t2_0 window_x155 -1.0
+ tot_t2_0 window_x156 -1.0
+ tot_t2_0 window_x157 -1.0
+ tot_t2_0 window_x158 -1.0
+ tot_t2_0 window_x159 -1.0
+ tot_t2_0 window_x160 -1.0
+ tot_t2_0 window_x161 -1.0
+ tot_t2_0 window_x162 -1.0
+ tot_t2_0 window_x163 -1.0
+ tot_t2_0 window_x164 -1.0
+ MARKER 'MARKER' 'INTEND'
+ bottleneck obj 1.0
+ bottleneck bottleneck_x0 -1.0
+ bottleneck bottleneck_x1 -1.0
+ bottleneck bottleneck_x2 -1.0
+ bottleneck bottleneck_x3 -1.0
+ bottleneck bottleneck_x4 -1.0
+ bottleneck bottleneck_x5 -1.0
+ bottleneck bottleneck_x6 -1.0
+ bottleneck bottleneck_x7 -1.0
+ bottleneck bottleneck_x8 -1.0
+ bottleneck bottleneck_x9 -1.0
+ bottleneck bottleneck_x10 -1.0
+ bottleneck bottleneck_x11 -1.0
+ bottleneck bottleneck_x12 -1.0
+ bottleneck bottleneck_x13 -1.0
+ bottleneck bottleneck_x14 -1.0
+ bottleneck bottleneck_x15 -1.0
+ bottleneck bottleneck_x16 -1.0
+ bottleneck bottleneck_x17 -1.0
+ bottleneck bottleneck_x18 -1.0
+ bottleneck bottleneck_x19 -1.0
+ bottleneck bottleneck_x20 -1.0
+ bottleneck bottleneck_x21 -1.0
+ bottleneck bottleneck_x22 -1.0
+ bottleneck bottleneck_x23 -1.0
+ bottleneck bottleneck_x24 -1.0
+ bottleneck bottleneck_x25 -1.0
+ bottleneck bottleneck_x26 -1.0
+ bottleneck bottleneck_x27 -1.0
+ bottleneck bottleneck_x28 -1.0
+ bottleneck bottleneck_x29 -1.0
+ bottleneck bottleneck_x30 -1.0
+ bottleneck bottleneck_x31 -1.0
+ bottleneck bottleneck_x32 -1.0
+ bottleneck bottleneck_x33 -1.0
+ bottleneck bottleneck_x34 -1.0
+ bottleneck bottleneck_x35 -1.0
+ bottleneck bottleneck_x36 -1.0
+ bottleneck bottleneck_x37 -1.0
+ bottleneck bottleneck_x38 -1.0
+ bottleneck bottleneck_x39 -1.0
+ bottleneck bottleneck_x40 -1.0
+ bottleneck bottleneck_x41 -1.0
+ bottleneck bottleneck_x42 -1.0
+ bottleneck bottleneck_x43 -1.0
+ bottleneck bottleneck_x44 -1.0
+ bottleneck bottleneck_x45 -1.0
+ bottleneck bottleneck_x46 -1.0
+ bottleneck bottleneck_x47 -1.0
+ bottleneck bottleneck_x48 -1.0
+ bottleneck bottleneck_x49 -1.0
+ bottleneck bottleneck_x50 -1.0
+ bottleneck bottleneck_x51 -1.0
+ bottleneck bottleneck_x52 -1.0
+ bottleneck bottleneck_x53 -1.0
+ bottleneck bottleneck_x54 -1.0
+ bottleneck bottleneck_x55 -1.0
+ bottleneck bottleneck_x56 -1.0
+ bottleneck bottleneck_x57 -1.0
+ bottleneck bottleneck_x58 -1.0
+ bottleneck bottleneck_x59 -1.0
+ bottleneck bottleneck_x60 -1.0
+ bottleneck bottleneck_x61 -1.0
+ bottleneck bottleneck_x62 -1.0
+ bottleneck bottleneck_x63 -1.0
+ bottleneck bottleneck_x64 -1.0
+ bottleneck bottleneck_x65 -1.0
+ bottleneck bottleneck_x66 -1.0
+ bottleneck bottleneck_x67 -1.0
+ bottleneck bottleneck_x68 -1.0
+ bottleneck bottleneck_x69 -1.0
+ bottleneck bottleneck_x70 -1.0
+ bottleneck bottleneck_x71 -1.0
+ bottleneck bottleneck_x72 -1.0
+ bottleneck bottleneck_x73 -1.0
+ bottleneck bottleneck_x74 -1.0
+ bottleneck bottleneck_x75 -1.0
+ bottleneck bottleneck_x76 -1.0
+ bottleneck bottleneck_x77 -1.0
+ bottleneck bottleneck_x78 -1.0
+ bottleneck bottleneck_x79 -1.0
+ bottleneck bottleneck_x80 -1.0
+ bottleneck bottleneck_x81 -1.0
+ bottleneck bottleneck_x82 -1.0
+ bottleneck bottleneck_x83 -1.0
+ bottleneck bottleneck_x84 -1.0
+ bottleneck bottleneck_x85 -1.0
+ bottleneck bottleneck_x86 -1.0
+ bottleneck bottleneck_x87 -1.0
+ bottleneck bottleneck_x88 -1.0
+ bottleneck bottleneck_x89 -1.0
+ bottleneck bottleneck_x90 -1.0
+ bottleneck bottleneck_x91 -1.0
+ bottleneck bottleneck_x92 -1.0
+ bottleneck bottleneck_x93 -1.0
+ bottleneck bottleneck_x94 -1.0
+ bottleneck bottleneck_x95 -1.0
+ bottleneck bottleneck_x96 -1.0
+ bottleneck bottleneck_x97 -1.0
+ bottleneck bottleneck_x98 -1.0
+ bottleneck bottleneck_x99 -1.0
+ bottleneck bottleneck_x100 -1.0
+ bottleneck bottleneck_x101 -1.0
+ bottleneck bottleneck_x102 -1.0
+ bottleneck bottleneck_x103 -1.0
+ bottleneck bottleneck_x104 -1.0
+ bottleneck bottleneck_x105 -1.0
+ bottleneck bottleneck_x106 -1.0
+ bottleneck bottleneck_x107 -1.0
+ bottleneck bottleneck_x108 -1.0
+ bottleneck bottleneck_x109 -1.0
+ bottleneck bottleneck_x110 -1.0
+ bottleneck bottleneck_x111 -1.0
+ bottleneck bottleneck_x112 -1.0
+ bottleneck bottleneck_x113 -1.0
+ bottleneck bottleneck_x114 -1.0
+ bottleneck bottleneck_x115 -1.0
+ bottleneck bottleneck_x116 -1.0
+ bottleneck bottleneck_x117 -1.0
+ bottleneck bottleneck_x118 -1.0
+ bottleneck bottleneck_x119 -1.0
+ bottleneck bottleneck_x120 -1.0
+ bottleneck bottleneck_x121 -1.0
+ bottleneck bottleneck_x122 -1.0
+ bottleneck bottleneck_x123 -1.0
+ bottleneck bottleneck_x124 -1.0
+ bottleneck bottleneck_x125 -1.0
+ bottleneck bottleneck_x126 -1.0
+ bottleneck bottleneck_x127 -1.0
+ bottleneck bottleneck_x128 -1.0
+ bottleneck bottleneck_x129 -1.0
+ bottleneck bottleneck_x130 -1.0
+ bottleneck bottleneck_x131 -1.0
+ bottleneck bottleneck_x132 -1.0
+ bottleneck bottleneck_x133 -1.0
+ bottleneck bottleneck_x134 -1.0
+ bottleneck bottleneck_x135 -1.0
+ bottleneck bottleneck_x136 -1.0
+ bottleneck bottleneck_x137 -1.0
+ bottleneck bottleneck_x138 -1.0
+ bottleneck bottleneck_x139 -1.0
+ bottleneck bottleneck_x140 -1.0
+ bottleneck bottleneck_x141 -1.0
+ bottleneck bottleneck_x142 -1.0
+ bottleneck bottleneck_x143 -1.0
+ bottleneck bottleneck_x144 -1.0
+ bottleneck bottleneck_x145 -1.0
+ bottleneck bottleneck_x146 -1.0
+ bottleneck bottleneck_x147 -1.0
+ bottleneck bottleneck_x148 -1.0
+ bottleneck bottleneck_x149 -1.0
+ bottleneck bottleneck_x150 -1.0
+ bottleneck bottleneck_x151 -1.0
+ bottleneck bottleneck_x152 -1.0
+ bottleneck bottleneck_x153 -1.0
+ bottleneck bottleneck_x154 -1.0
+ bottleneck bottleneck_x155 -1.0
+ bottleneck bottleneck_x156 -1.0
+ bottleneck bottleneck_x157 -1.0
+ bottleneck bottleneck_x158 -1.0
+ bottleneck bottleneck_x159 -1.0
+ bottleneck bottleneck_x160 -1.0
+ bottleneck bottleneck_x161 -1.0
+ bottleneck bottleneck_x162 -1.0
+ bottleneck bottleneck_x163 -1.0
+ bottleneck bottleneck_x164 -1.0
+RHS
+ rhs one_v0 1.0
+ rhs one_v1 1.0
+ rhs one_v2 1.0
+ rhs one_v3 1.0
+BOUNDS
+ BV bnd x0_v0_t0
+ BV bnd x1_v0_t0
+ BV bnd x2_v0_t0
+ BV bnd x3_v0_t0
+ BV bnd x4_v0_t0
+ BV bnd x5_v0_t0
+ BV bnd x6_v0_t0
+ BV bnd x7_v1_t0
+ BV bnd x8_v1_t0
+ BV bnd x9_v1_t0
+ BV bnd x10_v1_t0
+ BV bnd x11_v1_t0
+ BV bnd x12_v1_t0
+ BV bnd x13_v1_t0
+ BV bnd x14_v1_t0
+ BV bnd x15_v1_t0
+ BV bnd x16_v1_t0
+ BV bnd x17_v2_t0
+ BV bnd x18_v2_t0
+ BV bnd x19_v2_t0
+ BV bnd x20_v2_t0
+ BV bnd x21_v2_t0
+ BV bnd x22_v2_t0
+ BV bnd x23_v2_t0
+ BV bnd x24_v2_t0
+ BV bnd x25_v2_t0
+ BV bnd x26_v3_t0
+ BV bnd x27_v3_t0
+ BV bnd x28_v3_t0
+ BV bnd x29_v3_t0
+ BV bnd x30_v3_t0
+ BV bnd x31_v3_t0
+ BV bnd x32_v3_t0
+ BV bnd x33_v3_t0
+ BV bnd x34_v0_t1
+ BV bnd x35_v0_t1
+ BV bnd x36_v0_t1
+ BV bnd x37_v0_t1
+ BV bnd x38_v0_t1
+ BV bnd x39_v0_t1
+ BV bnd x40_v0_t1
+ BV bnd x41_v1_t1
+ BV bnd x42_v1_t1
+ BV bnd x43_v1_t1
+ BV bnd x44_v1_t1
+ BV bnd x45_v1_t1
+ BV bnd x46_v1_t1
+ BV bnd x47_v1_t1
+ BV bnd x48_v1_t1
+ BV bnd x49_v1_t1
+ BV bnd x50_v1_t1
+ BV bnd x51_v2_t1
+ BV bnd x52_v2_t1
+ BV bnd x53_v2_t1
+ BV bnd x54_v2_t1
+ BV bnd x55_v2_t1
+ BV bnd x56_v2_t1
+ BV bnd x57_v2_t1
+ BV bnd x58_v2_t1
+ BV bnd x59_v2_t1
+ BV bnd x60_v3_t1
+ BV bnd x61_v3_t1
+ BV bnd x62_v3_t1
+ BV bnd x63_v3_t1
+ BV bnd x64_v3_t1
+ BV bnd x65_v3_t1
+ BV bnd x66_v3_t1
+ BV bnd x67_v3_t1
+ BV bnd x68_v3_t1
+ BV bnd x69_v0_t2
+ BV bnd x70_v0_t2
+ BV bnd x71_v0_t2
+ BV bnd x72_v0_t2
+ BV bnd x73_v0_t2
+ BV bnd x74_v0_t2
+ BV bnd x75_v0_t2
+ BV bnd x76_v1_t2
+ BV bnd x77_v1_t2
+ BV bnd x78_v1_t2
+ BV bnd x79_v1_t2
+ BV bnd x80_v1_t2
+ BV bnd x81_v1_t2
+ BV bnd x82_v1_t2
+ BV bnd x83_v1_t2
+ BV bnd x84_v1_t2
+ BV bnd x85_v1_t2
+ BV bnd x86_v1_t2
+ BV bnd x87_v2_t2
+ BV bnd x88_v2_t2
+ BV bnd x89_v2_t2
+ BV bnd x90_v2_t2
+ BV bnd x91_v2_t2
+ BV bnd x92_v2_t2
+ BV bnd x93_v2_t2
+ BV bnd x94_v2_t2
+ BV bnd x95_v2_t2
+ BV bnd x96_v3_t2
+ BV bnd x97_v3_t2
+ BV bnd x98_v3_t2
+ BV bnd x99_v3_t2
+ BV bnd x100_v3_t2
+ BV bnd x101_v3_t2
+ BV bnd x102_v3_t2
+ BV bnd x103_v3_t2
+ BV bnd x104_v3_t2
+ BV bnd x105_v0_t0
+ BV bnd x106_v0_t0
+ BV bnd x107_v0_t0
+ BV bnd x108_v0_t0
+ BV bnd x109_v0_t0
+ BV bnd x110_v1_t0
+ BV bnd x111_v1_t0
+ BV bnd x112_v1_t0
+ BV bnd x113_v1_t0
+ BV bnd x114_v1_t0
+ BV bnd x115_v2_t0
+ BV bnd x116_v2_t0
+ BV bnd x117_v2_t0
+ BV bnd x118_v2_t0
+ BV bnd x119_v2_t0
+ BV bnd x120_v3_t0
+ BV bnd x121_v3_t0
+ BV bnd x122_v3_t0
+ BV bnd x123_v3_t0
+ BV bnd x124_v3_t0
+ BV bnd x125_v0_t1
+ BV bnd x126_v0_t1
+ BV bnd x127_v0_t1
+ BV bnd x128_v0_t1
+ BV bnd x129_v0_t1
+ BV bnd x130_v1_t1
+ BV bnd x131_v1_t1
+ BV bnd x132_v1_t1
+ BV bnd x133_v1_t1
+ BV bnd x134_v1_t1
+ BV bnd x135_v2_t1
+ BV bnd x136_v2_t1
+ BV bnd x137_v2_t1
+ BV bnd x138_v2_t1
+ BV bnd x139_v2_t1
+ BV bnd x140_v3_t1
+ BV bnd x141_v3_t1
+ BV bnd x142_v3_t1
+ BV bnd x143_v3_t1
+ BV bnd x144_v3_t1
+ BV bnd x145_v0_t2
+ BV bnd x146_v0_t2
+ BV bnd x147_v0_t2
+ BV bnd x148_v0_t2
+ BV bnd x149_v0_t2
+ BV bnd x150_v1_t2
+ BV bnd x151_v1_t2
+ BV bnd x152_v1_t2
+ BV bnd x153_v1_t2
+ BV bnd x154_v1_t2
+ BV bnd x155_v2_t2
+ BV bnd x156_v2_t2
+ BV bnd x157_v2_t2
+ BV bnd x158_v2_t2
+ BV bnd x159_v2_t2
+ BV bnd x160_v3_t2
+ BV bnd x161_v3_t2
+ BV bnd x162_v3_t2
+ BV bnd x163_v3_t2
+ BV bnd x164_v3_t2
+ LO bnd y0 1.0
+ UP bnd y0 1.0
+ LO bnd y1 1.0
+ UP bnd y1 1.0
+ LO bnd y2 1.0
+ UP bnd y2 1.0
+ UP bnd z_t0_1 1.0
+ UP bnd z_t0_2 1.0
+ UP bnd z_t0_3 1.0
+ UP bnd z_t0_4 1.0
+ BV bnd tot_t0_0
+ UP bnd z_t1_1 1.0
+ UP bnd z_t1_2 1.0
+ UP bnd z_t1_3 1.0
+ UP bnd z_t1_4 1.0
+ BV bnd tot_t1_0
+ UP bnd z_t2_1 1.0
+ UP bnd z_t2_2 1.0
+ UP bnd z_t2_3 1.0
+ UP bnd z_t2_4 1.0
+ BV bnd tot_t2_0
+ENDATA
