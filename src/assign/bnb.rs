@@ -1,6 +1,7 @@
 //! Branch and bound around the LP relaxation: deterministic cost perturbation against the
 //! centre-of-face solutions of an interior-point solver, a rounding heuristic for an early
-//! incumbent, most-fractional branching, depth first, pruning on bound, node and time limits.
+//! incumbent, most-fractional branching, best-bound search with depth-first dives, pruning on
+//! bound, node and time limits.
 //!
 //! Sound: a node is discarded only with a proof (an LP optimum at full accuracy above the
 //! incumbent, or a full-accuracy infeasibility certificate). A node LP that fails, stops at
@@ -164,13 +165,13 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
     let mut best = f64::INFINITY; // incumbent, perturbed costs
     // Parents' bounds of the nodes whose LP could not be settled.
     let mut unresolved: Vec<f64> = Vec::new();
-    let mut stack = vec![Node {
+    let mut open = OpenNodes::new(Node {
         lower: milp.lower.clone(),
         upper: milp.upper.clone(),
         parent_bound: f64::NEG_INFINITY,
-    }];
+    });
     let mut root_bound = None;
-    while let Some(node) = stack.pop() {
+    while let Some(node) = open.next() {
         if pruned_by(node.parent_bound, best) {
             continue;
         }
@@ -180,7 +181,7 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
             } else {
                 BnbLimit::Time
             });
-            stack.push(node);
+            open.keep(node);
             break;
         }
         out.nodes += 1;
@@ -237,19 +238,99 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
                     parent_bound: obj,
                 };
                 hi_child.lower[j] = up;
-                // Depth first into the side the LP leans to.
+                // Dive into the side the LP leans to; the other waits by its bound.
                 if x[j] - down > 0.5 {
-                    stack.push(lo_child);
-                    stack.push(hi_child);
+                    open.dive(hi_child, lo_child);
                 } else {
-                    stack.push(hi_child);
-                    stack.push(lo_child);
+                    open.dive(lo_child, hi_child);
                 }
             }
         }
     }
-    let open: Vec<f64> = stack.iter().map(|n| n.parent_bound).collect();
+    let open = open.bounds();
     finish(milp, out, &open, &unresolved, best, root_bound)
+}
+
+/// The nodes not yet explored, in the order of best-bound search with depth-first dives: the
+/// child a node's LP leans to is explored next (a dive finds incumbents early, as depth first
+/// does); when a dive ends, the waiting node of least parent bound is taken (ties: the one
+/// waiting longest), which raises the global bound fastest. Deterministic.
+struct OpenNodes {
+    diving: Option<Node>,
+    waiting: std::collections::BinaryHeap<Waiting>,
+    arrivals: u64,
+}
+
+/// A waiting node, ordered so that the heap's top is the least bound, then the earliest.
+struct Waiting {
+    node: Node,
+    arrival: u64,
+}
+
+impl Ord for Waiting {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        other
+            .node
+            .parent_bound
+            .total_cmp(&self.node.parent_bound)
+            .then(other.arrival.cmp(&self.arrival))
+    }
+}
+
+impl PartialOrd for Waiting {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl PartialEq for Waiting {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other).is_eq()
+    }
+}
+
+impl Eq for Waiting {}
+
+impl OpenNodes {
+    fn new(root: Node) -> Self {
+        Self {
+            diving: Some(root),
+            waiting: std::collections::BinaryHeap::new(),
+            arrivals: 0,
+        }
+    }
+
+    /// The next node to explore.
+    fn next(&mut self) -> Option<Node> {
+        self.diving
+            .take()
+            .or_else(|| self.waiting.pop().map(|w| w.node))
+    }
+
+    /// Explore `first` next; `other` waits.
+    fn dive(&mut self, first: Node, other: Node) {
+        self.keep(other);
+        self.diving = Some(first);
+    }
+
+    /// `node` waits (a sibling, or a node taken when a limit stopped the search).
+    fn keep(&mut self, node: Node) {
+        self.arrivals += 1;
+        self.waiting.push(Waiting {
+            node,
+            arrival: self.arrivals,
+        });
+    }
+
+    /// The parent bounds of every node left.
+    fn bounds(&self) -> Vec<f64> {
+        let waiting = self.waiting.iter().map(|w| w.node.parent_bound);
+        self.diving
+            .iter()
+            .map(|n| n.parent_bound)
+            .chain(waiting)
+            .collect()
+    }
 }
 
 /// A node with this LP bound cannot beat the incumbent `best` (perturbed costs; never
