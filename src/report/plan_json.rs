@@ -77,6 +77,10 @@ struct AssignmentJson {
     unresolved_nodes: usize,
     /// `node_limit` or `time_limit_s` when that stopped the search.
     stopped_by: Option<&'static str>,
+    /// The limits the search ran under (`time_limit_s` null when none: then the answer does
+    /// not depend on the machine).
+    node_limit: u32,
+    time_limit_s: Option<f64>,
 }
 
 #[derive(Debug, Serialize)]
@@ -164,6 +168,8 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
             lp_iterations: a.lp_iterations,
             unresolved_nodes: a.unresolved,
             stopped_by: a.stopped_by.map(|l| l.option()),
+            node_limit: scenario.planner().assign.node_limit,
+            time_limit_s: scenario.planner().assign.time_limit_s,
         }),
         stages: plan
             .stages
