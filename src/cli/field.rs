@@ -15,7 +15,8 @@ pub struct FieldArgs {
     /// Output SVG of the field and every candidate streamline.
     #[arg(short, long, default_value = "field.svg")]
     pub output: PathBuf,
-    /// Also write the field as JSON (file contract: nx, ny, cell_m, origin_m, kind, u, fixed).
+    /// Also write the field as JSON (file contract: nx, ny, cell_m, origin_m, kind, u, fixed,
+    /// gamma).
     #[arg(long)]
     pub export: Option<PathBuf>,
     /// Draw and export the unsteady field after this many explicit steps instead of the steady one.
@@ -53,7 +54,8 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
     )?;
     outln!("wrote {}", args.output.display());
     if let Some(path) = &args.export {
-        super::write_file(path, &coplan::report::field_json(&shown.0))?;
+        let gamma = s.planner().field.gamma(shown.0.grid.cell_m);
+        super::write_file(path, &coplan::report::field_json(&shown.0, gamma))?;
         outln!("wrote {}", path.display());
     }
     if args.timings {
@@ -129,16 +131,26 @@ fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
         s.vehicles().len()
     );
     outln!(
-        "  steady solve     {:8.2} ms  (CG iterations {:?})",
+        "  steady solve     {:8.2} ms  (CG iterations {:?}, convergence factor {} per iteration)",
         t.steady_ms,
-        r.steady_iterations
+        r.steady_iterations,
+        r.steady_stats
+            .iter()
+            .map(|st| format!("{:.3}", st.convergence_factor))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     outln!(
         "  snapshots        {:8.2} ms  (steps {:?})",
         t.snapshots_ms,
         s.planner().field.snapshot_steps
     );
-    outln!("  sink solves      {:8.2} ms", t.sink_solve_ms);
+    outln!(
+        "  sink solves      {:8.2} ms  ({} solves, CG iterations {} in all)",
+        t.sink_solve_ms,
+        t.sink_solves,
+        t.sink_iterations
+    );
     outln!("  tracing          {:8.2} ms", t.trace_ms);
     outln!("  total            {:8.2} ms", total_ms);
 }

@@ -19,6 +19,22 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     }
     outln!("plan of {} ({}): {}", s.name(), method.as_str(), p.status());
     super::timing::print_teams(s, &p);
+    if let Some(a) = &p.assignment {
+        outln!(
+            "assignment ({}): {}, objective {:.6}, bound {:.6}, gap {:.2e}, {} node(s), {} LP iterations, {} unresolved{}",
+            s.planner().assign.solver.as_str(),
+            a.status.as_str(),
+            a.objective,
+            a.bound,
+            a.gap,
+            a.nodes,
+            a.lp_iterations,
+            a.unresolved,
+            a.stopped_by
+                .map(|l| format!(", stopped at the {}", l.option()))
+                .unwrap_or_default()
+        );
+    }
     outln!(
         "total path length {:.2} km; stages:",
         p.flown_length_m() / 1000.0

@@ -3,8 +3,8 @@
 //! streamlines of the sink-at-start field.
 
 use super::{
-    Field, Repulsor, TraceEnd, TraceParams, Tracer, goal_grid, sink_grid, sink_starts,
-    snapshot_fields, steady_field,
+    Field, Repulsor, SolveStats, SteadySolver, TraceEnd, TraceParams, Tracer, goal_grid, sink_grid,
+    sink_starts, snapshot_fields, steady_field_with,
 };
 use crate::candidates::{Candidate, Source, near_duplicate, normalise_costs};
 use crate::cost::Radar;
@@ -51,6 +51,11 @@ pub struct FieldTimings {
     pub sink_solve_ms: f64,
     /// Streamline tracing, simplification and costing.
     pub trace_ms: f64,
+    /// Sink-at-start solves run, and their CG iterations in all (each starts from its
+    /// target's steady field with the target's hierarchy).
+    pub sink_solves: usize,
+    /// See `sink_solves`.
+    pub sink_iterations: usize,
 }
 
 /// Every pair's result, in scenario order (targets outer, vehicles inner).
@@ -62,6 +67,8 @@ pub struct FieldCandidates {
     pub timings: FieldTimings,
     /// CG iterations of each target's steady solve.
     pub steady_iterations: Vec<usize>,
+    /// Each target's steady solve: iterations, rounds, residuals, convergence factor.
+    pub steady_stats: Vec<SolveStats>,
     /// Each target's steady field (scenario order), for figures and exports.
     pub steady: Vec<Field>,
 }
@@ -72,14 +79,19 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         pairs: Vec::new(),
         timings: FieldTimings::default(),
         steady_iterations: Vec::new(),
+        steady_stats: Vec::new(),
         steady: Vec::new(),
     };
     let ctx = Context::new(scenario);
     for target in scenario.targets() {
         let t0 = Instant::now();
         let grid = goal_grid(scenario, target);
-        let (steady, stats) = steady_field(&grid, ctx.opts());
+        // One hierarchy per target: the steady field and every vehicle's sink field.
+        let solver = SteadySolver::new(&grid, ctx.opts().gamma(grid.cell_m));
+        let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
+            .expect("the solver of the grid itself");
         out.steady_iterations.push(stats.iterations);
+        out.steady_stats.push(stats);
         let t1 = Instant::now();
         let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
         let t2 = Instant::now();
@@ -105,13 +117,18 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                 .vehicles()
                 .chunks(chunk)
                 .map(|vs| {
-                    let (ctx, steady, tracer, snaps) =
-                        (&ctx, &steady, &steady_tracer, &snap_tracers);
+                    let ctx = &ctx;
+                    let fields = TargetFields {
+                        solver: &solver,
+                        steady: &steady,
+                        steady_tracer: &steady_tracer,
+                        snaps: &snap_tracers,
+                    };
                     scope.spawn(move || {
                         vs.iter()
                             .map(|v| {
                                 let mut t = FieldTimings::default();
-                                (ctx.pair(v, target, steady, tracer, snaps, &mut t), t)
+                                (ctx.pair(v, target, &fields, &mut t), t)
                             })
                             .collect()
                     })
@@ -126,11 +143,21 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         for (pair, t) in results.into_iter().flatten() {
             out.pairs.push(pair);
             out.timings.sink_solve_ms += t.sink_solve_ms;
+            out.timings.sink_solves += t.sink_solves;
+            out.timings.sink_iterations += t.sink_iterations;
             out.timings.trace_ms += t.trace_ms;
         }
         out.steady.push(steady);
     }
     out
+}
+
+/// One target's solver and fields, shared by every vehicle's pair.
+struct TargetFields<'a> {
+    solver: &'a SteadySolver,
+    steady: &'a Field,
+    steady_tracer: &'a Tracer<'a>,
+    snaps: &'a [(u32, Tracer<'a>)],
 }
 
 /// What every trace of one scenario shares.
@@ -177,11 +204,10 @@ impl<'a> Context<'a> {
         &self,
         v: &Vehicle,
         target: &Target,
-        steady: &Field,
-        steady_tracer: &Tracer,
-        snaps: &[(u32, Tracer)],
+        fields: &TargetFields,
         timings: &mut FieldTimings,
     ) -> PairResult {
+        let (steady_tracer, snaps) = (fields.steady_tracer, fields.snaps);
         let t0 = Instant::now();
         let (start, goal) = (v.start_m, target.position_m);
         let mut paths: Vec<(Source, Polyline)> = Vec::new();
@@ -207,7 +233,7 @@ impl<'a> Context<'a> {
             );
         }
         timings.trace_ms += ms(t0.elapsed());
-        let (sink_paths, stopped) = self.sink_paths(v, target, steady, timings);
+        let (sink_paths, stopped) = self.sink_paths(v, target, fields, timings);
         let sink_reached = sink_paths.len();
         paths.extend(sink_paths);
         let t1 = Instant::now();
@@ -217,23 +243,30 @@ impl<'a> Context<'a> {
     }
 
     /// Streamlines of the sink-at-start field along `sink_directions` initial directions.
+    /// The sink field is solved by the target's solver from its steady field: the two differ
+    /// by the sink cell alone, so the first residual is nonzero only beside it.
     fn sink_paths(
         &self,
         v: &Vehicle,
         target: &Target,
-        steady: &Field,
+        fields: &TargetFields,
         timings: &mut FieldTimings,
     ) -> (Vec<(Source, Polyline)>, usize) {
         let n = self.opts().sink_directions;
+        let steady = fields.steady;
         let grid = &steady.grid;
         let Some(sink_grid) = sink_grid(grid, &steady.u, v.start_m, self.opts()).filter(|_| n > 0)
         else {
             return (Vec::new(), n as usize);
         };
         let t0 = Instant::now();
-        let (sink, _) = steady_field(&sink_grid, self.opts());
+        let (sink, stats) =
+            steady_field_with(fields.solver, &sink_grid, Some(&steady.u), self.opts())
+                .expect("a sink grid holds one cell more than its target's");
         let t1 = Instant::now();
         timings.sink_solve_ms += ms(t1 - t0);
+        timings.sink_solves += 1;
+        timings.sink_iterations += stats.iterations;
         let tracer = self.tracer(&sink);
         let mut reached = Vec::new();
         for (d, first) in (0..n).zip(sink_starts(v.start_m, n, grid.cell_m)) {

@@ -19,7 +19,9 @@ pub use candidates::{FieldCandidates, FieldTimings, PairResult, PairStatus, gene
 pub use explicit::Explicit;
 pub use grid::Grid;
 pub use simplify::simplify;
-pub use steady::{SolveStats, componentwise_residual, relative_residual, solve_steady};
+pub use steady::{
+    SolveStats, SteadySolver, componentwise_residual, relative_residual, solve_steady,
+};
 pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer, sink_starts};
 
 use crate::geom::{Point, Polyline};
@@ -80,17 +82,27 @@ pub fn goal_grid(scenario: &Scenario, target: &Target) -> Grid {
 
 /// The steady field of `grid`.
 pub fn steady_field(grid: &Grid, opts: &FieldOptions) -> (Field, SolveStats) {
-    let gamma = opts.gamma(grid.cell_m);
+    let solver = SteadySolver::new(grid, opts.gamma(grid.cell_m));
+    steady_field_with(&solver, grid, None, opts).expect("the solver of the grid itself")
+}
+
+/// The steady field of `grid` by `solver` (built for `grid`, or for a grid that holds fewer
+/// cells: the sink field's grid by its target's solver), from `start` or from 0; `None` when
+/// the solver does not fit the grid.
+pub fn steady_field_with(
+    solver: &SteadySolver,
+    grid: &Grid,
+    start: Option<&[f64]>,
+    opts: &FieldOptions,
+) -> Option<(Field, SolveStats)> {
     let max_iter = 50 + grid.nx.max(grid.ny);
-    let (u, stats) = solve_steady(grid, gamma, opts.tolerance, max_iter);
-    (
-        Field {
-            grid: grid.clone(),
-            u,
-            kind: FieldKind::Steady,
-        },
-        stats,
-    )
+    let (u, stats) = solver.solve(grid, start, opts.tolerance, max_iter)?;
+    let field = Field {
+        grid: grid.clone(),
+        u,
+        kind: FieldKind::Steady,
+    };
+    Some((field, stats))
 }
 
 /// Unsteady fields of `grid` after each of `steps` explicit steps from u = 0 (one run).

@@ -25,6 +25,9 @@ pub struct Level {
     pub south: Vec<f64>,
     /// 1 / diag on active cells, 0 on inactive ones.
     inv_diag: Vec<f64>,
+    /// Every coupling between two active cells is 1 (the fine level): the relaxation then
+    /// reads no coupling arrays, since every vector it sees is 0 on the inactive cells.
+    unit_couplings: bool,
 }
 
 impl Level {
@@ -40,7 +43,10 @@ impl Level {
                 south[k] = f64::from(u8::from(free[k - nx]));
             }
         }
-        Self::from_parts(nx, ny, diag, west, south)
+        Self {
+            unit_couplings: true,
+            ..Self::from_parts(nx, ny, diag, west, south)
+        }
     }
 
     fn from_parts(nx: usize, ny: usize, diag: Vec<f64>, west: Vec<f64>, south: Vec<f64>) -> Self {
@@ -55,6 +61,7 @@ impl Level {
             west,
             south,
             inv_diag,
+            unit_couplings: false,
         }
     }
 
@@ -95,37 +102,56 @@ impl Level {
     }
 
     /// One Gauss–Seidel half-sweep over the cells of one colour ((i + j) % 2 == colour).
-    /// Branch-free: inactive cells have `inv_diag` 0 and stay 0.
-    fn relax_colour(&self, b: &[f64], x: &mut [f64], colour: usize) {
+    /// Branch-free: inactive cells have `inv_diag` 0 and stay 0. A cell's neighbours are all
+    /// of the other colour, so each row's new values are computed for every cell at once into
+    /// `row` (contiguous slices of one length, which the compiler vectorises) and only the
+    /// colour's cells are written back: twice the arithmetic of a stride-2 loop, in a
+    /// quarter of the instructions.
+    fn relax_colour(&self, b: &[f64], x: &mut [f64], colour: usize, row_buf: &mut Vec<f64>) {
         let n = self.nx;
+        let m = n - 2;
+        row_buf.resize(m, 0.0);
         for j in 1..self.ny - 1 {
             let row = j * n;
-            let (below, rest) = x.split_at_mut(row);
-            let (cur, above) = rest.split_at_mut(n);
-            let (below, above) = (&below[row - n..], &above[..n]);
-            let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
-            let (w, s, s_up) = (
-                &self.west[row..row + n + 1],
-                &self.south[row..row + n],
-                &self.south[row + n..row + 2 * n],
-            );
-            let mut i = 1 + (j + 1 + colour) % 2;
-            while i < n - 1 {
-                let sum = rhs[i]
-                    + w[i] * cur[i - 1]
-                    + w[i + 1] * cur[i + 1]
-                    + s[i] * below[i]
-                    + s_up[i] * above[i];
-                cur[i] = inv[i] * sum;
-                i += 2;
+            {
+                let t = &mut row_buf[..m];
+                let (bd, cur, ab) = (
+                    &x[row - n + 1..][..m],
+                    &x[row..][..n],
+                    &x[row + n + 1..][..m],
+                );
+                let (left, right) = (&cur[..m], &cur[2..][..m]);
+                let (inv, rhs) = (&self.inv_diag[row + 1..][..m], &b[row + 1..][..m]);
+                if self.unit_couplings {
+                    for i in 0..m {
+                        t[i] = inv[i] * (rhs[i] + left[i] + right[i] + bd[i] + ab[i]);
+                    }
+                } else {
+                    let (wl, wr) = (&self.west[row + 1..][..m], &self.west[row + 2..][..m]);
+                    let (sd, su) = (&self.south[row + 1..][..m], &self.south[row + n + 1..][..m]);
+                    for i in 0..m {
+                        t[i] = inv[i]
+                            * (rhs[i]
+                                + wl[i] * left[i]
+                                + wr[i] * right[i]
+                                + sd[i] * bd[i]
+                                + su[i] * ab[i]);
+                    }
+                }
+            }
+            // Interior column i (1-based in the row) has colour (i + j) % 2.
+            let first = (j + colour + 1) % 2; // offset in row_buf of the first cell of `colour`
+            let cur = &mut x[row + 1..][..m];
+            for i in (first..m).step_by(2) {
+                cur[i] = row_buf[i];
             }
         }
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
-    fn symmetric_sweep(&self, b: &[f64], x: &mut [f64]) {
+    fn symmetric_sweep(&self, b: &[f64], x: &mut [f64], row_buf: &mut Vec<f64>) {
         for colour in [0, 1, 1, 0] {
-            self.relax_colour(b, x, colour);
+            self.relax_colour(b, x, colour, row_buf);
         }
     }
 
@@ -186,17 +212,26 @@ fn for_each_parent(nx: usize, ny: usize, cnx: usize, mut f: impl FnMut(usize, us
     }
 }
 
-/// The hierarchy and its scratch vectors; `precondition` applies one V-cycle.
+/// The hierarchy: every level's operator, built once and shared (read-only) by every solve
+/// on the grid and every thread; `precondition` applies one V-cycle with the caller's
+/// [`Scratch`].
 #[derive(Debug, Clone)]
 pub struct Multigrid {
     levels: Vec<Level>,
-    /// Per level: right-hand side, solution, residual.
-    scratch: Vec<[Vec<f64>; 3]>,
     /// Red–black sweeps before and after each coarse correction.
     sweeps: usize,
     /// Scale of the coarse correction: piecewise-constant aggregation under-corrects smooth
     /// errors, and scaling keeps the cycle symmetric.
     over_correction: f64,
+}
+
+/// Per level below the finest: right-hand side, solution, residual (the finest level works
+/// on the caller's vectors and needs only a residual). One per concurrent solve.
+#[derive(Debug, Clone)]
+pub struct Scratch {
+    levels: Vec<[Vec<f64>; 3]>,
+    /// One row of new values for the relaxation.
+    row: Vec<f64>,
 }
 
 /// Stop coarsening when the interior is at most this many cells on its longer side.
@@ -218,8 +253,17 @@ impl Multigrid {
             let next = last.coarsen();
             levels.push(next);
         }
-        // Level 0 solves into the caller's vectors and needs only a residual.
-        let scratch = levels
+        Self {
+            levels,
+            sweeps,
+            over_correction: OVER_CORRECTION,
+        }
+    }
+
+    /// Scratch vectors for one solve.
+    pub fn scratch(&self) -> Scratch {
+        let levels = self
+            .levels
             .iter()
             .enumerate()
             .map(|(i, l)| {
@@ -228,11 +272,9 @@ impl Multigrid {
                 [vec![0.0; m], vec![0.0; m], vec![0.0; n]]
             })
             .collect();
-        Self {
+        Scratch {
             levels,
-            scratch,
-            sweeps,
-            over_correction: OVER_CORRECTION,
+            row: Vec::new(),
         }
     }
 
@@ -247,46 +289,52 @@ impl Multigrid {
     }
 
     /// z ≈ A⁻¹·r by one symmetric V-cycle.
-    pub fn precondition(&mut self, r: &[f64], z: &mut [f64]) {
-        self.cycle(0, r, z);
+    pub fn precondition(&self, scratch: &mut Scratch, r: &[f64], z: &mut [f64]) {
+        self.cycle(&mut scratch.levels, &mut scratch.row, 0, r, z);
     }
 
-    /// Level `l + 1` onwards, on the scratch right-hand side and solution of that level.
-    fn vcycle(&mut self, l: usize) {
-        let [b, x, _] = &mut self.scratch[l];
+    /// Level `l` onwards, on the scratch right-hand side and solution of that level.
+    fn vcycle(&self, scratch: &mut [[Vec<f64>; 3]], row: &mut Vec<f64>, l: usize) {
+        let [b, x, _] = &mut scratch[l];
         let (b, mut x) = (std::mem::take(b), std::mem::take(x));
-        self.cycle(l, &b, &mut x);
-        self.scratch[l][0] = b;
-        self.scratch[l][1] = x;
+        self.cycle(scratch, row, l, &b, &mut x);
+        scratch[l][0] = b;
+        scratch[l][1] = x;
     }
 
     /// One V-cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
     /// caller's vectors, so CG needs no copies.
-    fn cycle(&mut self, l: usize, b: &[f64], x: &mut [f64]) {
+    fn cycle(
+        &self,
+        scratch: &mut [[Vec<f64>; 3]],
+        row: &mut Vec<f64>,
+        l: usize,
+        b: &[f64],
+        x: &mut [f64],
+    ) {
         let level = &self.levels[l];
         x.fill(0.0);
         if l + 1 == self.levels.len() {
             for _ in 0..COARSEST_SWEEPS {
-                level.symmetric_sweep(b, x);
+                level.symmetric_sweep(b, x, row);
             }
             return;
         }
         for _ in 0..self.sweeps {
-            level.relax_colour(b, x, 0);
-            level.relax_colour(b, x, 1);
+            level.relax_colour(b, x, 0, row);
+            level.relax_colour(b, x, 1, row);
         }
         let (nx, ny, cnx) = (level.nx, level.ny, self.levels[l + 1].nx);
         {
-            let (fine, coarse) = self.scratch.split_at_mut(l + 1);
+            let (fine, coarse) = scratch.split_at_mut(l + 1);
             let res = &mut fine[l][2];
             level.residual(b, x, res);
             let coarse_b = &mut coarse[0][0];
             coarse_b.fill(0.0);
             for_each_parent(nx, ny, cnx, |k, p| coarse_b[p] += res[k]);
         }
-        self.vcycle(l + 1);
-        let level = &self.levels[l];
-        let coarse_x = &self.scratch[l + 1][1];
+        self.vcycle(scratch, row, l + 1);
+        let coarse_x = &scratch[l + 1][1];
         let (diag, alpha) = (&level.diag, self.over_correction);
         for_each_parent(nx, ny, cnx, |k, p| {
             if diag[k] > 0.0 {
@@ -294,8 +342,8 @@ impl Multigrid {
             }
         });
         for _ in 0..self.sweeps {
-            level.relax_colour(b, x, 1);
-            level.relax_colour(b, x, 0);
+            level.relax_colour(b, x, 1, row);
+            level.relax_colour(b, x, 0, row);
         }
     }
 }

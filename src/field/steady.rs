@@ -4,7 +4,7 @@
 //! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
 
 use super::grid::Grid;
-use super::multigrid::{Level, Multigrid, interior};
+use super::multigrid::{Level, Multigrid, Scratch, interior};
 
 /// How the steady solve went.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,6 +19,9 @@ pub struct SolveStats {
     pub componentwise_residual: f64,
     /// Multigrid levels.
     pub levels: usize,
+    /// Mean residual reduction per CG iteration, (Π ‖r_end‖/‖r_start‖ over rounds)^(1/iterations):
+    /// 0.1 gains a digit an iteration. 0 when no iteration ran.
+    pub convergence_factor: f64,
 }
 
 /// Most defect-correction rounds; each gains about eight digits where the field is small.
@@ -33,40 +36,157 @@ const MAX_ROUNDS: usize = 16;
 /// residual (defect correction); since that residual is accurate relative to the local values,
 /// each round gains digits in the far field until every cell is accurate.
 pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<f64>, SolveStats) {
-    let free: Vec<bool> = grid.fixed.iter().map(|f| !f).collect();
-    let mut mg = Multigrid::new(Level::fine(grid.nx, grid.ny, &free, gamma), 2);
-    let b = rhs(grid, &free);
-    let n = grid.len();
-    let b_norm = norm(&b);
-    let mut stats = SolveStats {
-        iterations: 0,
-        rounds: 0,
-        relative_residual: 0.0,
-        componentwise_residual: 0.0,
-        levels: mg.depth(),
-    };
-    let (mut x, mut r) = (vec![0.0; n], b.clone());
-    let mut work = CgWork::new(n);
-    loop {
-        if b_norm == 0.0 {
-            break; // nothing drives the field: it is 0 everywhere
-        }
-        stats.relative_residual = norm(&r) / b_norm;
-        stats.componentwise_residual = componentwise(mg.fine(), &r, &x, &b);
-        if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
-            break;
-        }
-        stats.rounds += 1;
-        // CG restarted from x on the exact residual; it updates x and consumes r.
-        stats.iterations += pcg(&mut mg, &mut r, &mut x, &mut work, tol, max_iter);
-        mg.fine().residual(&b, &x, &mut r);
+    SteadySolver::new(grid, gamma)
+        .solve(grid, None, tol, max_iter)
+        .expect("a grid holds the cells it holds")
+}
+
+/// The steady solver of one grid's operator. Its multigrid hierarchy is built once and serves
+/// the grid itself and every grid that holds more cells (the sink-at-start fields hold one
+/// more): for such a grid the operator is the base one with the extra held cells' rows and
+/// columns removed, so CG runs on the base operator with those entries zeroed in every
+/// vector (A′p = A·p off the held cells when p is 0 on them) and the base V-cycle restricted
+/// the same way is still symmetric positive definite there. Exact, and `solve` takes `&self`:
+/// one solver serves every thread.
+#[derive(Debug, Clone)]
+pub struct SteadySolver {
+    mg: Multigrid,
+    /// Free cells of the base grid.
+    free: Vec<bool>,
+}
+
+impl SteadySolver {
+    /// The solver of `grid`'s free cells with decay γ = g·h²/a.
+    pub fn new(grid: &Grid, gamma: f64) -> Self {
+        let free: Vec<bool> = grid.fixed.iter().map(|f| !f).collect();
+        let mg = Multigrid::new(Level::fine(grid.nx, grid.ny, &free, gamma), 2);
+        Self { mg, free }
     }
-    for ((xk, &fixed), &v) in x.iter_mut().zip(&grid.fixed).zip(&grid.value) {
-        if fixed {
-            *xk = v;
+
+    /// Solves `grid` — the solver's grid, or it with more cells held — to componentwise
+    /// accuracy `tol`, from `start` (a field on the same cells, e.g. the steady field when
+    /// solving its sink field) or from 0. `None` when `grid` is another size or frees a cell
+    /// the solver's grid holds.
+    pub fn solve(
+        &self,
+        grid: &Grid,
+        start: Option<&[f64]>,
+        tol: f64,
+        max_iter: usize,
+    ) -> Option<(Vec<f64>, SolveStats)> {
+        let n = grid.len();
+        if n != self.free.len() || start.is_some_and(|u| u.len() != n) {
+            return None;
         }
+        let free: Vec<bool> = grid.fixed.iter().map(|f| !f).collect();
+        if free
+            .iter()
+            .zip(&self.free)
+            .any(|(&now, &base)| now && !base)
+        {
+            return None;
+        }
+        let held: Vec<usize> = (0..n).filter(|&k| self.free[k] && !free[k]).collect();
+        let b = rhs(grid, &free);
+        let b_norm = norm(&b);
+        let mut stats = SolveStats {
+            iterations: 0,
+            rounds: 0,
+            relative_residual: 0.0,
+            componentwise_residual: 0.0,
+            levels: self.mg.depth(),
+            convergence_factor: 0.0,
+        };
+        let mut log_reduction = 0.0;
+        let mut x = match start {
+            Some(u) => u
+                .iter()
+                .zip(&free)
+                .map(|(&v, &f)| if f { v } else { 0.0 })
+                .collect(),
+            None => vec![0.0; n],
+        };
+        let mut r = vec![0.0; n];
+        self.residual(&b, &x, &held, &mut r);
+        let mut work = CgWork::new(n, self.mg.scratch());
+        loop {
+            if b_norm == 0.0 {
+                x.fill(0.0);
+                break; // nothing drives the field: it is 0 everywhere
+            }
+            stats.relative_residual = norm(&r) / b_norm;
+            stats.componentwise_residual = componentwise(self.mg.fine(), &r, &x, &b);
+            if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
+                break;
+            }
+            stats.rounds += 1;
+            // CG restarted from x on the exact residual; it updates x and consumes r.
+            let before = norm(&r);
+            stats.iterations += self.pcg(&held, &mut r, &mut x, &mut work, tol, max_iter);
+            log_reduction += (norm(&r) / before).ln();
+            self.residual(&b, &x, &held, &mut r);
+        }
+        if stats.iterations > 0 && log_reduction.is_finite() {
+            stats.convergence_factor = (log_reduction / stats.iterations as f64).exp();
+        }
+        for ((xk, &fixed), &v) in x.iter_mut().zip(&grid.fixed).zip(&grid.value) {
+            if fixed {
+                *xk = v;
+            }
+        }
+        Some((x, stats))
     }
-    (x, stats)
+
+    /// r = b − A·x, 0 on the held cells.
+    fn residual(&self, b: &[f64], x: &[f64], held: &[usize], r: &mut [f64]) {
+        self.mg.fine().residual(b, x, r);
+        zero(r, held);
+    }
+
+    /// Multigrid-preconditioned CG on A·x = b over the free cells less `held`, started from
+    /// `x` with its residual `r` = b − A·x, until ‖r‖ drops by `tol`; updates both in place and
+    /// returns the iterations.
+    fn pcg(
+        &self,
+        held: &[usize],
+        r: &mut [f64],
+        x: &mut [f64],
+        w: &mut CgWork,
+        tol: f64,
+        max_iter: usize,
+    ) -> usize {
+        let target = tol * norm(r);
+        self.mg.precondition(&mut w.scratch, r, &mut w.z);
+        zero(&mut w.z, held);
+        w.p.copy_from_slice(&w.z);
+        let mut rz = dot(r, &w.z);
+        for it in 1..=max_iter {
+            self.mg.fine().apply(&w.p, &mut w.q);
+            zero(&mut w.q, held);
+            let alpha = rz / dot(&w.p, &w.q);
+            axpy(alpha, &w.p, x);
+            axpy(-alpha, &w.q, r);
+            if norm(r) <= target || !alpha.is_finite() {
+                return it;
+            }
+            self.mg.precondition(&mut w.scratch, r, &mut w.z);
+            zero(&mut w.z, held);
+            let rz_next = dot(r, &w.z);
+            let beta = rz_next / rz;
+            rz = rz_next;
+            w.p.iter_mut()
+                .zip(&w.z)
+                .for_each(|(p, z)| *p = z + beta * *p);
+        }
+        max_iter
+    }
+}
+
+/// `v` with the entries `at` set to 0.
+fn zero(v: &mut [f64], at: &[usize]) {
+    for &k in at {
+        v[k] = 0.0;
+    }
 }
 
 /// Scratch vectors of one CG solve.
@@ -74,49 +194,18 @@ struct CgWork {
     z: Vec<f64>,
     p: Vec<f64>,
     q: Vec<f64>,
+    scratch: Scratch,
 }
 
 impl CgWork {
-    fn new(n: usize) -> Self {
+    fn new(n: usize, scratch: Scratch) -> Self {
         Self {
             z: vec![0.0; n],
             p: vec![0.0; n],
             q: vec![0.0; n],
+            scratch,
         }
     }
-}
-
-/// Multigrid-preconditioned CG on A·x = b, started from `x` with its residual `r` = b − A·x,
-/// until ‖r‖ drops by `tol`; updates both in place and returns the iterations.
-fn pcg(
-    mg: &mut Multigrid,
-    r: &mut [f64],
-    x: &mut [f64],
-    w: &mut CgWork,
-    tol: f64,
-    max_iter: usize,
-) -> usize {
-    let target = tol * norm(r);
-    mg.precondition(r, &mut w.z);
-    w.p.copy_from_slice(&w.z);
-    let mut rz = dot(r, &w.z);
-    for it in 1..=max_iter {
-        mg.fine().apply(&w.p, &mut w.q);
-        let alpha = rz / dot(&w.p, &w.q);
-        axpy(alpha, &w.p, x);
-        axpy(-alpha, &w.q, r);
-        if norm(r) <= target || !alpha.is_finite() {
-            return it;
-        }
-        mg.precondition(r, &mut w.z);
-        let rz_next = dot(r, &w.z);
-        let beta = rz_next / rz;
-        rz = rz_next;
-        w.p.iter_mut()
-            .zip(&w.z)
-            .for_each(|(p, z)| *p = z + beta * *p);
-    }
-    max_iter
 }
 
 /// max_k |r_k| / ((|A|·|x|)_k + |b_k|) over the active cells (0/0 counts as 0).

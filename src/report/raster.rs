@@ -62,7 +62,7 @@ fn ramp(t: f64) -> [u8; 3] {
 
 /// The field export of the file contract: `{ nx, ny, cell_m, origin_m, kind, u, fixed }`, row
 /// major (index j·nx + i).
-pub fn field_json(field: &Field) -> String {
+pub fn field_json(field: &Field, gamma: f64) -> String {
     #[derive(serde::Serialize)]
     struct Export<'a> {
         nx: usize,
@@ -74,6 +74,7 @@ pub fn field_json(field: &Field) -> String {
         time_s: Option<f64>,
         u: &'a [f64],
         fixed: Vec<u8>,
+        gamma: f64,
     }
     let time_s = match field.kind {
         crate::field::FieldKind::Snapshot { time_s, .. } => Some(time_s),
@@ -89,6 +90,7 @@ pub fn field_json(field: &Field) -> String {
         time_s,
         u: &field.u,
         fixed: g.fixed.iter().map(|&f| u8::from(f)).collect(),
+        gamma,
     };
     serde_json::to_string(&export).unwrap_or_default()
 }

@@ -295,3 +295,58 @@ fn candidates_are_deterministic_across_runs_and_threads() {
     };
     assert_eq!(key(&a), key(&b));
 }
+
+#[test]
+fn a_sink_field_from_its_targets_solver_and_steady_field_equals_a_fresh_solve() {
+    // The sink grid holds one cell more than the target's; solved by the target's hierarchy
+    // from the steady field, every cell's equation of the sink grid must hold to the
+    // tolerance (checked by the independent residual), the field must match a fresh solve
+    // of the sink grid, and it must take fewer iterations (the first residual sits beside
+    // the sink only). A grid that frees a held cell is refused.
+    use coplan::field::{SteadySolver, componentwise_residual, sink_grid, steady_field_with};
+    let (mut warm_total, mut fresh_total) = (0, 0);
+    for name in ["paper.toml", "two_targets.toml", "corridor.toml"] {
+        let s = Scenario::load(&problem(name)).unwrap();
+        let opts = &s.planner().field;
+        let grid = field::goal_grid(&s, &s.targets()[0]);
+        let gamma = opts.gamma(grid.cell_m);
+        let solver = SteadySolver::new(&grid, gamma);
+        let (steady, _) = steady_field_with(&solver, &grid, None, opts).unwrap();
+        for v in s.vehicles() {
+            let Some(sink) = sink_grid(&grid, &steady.u, v.start_m, opts) else {
+                continue;
+            };
+            let (warm, warm_stats) =
+                steady_field_with(&solver, &sink, Some(&steady.u), opts).unwrap();
+            let (fresh, fresh_stats) = field::steady_field(&sink, opts);
+            let what = format!("{name} {}", v.id);
+            let backward = componentwise_residual(&sink, &warm.u, gamma);
+            assert!(backward <= opts.tolerance, "{what}: {backward:e}");
+            for (k, (a, b)) in warm.u.iter().zip(&fresh.u).enumerate() {
+                let scale = a.abs().max(b.abs());
+                assert!(
+                    (a - b).abs() <= 1e-6 * scale,
+                    "{what}: cell {k}: {a:e} vs {b:e}"
+                );
+            }
+            assert!(
+                warm_stats.iterations <= fresh_stats.iterations + 2,
+                "{what}: {warm_stats:?} vs {fresh_stats:?}"
+            );
+            (warm_total, fresh_total) = (
+                warm_total + warm_stats.iterations,
+                fresh_total + fresh_stats.iterations,
+            );
+            // The sink grid's solver cannot solve the target's grid (it holds the sink).
+            assert!(
+                SteadySolver::new(&sink, gamma)
+                    .solve(&grid, None, 1e-8, 100)
+                    .is_none()
+            );
+        }
+    }
+    assert!(
+        warm_total < fresh_total,
+        "{warm_total} iterations against {fresh_total} fresh"
+    );
+}
