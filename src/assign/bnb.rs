@@ -100,6 +100,23 @@ pub struct BnbResult {
     pub stopped_by: Option<BnbLimit>,
 }
 
+impl BnbResult {
+    /// No point found, no node explored, no bound: the start of a search that ends `status`
+    /// if nothing else is learnt.
+    pub(crate) fn nothing(status: BnbStatus) -> Self {
+        Self {
+            status,
+            x: None,
+            objective: f64::INFINITY,
+            bound: f64::NEG_INFINITY,
+            nodes: 0,
+            lp_iterations: 0,
+            unresolved: 0,
+            stopped_by: None,
+        }
+    }
+}
+
 /// A limit of the search.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BnbLimit {
@@ -152,16 +169,7 @@ struct Node {
 pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
     let start = Instant::now();
     let perturbed = perturb(milp, s.perturbation);
-    let mut out = BnbResult {
-        status: BnbStatus::Infeasible,
-        x: None,
-        objective: f64::INFINITY,
-        bound: f64::NEG_INFINITY,
-        nodes: 0,
-        lp_iterations: 0,
-        unresolved: 0,
-        stopped_by: None,
-    };
+    let mut out = BnbResult::nothing(BnbStatus::Infeasible);
     let mut best = f64::INFINITY; // incumbent, perturbed costs
     // Parents' bounds of the nodes whose LP could not be settled.
     let mut unresolved: Vec<f64> = Vec::new();

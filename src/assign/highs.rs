@@ -15,16 +15,7 @@ const POINT_TOL: f64 = 1e-6;
 /// Minimises `milp` with HiGHS under the node and time limits of `s` (the other settings are
 /// coplan's own search's).
 pub fn solve_highs(milp: &Milp, s: &BnbSettings) -> BnbResult {
-    let mut out = BnbResult {
-        status: BnbStatus::NumericalFailure,
-        x: None,
-        objective: f64::INFINITY,
-        bound: f64::NEG_INFINITY,
-        nodes: 0,
-        lp_iterations: 0,
-        unresolved: 0,
-        stopped_by: None,
-    };
+    let mut out = BnbResult::nothing(BnbStatus::NumericalFailure);
     let mut model = to_highs(milp).optimise(highs::Sense::Minimise);
     model.make_quiet();
     model.set_option("threads", 1);

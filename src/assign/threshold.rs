@@ -33,14 +33,8 @@ pub fn threshold_search(milp: &Milp, b: &Bottleneck, s: &BnbSettings) -> Option<
     taus.dedup();
     let w = milp.cost[b.var];
     let mut out = BnbResult {
-        status: BnbStatus::Infeasible,
-        x: None,
-        objective: f64::INFINITY,
         bound: f64::INFINITY,
-        nodes: 0,
-        lp_iterations: 0,
-        unresolved: 0,
-        stopped_by: None,
+        ..BnbResult::nothing(BnbStatus::Infeasible)
     };
     // g(τ_k) (+∞ when infeasible), keeping the best point in `out`; `None` when unproven.
     let evaluate = |k: usize, out: &mut BnbResult| -> Option<f64> {
