@@ -825,6 +825,7 @@ impl<'a> Sim<'a> {
         let settings = StretchSettings {
             min_turn_radius_m: r_min,
             start_heading: heading,
+            useless_below_radius_m: r_min,
             ..StretchSettings::default()
         };
         let target = section.length() + extra_m;

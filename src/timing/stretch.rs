@@ -85,6 +85,11 @@ pub struct StretchSettings {
     /// Length of the section's beginning that stays as it is, m (the departure turn, which a
     /// reshaped section would fly at a radius the vehicle cannot). Default 0.
     pub fixed_start_m: f64,
+    /// Turn radius below which a result is of no use to the caller, m (the vehicle's minimum;
+    /// 0: none). When no curve of the required length at that curvature joins the ends, the
+    /// stretch fails at once ([`StretchFailure::CurvatureBound`]) instead of running its
+    /// convex programs.
+    pub useless_below_radius_m: f64,
 }
 
 impl Default for StretchSettings {
@@ -97,6 +102,7 @@ impl Default for StretchSettings {
             min_turn_radius_m: 0.0,
             start_heading: None,
             fixed_start_m: 0.0,
+            useless_below_radius_m: 0.0,
         }
     }
 }
@@ -119,6 +125,10 @@ pub enum StretchFailure {
     InfeasibleStart,
     /// The subproblems stopped making progress (last true length, m).
     Stalled(f64),
+    /// No curve of the required length with curvature ≤ 1/R joins the ends: by Schur's
+    /// comparison theorem such a curve of length L ≤ 2πR spans a chord ≥ 2R·sin(L/2R), and the
+    /// ends are closer than that. Decided before any convex program is solved.
+    CurvatureBound,
 }
 
 /// `section` reshaped, endpoints fixed, to a length in [L*, L*(1 + tolerance)] inside
@@ -145,6 +155,10 @@ pub fn stretch(
         return Err(StretchFailure::InfeasibleStart);
     }
     let fixed = fixed_points(&x, settings);
+    let r = settings.useless_below_radius_m;
+    if beyond_curvature_bound(&x, fixed, target_m, settings.tolerance, r) {
+        return Err(StretchFailure::CurvatureBound);
+    }
     if x.length() < target_m {
         x = seed_detour(&x, target_m, corridor, fixed);
     }
@@ -182,6 +196,33 @@ pub fn stretch(
         });
     }
     Err(StretchFailure::Stalled(x.length()))
+}
+
+/// Whether the part of `x` after its first `fixed` segments (which stay as they are) cannot be
+/// reshaped to make the whole as long as the accepted band [target, target·(1 + tol)] at
+/// curvature ≤ 1/`radius_m`. By Schur's comparison theorem a curve of length L ≤ 2πR and
+/// curvature ≤ 1/R spans a chord ≥ f(L) = 2R·sin(L/2R); f is concave there, so over the band
+/// it is least at an end, and the ends of the free part must be at least that far apart.
+/// A necessary condition only: false proves nothing.
+fn beyond_curvature_bound(
+    x: &Polyline,
+    fixed: usize,
+    target_m: f64,
+    tol: f64,
+    radius_m: f64,
+) -> bool {
+    let (Some(&from), Some(&to)) = (x.points.get(fixed), x.points.last()) else {
+        return false;
+    };
+    let fixed_m: f64 = x.segments().take(fixed).map(|(a, b)| a.distance(b)).sum();
+    let (low_m, high_m) = (target_m - fixed_m, target_m * (1.0 + tol) - fixed_m);
+    let full_turn = 2.0 * std::f64::consts::PI * radius_m;
+    if radius_m <= 0.0 || low_m <= 0.0 || high_m >= full_turn {
+        return false;
+    }
+    let chord = |l: f64| 2.0 * radius_m * (l / (2.0 * radius_m)).sin();
+    let least_chord = chord(low_m).min(chord(high_m));
+    from.distance(to) < least_chord * (1.0 - 1e-9) - 1e-6
 }
 
 fn within(path: &Polyline, target_m: f64, tol: f64) -> bool {

@@ -543,6 +543,7 @@ fn time_member(
         min_turn_radius_m: v.min_turn_radius_m * TURN_MARGIN,
         start_heading: heading,
         fixed_start_m: departure_m,
+        useless_below_radius_m: v.min_turn_radius_m,
         ..StretchSettings::default()
     };
     // The path as the vehicle flies it: every corner rounded (at TURN_MARGIN × the minimum

@@ -325,6 +325,49 @@ mod stretching {
     }
 
     #[test]
+    fn a_length_no_curve_of_that_curvature_reaches_fails_at_once_by_schurs_bound() {
+        // Found by AFL: R = 30 km on a 10 km area made timing run convex programs for seconds.
+        // A curve of length L ≤ 2πR at curvature ≤ 1/R spans a chord ≥ 2R·sin(L/2R), so a
+        // 10.4 km chord cannot be stretched to 136 km at R = 30 km; at R = 3 km it can (the
+        // bound needs nothing there: 136 km > 2πR). An arc of radius R asked for its own
+        // length meets the bound exactly and is not refused by it.
+        use coplan::timing::StretchFailure;
+        let ko = KeepOut::default();
+        let c = corridor(&ko, 200_000.0);
+        let seed = line(Point::new(0.0, 0.0), Point::new(10_370.0, 0.0));
+        let at = |r: f64| StretchSettings {
+            useless_below_radius_m: r,
+            ..StretchSettings::default()
+        };
+        assert_eq!(
+            stretch(&seed, 136_261.0, &c, &at(30_060.0)).err(),
+            Some(StretchFailure::CurvatureBound)
+        );
+        assert_ne!(
+            stretch(&seed, 136_261.0, &c, &at(3_000.0)).err(),
+            Some(StretchFailure::CurvatureBound)
+        );
+        let (r, l) = (5_000.0, 12_000.0);
+        let arc = Polyline::new(
+            (0..=200)
+                .map(|k| {
+                    let t = l / r * f64::from(k) / 200.0;
+                    Point::new(r * t.sin(), r * (1.0 - t.cos()))
+                })
+                .collect(),
+        );
+        assert_ne!(
+            stretch(&arc, arc.length(), &c, &at(r)).err(),
+            Some(StretchFailure::CurvatureBound)
+        );
+        // Slightly longer than the arc cannot be flown at R between the same ends (L < πR).
+        assert_eq!(
+            stretch(&arc, arc.length() * 1.01, &c, &at(r)).err(),
+            Some(StretchFailure::CurvatureBound)
+        );
+    }
+
+    #[test]
     fn a_straight_seed_does_not_stall() {
         let keep_out = KeepOut::default();
         let c = corridor(&keep_out, 1e4);
