@@ -25,9 +25,6 @@ pub struct Level {
     pub south: Vec<f64>,
     /// 1 / diag on active cells, 0 on inactive ones.
     inv_diag: Vec<f64>,
-    /// Every coupling between two active cells is 1 (the fine level): the relaxation then
-    /// reads no coupling arrays, since every vector it sees is 0 on the inactive cells.
-    unit_couplings: bool,
 }
 
 impl Level {
@@ -43,10 +40,7 @@ impl Level {
                 south[k] = f64::from(u8::from(free[k - nx]));
             }
         }
-        Self {
-            unit_couplings: true,
-            ..Self::from_parts(nx, ny, diag, west, south)
-        }
+        Self::from_parts(nx, ny, diag, west, south)
     }
 
     fn from_parts(nx: usize, ny: usize, diag: Vec<f64>, west: Vec<f64>, south: Vec<f64>) -> Self {
@@ -61,7 +55,6 @@ impl Level {
             west,
             south,
             inv_diag,
-            unit_couplings: false,
         }
     }
 
@@ -102,56 +95,37 @@ impl Level {
     }
 
     /// One Gauss–Seidel half-sweep over the cells of one colour ((i + j) % 2 == colour).
-    /// Branch-free: inactive cells have `inv_diag` 0 and stay 0. A cell's neighbours are all
-    /// of the other colour, so each row's new values are computed for every cell at once into
-    /// `row` (contiguous slices of one length, which the compiler vectorises) and only the
-    /// colour's cells are written back: twice the arithmetic of a stride-2 loop, in a
-    /// quarter of the instructions.
-    fn relax_colour(&self, b: &[f64], x: &mut [f64], colour: usize, row_buf: &mut Vec<f64>) {
+    /// Branch-free: inactive cells have `inv_diag` 0 and stay 0.
+    fn relax_colour(&self, b: &[f64], x: &mut [f64], colour: usize) {
         let n = self.nx;
-        let m = n - 2;
-        row_buf.resize(m, 0.0);
         for j in 1..self.ny - 1 {
             let row = j * n;
-            {
-                let t = &mut row_buf[..m];
-                let (bd, cur, ab) = (
-                    &x[row - n + 1..][..m],
-                    &x[row..][..n],
-                    &x[row + n + 1..][..m],
-                );
-                let (left, right) = (&cur[..m], &cur[2..][..m]);
-                let (inv, rhs) = (&self.inv_diag[row + 1..][..m], &b[row + 1..][..m]);
-                if self.unit_couplings {
-                    for i in 0..m {
-                        t[i] = inv[i] * (rhs[i] + left[i] + right[i] + bd[i] + ab[i]);
-                    }
-                } else {
-                    let (wl, wr) = (&self.west[row + 1..][..m], &self.west[row + 2..][..m]);
-                    let (sd, su) = (&self.south[row + 1..][..m], &self.south[row + n + 1..][..m]);
-                    for i in 0..m {
-                        t[i] = inv[i]
-                            * (rhs[i]
-                                + wl[i] * left[i]
-                                + wr[i] * right[i]
-                                + sd[i] * bd[i]
-                                + su[i] * ab[i]);
-                    }
-                }
-            }
-            // Interior column i (1-based in the row) has colour (i + j) % 2.
-            let first = (j + colour + 1) % 2; // offset in row_buf of the first cell of `colour`
-            let cur = &mut x[row + 1..][..m];
-            for i in (first..m).step_by(2) {
-                cur[i] = row_buf[i];
+            let (below, rest) = x.split_at_mut(row);
+            let (cur, above) = rest.split_at_mut(n);
+            let (below, above) = (&below[row - n..], &above[..n]);
+            let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
+            let (w, s, s_up) = (
+                &self.west[row..row + n + 1],
+                &self.south[row..row + n],
+                &self.south[row + n..row + 2 * n],
+            );
+            let mut i = 1 + (j + 1 + colour) % 2;
+            while i < n - 1 {
+                let sum = rhs[i]
+                    + w[i] * cur[i - 1]
+                    + w[i + 1] * cur[i + 1]
+                    + s[i] * below[i]
+                    + s_up[i] * above[i];
+                cur[i] = inv[i] * sum;
+                i += 2;
             }
         }
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
-    fn symmetric_sweep(&self, b: &[f64], x: &mut [f64], row_buf: &mut Vec<f64>) {
+    fn symmetric_sweep(&self, b: &[f64], x: &mut [f64]) {
         for colour in [0, 1, 1, 0] {
-            self.relax_colour(b, x, colour, row_buf);
+            self.relax_colour(b, x, colour);
         }
     }
 
@@ -230,8 +204,6 @@ pub struct Multigrid {
 #[derive(Debug, Clone)]
 pub struct Scratch {
     levels: Vec<[Vec<f64>; 3]>,
-    /// One row of new values for the relaxation.
-    row: Vec<f64>,
 }
 
 /// Stop coarsening when the interior is at most this many cells on its longer side.
@@ -272,10 +244,7 @@ impl Multigrid {
                 [vec![0.0; m], vec![0.0; m], vec![0.0; n]]
             })
             .collect();
-        Scratch {
-            levels,
-            row: Vec::new(),
-        }
+        Scratch { levels }
     }
 
     /// The finest level's operator.
@@ -290,39 +259,32 @@ impl Multigrid {
 
     /// z ≈ A⁻¹·r by one symmetric V-cycle.
     pub fn precondition(&self, scratch: &mut Scratch, r: &[f64], z: &mut [f64]) {
-        self.cycle(&mut scratch.levels, &mut scratch.row, 0, r, z);
+        self.cycle(&mut scratch.levels, 0, r, z);
     }
 
     /// Level `l` onwards, on the scratch right-hand side and solution of that level.
-    fn vcycle(&self, scratch: &mut [[Vec<f64>; 3]], row: &mut Vec<f64>, l: usize) {
+    fn vcycle(&self, scratch: &mut [[Vec<f64>; 3]], l: usize) {
         let [b, x, _] = &mut scratch[l];
         let (b, mut x) = (std::mem::take(b), std::mem::take(x));
-        self.cycle(scratch, row, l, &b, &mut x);
+        self.cycle(scratch, l, &b, &mut x);
         scratch[l][0] = b;
         scratch[l][1] = x;
     }
 
     /// One V-cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
     /// caller's vectors, so CG needs no copies.
-    fn cycle(
-        &self,
-        scratch: &mut [[Vec<f64>; 3]],
-        row: &mut Vec<f64>,
-        l: usize,
-        b: &[f64],
-        x: &mut [f64],
-    ) {
+    fn cycle(&self, scratch: &mut [[Vec<f64>; 3]], l: usize, b: &[f64], x: &mut [f64]) {
         let level = &self.levels[l];
         x.fill(0.0);
         if l + 1 == self.levels.len() {
             for _ in 0..COARSEST_SWEEPS {
-                level.symmetric_sweep(b, x, row);
+                level.symmetric_sweep(b, x);
             }
             return;
         }
         for _ in 0..self.sweeps {
-            level.relax_colour(b, x, 0, row);
-            level.relax_colour(b, x, 1, row);
+            level.relax_colour(b, x, 0);
+            level.relax_colour(b, x, 1);
         }
         let (nx, ny, cnx) = (level.nx, level.ny, self.levels[l + 1].nx);
         {
@@ -333,7 +295,7 @@ impl Multigrid {
             coarse_b.fill(0.0);
             for_each_parent(nx, ny, cnx, |k, p| coarse_b[p] += res[k]);
         }
-        self.vcycle(scratch, row, l + 1);
+        self.vcycle(scratch, l + 1);
         let coarse_x = &scratch[l + 1][1];
         let (diag, alpha) = (&level.diag, self.over_correction);
         for_each_parent(nx, ny, cnx, |k, p| {
@@ -342,8 +304,8 @@ impl Multigrid {
             }
         });
         for _ in 0..self.sweeps {
-            level.relax_colour(b, x, 1, row);
-            level.relax_colour(b, x, 0, row);
+            level.relax_colour(b, x, 1);
+            level.relax_colour(b, x, 0);
         }
     }
 }
