@@ -4,10 +4,15 @@
 //! Each level is a symmetric 5-point stencil on a grid whose outer ring is inactive. A coarse
 //! cell aggregates 2 × 2 fine interior cells; its operator is the exact Galerkin product PᵀAP
 //! for piecewise-constant P, which stays a 5-point stencil, stays SPD and needs no knowledge
-//! of the geometry (discs, polygons, a single goal cell). The V-cycle smooths with red–black
-//! Gauss–Seidel, red→black before and black→red after the coarse correction, so the cycle is
-//! a symmetric operator and CG may use it. Written by hand: no maintained Rust crate offers
-//! geometric or aggregation multigrid for a masked stencil.
+//! of the geometry (discs, polygons, a single goal cell). The cycle smooths with red–black
+//! Gauss–Seidel, red→black before and black→red after the coarse correction, and solves each
+//! coarse level by two cycles of the next (a W-cycle), so the cycle is a symmetric operator
+//! that CG may use. The W-cycle is what makes the convergence independent of the grid: a
+//! piecewise-constant coarse space loses a constant factor per level, which one V-cycle
+//! compounds over the 7–10 levels and two cycles per level do not (on the paper scenario,
+//! 39 → 16 CG iterations at 250² and 49 → 15 at 1000², at ~15 % more work per iteration).
+//! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
+//! masked stencil.
 
 /// One level: a symmetric 5-point operator. Matrix row k is
 /// diag[k]·x[k] − west[k]·x[k−1] − west[k+1]·x[k+1] − south[k]·x[k−nx] − south[k+nx]·x[k+nx].
@@ -25,6 +30,11 @@ pub struct Level {
     pub south: Vec<f64>,
     /// 1 / diag on active cells, 0 on inactive ones.
     inv_diag: Vec<f64>,
+    /// `Some(d)` when every active cell has diagonal d and coupling 1 with each active
+    /// neighbour (the finest level). Its kernels then read only the vectors and `inv_diag`
+    /// (two or three arrays instead of five or six), which is exact for vectors that are 0 on
+    /// the inactive cells: every vector CG and the cycle hand to this level.
+    uniform_diag: Option<f64>,
 }
 
 impl Level {
@@ -40,7 +50,10 @@ impl Level {
                 south[k] = f64::from(u8::from(free[k - nx]));
             }
         }
-        Self::from_parts(nx, ny, diag, west, south)
+        Self {
+            uniform_diag: Some(4.0 + gamma),
+            ..Self::from_parts(nx, ny, diag, west, south)
+        }
     }
 
     fn from_parts(nx: usize, ny: usize, diag: Vec<f64>, west: Vec<f64>, south: Vec<f64>) -> Self {
@@ -55,6 +68,7 @@ impl Level {
             west,
             south,
             inv_diag,
+            uniform_diag: None,
         }
     }
 
@@ -76,14 +90,23 @@ impl Level {
         });
     }
 
+    /// Row k of A·x.
     #[inline(always)]
     fn row_product(&self, x: &[f64], k: usize) -> f64 {
         let nx = self.nx;
-        self.diag[k] * x[k]
-            - self.west[k] * x[k - 1]
-            - self.west[k + 1] * x[k + 1]
-            - self.south[k] * x[k - nx]
-            - self.south[k + nx] * x[k + nx]
+        match self.uniform_diag {
+            Some(d) => {
+                let v = d * x[k] - (x[k - 1] + x[k + 1] + x[k - nx] + x[k + nx]);
+                if self.inv_diag[k] > 0.0 { v } else { 0.0 }
+            }
+            None => {
+                self.diag[k] * x[k]
+                    - self.west[k] * x[k - 1]
+                    - self.west[k + 1] * x[k + 1]
+                    - self.south[k] * x[k - nx]
+                    - self.south[k + nx] * x[k + nx]
+            }
+        }
     }
 
     /// Calls `f(first, end)` with the index range of each interior row.
@@ -94,39 +117,58 @@ impl Level {
         }
     }
 
-    /// One Gauss–Seidel half-sweep over the cells of one colour ((i + j) % 2 == colour).
-    /// Branch-free: inactive cells have `inv_diag` 0 and stay 0.
-    fn relax_colour(&self, b: &[f64], x: &mut [f64], colour: usize) {
-        let n = self.nx;
-        for j in 1..self.ny - 1 {
-            let row = j * n;
-            let (below, rest) = x.split_at_mut(row);
-            let (cur, above) = rest.split_at_mut(n);
-            let (below, above) = (&below[row - n..], &above[..n]);
-            let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
-            let (w, s, s_up) = (
-                &self.west[row..row + n + 1],
-                &self.south[row..row + n],
-                &self.south[row + n..row + 2 * n],
-            );
-            let mut i = 1 + (j + 1 + colour) % 2;
-            while i < n - 1 {
-                let sum = rhs[i]
-                    + w[i] * cur[i - 1]
-                    + w[i + 1] * cur[i + 1]
-                    + s[i] * below[i]
-                    + s_up[i] * above[i];
-                cur[i] = inv[i] * sum;
-                i += 2;
+    /// One Gauss–Seidel sweep, the cells of colour `first` ((i + j) % 2 == first) and then
+    /// the others, in one pass over the rows: row j's first colour, then row j − 1's second
+    /// (whose neighbours, all of the first colour, are then final). The same arithmetic as two
+    /// half-sweeps, with the arrays streamed once instead of twice.
+    fn sweep(&self, b: &[f64], x: &mut [f64], first: usize) {
+        let last = self.ny - 2;
+        for j in 1..=last {
+            self.relax_row(b, x, j, first);
+            if j > 1 {
+                self.relax_row(b, x, j - 1, 1 - first);
             }
+        }
+        self.relax_row(b, x, last, 1 - first);
+    }
+
+    /// Gauss–Seidel on the cells of one colour in row j. Branch-free: inactive cells have
+    /// `inv_diag` 0 and stay 0.
+    #[inline(always)]
+    fn relax_row(&self, b: &[f64], x: &mut [f64], j: usize, colour: usize) {
+        let n = self.nx;
+        let row = j * n;
+        let (below, rest) = x.split_at_mut(row);
+        let (cur, above) = rest.split_at_mut(n);
+        let (below, above) = (&below[row - n..], &above[..n]);
+        let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
+        let start = 1 + (j + 1 + colour) % 2;
+        if self.uniform_diag.is_some() {
+            for i in (start..n - 1).step_by(2) {
+                let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
+                cur[i] = inv[i] * sum;
+            }
+            return;
+        }
+        let (w, s, s_up) = (
+            &self.west[row..row + n + 1],
+            &self.south[row..row + n],
+            &self.south[row + n..row + 2 * n],
+        );
+        for i in (start..n - 1).step_by(2) {
+            let sum = rhs[i]
+                + w[i] * cur[i - 1]
+                + w[i + 1] * cur[i + 1]
+                + s[i] * below[i]
+                + s_up[i] * above[i];
+            cur[i] = inv[i] * sum;
         }
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
     fn symmetric_sweep(&self, b: &[f64], x: &mut [f64]) {
-        for colour in [0, 1, 1, 0] {
-            self.relax_colour(b, x, colour);
-        }
+        self.sweep(b, x, 0);
+        self.sweep(b, x, 1);
     }
 
     /// The Galerkin coarse level PᵀAP for 2 × 2 aggregation of interior cells.
@@ -187,7 +229,7 @@ fn for_each_parent(nx: usize, ny: usize, cnx: usize, mut f: impl FnMut(usize, us
 }
 
 /// The hierarchy: every level's operator, built once and shared (read-only) by every solve
-/// on the grid and every thread; `precondition` applies one V-cycle with the caller's
+/// on the grid and every thread; `precondition` applies one W-cycle with the caller's
 /// [`Scratch`].
 #[derive(Debug, Clone)]
 pub struct Multigrid {
@@ -199,18 +241,34 @@ pub struct Multigrid {
     over_correction: f64,
 }
 
-/// Per level below the finest: right-hand side, solution, residual (the finest level works
-/// on the caller's vectors and needs only a residual). One per concurrent solve.
+/// Per-solve vectors of every level (one `Scratch` per concurrent solve).
 #[derive(Debug, Clone)]
 pub struct Scratch {
-    levels: Vec<[Vec<f64>; 3]>,
+    levels: Vec<LevelScratch>,
+}
+
+/// One level's vectors. The finest level works on the caller's vectors and needs only `res`.
+#[derive(Debug, Clone, Default)]
+struct LevelScratch {
+    /// Right-hand side restricted from the level above.
+    b: Vec<f64>,
+    /// Approximate solution.
+    x: Vec<f64>,
+    /// Residual, restricted to the level below.
+    res: Vec<f64>,
+    /// The second cycle's right-hand side (the first cycle's residual) and correction.
+    b2: Vec<f64>,
+    x2: Vec<f64>,
 }
 
 /// Stop coarsening when the interior is at most this many cells on its longer side.
 const COARSEST_SIDE: usize = 4;
-/// Coarse-correction scale: on the paper scenario 1.7 cuts CG iterations from 49 to 39
-/// (measured over 1.0–2.0 with 1–3 sweeps; 2 sweeps and 1.7 were fastest).
+/// Coarse-correction scale: piecewise-constant aggregation under-corrects smooth errors. With
+/// the W-cycle on the paper scenario, CG iterations at 250² / 1000²: 29 / 35 at 1.0, 18 / 19 at
+/// 1.4, 16 / 15 at 1.7, 15 / 16 at 2.0 (2 sweeps; 1 sweep needs 20 / 20 at 1.6–1.7).
 const OVER_CORRECTION: f64 = 1.7;
+/// Cycles of the level below that stand in for each coarse level's solve: 2 is a W-cycle.
+const COARSE_CYCLES: usize = 2;
 /// Symmetric sweeps that stand in for an exact solve on the coarsest level.
 const COARSEST_SWEEPS: usize = 16;
 
@@ -240,8 +298,20 @@ impl Multigrid {
             .enumerate()
             .map(|(i, l)| {
                 let n = l.nx * l.ny;
-                let m = if i == 0 { 0 } else { n };
-                [vec![0.0; m], vec![0.0; m], vec![0.0; n]]
+                let res = vec![0.0; n];
+                if i == 0 {
+                    return LevelScratch {
+                        res,
+                        ..LevelScratch::default()
+                    };
+                }
+                LevelScratch {
+                    b: vec![0.0; n],
+                    x: vec![0.0; n],
+                    res,
+                    b2: vec![0.0; n],
+                    x2: vec![0.0; n],
+                }
             })
             .collect();
         Scratch { levels }
@@ -257,23 +327,31 @@ impl Multigrid {
         self.levels.len()
     }
 
-    /// z ≈ A⁻¹·r by one symmetric V-cycle.
+    /// z ≈ A⁻¹·r by one symmetric W-cycle.
     pub fn precondition(&self, scratch: &mut Scratch, r: &[f64], z: &mut [f64]) {
         self.cycle(&mut scratch.levels, 0, r, z);
     }
 
-    /// Level `l` onwards, on the scratch right-hand side and solution of that level.
-    fn vcycle(&self, scratch: &mut [[Vec<f64>; 3]], l: usize) {
-        let [b, x, _] = &mut scratch[l];
-        let (b, mut x) = (std::mem::take(b), std::mem::take(x));
+    /// Solves coarse level `l` approximately for its scratch right-hand side, into its
+    /// scratch solution: `COARSE_CYCLES` cycles, each on the residual the last one left.
+    /// k such cycles make the operator A⁻¹(I − (I − BA)ᵏ): symmetric, as B is.
+    fn coarse_solve(&self, scratch: &mut [LevelScratch], l: usize) {
+        let own = &mut scratch[l];
+        let (b, mut x) = (std::mem::take(&mut own.b), std::mem::take(&mut own.x));
+        let (mut b2, mut x2) = (std::mem::take(&mut own.b2), std::mem::take(&mut own.x2));
         self.cycle(scratch, l, &b, &mut x);
-        scratch[l][0] = b;
-        scratch[l][1] = x;
+        for _ in 1..COARSE_CYCLES {
+            self.levels[l].residual(&b, &x, &mut b2);
+            self.cycle(scratch, l, &b2, &mut x2);
+            x.iter_mut().zip(&x2).for_each(|(x, d)| *x += d);
+        }
+        let own = &mut scratch[l];
+        (own.b, own.x, own.b2, own.x2) = (b, x, b2, x2);
     }
 
-    /// One V-cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
+    /// One cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
     /// caller's vectors, so CG needs no copies.
-    fn cycle(&self, scratch: &mut [[Vec<f64>; 3]], l: usize, b: &[f64], x: &mut [f64]) {
+    fn cycle(&self, scratch: &mut [LevelScratch], l: usize, b: &[f64], x: &mut [f64]) {
         let level = &self.levels[l];
         x.fill(0.0);
         if l + 1 == self.levels.len() {
@@ -283,20 +361,19 @@ impl Multigrid {
             return;
         }
         for _ in 0..self.sweeps {
-            level.relax_colour(b, x, 0);
-            level.relax_colour(b, x, 1);
+            level.sweep(b, x, 0);
         }
         let (nx, ny, cnx) = (level.nx, level.ny, self.levels[l + 1].nx);
         {
             let (fine, coarse) = scratch.split_at_mut(l + 1);
-            let res = &mut fine[l][2];
+            let res = &mut fine[l].res;
             level.residual(b, x, res);
-            let coarse_b = &mut coarse[0][0];
+            let coarse_b = &mut coarse[0].b;
             coarse_b.fill(0.0);
             for_each_parent(nx, ny, cnx, |k, p| coarse_b[p] += res[k]);
         }
-        self.vcycle(scratch, l + 1);
-        let coarse_x = &scratch[l + 1][1];
+        self.coarse_solve(scratch, l + 1);
+        let coarse_x = &scratch[l + 1].x;
         let (diag, alpha) = (&level.diag, self.over_correction);
         for_each_parent(nx, ny, cnx, |k, p| {
             if diag[k] > 0.0 {
@@ -304,8 +381,7 @@ impl Multigrid {
             }
         });
         for _ in 0..self.sweeps {
-            level.relax_colour(b, x, 1);
-            level.relax_colour(b, x, 0);
+            level.sweep(b, x, 1);
         }
     }
 }

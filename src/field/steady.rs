@@ -1,5 +1,5 @@
 //! The steady field: the discrete equation a∇²u − g·u = 0 with the grid's fixed values,
-//! solved by conjugate gradients preconditioned with one multigrid V-cycle per iteration.
+//! solved by conjugate gradients preconditioned with one multigrid W-cycle per iteration.
 //!
 //! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
 
@@ -45,7 +45,7 @@ pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<
 /// the grid itself and every grid that holds more cells (the sink-at-start fields hold one
 /// more): for such a grid the operator is the base one with the extra held cells' rows and
 /// columns removed, so CG runs on the base operator with those entries zeroed in every
-/// vector (A′p = A·p off the held cells when p is 0 on them) and the base V-cycle restricted
+/// vector (A′p = A·p off the held cells when p is 0 on them) and the base cycle restricted
 /// the same way is still symmetric positive definite there. Exact, and `solve` takes `&self`:
 /// one solver serves every thread.
 #[derive(Debug, Clone)]
@@ -86,8 +86,9 @@ impl SteadySolver {
         {
             return None;
         }
-        let held: Vec<usize> = (0..n).filter(|&k| self.free[k] && !free[k]).collect();
         let b = rhs(grid, &free);
+        let live = reachable_from_sources(grid.nx, &free, &b);
+        let held: Vec<usize> = (0..n).filter(|&k| self.free[k] && !live[k]).collect();
         let b_norm = norm(&b);
         let mut stats = SolveStats {
             iterations: 0,
@@ -101,8 +102,8 @@ impl SteadySolver {
         let mut x = match start {
             Some(u) => u
                 .iter()
-                .zip(&free)
-                .map(|(&v, &f)| if f { v } else { 0.0 })
+                .zip(&live)
+                .map(|(&v, &l)| if l { v } else { 0.0 })
                 .collect(),
             None => vec![0.0; n],
         };
@@ -115,12 +116,13 @@ impl SteadySolver {
                 break; // nothing drives the field: it is 0 everywhere
             }
             stats.relative_residual = norm(&r) / b_norm;
-            stats.componentwise_residual = componentwise(self.mg.fine(), &r, &x, &b);
+            stats.componentwise_residual = settle(self.mg.fine(), &mut r, &x, &b, tol);
             if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
                 break;
             }
             stats.rounds += 1;
-            // CG restarted from x on the exact residual; it updates x and consumes r.
+            // CG restarted from x on the exact residual of the cells that do not yet meet
+            // `tol`; it updates x and consumes r.
             let before = norm(&r);
             stats.iterations += self.pcg(&held, &mut r, &mut x, &mut work, tol, max_iter);
             log_reduction += (norm(&r) / before).ln();
@@ -208,8 +210,15 @@ impl CgWork {
     }
 }
 
-/// max_k |r_k| / ((|A|·|x|)_k + |b_k|) over the active cells (0/0 counts as 0).
-fn componentwise(a: &Level, r: &[f64], x: &[f64], b: &[f64]) -> f64 {
+/// The componentwise backward error max_k |r_k| / ((|A|·|x|)_k + |b_k|) over the active cells
+/// (0/0 counts as 0); zeroes the entries of `r` whose cells already meet `tol`.
+///
+/// Dropping them is what lets a correction round reach the far field: once the cells near
+/// the goal hold their equations to rounding (|r_k| ~ 10⁻¹⁶·1000), that noise dominates ‖r‖,
+/// and a round that reduces ‖r‖ by `tol` ignores residuals twenty orders smaller where the
+/// field is 10⁻²⁶ (a 60 km layout with 100 threats stalled at 2·10⁻⁶ after 16 rounds). The
+/// next round's exact residual checks every cell again, the dropped ones included.
+fn settle(a: &Level, r: &mut [f64], x: &[f64], b: &[f64], tol: f64) -> f64 {
     let nx = a.nx;
     let mut worst: f64 = 0.0;
     for k in interior(a.nx, a.ny) {
@@ -222,7 +231,11 @@ fn componentwise(a: &Level, r: &[f64], x: &[f64], b: &[f64]) -> f64 {
             + a.south[k] * x[k - nx].abs()
             + a.south[k + nx] * x[k + nx].abs()
             + b[k].abs();
-        worst = worst.max(r[k].abs() / scale);
+        let ratio = r[k].abs() / scale;
+        worst = worst.max(ratio);
+        if ratio <= tol {
+            r[k] = 0.0;
+        }
     }
     worst
 }
@@ -282,6 +295,31 @@ fn cell_residuals<'a>(
                     .sum(),
             }
         })
+}
+
+/// The free cells linked to a source cell (b ≠ 0) by a chain of free 4-neighbours. The others
+/// have the exact value 0 and are held there: the coarse levels couple them to live cells
+/// across thin walls, so CG would fill them with rounding noise that is large relative to
+/// their (zero) values and that no correction round removes (a walled-in target left the
+/// componentwise residual at 1 after 16 rounds).
+fn reachable_from_sources(nx: usize, free: &[bool], b: &[f64]) -> Vec<bool> {
+    let mut live = vec![false; free.len()];
+    let mut stack: Vec<usize> = (0..free.len())
+        .filter(|&k| free[k] && b[k] != 0.0)
+        .collect();
+    for &k in &stack {
+        live[k] = true;
+    }
+    while let Some(k) = stack.pop() {
+        // Free cells are interior (the outer ring is held), so all four neighbours exist.
+        for m in [k - 1, k + 1, k - nx, k + nx] {
+            if free[m] && !live[m] {
+                live[m] = true;
+                stack.push(m);
+            }
+        }
+    }
+    live
 }
 
 /// Right-hand side: the fixed neighbours' values.

@@ -302,12 +302,16 @@ fn a_sink_field_from_its_targets_solver_and_steady_field_equals_a_fresh_solve() 
     // from the steady field, every cell's equation of the sink grid must hold to the
     // tolerance (checked by the independent residual), the field must match a fresh solve
     // of the sink grid, and it must take fewer iterations (the first residual sits beside
-    // the sink only). A grid that frees a held cell is refused.
+    // the sink only). A grid that frees a held cell is refused. Both solves run at a
+    // backward error of 1e-11, so that agreeing to 1e-6 relative is a test of the warm start
+    // and not of the conditioning (at the default 1e-8 the two differ by up to 2.3e-6).
     use coplan::field::{SteadySolver, componentwise_residual, sink_grid, steady_field_with};
     let (mut warm_total, mut fresh_total) = (0, 0);
     for name in ["paper.toml", "two_targets.toml", "corridor.toml"] {
         let s = Scenario::load(&problem(name)).unwrap();
-        let opts = &s.planner().field;
+        let mut opts = s.planner().field.clone();
+        opts.tolerance = 1e-11;
+        let opts = &opts;
         let grid = field::goal_grid(&s, &s.targets()[0]);
         let gamma = opts.gamma(grid.cell_m);
         let solver = SteadySolver::new(&grid, gamma);
@@ -322,8 +326,15 @@ fn a_sink_field_from_its_targets_solver_and_steady_field_equals_a_fresh_solve() 
             let what = format!("{name} {}", v.id);
             let backward = componentwise_residual(&sink, &warm.u, gamma);
             assert!(backward <= opts.tolerance, "{what}: {backward:e}");
+            let nx = sink.nx;
             for (k, (a, b)) in warm.u.iter().zip(&fresh.u).enumerate() {
-                let scale = a.abs().max(b.abs());
+                // The cell's own magnitude, or its neighbours' where the field crosses zero
+                // between the goal and the (negative) sink.
+                let nbrs = [k.wrapping_sub(1), k + 1, k.wrapping_sub(nx), k + nx];
+                let scale = nbrs
+                    .iter()
+                    .filter_map(|&m| fresh.u.get(m))
+                    .fold(a.abs().max(b.abs()), |s, v| s.max(v.abs()));
                 assert!(
                     (a - b).abs() <= 1e-6 * scale,
                     "{what}: cell {k}: {a:e} vs {b:e}"
@@ -349,4 +360,169 @@ fn a_sink_field_from_its_targets_solver_and_steady_field_equals_a_fresh_solve() 
         warm_total < fresh_total,
         "{warm_total} iterations against {fresh_total} fresh"
     );
+}
+
+/// The paper scenario on a `side_km` square (vehicles and targets scaled with it) with `n`
+/// random critical discs of radius 600–2000 m that keep clear of every start and target
+/// (a deterministic generator, so the layout is the same on every machine).
+fn random_discs(side_km: f64, n: usize, seed: u64, cell_m: f64) -> Scenario {
+    use coplan::scenario::{Threat, ThreatId};
+    let mut f = Scenario::paper().unwrap().file().clone();
+    let k = side_km / 25.0;
+    let scale = |p: Point| Point::new(p.x * k, p.y * k);
+    (f.area.min_m, f.area.max_m) = (scale(f.area.min_m), scale(f.area.max_m));
+    f.vehicles
+        .iter_mut()
+        .for_each(|v| v.start_m = scale(v.start_m));
+    f.targets
+        .iter_mut()
+        .for_each(|t| t.position_m = scale(t.position_m));
+    f.planner.grid_cell_m = cell_m;
+    let mut next = crate::support::xorshift(seed);
+    let mut uniform = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let (lo, hi) = (f.area.min_m, f.area.max_m);
+    f.threats.clear();
+    while f.threats.len() < n {
+        let c = Point::new(
+            lo.x + uniform() * (hi.x - lo.x),
+            lo.y + uniform() * (hi.y - lo.y),
+        );
+        let r = 600.0 + uniform() * 1400.0;
+        let clear = f
+            .vehicles
+            .iter()
+            .all(|v| v.start_m.distance(c) > 2.0 * r + 500.0)
+            && f.targets
+                .iter()
+                .all(|t| t.position_m.distance(c) > 2.0 * r + t.detection_radius_m + 500.0);
+        if clear {
+            f.threats.push(Threat {
+                id: ThreatId(format!("R{}", f.threats.len())),
+                center_m: c,
+                critical_radius_m: r,
+                danger_radius_m: 2.0 * r,
+                power: 1.0,
+                known: true,
+                appears_s: 0.0,
+            });
+        }
+    }
+    Scenario::new(f, "random discs").unwrap()
+}
+
+#[test]
+fn steady_solves_take_a_grid_independent_number_of_iterations_on_every_layout() {
+    // The W-cycle's promise: CG iterations to the componentwise tolerance do not grow with
+    // the grid, on open, cluttered, walled-in and large layouts. Before it, one V-cycle per
+    // iteration took 39 (250²) to 54 (2000²) on the paper scenario; walled-in targets and a
+    // 60 km layout with 100 threats ran all 16 correction rounds without reaching the
+    // tolerance (rounding noise in cells the goal cannot reach; the far field ignored once
+    // the near field sat at its rounding floor).
+    let mut layouts: Vec<(String, Scenario, f64)> = Vec::new();
+    for name in [
+        "paper.toml",
+        "walled.toml",
+        "two_targets.toml",
+        "corridor.toml",
+    ] {
+        let s = Scenario::load(&problem(name)).unwrap();
+        let cell = s.planner().grid_cell_m;
+        layouts.push((name.into(), s, cell));
+    }
+    for seed in 0..4 {
+        let s = coplan::generator::generate(coplan::generator::Family::Cluttered, seed);
+        let cell = s.planner().grid_cell_m;
+        layouts.push((format!("cluttered {seed}"), s, cell));
+    }
+    layouts.push((
+        "60 km, 100 discs".into(),
+        random_discs(60.0, 100, 7, 200.0),
+        200.0,
+    ));
+    for (name, s, cell) in layouts {
+        let mut factors = Vec::new();
+        for refine in [1.0, 2.0] {
+            let mut f = s.file().clone();
+            f.planner.grid_cell_m = cell / refine;
+            let s = Scenario::new(f, "refined").unwrap();
+            let opts = &s.planner().field;
+            let grid = field::goal_grid(&s, &s.targets()[0]);
+            let (field, stats) = field::steady_field(&grid, opts);
+            let what = format!("{name} at {} m: {stats:?}", cell / refine);
+            let backward = field::componentwise_residual(&grid, &field.u, opts.gamma(grid.cell_m));
+            assert!(
+                backward <= opts.tolerance,
+                "{what}: backward error {backward:e}"
+            );
+            assert!(stats.rounds <= 3 && stats.iterations <= 24, "{what}");
+            assert!(stats.convergence_factor <= 0.15, "{what}");
+            factors.push(stats.convergence_factor);
+        }
+        assert!(
+            factors[1] <= factors[0] + 0.03,
+            "{name}: convergence factors {factors:?} at h and h/2"
+        );
+    }
+}
+
+#[test]
+fn cells_the_goal_cannot_reach_are_exactly_zero() {
+    // walled.toml rings its target with critical areas: outside the ring the field is 0, and
+    // the solver holds those cells there instead of filling them with rounding noise.
+    let s = Scenario::load(&problem("walled.toml")).unwrap();
+    let opts = &s.planner().field;
+    let grid = field::goal_grid(&s, &s.targets()[0]);
+    let (f, stats) = field::steady_field(&grid, opts);
+    assert!(stats.componentwise_residual <= opts.tolerance, "{stats:?}");
+    let (i, j) = grid.cell_of(s.vehicles()[0].start_m).unwrap();
+    assert_eq!(f.u[grid.index(i, j)], 0.0, "the start is outside the ring");
+    let positive = f.u.iter().filter(|&&u| u > 0.0).count();
+    let free = grid.fixed.iter().filter(|&&h| !h).count();
+    assert!(
+        positive < free / 2,
+        "{positive} of {free} free cells positive"
+    );
+}
+
+#[test]
+fn candidates_at_the_default_tolerance_match_a_far_tighter_solve() {
+    // The accuracy the streamlines need, measured on the shipped problems and generated
+    // scenarios: at the default componentwise tolerance (1e-8) every candidate lies within
+    // 0.01 m of the candidate traced on a 1e-13 solve; at 1e-6 they move by up to 9.6 m, at
+    // 1e-4 by up to 61 m, at 1e-3 candidates appear and vanish. Asserted here with margin:
+    // the same candidates, every vertex of each within 0.5 m of the other's path.
+    for name in ["paper.toml", "obstacle.toml", "two_targets.toml"] {
+        let s = Scenario::load(&problem(name)).unwrap();
+        let mut tight = s.file().clone();
+        tight.planner.field.tolerance = 1e-13;
+        let tight = Scenario::new(tight, "tight").unwrap();
+        let key =
+            |c: &coplan::candidates::Candidate| format!("{}/{}/{}", c.vehicle, c.target, c.source);
+        let collect = |s: &Scenario| {
+            field::generate(s)
+                .pairs
+                .into_iter()
+                .flat_map(|p| p.candidates)
+                .map(|c| (key(&c), c.path))
+                .collect::<std::collections::BTreeMap<_, _>>()
+        };
+        let (default, reference) = (collect(&s), collect(&tight));
+        assert_eq!(
+            default.keys().collect::<Vec<_>>(),
+            reference.keys().collect::<Vec<_>>(),
+            "{name}"
+        );
+        for (k, path) in &default {
+            let other = &reference[k];
+            for (a, b) in [(path, other), (other, path)] {
+                for p in &a.points {
+                    let d = b
+                        .segments()
+                        .map(|(s, e)| coplan::geom::point_segment_distance(*p, s, e))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(d <= 0.5, "{name} {k}: a vertex {d:.3} m off");
+                }
+            }
+        }
+    }
 }
