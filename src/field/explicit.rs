@@ -9,19 +9,20 @@ use super::grid::Grid;
 
 /// The explicit scheme on one grid, with its two buffers.
 ///
-/// Every interior cell is updated with the same weights (a branch-free, vectorisable row
-/// kernel streaming one array in and one out); the fixed cells are then re-imposed from a
-/// sparse list, which is far cheaper than weighting every cell by a mask.
+/// The free cells of each row form a few runs between held cells; the kernel streams each run
+/// (contiguous slices, so the loop vectorises) and never writes a held cell, whose value both
+/// buffers carry from the start. No mask, no re-imposed list, and no work on held cells.
 #[derive(Debug, Clone)]
 pub struct Explicit {
     nx: usize,
-    ny: usize,
     /// Weight of the cell's own value, 1 − f.
     self_w: f64,
     /// Weight of each neighbour, f/(4 + γ).
     nbr_w: f64,
-    /// Interior fixed cells and their values.
-    held: Vec<(usize, f64)>,
+    /// Index ranges [first, end) of consecutive free interior cells, row by row.
+    runs: Vec<(usize, usize)>,
+    /// Row j's runs are `runs[row_runs[j]..row_runs[j + 1]]`.
+    row_runs: Vec<usize>,
     u: Vec<f64>,
     next: Vec<f64>,
     steps: usize,
@@ -30,10 +31,6 @@ pub struct Explicit {
 impl Explicit {
     /// Starts from `initial` (fixed cells are taken from the grid). `fraction` is f.
     pub fn new(grid: &Grid, gamma: f64, fraction: f64, initial: &[f64]) -> Self {
-        let held = super::multigrid::interior(grid.nx, grid.ny)
-            .filter(|&k| grid.fixed[k])
-            .map(|k| (k, grid.value[k]))
-            .collect();
         let u: Vec<f64> = (0..grid.len())
             .map(|k| {
                 if grid.fixed[k] {
@@ -43,12 +40,13 @@ impl Explicit {
                 }
             })
             .collect();
+        let (runs, row_runs) = free_runs(grid);
         Self {
             nx: grid.nx,
-            ny: grid.ny,
             self_w: 1.0 - fraction,
             nbr_w: fraction / (4.0 + gamma),
-            held,
+            runs,
+            row_runs,
             next: u.clone(),
             u,
             steps: 0,
@@ -65,34 +63,107 @@ impl Explicit {
         self.steps
     }
 
-    /// Advances `n` steps.
+    /// Advances `n` steps, two per pass over the grid where it can: row j of step t + 1, then
+    /// row j − 1 of step t + 2 into the buffer of step t, whose row j − 1 no later row of step
+    /// t + 1 reads. The same arithmetic as single steps, with the grid streamed half as often.
     pub fn run(&mut self, n: usize) {
-        for _ in 0..n {
+        for _ in 0..n / 2 {
+            two_steps(
+                &self.runs,
+                &self.row_runs,
+                self.nx,
+                self.self_w,
+                self.nbr_w,
+                &mut self.u,
+                &mut self.next,
+            );
+            self.steps += 2;
+        }
+        if n % 2 == 1 {
             self.step();
         }
     }
 
     /// One step over the interior (the outer ring is fixed by construction).
     pub fn step(&mut self) {
-        let (nx, sw, nw) = (self.nx, self.self_w, self.nbr_w);
-        for j in 1..self.ny - 1 {
-            let row = j * nx;
-            let (down, mid, up) = (
-                &self.u[row - nx..row],
-                &self.u[row..row + nx],
-                &self.u[row + nx..row + 2 * nx],
-            );
-            let out = &mut self.next[row + 1..row + nx - 1];
-            // Zipped slices: no bounds checks, so the loop vectorises.
-            let cells = mid.windows(3).zip(&down[1..nx - 1]).zip(&up[1..nx - 1]);
-            for (o, ((w, s), n)) in out.iter_mut().zip(cells) {
-                *o = sw * w[1] + nw * ((w[0] + w[2]) + (s + n));
-            }
-        }
-        for &(k, v) in &self.held {
-            self.next[k] = v;
-        }
+        let rows = self.row_runs.len() - 1;
+        let all = &self.runs[self.row_runs[0]..self.row_runs[rows]];
+        let (sw, nw) = (self.self_w, self.nbr_w);
+        one_step(all, self.nx, sw, nw, &self.u, &mut self.next);
         std::mem::swap(&mut self.u, &mut self.next);
         self.steps += 1;
     }
+}
+
+/// next = (1 − f)·u + f/(4 + γ)·Σ neighbours of u over the cells of `runs`.
+#[inline(always)]
+fn relax_runs(runs: &[(usize, usize)], nx: usize, sw: f64, nw: f64, u: &[f64], next: &mut [f64]) {
+    for &(k0, k1) in runs {
+        let m = k1 - k0;
+        let out = &mut next[k0..k1];
+        let (centre, west, east) = (&u[k0..k1], &u[k0 - 1..k1 - 1], &u[k0 + 1..k1 + 1]);
+        let (south, north) = (&u[k0 - nx..k1 - nx], &u[k0 + nx..k1 + nx]);
+        // Equal-length slices: no bounds checks, so the loop vectorises.
+        for i in 0..m {
+            out[i] = sw * centre[i] + nw * ((west[i] + east[i]) + (south[i] + north[i]));
+        }
+    }
+}
+
+super::wide::wide_kernel! {
+    /// One explicit step from `u` into `next` over `runs`.
+    fn one_step(runs: &[(usize, usize)], nx: usize, sw: f64, nw: f64, u: &[f64], next: &mut [f64]) {
+        relax_runs(runs, nx, sw, nw, u, next);
+    }
+}
+
+super::wide::wide_kernel! {
+    /// Two explicit steps, `u` → `next` → `u`, row by row (see [`Explicit::run`]).
+    fn two_steps(
+        runs: &[(usize, usize)],
+        row_runs: &[usize],
+        nx: usize,
+        sw: f64,
+        nw: f64,
+        u: &mut [f64],
+        next: &mut [f64],
+    ) {
+        let row = |j: usize| &runs[row_runs[j]..row_runs[j + 1]];
+        let last = row_runs.len().saturating_sub(2);
+        for j in 1..=last {
+            relax_runs(row(j), nx, sw, nw, u, next);
+            if j > 1 {
+                relax_runs(row(j - 1), nx, sw, nw, next, u);
+            }
+        }
+        if last >= 1 {
+            relax_runs(row(last), nx, sw, nw, next, u);
+        }
+    }
+}
+
+/// The runs of consecutive free interior cells as index ranges [first, end), and where each
+/// row's runs begin (rows 0 and ny − 1, the ring, have none; one entry more than rows).
+fn free_runs(grid: &Grid) -> (Vec<(usize, usize)>, Vec<usize>) {
+    let mut runs = Vec::new();
+    let mut row_runs = vec![0];
+    for j in 0..grid.ny {
+        let row = j * grid.nx;
+        let mut start = None;
+        let interior_row = j > 0 && j + 1 < grid.ny;
+        for i in 1..grid.nx {
+            let k = row + i;
+            let free = interior_row && i + 1 < grid.nx && !grid.fixed[k];
+            match (free, start) {
+                (true, None) => start = Some(k),
+                (false, Some(s)) => {
+                    runs.push((s, k));
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        row_runs.push(runs.len());
+    }
+    (runs, row_runs)
 }

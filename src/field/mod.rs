@@ -14,6 +14,7 @@ mod multigrid;
 mod simplify;
 mod steady;
 mod trace;
+mod wide;
 
 pub use candidates::{FieldCandidates, FieldTimings, PairResult, PairStatus, generate};
 pub use explicit::Explicit;

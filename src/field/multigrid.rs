@@ -14,6 +14,8 @@
 //! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
 //! masked stencil.
 
+use super::wide::wide_kernel;
+
 /// One level: a symmetric 5-point operator. Matrix row k is
 /// diag[k]·x[k] − west[k]·x[k−1] − west[k+1]·x[k+1] − south[k]·x[k−nx] − south[k+nx]·x[k+nx].
 #[derive(Debug, Clone)]
@@ -74,46 +76,20 @@ impl Level {
 
     /// y = A·x (zero on inactive cells).
     pub fn apply(&self, x: &[f64], y: &mut [f64]) {
-        self.rows(|k0, k1| {
-            for (k, yk) in y.iter_mut().enumerate().take(k1).skip(k0) {
-                *yk = self.row_product(x, k);
-            }
-        });
+        self.product(None, x, y);
     }
 
     /// res = b − A·x.
     pub fn residual(&self, b: &[f64], x: &[f64], res: &mut [f64]) {
-        self.rows(|k0, k1| {
-            for (k, rk) in res.iter_mut().enumerate().take(k1).skip(k0) {
-                *rk = b[k] - self.row_product(x, k);
-            }
-        });
+        self.product(Some(b), x, res);
     }
 
-    /// Row k of A·x.
-    #[inline(always)]
-    fn row_product(&self, x: &[f64], k: usize) -> f64 {
-        let nx = self.nx;
+    /// out = b − A·x, or A·x without `b`, on the interior rows.
+    fn product(&self, b: Option<&[f64]>, x: &[f64], out: &mut [f64]) {
+        let (nx, ny) = (self.nx, self.ny);
         match self.uniform_diag {
-            Some(d) => {
-                let v = d * x[k] - (x[k - 1] + x[k + 1] + x[k - nx] + x[k + nx]);
-                if self.inv_diag[k] > 0.0 { v } else { 0.0 }
-            }
-            None => {
-                self.diag[k] * x[k]
-                    - self.west[k] * x[k - 1]
-                    - self.west[k + 1] * x[k + 1]
-                    - self.south[k] * x[k - nx]
-                    - self.south[k + nx] * x[k + nx]
-            }
-        }
-    }
-
-    /// Calls `f(first, end)` with the index range of each interior row.
-    #[inline(always)]
-    fn rows(&self, mut f: impl FnMut(usize, usize)) {
-        for j in 1..self.ny - 1 {
-            f(j * self.nx + 1, j * self.nx + self.nx - 1);
+            Some(d) => uniform_product(nx, ny, d, &self.inv_diag, b, x, out),
+            None => general_product(nx, ny, &self.diag, &self.west, &self.south, b, x, out),
         }
     }
 
@@ -144,25 +120,14 @@ impl Level {
         let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
         let start = 1 + (j + 1 + colour) % 2;
         if self.uniform_diag.is_some() {
-            for i in (start..n - 1).step_by(2) {
-                let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
-                cur[i] = inv[i] * sum;
-            }
-            return;
+            return relax_uniform(start, rhs, inv, below, above, cur);
         }
         let (w, s, s_up) = (
             &self.west[row..row + n + 1],
             &self.south[row..row + n],
             &self.south[row + n..row + 2 * n],
         );
-        for i in (start..n - 1).step_by(2) {
-            let sum = rhs[i]
-                + w[i] * cur[i - 1]
-                + w[i + 1] * cur[i + 1]
-                + s[i] * below[i]
-                + s_up[i] * above[i];
-            cur[i] = inv[i] * sum;
-        }
+        relax_general(start, rhs, inv, w, s, s_up, below, above, cur);
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
@@ -199,6 +164,116 @@ impl Level {
             }
         }
         Self::from_parts(cnx, cny, diag, west, south)
+    }
+}
+
+wide_kernel! {
+    /// `out` = b − A·x (or A·x) for the finest level's shape: diagonal d, unit couplings, rows
+    /// of inactive cells (inv_diag 0) zero.
+    #[allow(clippy::too_many_arguments)]
+    fn uniform_product(
+        nx: usize,
+        ny: usize,
+        d: f64,
+        inv_diag: &[f64],
+        b: Option<&[f64]>,
+        x: &[f64],
+        out: &mut [f64],
+    ) {
+        for j in 1..ny - 1 {
+            let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
+            let m = k1 - k0;
+            let (c, w, e) = (&x[k0..k1], &x[k0 - 1..k1 - 1], &x[k0 + 1..k1 + 1]);
+            let (s, n, inv) = (&x[k0 - nx..k1 - nx], &x[k0 + nx..k1 + nx], &inv_diag[k0..k1]);
+            let o = &mut out[k0..k1];
+            let b = b.map(|b| &b[k0..k1]);
+            for i in 0..m {
+                let v = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
+                let ax = if inv[i] > 0.0 { v } else { 0.0 };
+                o[i] = match b {
+                    Some(b) => b[i] - ax,
+                    None => ax,
+                };
+            }
+        }
+    }
+}
+
+wide_kernel! {
+    /// `out` = b − A·x (or A·x) for a coarse level's 5-point operator.
+    #[allow(clippy::too_many_arguments)]
+    fn general_product(
+        nx: usize,
+        ny: usize,
+        diag: &[f64],
+        west: &[f64],
+        south: &[f64],
+        b: Option<&[f64]>,
+        x: &[f64],
+        out: &mut [f64],
+    ) {
+        for j in 1..ny - 1 {
+            let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
+            let m = k1 - k0;
+            let (c, w, e) = (&x[k0..k1], &x[k0 - 1..k1 - 1], &x[k0 + 1..k1 + 1]);
+            let (s, n) = (&x[k0 - nx..k1 - nx], &x[k0 + nx..k1 + nx]);
+            let (dg, cw, ce) = (&diag[k0..k1], &west[k0..k1], &west[k0 + 1..k1 + 1]);
+            let (cs, cn) = (&south[k0..k1], &south[k0 + nx..k1 + nx]);
+            let o = &mut out[k0..k1];
+            let b = b.map(|b| &b[k0..k1]);
+            for i in 0..m {
+                let ax = dg[i] * c[i] - cw[i] * w[i] - ce[i] * e[i] - cs[i] * s[i] - cn[i] * n[i];
+                o[i] = match b {
+                    Some(b) => b[i] - ax,
+                    None => ax,
+                };
+            }
+        }
+    }
+}
+
+wide_kernel! {
+    /// Gauss–Seidel on every second cell of a row from `start`, finest level's shape.
+    fn relax_uniform(
+        start: usize,
+        rhs: &[f64],
+        inv: &[f64],
+        below: &[f64],
+        above: &[f64],
+        cur: &mut [f64],
+    ) {
+        let n = cur.len();
+        for i in (start..n - 1).step_by(2) {
+            let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
+            cur[i] = inv[i] * sum;
+        }
+    }
+}
+
+wide_kernel! {
+    /// Gauss–Seidel on every second cell of a row from `start`, coarse level's couplings
+    /// (`w` west of each cell and of its east neighbour, `s` south, `s_up` of the row above).
+    #[allow(clippy::too_many_arguments)]
+    fn relax_general(
+        start: usize,
+        rhs: &[f64],
+        inv: &[f64],
+        w: &[f64],
+        s: &[f64],
+        s_up: &[f64],
+        below: &[f64],
+        above: &[f64],
+        cur: &mut [f64],
+    ) {
+        let n = cur.len();
+        for i in (start..n - 1).step_by(2) {
+            let sum = rhs[i]
+                + w[i] * cur[i - 1]
+                + w[i + 1] * cur[i + 1]
+                + s[i] * below[i]
+                + s_up[i] * above[i];
+            cur[i] = inv[i] * sum;
+        }
     }
 }
 

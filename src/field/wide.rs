@@ -1,0 +1,43 @@
+//! Hot loops compiled for wider vector registers when the CPU has them.
+//!
+//! The crate is built for the baseline x86-64 (128-bit SSE2) so that one binary runs
+//! everywhere; a kernel declared through [`wide_kernel!`] is compiled three times (baseline,
+//! AVX2, AVX-512F) and the widest the CPU reports is called. Only the register width
+//! changes: the same IEEE additions and multiplications on each element in the same order
+//! (no FMA, which rounds differently), so results are bit-identical on every machine.
+//! Written by hand: `multiversion` does this too, but a dozen lines do not warrant the
+//! dependency and its proc-macro build.
+
+/// Declares `fn name(args)` (no generics, no return value) whose body runs in the widest
+/// vector instructions the CPU has.
+macro_rules! wide_kernel {
+    ($(#[$meta:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $body:block) => {
+        $(#[$meta])*
+        $vis fn $name($($arg: $ty),*) {
+            #[inline(always)]
+            fn kernel($($arg: $ty),*) $body
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx512f")]
+                fn avx512($($arg: $ty),*) {
+                    kernel($($arg),*)
+                }
+                #[target_feature(enable = "avx2")]
+                fn avx2($($arg: $ty),*) {
+                    kernel($($arg),*)
+                }
+                if std::arch::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: the CPU supports AVX-512F, checked just above.
+                    return unsafe { avx512($($arg),*) };
+                }
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU supports AVX2, checked just above.
+                    return unsafe { avx2($($arg),*) };
+                }
+            }
+            kernel($($arg),*)
+        }
+    };
+}
+
+pub(crate) use wide_kernel;
