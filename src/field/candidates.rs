@@ -84,19 +84,30 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
     };
     let ctx = Context::new(scenario);
     for target in scenario.targets() {
-        let t0 = Instant::now();
         let grid = goal_grid(scenario, target);
-        // One hierarchy per target: the steady field and every vehicle's sink field.
-        let solver = SteadySolver::new(&grid, ctx.opts().gamma(grid.cell_m));
-        let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
-            .expect("the solver of the grid itself");
+        // The unsteady snapshots do not depend on the steady solve: run them beside it.
+        let (solved, (snaps, snapshots_ms)) = std::thread::scope(|scope| {
+            let snapshots = scope.spawn(|| {
+                let t = Instant::now();
+                let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
+                (snaps, ms(t.elapsed()))
+            });
+            let t = Instant::now();
+            // One hierarchy per target: the steady field and every vehicle's sink field.
+            let solver = SteadySolver::new(&grid, ctx.opts().gamma(grid.cell_m));
+            let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
+                .expect("the solver of the grid itself");
+            let steady_ms = ms(t.elapsed());
+            let snapshots = snapshots
+                .join()
+                .unwrap_or_else(|e| std::panic::resume_unwind(e));
+            ((solver, steady, stats, steady_ms), snapshots)
+        });
+        let (solver, steady, stats, steady_ms) = solved;
         out.steady_iterations.push(stats.iterations);
         out.steady_stats.push(stats);
-        let t1 = Instant::now();
-        let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
-        let t2 = Instant::now();
-        out.timings.steady_ms += ms(t1 - t0);
-        out.timings.snapshots_ms += ms(t2 - t1);
+        out.timings.steady_ms += steady_ms;
+        out.timings.snapshots_ms += snapshots_ms;
         // One tracer (one gradient) per field, shared by every vehicle; the repulsion gain in
         // the trace parameters decides whether the repulsors act.
         let steady_tracer = ctx.tracer(&steady);
@@ -107,40 +118,17 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                 _ => None,
             })
             .collect();
-        // Pairs are independent: trace them on all cores, collected in scenario order.
-        let threads = std::thread::available_parallelism()
-            .map_or(1, |n| n.get())
-            .min(scenario.vehicles().len().max(1));
-        let chunk = scenario.vehicles().len().div_ceil(threads).max(1);
-        let results: Vec<Vec<(PairResult, FieldTimings)>> = std::thread::scope(|scope| {
-            let handles: Vec<_> = scenario
-                .vehicles()
-                .chunks(chunk)
-                .map(|vs| {
-                    let ctx = &ctx;
-                    let fields = TargetFields {
-                        solver: &solver,
-                        steady: &steady,
-                        steady_tracer: &steady_tracer,
-                        snaps: &snap_tracers,
-                    };
-                    scope.spawn(move || {
-                        vs.iter()
-                            .map(|v| {
-                                let mut t = FieldTimings::default();
-                                (ctx.pair(v, target, &fields, &mut t), t)
-                            })
-                            .collect()
-                    })
-                })
-                .collect();
-            handles
-                .into_iter()
-                // A worker panic is a bug: re-raise it rather than lose its pairs silently.
-                .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-                .collect()
+        let fields = TargetFields {
+            solver: &solver,
+            steady: &steady,
+            steady_tracer: &steady_tracer,
+            snaps: &snap_tracers,
+        };
+        let results = on_all_cores(scenario.vehicles(), |v| {
+            let mut t = FieldTimings::default();
+            (ctx.pair(v, target, &fields, &mut t), t)
         });
-        for (pair, t) in results.into_iter().flatten() {
+        for (pair, t) in results {
             out.pairs.push(pair);
             out.timings.sink_solve_ms += t.sink_solve_ms;
             out.timings.sink_solves += t.sink_solves;
@@ -150,6 +138,38 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         out.steady.push(steady);
     }
     out
+}
+
+/// `f` of every item, computed on all cores (each thread takes the next item when it is free,
+/// so uneven items balance), returned in the items' order whatever the threads did.
+fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(items.len().max(1));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(item) = items.get(k) else {
+                            return mine;
+                        };
+                        mine.push((k, f(item)));
+                    }
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            // A worker panic is a bug: re-raise it rather than lose its items silently.
+            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    done.sort_by_key(|(k, _)| *k);
+    done.into_iter().map(|(_, r)| r).collect()
 }
 
 /// One target's solver and fields, shared by every vehicle's pair.

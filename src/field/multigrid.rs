@@ -291,14 +291,45 @@ fn coarse_index(k: usize, nx: usize, cnx: usize) -> usize {
     ((j - 1) / 2 + 1) * cnx + (i - 1) / 2 + 1
 }
 
-/// Calls `f(fine index, coarse parent index)` for every interior cell of an `nx × ny` level
-/// (row by row, without a division per cell).
-#[inline(always)]
-fn for_each_parent(nx: usize, ny: usize, cnx: usize, mut f: impl FnMut(usize, usize)) {
-    for j in 1..ny - 1 {
-        let crow = ((j - 1) / 2 + 1) * cnx + 1;
-        for i in 1..nx - 1 {
-            f(j * nx + i, crow + (i - 1) / 2);
+wide_kernel! {
+    /// coarse_b = Pᵀ·res: each interior coarse cell the sum of its 2 × 2 fine cells (one
+    /// column or row of them on the far side of an odd interior, where the other lies on the
+    /// fine ring, whose residual is 0).
+    fn restrict(nx: usize, cnx: usize, cny: usize, res: &[f64], coarse_b: &mut [f64]) {
+        for cj in 1..cny - 1 {
+            let (lower, upper) = ((2 * cj - 1) * nx, 2 * cj * nx);
+            let (lo, up) = (&res[lower..lower + nx], &res[upper..upper + nx]);
+            let out = &mut coarse_b[cj * cnx..(cj + 1) * cnx];
+            for (ci, o) in out.iter_mut().enumerate().take(cnx - 1).skip(1) {
+                let (i, e) = (2 * ci - 1, 2 * ci);
+                *o = ((lo[i] + lo[e]) + up[i]) + up[e];
+            }
+        }
+    }
+}
+
+wide_kernel! {
+    /// x += α·P·coarse_x on the active cells (diag > 0).
+    fn prolong(
+        nx: usize,
+        ny: usize,
+        cnx: usize,
+        alpha: f64,
+        diag: &[f64],
+        coarse_x: &[f64],
+        x: &mut [f64],
+    ) {
+        for j in 1..ny - 1 {
+            let row = j * nx;
+            let crow = ((j - 1) / 2 + 1) * cnx;
+            let (c, d) = (&coarse_x[crow..crow + cnx], &diag[row..row + nx]);
+            let x = &mut x[row..row + nx];
+            for i in 1..nx - 1 {
+                let v = alpha * c[(i - 1) / 2 + 1];
+                if d[i] > 0.0 {
+                    x[i] += v;
+                }
+            }
         }
     }
 }
@@ -344,8 +375,10 @@ const COARSEST_SIDE: usize = 4;
 const OVER_CORRECTION: f64 = 1.7;
 /// Cycles of the level below that stand in for each coarse level's solve: 2 is a W-cycle.
 const COARSE_CYCLES: usize = 2;
-/// Symmetric sweeps that stand in for an exact solve on the coarsest level.
-const COARSEST_SWEEPS: usize = 16;
+/// Symmetric sweeps that stand in for an exact solve on the coarsest level (at most 4 × 4
+/// interior cells). The W-cycle visits it 2^(levels − 1) times per iteration; [measured] 4
+/// instead of 16 leaves every layout's CG iterations unchanged.
+const COARSEST_SWEEPS: usize = 4;
 
 impl Multigrid {
     /// Builds the hierarchy above `fine`.
@@ -443,18 +476,11 @@ impl Multigrid {
             let (fine, coarse) = scratch.split_at_mut(l + 1);
             let res = &mut fine[l].res;
             level.residual(b, x, res);
-            let coarse_b = &mut coarse[0].b;
-            coarse_b.fill(0.0);
-            for_each_parent(nx, ny, cnx, |k, p| coarse_b[p] += res[k]);
+            restrict(nx, cnx, coarse[0].b.len() / cnx, res, &mut coarse[0].b);
         }
         self.coarse_solve(scratch, l + 1);
         let coarse_x = &scratch[l + 1].x;
-        let (diag, alpha) = (&level.diag, self.over_correction);
-        for_each_parent(nx, ny, cnx, |k, p| {
-            if diag[k] > 0.0 {
-                x[k] += alpha * coarse_x[p];
-            }
-        });
+        prolong(nx, ny, cnx, self.over_correction, &level.diag, coarse_x, x);
         for _ in 0..self.sweeps {
             level.sweep(b, x, 1);
         }

@@ -5,6 +5,7 @@
 
 use super::grid::Grid;
 use super::multigrid::{Level, Multigrid, Scratch, interior};
+use super::wide::wide_kernel;
 
 /// How the steady solve went.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -166,9 +167,8 @@ impl SteadySolver {
             self.mg.fine().apply(&w.p, &mut w.q);
             zero(&mut w.q, held);
             let alpha = rz / dot(&w.p, &w.q);
-            axpy(alpha, &w.p, x);
-            axpy(-alpha, &w.q, r);
-            if norm(r) <= target || !alpha.is_finite() {
+            let r_norm = step_and_norm(alpha, &w.p, &w.q, x, r).sqrt();
+            if r_norm <= target || !alpha.is_finite() {
                 return it;
             }
             self.mg.precondition(&mut w.scratch, r, &mut w.z);
@@ -176,9 +176,7 @@ impl SteadySolver {
             let rz_next = dot(r, &w.z);
             let beta = rz_next / rz;
             rz = rz_next;
-            w.p.iter_mut()
-                .zip(&w.z)
-                .for_each(|(p, z)| *p = z + beta * *p);
+            new_direction(beta, &w.z, &mut w.p);
         }
         max_iter
     }
@@ -342,10 +340,47 @@ fn norm(a: &[f64]) -> f64 {
     dot(a, a).sqrt()
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+/// Lanes of the vector reductions: the sums are split into this many partial sums in a fixed
+/// order, so that they vectorise and give the same bits on every machine.
+const LANES: usize = 8;
+
+/// Σ a_k·b_k in `LANES` partial sums, added pairwise.
+#[inline(always)]
+fn lane_dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; LANES];
+    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..LANES {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    for (l, (x, y)) in ra.iter().zip(rb).enumerate() {
+        acc[l] += x * y;
+    }
+    let [a0, a1, a2, a3, a4, a5, a6, a7] = acc;
+    ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7))
 }
 
-fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
-    y.iter_mut().zip(x).for_each(|(y, x)| *y += alpha * x);
+wide_kernel! {
+    /// Σ a_k·b_k.
+    fn dot(a: &[f64], b: &[f64]) -> f64 {
+        lane_dot(a, b)
+    }
+}
+
+wide_kernel! {
+    /// The CG update x += α·p, r −= α·q; returns ‖r‖².
+    fn step_and_norm(alpha: f64, p: &[f64], q: &[f64], x: &mut [f64], r: &mut [f64]) -> f64 {
+        x.iter_mut().zip(p).for_each(|(x, p)| *x += alpha * p);
+        r.iter_mut().zip(q).for_each(|(r, q)| *r -= alpha * q);
+        lane_dot(r, r)
+    }
+}
+
+wide_kernel! {
+    /// p = z + β·p.
+    fn new_direction(beta: f64, z: &[f64], p: &mut [f64]) {
+        p.iter_mut().zip(z).for_each(|(p, z)| *p = z + beta * *p);
+    }
 }

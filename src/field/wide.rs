@@ -8,22 +8,27 @@
 //! Written by hand: `multiversion` does this too, but a dozen lines do not warrant the
 //! dependency and its proc-macro build.
 
-/// Declares `fn name(args)` (no generics, no return value) whose body runs in the widest
-/// vector instructions the CPU has.
+/// Declares `fn name(args) -> R` (no generics) whose body runs in the widest vector
+/// instructions the CPU has.
 macro_rules! wide_kernel {
     ($(#[$meta:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $body:block) => {
+        $crate::field::wide::wide_kernel! {
+            $(#[$meta])* $vis fn $name($($arg: $ty),*) -> () $body
+        }
+    };
+    ($(#[$meta:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty $body:block) => {
         $(#[$meta])*
-        $vis fn $name($($arg: $ty),*) {
+        $vis fn $name($($arg: $ty),*) -> $ret {
             #[inline(always)]
-            fn kernel($($arg: $ty),*) $body
+            fn kernel($($arg: $ty),*) -> $ret $body
             #[cfg(target_arch = "x86_64")]
             {
                 #[target_feature(enable = "avx512f")]
-                fn avx512($($arg: $ty),*) {
+                fn avx512($($arg: $ty),*) -> $ret {
                     kernel($($arg),*)
                 }
                 #[target_feature(enable = "avx2")]
-                fn avx2($($arg: $ty),*) {
+                fn avx2($($arg: $ty),*) -> $ret {
                     kernel($($arg),*)
                 }
                 if std::arch::is_x86_feature_detected!("avx512f") {
