@@ -24,13 +24,14 @@ fn paper_grid(cell_m: f64) -> (Scenario, Grid) {
 }
 
 fn explicit_step(c: &mut Criterion) {
-    let (_, grid) = paper_grid(100.0);
-    let mut scheme = Explicit::new(&grid, 0.0, 1.0, &vec![0.0; grid.len()]);
     let mut g = c.benchmark_group("explicit_step");
-    g.throughput(Throughput::Elements((100 * grid.len()) as u64));
-    g.bench_function("250x250 x100 steps", |b| {
-        b.iter(|| scheme.run(black_box(100)))
-    });
+    for (cell, steps) in [(100.0, 100), (25.0, 10)] {
+        let (_, grid) = paper_grid(cell);
+        let mut scheme = Explicit::new(&grid, 0.0, 1.0, &vec![0.0; grid.len()]);
+        g.throughput(Throughput::Elements((steps * grid.len()) as u64));
+        let name = format!("{}x{} x{steps} steps", grid.nx, grid.ny);
+        g.bench_function(name, |b| b.iter(|| scheme.run(black_box(steps))));
+    }
     g.finish();
 }
 
