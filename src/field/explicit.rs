@@ -63,24 +63,28 @@ impl Explicit {
         self.steps
     }
 
-    /// Advances `n` steps, two per pass over the grid where it can: row j of step t + 1, then
-    /// row j − 1 of step t + 2 into the buffer of step t, whose row j − 1 no later row of step
-    /// t + 1 reads. The same arithmetic as single steps, with the grid streamed half as often.
+    /// Advances `n` steps, up to `STEPS_PER_PASS` per pass over the grid (see
+    /// [`wavefront`]): the same arithmetic as single steps, with the grid streamed from memory
+    /// once per pass instead of once per step.
     pub fn run(&mut self, n: usize) {
-        for _ in 0..n / 2 {
-            two_steps(
+        let mut left = n;
+        while left > 0 {
+            let depth = left.min(STEPS_PER_PASS);
+            wavefront(
                 &self.runs,
                 &self.row_runs,
                 self.nx,
                 self.self_w,
                 self.nbr_w,
+                depth,
                 &mut self.u,
                 &mut self.next,
             );
-            self.steps += 2;
-        }
-        if n % 2 == 1 {
-            self.step();
+            if depth % 2 == 1 {
+                std::mem::swap(&mut self.u, &mut self.next);
+            }
+            self.steps += depth;
+            left -= depth;
         }
     }
 
@@ -101,8 +105,7 @@ fn relax_runs(runs: &[(usize, usize)], nx: usize, sw: f64, nw: f64, u: &[f64], n
     for &(k0, k1) in runs {
         let m = k1 - k0;
         let out = &mut next[k0..k1];
-        let (centre, west, east) = (&u[k0..k1], &u[k0 - 1..k1 - 1], &u[k0 + 1..k1 + 1]);
-        let (south, north) = (&u[k0 - nx..k1 - nx], &u[k0 + nx..k1 + nx]);
+        let [centre, west, east, south, north] = super::wide::stencil_slices(u, nx, k0, k1);
         // Equal-length slices: no bounds checks, so the loop vectorises.
         for i in 0..m {
             out[i] = sw * centre[i] + nw * ((west[i] + east[i]) + (south[i] + north[i]));
@@ -117,27 +120,41 @@ super::wide::wide_kernel! {
     }
 }
 
+/// Steps per pass of [`Explicit::run`]: the wavefront touches `STEPS_PER_PASS` + 2 rows of
+/// both buffers (160 KB at 1000 cells a row), which stay in the core's L2 cache.
+const STEPS_PER_PASS: usize = 8;
+
 super::wide::wide_kernel! {
-    /// Two explicit steps, `u` → `next` → `u`, row by row (see [`Explicit::run`]).
-    fn two_steps(
+    /// `depth` explicit steps in one pass, alternating `u` → `next` → `u` …: the result is in
+    /// `u` when `depth` is even and in `next` when it is odd. Step s (from 0) of row j runs at
+    /// front j + s, after step s − 1 of rows j − 1, j and j + 1 (fronts j + s − 2 … j + s,
+    /// the last one earlier in the same front) and before step s + 1 overwrites any row it
+    /// reads (fronts j + s … j + s + 2, later in the same front or after).
+    #[allow(clippy::too_many_arguments)]
+    fn wavefront(
         runs: &[(usize, usize)],
         row_runs: &[usize],
         nx: usize,
         sw: f64,
         nw: f64,
+        depth: usize,
         u: &mut [f64],
         next: &mut [f64],
     ) {
         let row = |j: usize| &runs[row_runs[j]..row_runs[j + 1]];
         let last = row_runs.len().saturating_sub(2);
-        for j in 1..=last {
-            relax_runs(row(j), nx, sw, nw, u, next);
-            if j > 1 {
-                relax_runs(row(j - 1), nx, sw, nw, next, u);
+        for front in 1..last + depth {
+            for s in 0..depth.min(front) {
+                let j = front - s;
+                if j > last {
+                    continue;
+                }
+                if s % 2 == 0 {
+                    relax_runs(row(j), nx, sw, nw, u, next);
+                } else {
+                    relax_runs(row(j), nx, sw, nw, next, u);
+                }
             }
-        }
-        if last >= 1 {
-            relax_runs(row(last), nx, sw, nw, next, u);
         }
     }
 }

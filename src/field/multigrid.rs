@@ -14,28 +14,29 @@
 //! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
 //! masked stencil.
 
-use super::wide::wide_kernel;
+use super::wide::{stencil_slices, wide_kernel};
 
 /// One level: a symmetric 5-point operator. Matrix row k is
-/// diag[k]·x[k] − west[k]·x[k−1] − west[k+1]·x[k+1] − south[k]·x[k−nx] − south[k+nx]·x[k+nx].
+/// diag(k)·x[k] − west(k)·x[k−1] − west(k+1)·x[k+1] − south(k)·x[k−nx] − south(k+nx)·x[k+nx].
 #[derive(Debug, Clone)]
 pub struct Level {
     /// Cells along x (ring included).
     pub nx: usize,
     /// Cells along y (ring included).
     pub ny: usize,
-    /// Diagonal; 0 on inactive cells.
-    pub diag: Vec<f64>,
-    /// Coupling of cell k with k − 1 (≥ 0).
-    pub west: Vec<f64>,
-    /// Coupling of cell k with k − nx (≥ 0).
-    pub south: Vec<f64>,
+    /// Diagonal; 0 on inactive cells. Empty on a uniform level (see `uniform_diag`).
+    diag: Vec<f64>,
+    /// Coupling of cell k with k − 1 (≥ 0). Empty on a uniform level.
+    west: Vec<f64>,
+    /// Coupling of cell k with k − nx (≥ 0). Empty on a uniform level.
+    south: Vec<f64>,
     /// 1 / diag on active cells, 0 on inactive ones.
     inv_diag: Vec<f64>,
     /// `Some(d)` when every active cell has diagonal d and coupling 1 with each active
     /// neighbour (the finest level). Its kernels then read only the vectors and `inv_diag`
     /// (two or three arrays instead of five or six), which is exact for vectors that are 0 on
-    /// the inactive cells: every vector CG and the cycle hand to this level.
+    /// the inactive cells: every vector CG and the cycle hand to this level. It stores no
+    /// diagonal or couplings (24 MB saved at 1000²): they follow from which cells are active.
     uniform_diag: Option<f64>,
 }
 
@@ -43,18 +44,55 @@ impl Level {
     /// The operator of the free cells of a grid: diag 4 + γ, coupling 1 between free
     /// neighbours. `free[k]` must be false on the outer ring.
     pub fn fine(nx: usize, ny: usize, free: &[bool], gamma: f64) -> Self {
-        let n = nx * ny;
-        let (mut diag, mut west, mut south) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let d = 4.0 + gamma;
+        let mut inv_diag = vec![0.0; nx * ny];
         for k in interior(nx, ny) {
             if free[k] {
-                diag[k] = 4.0 + gamma;
-                west[k] = f64::from(u8::from(free[k - 1]));
-                south[k] = f64::from(u8::from(free[k - nx]));
+                inv_diag[k] = 1.0 / d;
             }
         }
         Self {
-            uniform_diag: Some(4.0 + gamma),
-            ..Self::from_parts(nx, ny, diag, west, south)
+            nx,
+            ny,
+            diag: Vec::new(),
+            west: Vec::new(),
+            south: Vec::new(),
+            inv_diag,
+            uniform_diag: Some(d),
+        }
+    }
+
+    /// Whether cell k is active (not held).
+    #[inline(always)]
+    fn active(&self, k: usize) -> bool {
+        self.inv_diag[k] > 0.0
+    }
+
+    /// Diagonal of row k (0 on inactive cells).
+    #[inline(always)]
+    pub fn diag(&self, k: usize) -> f64 {
+        match self.uniform_diag {
+            Some(d) if self.active(k) => d,
+            Some(_) => 0.0,
+            None => self.diag[k],
+        }
+    }
+
+    /// Coupling of cell k with k − 1.
+    #[inline(always)]
+    pub fn west(&self, k: usize) -> f64 {
+        match self.uniform_diag {
+            Some(_) => f64::from(u8::from(self.active(k) && self.active(k - 1))),
+            None => self.west[k],
+        }
+    }
+
+    /// Coupling of cell k with k − nx.
+    #[inline(always)]
+    pub fn south(&self, k: usize) -> f64 {
+        match self.uniform_diag {
+            Some(_) => f64::from(u8::from(self.active(k) && self.active(k - self.nx))),
+            None => self.south[k],
         }
     }
 
@@ -143,14 +181,14 @@ impl Level {
         let (mut diag, mut west, mut south) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let parent = |k: usize| coarse_index(k, self.nx, cnx);
         for k in interior(self.nx, self.ny) {
-            if self.diag[k] == 0.0 {
+            if !self.active(k) {
                 continue;
             }
             let pk = parent(k);
-            diag[pk] += self.diag[k];
+            diag[pk] += self.diag(k);
             for (nb, w, into) in [
-                (k - 1, self.west[k], &mut west),
-                (k - self.nx, self.south[k], &mut south),
+                (k - 1, self.west(k), &mut west),
+                (k - self.nx, self.south(k), &mut south),
             ] {
                 if w == 0.0 {
                     continue;
@@ -164,6 +202,15 @@ impl Level {
             }
         }
         Self::from_parts(cnx, cny, diag, west, south)
+    }
+}
+
+/// b_i − ax, or ax without b: one kernel serves both the residual and the product.
+#[inline(always)]
+fn b_minus(b: Option<&[f64]>, i: usize, ax: f64) -> f64 {
+    match b {
+        Some(b) => b[i] - ax,
+        None => ax,
     }
 }
 
@@ -182,18 +229,13 @@ wide_kernel! {
     ) {
         for j in 1..ny - 1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
-            let m = k1 - k0;
-            let (c, w, e) = (&x[k0..k1], &x[k0 - 1..k1 - 1], &x[k0 + 1..k1 + 1]);
-            let (s, n, inv) = (&x[k0 - nx..k1 - nx], &x[k0 + nx..k1 + nx], &inv_diag[k0..k1]);
+            let [c, w, e, s, n] = stencil_slices(x, nx, k0, k1);
+            let inv = &inv_diag[k0..k1];
             let o = &mut out[k0..k1];
             let b = b.map(|b| &b[k0..k1]);
-            for i in 0..m {
+            for i in 0..k1 - k0 {
                 let v = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
-                let ax = if inv[i] > 0.0 { v } else { 0.0 };
-                o[i] = match b {
-                    Some(b) => b[i] - ax,
-                    None => ax,
-                };
+                o[i] = b_minus(b, i, if inv[i] > 0.0 { v } else { 0.0 });
             }
         }
     }
@@ -214,19 +256,14 @@ wide_kernel! {
     ) {
         for j in 1..ny - 1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
-            let m = k1 - k0;
-            let (c, w, e) = (&x[k0..k1], &x[k0 - 1..k1 - 1], &x[k0 + 1..k1 + 1]);
-            let (s, n) = (&x[k0 - nx..k1 - nx], &x[k0 + nx..k1 + nx]);
+            let [c, w, e, s, n] = stencil_slices(x, nx, k0, k1);
             let (dg, cw, ce) = (&diag[k0..k1], &west[k0..k1], &west[k0 + 1..k1 + 1]);
             let (cs, cn) = (&south[k0..k1], &south[k0 + nx..k1 + nx]);
             let o = &mut out[k0..k1];
             let b = b.map(|b| &b[k0..k1]);
-            for i in 0..m {
+            for i in 0..k1 - k0 {
                 let ax = dg[i] * c[i] - cw[i] * w[i] - ce[i] * e[i] - cs[i] * s[i] - cn[i] * n[i];
-                o[i] = match b {
-                    Some(b) => b[i] - ax,
-                    None => ax,
-                };
+                o[i] = b_minus(b, i, ax);
             }
         }
     }
@@ -309,20 +346,20 @@ wide_kernel! {
 }
 
 wide_kernel! {
-    /// x += α·P·coarse_x on the active cells (diag > 0).
+    /// x += α·P·coarse_x on the active cells (inv_diag > 0).
     fn prolong(
         nx: usize,
         ny: usize,
         cnx: usize,
         alpha: f64,
-        diag: &[f64],
+        inv_diag: &[f64],
         coarse_x: &[f64],
         x: &mut [f64],
     ) {
         for j in 1..ny - 1 {
             let row = j * nx;
             let crow = ((j - 1) / 2 + 1) * cnx;
-            let (c, d) = (&coarse_x[crow..crow + cnx], &diag[row..row + nx]);
+            let (c, d) = (&coarse_x[crow..crow + cnx], &inv_diag[row..row + nx]);
             let x = &mut x[row..row + nx];
             for i in 1..nx - 1 {
                 let v = alpha * c[(i - 1) / 2 + 1];
@@ -480,7 +517,15 @@ impl Multigrid {
         }
         self.coarse_solve(scratch, l + 1);
         let coarse_x = &scratch[l + 1].x;
-        prolong(nx, ny, cnx, self.over_correction, &level.diag, coarse_x, x);
+        prolong(
+            nx,
+            ny,
+            cnx,
+            self.over_correction,
+            &level.inv_diag,
+            coarse_x,
+            x,
+        );
         for _ in 0..self.sweeps {
             level.sweep(b, x, 1);
         }

@@ -220,14 +220,14 @@ fn settle(a: &Level, r: &mut [f64], x: &[f64], b: &[f64], tol: f64) -> f64 {
     let nx = a.nx;
     let mut worst: f64 = 0.0;
     for k in interior(a.nx, a.ny) {
-        if a.diag[k] == 0.0 || r[k] == 0.0 {
+        if r[k] == 0.0 || a.diag(k) == 0.0 {
             continue;
         }
-        let scale = a.diag[k] * x[k].abs()
-            + a.west[k] * x[k - 1].abs()
-            + a.west[k + 1] * x[k + 1].abs()
-            + a.south[k] * x[k - nx].abs()
-            + a.south[k + nx] * x[k + nx].abs()
+        let scale = a.diag(k) * x[k].abs()
+            + a.west(k) * x[k - 1].abs()
+            + a.west(k + 1) * x[k + 1].abs()
+            + a.south(k) * x[k - nx].abs()
+            + a.south(k + nx) * x[k + nx].abs()
             + b[k].abs();
         let ratio = r[k].abs() / scale;
         worst = worst.max(ratio);

@@ -46,3 +46,16 @@ macro_rules! wide_kernel {
 }
 
 pub(crate) use wide_kernel;
+
+/// The cells k0..k1 of `x` and their west, east, south and north neighbours, as slices of
+/// one length (so the loops over them need no bounds checks and vectorise).
+#[inline(always)]
+pub fn stencil_slices(x: &[f64], nx: usize, k0: usize, k1: usize) -> [&[f64]; 5] {
+    [
+        &x[k0..k1],
+        &x[k0 - 1..k1 - 1],
+        &x[k0 + 1..k1 + 1],
+        &x[k0 - nx..k1 - nx],
+        &x[k0 + nx..k1 + nx],
+    ]
+}

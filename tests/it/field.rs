@@ -530,25 +530,27 @@ fn candidates_at_the_default_tolerance_match_a_far_tighter_solve() {
 }
 
 #[test]
-fn explicit_steps_two_per_pass_equal_single_steps_bit_for_bit() {
-    // run() fuses pairs of steps into one pass over the rows; step() takes one. Same
-    // arithmetic, so the same bits, with held cells (discs, the goal, a negative sink) and an
-    // odd number of steps.
+fn explicit_steps_fused_in_one_pass_equal_single_steps_bit_for_bit() {
+    // run() fuses up to 8 steps into one pass over the rows; step() takes one. Same
+    // arithmetic, so the same bits, with held cells (discs, the goal, a negative sink): fewer
+    // steps than a pass holds, one even pass, and several passes with an odd rest.
     let s = Scenario::paper().unwrap();
     let opts = &s.planner().field;
     let grid = field::goal_grid(&s, &s.targets()[0]);
     let (steady, _) = field::steady_field(&grid, opts);
     let sink = field::sink_grid(&grid, &steady.u, s.vehicles()[0].start_m, opts).unwrap();
     let start: Vec<f64> = (0..sink.len()).map(|k| (k % 7) as f64).collect();
-    let mut fused = Explicit::new(&sink, 0.01, 0.9, &start);
-    let mut single = fused.clone();
-    fused.run(7);
-    (0..7).for_each(|_| single.step());
-    assert_eq!(fused.steps(), 7);
     let bits = |e: &Explicit| e.field().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-    assert!(
-        bits(&fused) == bits(&single),
-        "fused steps differ from single steps"
-    );
-    assert!(fused.field().iter().any(|&v| v < 0.0), "the sink is held");
+    for n in [7, 8, 19] {
+        let mut fused = Explicit::new(&sink, 0.01, 0.9, &start);
+        let mut single = fused.clone();
+        fused.run(n);
+        (0..n).for_each(|_| single.step());
+        assert_eq!(fused.steps(), n);
+        assert!(
+            bits(&fused) == bits(&single),
+            "{n} fused steps differ from single steps"
+        );
+        assert!(fused.field().iter().any(|&v| v < 0.0), "the sink is held");
+    }
 }
