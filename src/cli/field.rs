@@ -140,8 +140,17 @@ fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
             .collect::<Vec<_>>()
             .join(", ")
     );
+    let steps = s.planner().field.snapshot_steps.iter().max().copied();
+    let updates = steps.map_or(0.0, |n| {
+        f64::from(n) * g.len() as f64 * s.targets().len() as f64
+    });
+    let rate = if t.snapshots_ms > 0.0 {
+        format!(", {:.2} G cell updates/s", updates / t.snapshots_ms / 1e6)
+    } else {
+        String::new()
+    };
     outln!(
-        "  snapshots        {:8.2} ms  (steps {:?})",
+        "  snapshots        {:8.2} ms  (steps {:?}{rate})",
         t.snapshots_ms,
         s.planner().field.snapshot_steps
     );
