@@ -10,7 +10,7 @@
 //! that CG may use. The W-cycle is what makes the convergence independent of the grid: a
 //! piecewise-constant coarse space loses a constant factor per level, which one V-cycle
 //! compounds over the 7–10 levels and two cycles per level do not (on the paper scenario,
-//! 39 → 16 CG iterations at 250² and 49 → 15 at 1000², at ~15 % more work per iteration).
+//! 39 → 16 CG iterations at 250² and 49 → 14 at 1000², at ~15 % more work per iteration).
 //! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
 //! masked stencil.
 
