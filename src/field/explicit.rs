@@ -34,7 +34,7 @@ impl Explicit {
         let u: Vec<f64> = (0..grid.len())
             .map(|k| {
                 if grid.fixed[k] {
-                    grid.value[k]
+                    grid.value(k)
                 } else {
                     initial[k]
                 }

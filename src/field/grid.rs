@@ -2,8 +2,11 @@
 //! origin + ((i + ½)·h, (j + ½)·h)). A cell is either free or fixed at a value.
 
 use crate::geom::{KeepOut, Point};
+use std::collections::BTreeMap;
 
-/// Cells, which of them are fixed, and the fixed values.
+/// Cells, which of them are fixed, and the fixed values. Nearly every fixed cell holds 0 (the
+/// border and the keep-out); the few that do not (the goal, a sink) are kept by index, so a
+/// grid costs one byte per cell and its copies (one per sink field) stay cheap.
 #[derive(Debug, Clone)]
 pub struct Grid {
     /// Cells along x.
@@ -16,8 +19,8 @@ pub struct Grid {
     pub origin: Point,
     /// `true` where the value is held (goal, keep-out, border).
     pub fixed: Vec<bool>,
-    /// The held value where `fixed`; ignored elsewhere.
-    pub value: Vec<f64>,
+    /// The held cells whose value is not 0, by index.
+    nonzero: BTreeMap<usize, f64>,
 }
 
 impl Grid {
@@ -30,7 +33,7 @@ impl Grid {
             cell_m,
             origin,
             fixed: vec![false; nx * ny],
-            value: vec![0.0; nx * ny],
+            nonzero: BTreeMap::new(),
         };
         for j in 0..ny {
             for i in 0..nx {
@@ -61,7 +64,21 @@ impl Grid {
     pub fn set(&mut self, i: usize, j: usize, v: f64) {
         let k = self.index(i, j);
         self.fixed[k] = true;
-        self.value[k] = v;
+        if v == 0.0 {
+            self.nonzero.remove(&k);
+        } else {
+            self.nonzero.insert(k, v);
+        }
+    }
+
+    /// The held value of cell k; 0 on a free cell.
+    pub fn value(&self, k: usize) -> f64 {
+        self.nonzero.get(&k).copied().unwrap_or(0.0)
+    }
+
+    /// The held cells whose value is not 0, with their values, by increasing index.
+    pub fn nonzero_held(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.nonzero.iter().map(|(&k, &v)| (k, v))
     }
 
     /// Centre of cell (i, j), m.

@@ -15,6 +15,19 @@
 //! masked stencil.
 
 use super::wide::{stencil_slices, wide_kernel};
+use num_traits::Float;
+
+/// The precision of the cycle: every level's coefficients and vectors. CG itself runs in
+/// f64 and hands the cycle its residual scaled by a power of two, so that single precision
+/// only limits how well the cycle approximates A⁻¹ (about seven digits, far finer than the
+/// one digit a cycle gains), never the accuracy of the solution; it halves the bytes every
+/// sweep moves. Below [`FLUSH`] the scaled residual is taken as 0 (no subnormal arithmetic).
+pub type Real = f32;
+
+/// Scaled residual entries below this are 0 to the cycle: 2⁻¹⁰⁰ ≈ 8·10⁻³¹ keeps the cycle's
+/// values some 10⁷ above f32's subnormal range. CG still sees them, and the next correction
+/// round, scaled anew, reaches them.
+const FLUSH: f64 = 7.888609052210118e-31;
 
 /// One level: a symmetric 5-point operator. Matrix row k is
 /// diag(k)·x[k] − west(k)·x[k−1] − west(k+1)·x[k+1] − south(k)·x[k−nx] − south(k+nx)·x[k+nx].
@@ -25,13 +38,13 @@ pub struct Level {
     /// Cells along y (ring included).
     pub ny: usize,
     /// Diagonal; 0 on inactive cells. Empty on a uniform level (see `uniform_diag`).
-    diag: Vec<f64>,
+    diag: Vec<Real>,
     /// Coupling of cell k with k − 1 (≥ 0). Empty on a uniform level.
-    west: Vec<f64>,
+    west: Vec<Real>,
     /// Coupling of cell k with k − nx (≥ 0). Empty on a uniform level.
-    south: Vec<f64>,
+    south: Vec<Real>,
     /// 1 / diag on active cells, 0 on inactive ones.
-    inv_diag: Vec<f64>,
+    inv_diag: Vec<Real>,
     /// `Some(d)` when every active cell has diagonal d and coupling 1 with each active
     /// neighbour (the finest level). Its kernels then read only the vectors and `inv_diag`
     /// (two or three arrays instead of five or six), which is exact for vectors that are 0 on
@@ -48,7 +61,7 @@ impl Level {
         let mut inv_diag = vec![0.0; nx * ny];
         for k in interior(nx, ny) {
             if free[k] {
-                inv_diag[k] = 1.0 / d;
+                inv_diag[k] = (1.0 / d) as Real;
             }
         }
         Self {
@@ -74,7 +87,7 @@ impl Level {
         match self.uniform_diag {
             Some(d) if self.active(k) => d,
             Some(_) => 0.0,
-            None => self.diag[k],
+            None => f64::from(self.diag[k]),
         }
     }
 
@@ -83,7 +96,7 @@ impl Level {
     pub fn west(&self, k: usize) -> f64 {
         match self.uniform_diag {
             Some(_) => f64::from(u8::from(self.active(k) && self.active(k - 1))),
-            None => self.west[k],
+            None => f64::from(self.west[k]),
         }
     }
 
@@ -92,42 +105,42 @@ impl Level {
     pub fn south(&self, k: usize) -> f64 {
         match self.uniform_diag {
             Some(_) => f64::from(u8::from(self.active(k) && self.active(k - self.nx))),
-            None => self.south[k],
+            None => f64::from(self.south[k]),
         }
     }
 
-    fn from_parts(nx: usize, ny: usize, diag: Vec<f64>, west: Vec<f64>, south: Vec<f64>) -> Self {
+    /// A coarse level from its operator, computed in f64 and stored in [`Real`].
+    fn from_parts(nx: usize, ny: usize, diag: &[f64], west: &[f64], south: &[f64]) -> Self {
+        let real = |v: &[f64]| v.iter().map(|&c| c as Real).collect::<Vec<_>>();
         let inv_diag = diag
             .iter()
-            .map(|&d| if d > 0.0 { 1.0 / d } else { 0.0 })
+            .map(|&d| if d > 0.0 { (1.0 / d) as Real } else { 0.0 })
             .collect();
         Self {
             nx,
             ny,
-            diag,
-            west,
-            south,
+            diag: real(diag),
+            west: real(west),
+            south: real(south),
             inv_diag,
             uniform_diag: None,
         }
     }
 
-    /// y = A·x (zero on inactive cells).
+    /// y = A·x (zero on inactive cells) in f64, for CG: the finest level's operator.
     pub fn apply(&self, x: &[f64], y: &mut [f64]) {
-        self.product(None, x, y);
+        let d = self
+            .uniform_diag
+            .expect("CG runs on the finest level, which is uniform");
+        uniform_product(self.nx, self.ny, d, &self.inv_diag, None, x, y);
     }
 
-    /// res = b − A·x.
-    pub fn residual(&self, b: &[f64], x: &[f64], res: &mut [f64]) {
-        self.product(Some(b), x, res);
-    }
-
-    /// out = b − A·x, or A·x without `b`, on the interior rows.
-    fn product(&self, b: Option<&[f64]>, x: &[f64], out: &mut [f64]) {
-        let (nx, ny) = (self.nx, self.ny);
+    /// res = b − A·x in the cycle's precision, on the interior rows.
+    fn cycle_residual(&self, b: &[Real], x: &[Real], res: &mut [Real]) {
+        let (nx, ny, b) = (self.nx, self.ny, Some(b));
         match self.uniform_diag {
-            Some(d) => uniform_product(nx, ny, d, &self.inv_diag, b, x, out),
-            None => general_product(nx, ny, &self.diag, &self.west, &self.south, b, x, out),
+            Some(d) => uniform_product(nx, ny, d as Real, &self.inv_diag, b, x, res),
+            None => general_product(nx, ny, &self.diag, &self.west, &self.south, b, x, res),
         }
     }
 
@@ -135,7 +148,7 @@ impl Level {
     /// the others, in one pass over the rows: row j's first colour, then row j − 1's second
     /// (whose neighbours, all of the first colour, are then final). The same arithmetic as two
     /// half-sweeps, with the arrays streamed once instead of twice.
-    fn sweep(&self, b: &[f64], x: &mut [f64], first: usize) {
+    fn sweep(&self, b: &[Real], x: &mut [Real], first: usize) {
         let last = self.ny - 2;
         for j in 1..=last {
             self.relax_row(b, x, j, first);
@@ -149,7 +162,7 @@ impl Level {
     /// Gauss–Seidel on the cells of one colour in row j. Branch-free: inactive cells have
     /// `inv_diag` 0 and stay 0.
     #[inline(always)]
-    fn relax_row(&self, b: &[f64], x: &mut [f64], j: usize, colour: usize) {
+    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize) {
         let n = self.nx;
         let row = j * n;
         let (below, rest) = x.split_at_mut(row);
@@ -169,7 +182,7 @@ impl Level {
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
-    fn symmetric_sweep(&self, b: &[f64], x: &mut [f64]) {
+    fn symmetric_sweep(&self, b: &[Real], x: &mut [Real]) {
         self.sweep(b, x, 0);
         self.sweep(b, x, 1);
     }
@@ -201,13 +214,13 @@ impl Level {
                 }
             }
         }
-        Self::from_parts(cnx, cny, diag, west, south)
+        Self::from_parts(cnx, cny, &diag, &west, &south)
     }
 }
 
 /// b_i − ax, or ax without b: one kernel serves both the residual and the product.
 #[inline(always)]
-fn b_minus(b: Option<&[f64]>, i: usize, ax: f64) -> f64 {
+fn b_minus<T: Float>(b: Option<&[T]>, i: usize, ax: T) -> T {
     match b {
         Some(b) => b[i] - ax,
         None => ax,
@@ -217,15 +230,16 @@ fn b_minus(b: Option<&[f64]>, i: usize, ax: f64) -> f64 {
 wide_kernel! {
     /// `out` = b − A·x (or A·x) for the finest level's shape: diagonal d, unit couplings, rows
     /// of inactive cells (inv_diag 0) zero.
+    /// In f64 for CG, in [`Real`] in the cycle.
     #[allow(clippy::too_many_arguments)]
-    fn uniform_product(
+    fn uniform_product<T: Float>(
         nx: usize,
         ny: usize,
-        d: f64,
-        inv_diag: &[f64],
-        b: Option<&[f64]>,
-        x: &[f64],
-        out: &mut [f64],
+        d: T,
+        inv_diag: &[Real],
+        b: Option<&[T]>,
+        x: &[T],
+        out: &mut [T],
     ) {
         for j in 1..ny - 1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
@@ -235,7 +249,7 @@ wide_kernel! {
             let b = b.map(|b| &b[k0..k1]);
             for i in 0..k1 - k0 {
                 let v = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
-                o[i] = b_minus(b, i, if inv[i] > 0.0 { v } else { 0.0 });
+                o[i] = b_minus(b, i, if inv[i] > 0.0 { v } else { T::zero() });
             }
         }
     }
@@ -247,12 +261,12 @@ wide_kernel! {
     fn general_product(
         nx: usize,
         ny: usize,
-        diag: &[f64],
-        west: &[f64],
-        south: &[f64],
-        b: Option<&[f64]>,
-        x: &[f64],
-        out: &mut [f64],
+        diag: &[Real],
+        west: &[Real],
+        south: &[Real],
+        b: Option<&[Real]>,
+        x: &[Real],
+        out: &mut [Real],
     ) {
         for j in 1..ny - 1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
@@ -273,11 +287,11 @@ wide_kernel! {
     /// Gauss–Seidel on every second cell of a row from `start`, finest level's shape.
     fn relax_uniform(
         start: usize,
-        rhs: &[f64],
-        inv: &[f64],
-        below: &[f64],
-        above: &[f64],
-        cur: &mut [f64],
+        rhs: &[Real],
+        inv: &[Real],
+        below: &[Real],
+        above: &[Real],
+        cur: &mut [Real],
     ) {
         let n = cur.len();
         for i in (start..n - 1).step_by(2) {
@@ -293,14 +307,14 @@ wide_kernel! {
     #[allow(clippy::too_many_arguments)]
     fn relax_general(
         start: usize,
-        rhs: &[f64],
-        inv: &[f64],
-        w: &[f64],
-        s: &[f64],
-        s_up: &[f64],
-        below: &[f64],
-        above: &[f64],
-        cur: &mut [f64],
+        rhs: &[Real],
+        inv: &[Real],
+        w: &[Real],
+        s: &[Real],
+        s_up: &[Real],
+        below: &[Real],
+        above: &[Real],
+        cur: &mut [Real],
     ) {
         let n = cur.len();
         for i in (start..n - 1).step_by(2) {
@@ -332,7 +346,7 @@ wide_kernel! {
     /// coarse_b = Pᵀ·res: each interior coarse cell the sum of its 2 × 2 fine cells (one
     /// column or row of them on the far side of an odd interior, where the other lies on the
     /// fine ring, whose residual is 0).
-    fn restrict(nx: usize, cnx: usize, cny: usize, res: &[f64], coarse_b: &mut [f64]) {
+    fn restrict(nx: usize, cnx: usize, cny: usize, res: &[Real], coarse_b: &mut [Real]) {
         for cj in 1..cny - 1 {
             let (lower, upper) = ((2 * cj - 1) * nx, 2 * cj * nx);
             let (lo, up) = (&res[lower..lower + nx], &res[upper..upper + nx]);
@@ -351,10 +365,10 @@ wide_kernel! {
         nx: usize,
         ny: usize,
         cnx: usize,
-        alpha: f64,
-        inv_diag: &[f64],
-        coarse_x: &[f64],
-        x: &mut [f64],
+        alpha: Real,
+        inv_diag: &[Real],
+        coarse_x: &[Real],
+        x: &mut [Real],
     ) {
         for j in 1..ny - 1 {
             let row = j * nx;
@@ -390,18 +404,19 @@ pub struct Scratch {
     levels: Vec<LevelScratch>,
 }
 
-/// One level's vectors. The finest level works on the caller's vectors and needs only `res`.
+/// One level's vectors. The finest level needs no `b2` and `x2`.
 #[derive(Debug, Clone, Default)]
 struct LevelScratch {
-    /// Right-hand side restricted from the level above.
-    b: Vec<f64>,
+    /// Right-hand side: CG's residual, scaled, on the finest level; restricted from the level
+    /// above on the others.
+    b: Vec<Real>,
     /// Approximate solution.
-    x: Vec<f64>,
+    x: Vec<Real>,
     /// Residual, restricted to the level below.
-    res: Vec<f64>,
+    res: Vec<Real>,
     /// The second cycle's right-hand side (the first cycle's residual) and correction.
-    b2: Vec<f64>,
-    x2: Vec<f64>,
+    b2: Vec<Real>,
+    x2: Vec<Real>,
 }
 
 /// Stop coarsening when the interior is at most this many cells on its longer side.
@@ -443,19 +458,13 @@ impl Multigrid {
             .enumerate()
             .map(|(i, l)| {
                 let n = l.nx * l.ny;
-                let res = vec![0.0; n];
-                if i == 0 {
-                    return LevelScratch {
-                        res,
-                        ..LevelScratch::default()
-                    };
-                }
+                let second = if i == 0 { 0 } else { n };
                 LevelScratch {
                     b: vec![0.0; n],
                     x: vec![0.0; n],
-                    res,
-                    b2: vec![0.0; n],
-                    x2: vec![0.0; n],
+                    res: vec![0.0; n],
+                    b2: vec![0.0; second],
+                    x2: vec![0.0; second],
                 }
             })
             .collect();
@@ -472,9 +481,22 @@ impl Multigrid {
         self.levels.len()
     }
 
-    /// z ≈ A⁻¹·r by one symmetric W-cycle.
+    /// z ≈ A⁻¹·r by one symmetric W-cycle in [`Real`] on r scaled by a power of two (exact,
+    /// so the preconditioner stays linear in r up to the cycle's rounding).
     pub fn precondition(&self, scratch: &mut Scratch, r: &[f64], z: &mut [f64]) {
-        self.cycle(&mut scratch.levels, 0, r, z);
+        let top = max_abs(r);
+        if top == 0.0 || !top.is_finite() {
+            z.fill(0.0);
+            return;
+        }
+        let scale = 2f64.powi(top.log2().ceil() as i32);
+        let fine = &mut scratch.levels[0];
+        let (mut b, mut x) = (std::mem::take(&mut fine.b), std::mem::take(&mut fine.x));
+        to_real(1.0 / scale, r, &mut b);
+        self.cycle(&mut scratch.levels, 0, &b, &mut x);
+        from_real(scale, &x, z);
+        let fine = &mut scratch.levels[0];
+        (fine.b, fine.x) = (b, x);
     }
 
     /// Solves coarse level `l` approximately for its scratch right-hand side, into its
@@ -486,7 +508,7 @@ impl Multigrid {
         let (mut b2, mut x2) = (std::mem::take(&mut own.b2), std::mem::take(&mut own.x2));
         self.cycle(scratch, l, &b, &mut x);
         for _ in 1..COARSE_CYCLES {
-            self.levels[l].residual(&b, &x, &mut b2);
+            self.levels[l].cycle_residual(&b, &x, &mut b2);
             self.cycle(scratch, l, &b2, &mut x2);
             x.iter_mut().zip(&x2).for_each(|(x, d)| *x += d);
         }
@@ -496,7 +518,7 @@ impl Multigrid {
 
     /// One cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
     /// caller's vectors, so CG needs no copies.
-    fn cycle(&self, scratch: &mut [LevelScratch], l: usize, b: &[f64], x: &mut [f64]) {
+    fn cycle(&self, scratch: &mut [LevelScratch], l: usize, b: &[Real], x: &mut [Real]) {
         let level = &self.levels[l];
         x.fill(0.0);
         if l + 1 == self.levels.len() {
@@ -512,7 +534,7 @@ impl Multigrid {
         {
             let (fine, coarse) = scratch.split_at_mut(l + 1);
             let res = &mut fine[l].res;
-            level.residual(b, x, res);
+            level.cycle_residual(b, x, res);
             restrict(nx, cnx, coarse[0].b.len() / cnx, res, &mut coarse[0].b);
         }
         self.coarse_solve(scratch, l + 1);
@@ -521,13 +543,39 @@ impl Multigrid {
             nx,
             ny,
             cnx,
-            self.over_correction,
+            self.over_correction as Real,
             &level.inv_diag,
             coarse_x,
             x,
         );
         for _ in 0..self.sweeps {
             level.sweep(b, x, 1);
+        }
+    }
+}
+
+wide_kernel! {
+    /// max_k |v_k|.
+    fn max_abs(v: &[f64]) -> f64 {
+        v.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
+    }
+}
+
+wide_kernel! {
+    /// out = v·factor in [`Real`], entries below [`FLUSH`] in magnitude as 0.
+    fn to_real(factor: f64, v: &[f64], out: &mut [Real]) {
+        for (o, &x) in out.iter_mut().zip(v) {
+            let y = x * factor;
+            *o = if y.abs() < FLUSH { 0.0 } else { y as Real };
+        }
+    }
+}
+
+wide_kernel! {
+    /// out = v·factor in f64.
+    fn from_real(factor: f64, v: &[Real], out: &mut [f64]) {
+        for (o, &x) in out.iter_mut().zip(v) {
+            *o = f64::from(x) * factor;
         }
     }
 }

@@ -28,6 +28,27 @@ pub struct SolveStats {
 /// Most defect-correction rounds; each gains about eight digits where the field is small.
 const MAX_ROUNDS: usize = 16;
 
+/// A cell leaves the next round's residual once its backward error is below `tol` by this
+/// factor. Dropping cells just under `tol` let the round's corrections push them back over
+/// it: every solve ended a round at 1.00–1.02·tol and paid a third round for the last 2 %.
+/// [measured] On 52 solves (shipped problems, six cluttered layouts, the 60 km layout, each
+/// at h and h/2): 1 → 982 CG iterations, 15 of them in 3 rounds; 10⁻³ → 808 with the
+/// reduction below.
+const SETTLED: f64 = 1e-3;
+
+/// A round aims at the backward error `tol`·this from the error it starts with (see
+/// [`round_reduction`]). [measured] Same 52 solves: 0 (every round reduces ‖r‖ by `tol`) →
+/// 986 iterations, 0.01 → 842, 0.1 → 830, 0.3 → 808, 1 → 797 with 4-round solves.
+const ROUND_MARGIN: f64 = 0.3;
+
+/// The factor a round's CG reduces ‖r‖ by: `tol` on a residual far from `tol`, less where
+/// only the last digits are missing (a round that starts at backward error 10⁻⁶ for
+/// `tol` = 10⁻⁸ needs about 2 digits, not 8). The round loop checks every cell afterwards,
+/// so this only trades iterations against rounds.
+fn round_reduction(backward_error: f64, tol: f64) -> f64 {
+    (tol / backward_error * ROUND_MARGIN).clamp(tol, 1.0)
+}
+
 /// Solves for the free cells of `grid` (outer ring fixed) until every cell's equation holds to
 /// relative accuracy `tol` (componentwise backward error); returns the whole field.
 ///
@@ -90,7 +111,7 @@ impl SteadySolver {
         let b = rhs(grid, &free);
         let live = reachable_from_sources(grid.nx, &free, &b);
         let held: Vec<usize> = (0..n).filter(|&k| self.free[k] && !live[k]).collect();
-        let b_norm = norm(&b);
+        let b_norm = b.iter().map(|&(_, v)| v * v).sum::<f64>().sqrt();
         let mut stats = SolveStats {
             iterations: 0,
             rounds: 0,
@@ -125,58 +146,67 @@ impl SteadySolver {
             // CG restarted from x on the exact residual of the cells that do not yet meet
             // `tol`; it updates x and consumes r.
             let before = norm(&r);
-            stats.iterations += self.pcg(&held, &mut r, &mut x, &mut work, tol, max_iter);
+            let reduction = round_reduction(stats.componentwise_residual, tol);
+            stats.iterations += self.pcg(&held, &mut r, &mut x, &mut work, reduction, max_iter);
             log_reduction += (norm(&r) / before).ln();
             self.residual(&b, &x, &held, &mut r);
         }
         if stats.iterations > 0 && log_reduction.is_finite() {
             stats.convergence_factor = (log_reduction / stats.iterations as f64).exp();
         }
-        for ((xk, &fixed), &v) in x.iter_mut().zip(&grid.fixed).zip(&grid.value) {
+        for (xk, &fixed) in x.iter_mut().zip(&grid.fixed) {
             if fixed {
-                *xk = v;
+                *xk = 0.0;
             }
+        }
+        for (k, v) in grid.nonzero_held() {
+            x[k] = v;
         }
         Some((x, stats))
     }
 
     /// r = b − A·x, 0 on the held cells.
-    fn residual(&self, b: &[f64], x: &[f64], held: &[usize], r: &mut [f64]) {
-        self.mg.fine().residual(b, x, r);
+    fn residual(&self, b: &[(usize, f64)], x: &[f64], held: &[usize], r: &mut [f64]) {
+        self.mg.fine().apply(x, r);
+        r.iter_mut().for_each(|v| *v = -*v);
+        for &(k, v) in b {
+            r[k] += v;
+        }
         zero(r, held);
     }
 
     /// Multigrid-preconditioned CG on A·x = b over the free cells less `held`, started from
-    /// `x` with its residual `r` = b − A·x, until ‖r‖ drops by `tol`; updates both in place and
-    /// returns the iterations.
+    /// `x` with its residual `r` = b − A·x, until ‖r‖ drops by the factor `reduction`; updates
+    /// both in place and returns the iterations.
     fn pcg(
         &self,
         held: &[usize],
         r: &mut [f64],
         x: &mut [f64],
         w: &mut CgWork,
-        tol: f64,
+        reduction: f64,
         max_iter: usize,
     ) -> usize {
-        let target = tol * norm(r);
-        self.mg.precondition(&mut w.scratch, r, &mut w.z);
-        zero(&mut w.z, held);
-        w.p.copy_from_slice(&w.z);
-        let mut rz = dot(r, &w.z);
+        let target = reduction * norm(r);
+        // w.zq holds z = M·r, then q = A·p (z is spent once p is formed), then z again.
+        self.mg.precondition(&mut w.scratch, r, &mut w.zq);
+        zero(&mut w.zq, held);
+        w.p.copy_from_slice(&w.zq);
+        let mut rz = dot(r, &w.zq);
         for it in 1..=max_iter {
-            self.mg.fine().apply(&w.p, &mut w.q);
-            zero(&mut w.q, held);
-            let alpha = rz / dot(&w.p, &w.q);
-            let r_norm = step_and_norm(alpha, &w.p, &w.q, x, r).sqrt();
+            self.mg.fine().apply(&w.p, &mut w.zq);
+            zero(&mut w.zq, held);
+            let alpha = rz / dot(&w.p, &w.zq);
+            let r_norm = step_and_norm(alpha, &w.p, &w.zq, x, r).sqrt();
             if r_norm <= target || !alpha.is_finite() {
                 return it;
             }
-            self.mg.precondition(&mut w.scratch, r, &mut w.z);
-            zero(&mut w.z, held);
-            let rz_next = dot(r, &w.z);
+            self.mg.precondition(&mut w.scratch, r, &mut w.zq);
+            zero(&mut w.zq, held);
+            let rz_next = dot(r, &w.zq);
             let beta = rz_next / rz;
             rz = rz_next;
-            new_direction(beta, &w.z, &mut w.p);
+            new_direction(beta, &w.zq, &mut w.p);
         }
         max_iter
     }
@@ -191,35 +221,41 @@ fn zero(v: &mut [f64], at: &[usize]) {
 
 /// Scratch vectors of one CG solve.
 struct CgWork {
-    z: Vec<f64>,
+    /// The preconditioned residual z and the product q = A·p, which are never needed at once.
+    zq: Vec<f64>,
+    /// The search direction.
     p: Vec<f64>,
-    q: Vec<f64>,
     scratch: Scratch,
 }
 
 impl CgWork {
     fn new(n: usize, scratch: Scratch) -> Self {
         Self {
-            z: vec![0.0; n],
+            zq: vec![0.0; n],
             p: vec![0.0; n],
-            q: vec![0.0; n],
             scratch,
         }
     }
 }
 
 /// The componentwise backward error max_k |r_k| / ((|A|·|x|)_k + |b_k|) over the active cells
-/// (0/0 counts as 0); zeroes the entries of `r` whose cells already meet `tol`.
+/// (0/0 counts as 0); zeroes the entries of `r` whose cells meet `tol` with room to spare
+/// (backward error ≤ `tol`·[`SETTLED`]).
 ///
 /// Dropping them is what lets a correction round reach the far field: once the cells near
 /// the goal hold their equations to rounding (|r_k| ~ 10⁻¹⁶·1000), that noise dominates ‖r‖,
 /// and a round that reduces ‖r‖ by `tol` ignores residuals twenty orders smaller where the
 /// field is 10⁻²⁶ (a 60 km layout with 100 threats stalled at 2·10⁻⁶ after 16 rounds). The
 /// next round's exact residual checks every cell again, the dropped ones included.
-fn settle(a: &Level, r: &mut [f64], x: &[f64], b: &[f64], tol: f64) -> f64 {
+fn settle(a: &Level, r: &mut [f64], x: &[f64], b: &[(usize, f64)], tol: f64) -> f64 {
     let nx = a.nx;
     let mut worst: f64 = 0.0;
+    let mut rhs = b.iter().peekable();
     for k in interior(a.nx, a.ny) {
+        let b_k = match rhs.next_if(|&&(at, _)| at == k) {
+            Some(&(_, v)) => v,
+            None => 0.0,
+        };
         if r[k] == 0.0 || a.diag(k) == 0.0 {
             continue;
         }
@@ -228,10 +264,10 @@ fn settle(a: &Level, r: &mut [f64], x: &[f64], b: &[f64], tol: f64) -> f64 {
             + a.west(k + 1) * x[k + 1].abs()
             + a.south(k) * x[k - nx].abs()
             + a.south(k + nx) * x[k + nx].abs()
-            + b[k].abs();
+            + b_k.abs();
         let ratio = r[k].abs() / scale;
         worst = worst.max(ratio);
-        if ratio <= tol {
+        if ratio <= tol * SETTLED {
             r[k] = 0.0;
         }
     }
@@ -289,7 +325,7 @@ fn cell_residuals<'a>(
                 held: nbrs
                     .iter()
                     .filter(|&&m| grid.fixed[m])
-                    .map(|&m| grid.value[m])
+                    .map(|&m| grid.value(m))
                     .sum(),
             }
         })
@@ -300,10 +336,12 @@ fn cell_residuals<'a>(
 /// across thin walls, so CG would fill them with rounding noise that is large relative to
 /// their (zero) values and that no correction round removes (a walled-in target left the
 /// componentwise residual at 1 after 16 rounds).
-fn reachable_from_sources(nx: usize, free: &[bool], b: &[f64]) -> Vec<bool> {
+fn reachable_from_sources(nx: usize, free: &[bool], b: &[(usize, f64)]) -> Vec<bool> {
     let mut live = vec![false; free.len()];
-    let mut stack: Vec<usize> = (0..free.len())
-        .filter(|&k| free[k] && b[k] != 0.0)
+    let mut stack: Vec<usize> = b
+        .iter()
+        .filter(|&&(k, v)| free[k] && v != 0.0)
+        .map(|&(k, _)| k)
         .collect();
     for &k in &stack {
         live[k] = true;
@@ -320,20 +358,26 @@ fn reachable_from_sources(nx: usize, free: &[bool], b: &[f64]) -> Vec<bool> {
     live
 }
 
-/// Right-hand side: the fixed neighbours' values.
-fn rhs(grid: &Grid, free: &[bool]) -> Vec<f64> {
+/// Right-hand side: the fixed neighbours' values, from the few held cells that are not 0, as
+/// (cell, value) by increasing cell: nonzero only beside the goal and a sink.
+fn rhs(grid: &Grid, free: &[bool]) -> Vec<(usize, f64)> {
     let nx = grid.nx;
-    let mut b = vec![0.0; grid.len()];
-    for k in interior(grid.nx, grid.ny) {
-        if free[k] {
-            b[k] = [k - 1, k + 1, k - nx, k + nx]
-                .iter()
-                .filter(|&&m| !free[m])
-                .map(|&m| grid.value[m])
-                .sum();
+    let mut b = std::collections::BTreeMap::new();
+    for (k, v) in grid.nonzero_held() {
+        let (i, j) = (k % nx, k / nx);
+        let neighbours = [
+            (i > 0).then(|| k - 1),
+            (i + 1 < nx).then(|| k + 1),
+            (j > 0).then(|| k - nx),
+            (j + 1 < grid.ny).then(|| k + nx),
+        ];
+        for m in neighbours.into_iter().flatten() {
+            if free[m] {
+                *b.entry(m).or_insert(0.0) += v;
+            }
         }
     }
-    b
+    b.into_iter().collect()
 }
 
 fn norm(a: &[f64]) -> f64 {
