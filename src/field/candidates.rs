@@ -85,25 +85,40 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
     let ctx = Context::new(scenario);
     for target in scenario.targets() {
         let grid = goal_grid(scenario, target);
-        // The unsteady snapshots do not depend on the steady solve: run them beside it.
-        let (solved, (snaps, snapshots_ms)) = std::thread::scope(|scope| {
-            let snapshots = scope.spawn(|| {
+        let sinks = SinkJobs::new(scenario.vehicles());
+        // The unsteady snapshots do not depend on the steady solve: they run beside it, and
+        // the sink fields (which need only the steady field) run beside the snapshots.
+        let (stats, steady_ms, snaps, snapshots_ms, mut sink_results) =
+            std::thread::scope(|scope| {
+                let snapshots = scope.spawn(|| {
+                    let t = Instant::now();
+                    let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
+                    let elapsed = ms(t.elapsed());
+                    (snaps, elapsed, sinks.drain(&ctx, target))
+                });
                 let t = Instant::now();
-                let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
-                (snaps, ms(t.elapsed()))
+                // One hierarchy per target: the steady field and every vehicle's sink field.
+                let solver = SteadySolver::new(&grid, ctx.opts().gamma(grid.cell_m));
+                let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
+                    .expect("the solver of the grid itself");
+                let steady_ms = ms(t.elapsed());
+                let _ = sinks.steady.set((solver, steady));
+                // Every core takes sink fields; the snapshot thread joins in when it is done.
+                let busy = if snapshots.is_finished() { 1 } else { 2 };
+                let helpers: Vec<_> = (0..cores().saturating_sub(busy))
+                    .map(|_| scope.spawn(|| sinks.drain(&ctx, target)))
+                    .collect();
+                let mut done = sinks.drain(&ctx, target);
+                done.extend(helpers.into_iter().flat_map(join));
+                let (snaps, snapshots_ms, theirs) = join(snapshots);
+                done.extend(theirs);
+                (stats, steady_ms, snaps, snapshots_ms, done)
             });
-            let t = Instant::now();
-            // One hierarchy per target: the steady field and every vehicle's sink field.
-            let solver = SteadySolver::new(&grid, ctx.opts().gamma(grid.cell_m));
-            let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
-                .expect("the solver of the grid itself");
-            let steady_ms = ms(t.elapsed());
-            let snapshots = snapshots
-                .join()
-                .unwrap_or_else(|e| std::panic::resume_unwind(e));
-            ((solver, steady, stats, steady_ms), snapshots)
-        });
-        let (solver, steady, stats, steady_ms) = solved;
+        let (_solver, steady) = sinks
+            .steady
+            .into_inner()
+            .expect("set once the steady solve returns");
+        sink_results.sort_by_key(|(k, _)| *k);
         out.steady_iterations.push(stats.iterations);
         out.steady_stats.push(stats);
         out.timings.steady_ms += steady_ms;
@@ -119,14 +134,17 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
             })
             .collect();
         let fields = TargetFields {
-            solver: &solver,
-            steady: &steady,
             steady_tracer: &steady_tracer,
             snaps: &snap_tracers,
         };
-        let results = on_all_cores(scenario.vehicles(), |v| {
-            let mut t = FieldTimings::default();
-            (ctx.pair(v, target, &fields, &mut t), t)
+        let jobs: Vec<(&Vehicle, SinkOutcome)> = scenario
+            .vehicles()
+            .iter()
+            .zip(sink_results.into_iter().map(|(_, r)| r))
+            .collect();
+        let results = on_all_cores(&jobs, |(v, sink)| {
+            let mut t = sink.timings;
+            (ctx.pair(v, target, &fields, sink, &mut t), t)
         });
         for (pair, t) in results {
             out.pairs.push(pair);
@@ -140,12 +158,75 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
     out
 }
 
+/// The cores to work on.
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// A scoped thread's result; a worker panic is a bug, re-raised rather than lost.
+fn join<T>(handle: std::thread::ScopedJoinHandle<'_, T>) -> T {
+    handle
+        .join()
+        .unwrap_or_else(|e| std::panic::resume_unwind(e))
+}
+
+/// One target's sink fields, taken by whichever thread is free: each vehicle's sink field
+/// solved from the steady field once it is set, and its streamlines traced.
+struct SinkJobs<'a> {
+    vehicles: &'a [Vehicle],
+    next: std::sync::atomic::AtomicUsize,
+    /// The target's solver and steady field.
+    steady: std::sync::OnceLock<(SteadySolver, Field)>,
+}
+
+/// One vehicle's sink-field streamlines: those that reached the target, how many stopped, and
+/// the time spent.
+struct SinkOutcome {
+    reached: Vec<(Source, Polyline)>,
+    stopped: usize,
+    timings: FieldTimings,
+}
+
+impl<'a> SinkJobs<'a> {
+    fn new(vehicles: &'a [Vehicle]) -> Self {
+        Self {
+            vehicles,
+            next: std::sync::atomic::AtomicUsize::new(0),
+            steady: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// Takes vehicles until none is left (none before the steady field is set); returns
+    /// their outcomes by vehicle index. Which thread takes which vehicle does not change any
+    /// outcome.
+    fn drain(&self, ctx: &Context, target: &Target) -> Vec<(usize, SinkOutcome)> {
+        let Some((solver, steady)) = self.steady.get() else {
+            return Vec::new();
+        };
+        let mut mine = Vec::new();
+        loop {
+            let k = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let Some(v) = self.vehicles.get(k) else {
+                return mine;
+            };
+            let mut timings = FieldTimings::default();
+            let (reached, stopped) = ctx.sink_paths(v, target, solver, steady, &mut timings);
+            mine.push((
+                k,
+                SinkOutcome {
+                    reached,
+                    stopped,
+                    timings,
+                },
+            ));
+        }
+    }
+}
+
 /// `f` of every item, computed on all cores (each thread takes the next item when it is free,
 /// so uneven items balance), returned in the items' order whatever the threads did.
 fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(items.len().max(1));
+    let threads = cores().min(items.len().max(1));
     let next = std::sync::atomic::AtomicUsize::new(0);
     let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
@@ -162,20 +243,14 @@ fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Ve
                 })
             })
             .collect();
-        handles
-            .into_iter()
-            // A worker panic is a bug: re-raise it rather than lose its items silently.
-            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-            .collect()
+        handles.into_iter().flat_map(join).collect()
     });
     done.sort_by_key(|(k, _)| *k);
     done.into_iter().map(|(_, r)| r).collect()
 }
 
-/// One target's solver and fields, shared by every vehicle's pair.
+/// One target's fields, shared by every vehicle's pair.
 struct TargetFields<'a> {
-    solver: &'a SteadySolver,
-    steady: &'a Field,
     steady_tracer: &'a Tracer<'a>,
     snaps: &'a [(u32, Tracer<'a>)],
 }
@@ -225,6 +300,7 @@ impl<'a> Context<'a> {
         v: &Vehicle,
         target: &Target,
         fields: &TargetFields,
+        sink: &SinkOutcome,
         timings: &mut FieldTimings,
     ) -> PairResult {
         let (steady_tracer, snaps) = (fields.steady_tracer, fields.snaps);
@@ -252,13 +328,9 @@ impl<'a> Context<'a> {
                     .map(|p| (Source::FieldSnapshot(step), p)),
             );
         }
+        paths.extend(sink.reached.iter().cloned());
+        let result = self.finish(v, target, paths, sink.reached.len(), sink.stopped);
         timings.trace_ms += ms(t0.elapsed());
-        let (sink_paths, stopped) = self.sink_paths(v, target, fields, timings);
-        let sink_reached = sink_paths.len();
-        paths.extend(sink_paths);
-        let t1 = Instant::now();
-        let result = self.finish(v, target, paths, sink_reached, stopped);
-        timings.trace_ms += ms(t1.elapsed());
         result
     }
 
@@ -269,20 +341,19 @@ impl<'a> Context<'a> {
         &self,
         v: &Vehicle,
         target: &Target,
-        fields: &TargetFields,
+        solver: &SteadySolver,
+        steady: &Field,
         timings: &mut FieldTimings,
     ) -> (Vec<(Source, Polyline)>, usize) {
         let n = self.opts().sink_directions;
-        let steady = fields.steady;
         let grid = &steady.grid;
         let Some(sink_grid) = sink_grid(grid, &steady.u, v.start_m, self.opts()).filter(|_| n > 0)
         else {
             return (Vec::new(), n as usize);
         };
         let t0 = Instant::now();
-        let (sink, stats) =
-            steady_field_with(fields.solver, &sink_grid, Some(&steady.u), self.opts())
-                .expect("a sink grid holds one cell more than its target's");
+        let (sink, stats) = steady_field_with(solver, &sink_grid, Some(&steady.u), self.opts())
+            .expect("a sink grid holds one cell more than its target's");
         let t1 = Instant::now();
         timings.sink_solve_ms += ms(t1 - t0);
         timings.sink_solves += 1;
