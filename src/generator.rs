@@ -16,7 +16,7 @@ use crate::scenario::{
 use std::fmt;
 
 /// A family of scenarios: what kind of battlefield is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Family {
     /// Few threats, no obstacles, one or two targets.
     Open,

@@ -71,6 +71,24 @@ impl AssignStatus {
             Self::Unavailable => "unavailable",
         }
     }
+
+    /// What the status means for a reader, in one sentence.
+    pub fn meaning(&self) -> &'static str {
+        match self {
+            Self::Optimal => "proven optimal",
+            Self::Feasible { .. } => "feasible, not proven optimal",
+            Self::Infeasible => {
+                "no assignment meets the team sizes, the time windows and the attack rules \
+                 with these candidates"
+            }
+            Self::Limit => {
+                "stopped at a limit before any feasible assignment; raise [planner.assign] \
+                 node_limit or time_limit_s"
+            }
+            Self::NumericalFailure => "the LP relaxation failed numerically",
+            Self::Unavailable => "the chosen MILP solver is not in this build",
+        }
+    }
 }
 
 /// The assignment and the solver's statistics.

@@ -15,11 +15,11 @@ pub struct AssignArgs {
     /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
     pub scenario: Option<PathBuf>,
     /// Candidate generator(s) (default: the scenario's `planner.method`).
-    #[arg(long, value_parser = ["field", "voronoi", "both"])]
-    pub method: Option<String>,
+    #[arg(long, value_enum)]
+    pub method: Option<coplan::scenario::Method>,
     /// Objective (default: the scenario's `planner.assign.objective`).
-    #[arg(long, value_parser = ["weighted", "minmax-length", "minmax-arrival"])]
-    pub objective: Option<String>,
+    #[arg(long, value_enum)]
+    pub objective: Option<Objective>,
     /// Weights of length, exposure, vehicles per target, targets attacked: "1,1,1,10".
     #[arg(long)]
     pub weights: Option<String>,
@@ -28,8 +28,8 @@ pub struct AssignArgs {
     pub satisficing: Option<f64>,
     /// The MILP solver (default: the scenario's `planner.assign.solver`); `highs` needs a
     /// build with `--features highs`.
-    #[arg(long, value_parser = ["coplan", "highs"])]
-    pub solver: Option<String>,
+    #[arg(long, value_enum)]
+    pub solver: Option<coplan::scenario::MilpSolver>,
     /// Ignore timing compatibility.
     #[arg(long)]
     pub no_timing: bool,
@@ -42,7 +42,7 @@ pub struct AssignArgs {
 }
 
 pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
-    let method = super::method_arg(s, args.method.as_deref());
+    let method = args.method.unwrap_or(s.planner().method);
     let opts = options(s, args)?;
     let candidates = super::candidates_of(s, method);
     let problem = AssignProblem::from_candidates(s, &candidates);
@@ -83,16 +83,14 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     }
     Ok(match result.status {
         AssignStatus::Optimal | AssignStatus::Feasible { .. } => ExitCode::SUCCESS,
-        _ => ExitCode::from(2),
+        other => super::nothing_usable(format!("assign: {}: {}", other.as_str(), other.meaning())),
     })
 }
 
 fn options(s: &Scenario, args: &AssignArgs) -> Result<AssignOptions> {
     let mut o = s.planner().assign.clone();
-    if let Some(obj) = &args.objective {
-        o.objective = Objective::parse(obj).with_context(|| {
-            format!("--objective {obj:?}: give weighted, minmax-length or minmax-arrival")
-        })?;
+    if let Some(objective) = args.objective {
+        o.objective = objective;
     }
     if let Some(w) = &args.weights {
         let v: Vec<f64> = w

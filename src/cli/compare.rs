@@ -52,9 +52,14 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
         "wrote {} (compare.md, compare.json, compare.svg)",
         dir.display()
     );
-    Ok(if plans.iter().all(|p| p.ok()) {
+    let failed: Vec<String> = plans
+        .iter()
+        .filter(|p| !p.ok())
+        .map(|p| format!("{}: {}", p.method.as_str(), p.status()))
+        .collect();
+    Ok(if failed.is_empty() {
         ExitCode::SUCCESS
     } else {
-        ExitCode::from(2)
+        super::nothing_usable(format!("compare: plan not OK ({})", failed.join("; ")))
     })
 }

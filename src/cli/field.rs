@@ -37,11 +37,12 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
         file.planner.field.snapshot_steps = vec![step];
         Scenario::new(file, &format!("--snapshot {step}"))?;
     }
+    let index = target_index(s, args)?;
     let t0 = Instant::now();
     let result = field::generate(s);
     let total_ms = t0.elapsed().as_secs_f64() * 1e3;
     print_pairs(&result);
-    let shown = shown_field(s, args, &result)?;
+    let shown = shown_field(s, args, index, &result);
     let cands: Vec<_> = result
         .pairs
         .iter()
@@ -67,38 +68,45 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
         .filter(|p| p.status == PairStatus::NoPath)
         .count();
     Ok(if no_path == result.pairs.len() {
-        ExitCode::from(2)
+        super::nothing_usable("field: no streamline reaches any target (every pair: no path)")
     } else {
         ExitCode::SUCCESS
     })
 }
 
-/// The field to draw and export: the steady field `generate` already solved, or a snapshot.
+/// The index of the target named by `--target` (the first without it), checked before any
+/// computation.
+fn target_index(s: &Scenario, args: &FieldArgs) -> Result<usize> {
+    let Some(id) = &args.target else {
+        return Ok(0);
+    };
+    match s.targets().iter().position(|t| t.id.0 == *id) {
+        Some(i) => Ok(i),
+        None => bail!(
+            "--target {id}: no such target; the scenario has {}",
+            s.targets()
+                .iter()
+                .map(|t| t.id.0.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// The field to draw and export: target `index`'s steady field, which `generate` already
+/// solved, or a snapshot of it.
 fn shown_field(
     s: &Scenario,
     args: &FieldArgs,
+    index: usize,
     result: &FieldCandidates,
-) -> Result<(Field, coplan::scenario::TargetId)> {
-    let index = match &args.target {
-        None => 0,
-        Some(id) => match s.targets().iter().position(|t| t.id.0 == *id) {
-            Some(i) => i,
-            None => bail!(
-                "--target {id}: no such target; the scenario has {}",
-                s.targets()
-                    .iter()
-                    .map(|t| t.id.0.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        },
-    };
+) -> (Field, coplan::scenario::TargetId) {
     let steady = &result.steady[index];
     let f = match args.snapshot {
         Some(step) => field::snapshot_fields(&steady.grid, &s.planner().field, &[step]).remove(0),
         None => steady.clone(),
     };
-    Ok((f, s.targets()[index].id.clone()))
+    (f, s.targets()[index].id.clone())
 }
 
 fn print_pairs(result: &FieldCandidates) {

@@ -8,9 +8,9 @@ use std::process::ExitCode;
 /// Arguments of `coplan generate`.
 #[derive(clap::Args)]
 pub struct GenerateArgs {
-    /// Family: open, cluttered, obstacles, teams or mixed.
-    #[arg(value_parser = ["open", "cluttered", "obstacles", "teams", "mixed"])]
-    pub family: String,
+    /// Family of battlefields.
+    #[arg(value_enum)]
+    pub family: Family,
     /// Seed; the same family and seed always give the same scenario.
     pub seed: u64,
     /// Output TOML file; omitted: standard output.
@@ -19,8 +19,7 @@ pub struct GenerateArgs {
 }
 
 pub fn run(args: &GenerateArgs) -> Result<ExitCode> {
-    let family = Family::parse(&args.family).context("unknown family")?;
-    let s = generate(family, args.seed);
+    let s = generate(args.family, args.seed);
     let text = toml::to_string(s.file()).context("cannot write the scenario as TOML")?;
     match &args.output {
         Some(path) => super::write_file(path, &text)?,

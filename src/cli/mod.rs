@@ -108,40 +108,56 @@ pub struct ReportArgs {
     #[arg(long)]
     pub json: Option<PathBuf>,
     /// Candidate generator(s) (default: the scenario's `planner.method`).
-    #[arg(long, value_parser = ["field", "voronoi", "both"])]
-    pub method: Option<String>,
+    #[arg(long, value_enum)]
+    pub method: Option<coplan::scenario::Method>,
     /// The assignment's MILP solver (default: the scenario's `planner.assign.solver`);
     /// `highs` needs a build with `--features highs`.
-    #[arg(long, value_parser = ["coplan", "highs"])]
-    pub solver: Option<String>,
+    #[arg(long, value_enum)]
+    pub solver: Option<coplan::scenario::MilpSolver>,
 }
 
-/// Parses the command line and runs the subcommand.
+/// Exit code 2, "ran, nothing usable", with the reason on standard error.
+pub fn nothing_usable(reason: impl std::fmt::Display) -> ExitCode {
+    eprintln!("coplan: nothing usable: {reason}");
+    ExitCode::from(2)
+}
+
+/// Parses the command line and runs the subcommand. A command line clap rejects exits 1 with
+/// clap's message (2 is reserved for "ran, nothing usable"); `--help` and `--version` exit 0.
 pub fn run() -> Result<ExitCode> {
-    let code = dispatch()?;
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let usage_error = e.use_stderr();
+            // Printing help or a usage error fails only on a closed terminal; nothing to add.
+            let _ = e.print();
+            return Ok(ExitCode::from(u8::from(usage_error)));
+        }
+    };
+    let code = dispatch(cli)?;
     if let Some(e) = stdout_error() {
         anyhow::bail!("cannot write to standard output: {e}");
     }
     Ok(code)
 }
 
-fn dispatch() -> Result<ExitCode> {
-    match Cli::parse().command {
+fn dispatch(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
         Command::Check { scenario } => check::run(&load(scenario.as_deref())?),
         Command::Show { scenario, output } => show::run(&load(scenario.as_deref())?, &output),
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
         Command::Assign(args) => {
-            let s = with_solver(load(args.scenario.as_deref())?, args.solver.as_deref())?;
+            let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
             assign::run(&s, &args)
         }
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
         Command::Plan(args) => {
-            let s = with_solver(load(args.scenario.as_deref())?, args.solver.as_deref())?;
+            let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
             plan::run(&s, &args)
         }
         Command::Compare(args) => compare::run(&load(args.scenario.as_deref())?, &args),
         Command::Simulate(args) => {
-            let s = with_solver(load(args.scenario.as_deref())?, args.solver.as_deref())?;
+            let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
             simulate::run(&s, &args)
         }
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
@@ -158,12 +174,9 @@ fn load(path: Option<&Path>) -> Result<Scenario> {
 }
 
 /// `s` with `planner.assign.solver` set by `--solver NAME` (unchanged without it).
-fn with_solver(s: Scenario, name: Option<&str>) -> Result<Scenario> {
-    use coplan::scenario::MilpSolver;
-    let solver = match name {
-        None => return Ok(s),
-        Some("highs") => MilpSolver::Highs,
-        Some(_) => MilpSolver::Coplan,
+fn with_solver(s: Scenario, solver: Option<coplan::scenario::MilpSolver>) -> Result<Scenario> {
+    let Some(solver) = solver else {
+        return Ok(s);
     };
     if !solver.available() {
         anyhow::bail!(
@@ -176,17 +189,6 @@ fn with_solver(s: Scenario, name: Option<&str>) -> Result<Scenario> {
     let mut file = s.file().clone();
     file.planner.assign.solver = solver;
     Ok(Scenario::new(file, s.name())?)
-}
-
-/// The generator named on the command line, or the scenario's `planner.method`.
-fn method_arg(s: &Scenario, arg: Option<&str>) -> coplan::scenario::Method {
-    use coplan::scenario::Method;
-    match arg {
-        Some("field") => Method::Field,
-        Some("voronoi") => Method::Voronoi,
-        Some("both") => Method::Both,
-        _ => s.planner().method,
-    }
 }
 
 /// The candidate table of `method`: field and/or Voronoi candidates of every pair.

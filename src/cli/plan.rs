@@ -10,7 +10,7 @@ use std::process::ExitCode;
 
 pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     super::check_json_arg(args.json.as_deref())?;
-    let method = super::method_arg(s, args.method.as_deref());
+    let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
     let dir = super::report_dir(&args.output, s.name());
     let files = write_report(s, &p, &dir)?;
@@ -54,8 +54,7 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     Ok(if p.ok() {
         ExitCode::SUCCESS
     } else {
-        eprintln!("coplan: plan not OK: {}", p.status());
-        ExitCode::from(2)
+        super::nothing_usable(format!("plan not OK: {}", p.status()))
     })
 }
 

@@ -50,7 +50,7 @@ pub fn run(s: &Scenario, output: &Path) -> Result<ExitCode> {
     outln!("wrote {}", output.display());
     let none = pairs.iter().all(|p| p.candidates.is_empty());
     Ok(if none {
-        ExitCode::from(2)
+        super::nothing_usable("roadmap: no roadmap path reaches any target")
     } else {
         ExitCode::SUCCESS
     })

@@ -13,14 +13,16 @@ const SIM_FILES: &[&str] = &["sim.json", "sim.md", "sim.svg", "sim-anim.svg"];
 
 pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     super::check_json_arg(args.json.as_deref())?;
-    let method = super::method_arg(s, args.method.as_deref());
+    let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
     let dir = super::report_dir(&args.output, s.name());
     if !p.ok() {
         // No flight: an earlier run's sim files must not stay beside this scenario's report.
         super::publish(&dir, &[], SIM_FILES)?;
-        eprintln!("coplan: no plan to fly: {}", p.status());
-        return Ok(ExitCode::from(2));
+        return Ok(super::nothing_usable(format!(
+            "no plan to fly: {}",
+            p.status()
+        )));
     }
     let sim = simulate(s, &p);
     let json = report::sim_json(s, &sim);
@@ -74,6 +76,6 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     Ok(if sim.status == "ok" {
         ExitCode::SUCCESS
     } else {
-        ExitCode::from(2)
+        super::nothing_usable(format!("simulate: {}", sim.status))
     })
 }

@@ -13,15 +13,15 @@ pub struct TimingArgs {
     /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
     pub scenario: Option<PathBuf>,
     /// Candidate generator(s) (default: the scenario's `planner.method`).
-    #[arg(long, value_parser = ["field", "voronoi", "both"])]
-    pub method: Option<String>,
+    #[arg(long, value_enum)]
+    pub method: Option<coplan::scenario::Method>,
     /// Output SVG: coordination functions with TOT*, and time against distance to the entry point.
     #[arg(short, long, default_value = "tot.svg")]
     pub output: PathBuf,
 }
 
 pub fn run(s: &Scenario, args: &TimingArgs) -> Result<ExitCode> {
-    let method = super::method_arg(s, args.method.as_deref());
+    let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
     print_teams(s, &p);
     for st in &p.stages {
@@ -37,8 +37,7 @@ pub fn run(s: &Scenario, args: &TimingArgs) -> Result<ExitCode> {
     Ok(if p.ok() {
         ExitCode::SUCCESS
     } else {
-        eprintln!("coplan: {}", p.status());
-        ExitCode::from(2)
+        super::nothing_usable(format!("timing: {}", p.status()))
     })
 }
 

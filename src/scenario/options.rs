@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// Which candidate-path generator(s) the planner runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
     /// Diffusion potential field (paper §III), the default.
@@ -108,7 +108,7 @@ impl Default for TimingOptions {
 }
 
 /// The assignment objective (`[planner.assign] objective`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Objective {
     /// Beard & McLain's four weighted terms: group length, group exposure, vehicles per
@@ -146,7 +146,7 @@ impl Objective {
 }
 
 /// The solver of the assignment MILP (`[planner.assign] solver`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum MilpSolver {
     /// coplan's own branch and bound over clarabel LPs, with the threshold search for the

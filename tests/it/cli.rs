@@ -467,3 +467,67 @@ fn assign_and_plan_with_solver_highs_give_coplans_optimum() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn exit_codes_keep_their_contract_on_every_command() {
+    // 1: the command line or the input is wrong (clap's message for a bad flag, value or a
+    // missing subcommand); 2: the command ran and produced nothing usable, and says why on
+    // stderr; 0: help and version.
+    let dir = tempdir();
+    let out = |name: &str| dir.join(name).to_string_lossy().into_owned();
+    let walled = "problems/walled.toml";
+    let usage: Vec<Vec<String>> = vec![
+        vec![],
+        vec!["plan".into(), "--method".into(), "fieldd".into()],
+        vec!["plan".into(), "--bogus".into()],
+        vec!["assign".into(), "--objective".into(), "minmax".into()],
+        vec!["generate".into(), "forest".into(), "1".into()],
+    ];
+    for args in &usage {
+        let o = coplan().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(!err.trim().is_empty(), "{args:?}: empty stderr");
+    }
+    let nothing: Vec<Vec<String>> = vec![
+        vec!["assign".into(), walled.into()],
+        vec!["assign".into(), "--satisficing".into(), "1000".into()],
+        vec!["field".into(), walled.into(), "-o".into(), out("f.svg")],
+        vec!["roadmap".into(), walled.into(), "-o".into(), out("r.svg")],
+        vec!["compare".into(), walled.into(), "-o".into(), out("c")],
+        vec!["plan".into(), walled.into(), "-o".into(), out("p")],
+        vec!["timing".into(), walled.into(), "-o".into(), out("t.svg")],
+        vec!["simulate".into(), walled.into(), "-o".into(), out("s")],
+    ];
+    for args in &nothing {
+        let o = coplan().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("nothing usable"), "{args:?}: {err}");
+    }
+    for flag in ["--help", "--version"] {
+        coplan().arg(flag).assert().success();
+    }
+}
+
+#[test]
+fn a_wrong_target_flag_is_refused_before_any_field_is_solved() {
+    // `--target` names a target of the scenario; a wrong one is an error at once, with the
+    // ids there are, and no figure is written.
+    let dir = tempdir();
+    let svg = dir.join("field.svg");
+    let o = coplan()
+        .args(["field", "--target", "T9", "-o"])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--target T9") && err.contains("T1"), "{err}");
+    assert!(
+        o.stdout.is_empty(),
+        "computed before refusing: {:?}",
+        o.stdout
+    );
+    assert!(!svg.exists());
+}
