@@ -14,14 +14,14 @@ use std::process::ExitCode;
 pub struct CompareArgs {
     /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
     pub scenario: Option<PathBuf>,
-    /// Report folder; the files go to DIR/<scenario name>/.
+    /// Report folder; the files go to DIR/<scenario name>-<hash>/ (see docs/cli.md).
     #[arg(short, long, default_value = "out")]
     pub output: PathBuf,
 }
 
 pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
     let plans = vec![plan(s, Method::Field), plan(s, Method::Voronoi)];
-    let dir = super::report_dir(&args.output, s.name());
+    let dir = super::report_dir(&args.output, s);
     let files = [
         ("compare.md", report::compare_md(s, &plans)),
         ("compare.json", report::compare_json(s, &plans)),

@@ -101,7 +101,7 @@ enum Command {
 pub struct ReportArgs {
     /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
     pub scenario: Option<PathBuf>,
-    /// Report folder; the files go to DIR/<scenario name>/.
+    /// Report folder; the files go to DIR/<scenario name>-<hash>/ (see docs/cli.md).
     #[arg(short, long, default_value = "out")]
     pub output: PathBuf,
     /// Also write the report's JSON (plan.json, sim.json) here.
@@ -228,23 +228,9 @@ fn print_candidates(candidates: &[coplan::candidates::Candidate]) {
     }
 }
 
-/// Writes `text` to `path`, creating parent folders.
-/// The report folder of scenario `name` under `output`: the name with every character but
-/// letters, digits, `-`, `_` and inner dots replaced by `_`, so no name (`../x`, `/abs`)
-/// can write outside `output`.
-fn report_dir(output: &Path, name: &str) -> PathBuf {
-    let safe: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    let safe = safe.trim_start_matches('.');
-    output.join(if safe.is_empty() { "scenario" } else { safe })
+/// The report folder of `s` under `output`: `output/<Scenario::report_folder>`.
+fn report_dir(output: &Path, s: &Scenario) -> PathBuf {
+    output.join(s.report_folder())
 }
 
 /// Refuses a `--json` path that is a folder, before any work is done.
@@ -299,6 +285,7 @@ fn publish(dir: &Path, files: &[(&str, String)], family: &[&str]) -> Result<()> 
     staged
 }
 
+/// Writes `text` to `path`, creating parent folders.
 fn write_file(path: &Path, text: &str) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)

@@ -12,7 +12,7 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     super::check_json_arg(args.json.as_deref())?;
     let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
-    let dir = super::report_dir(&args.output, s.name());
+    let dir = super::report_dir(&args.output, s);
     let files = write_report(s, &p, &dir)?;
     if let Some(json) = &args.json {
         super::write_file(json, &report::plan_json(s, &p))?;

@@ -15,7 +15,7 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     super::check_json_arg(args.json.as_deref())?;
     let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
-    let dir = super::report_dir(&args.output, s.name());
+    let dir = super::report_dir(&args.output, s);
     if !p.ok() {
         // No flight: an earlier run's sim files must not stay beside this scenario's report.
         super::publish(&dir, &[], SIM_FILES)?;

@@ -76,6 +76,40 @@ impl Scenario {
         &self.file.name
     }
 
+    /// SHA-256 of the scenario's canonical form, in hex: its file with every default filled
+    /// in, as compact JSON in the fields' declared order. Two scenarios that plan alike (the
+    /// same TOML with other comments, spacing or key order, or its JSON) share it; any change
+    /// of a value, the name included, changes it.
+    pub fn content_hash(&self) -> String {
+        use sha2::Digest as _;
+        let canonical = serde_json::to_vec(&self.file).expect("a scenario file serialises");
+        sha2::Sha256::digest(canonical)
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
+    }
+
+    /// The folder name of this scenario's reports: its name with every character but ASCII
+    /// letters, digits, `-`, `_` and `.` replaced by `_` (leading dots dropped, so it cannot
+    /// leave its parent), then `-` and the first 8 hex digits of [`Self::content_hash`], so
+    /// that two scenarios of one name never share a report folder.
+    pub fn report_folder(&self) -> String {
+        let safe: String = self
+            .name()
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let safe = safe.trim_start_matches('.');
+        let stem = if safe.is_empty() { "scenario" } else { safe };
+        format!("{stem}-{}", &self.content_hash()[..8])
+    }
+
     /// The battlefield rectangle.
     pub fn area(&self) -> &Area {
         &self.file.area

@@ -3,7 +3,7 @@
 //! reruns, and the binary on a scenario written here.
 
 use crate::cli::{coplan, tempdir};
-use crate::support::all_problems;
+use crate::support::{all_problems, problem, report_of};
 use crate::twin::{plan_violations, pt};
 use coplan::Scenario;
 use coplan::plan::plan;
@@ -129,7 +129,7 @@ fn plan_twice_gives_identical_files_apart_from_timings() {
             .assert()
             .success();
     }
-    assert_same_reports(&a.join("paper"), &b.join("paper"));
+    assert_same_reports(&report_of(&a, None), &report_of(&b, None));
 }
 
 const FRESH: &str = r#"
@@ -214,7 +214,7 @@ fn the_binary_plans_a_scenario_written_here_and_the_json_holds() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(stdout.contains("TOT*"), "{stdout}");
-    let report = dir.join("out").join("fresh");
+    let report = report_of(&dir.join("out"), Some(&file));
     for f in [
         "plan.json",
         "summary.md",
@@ -255,9 +255,11 @@ fn walled_target_exits_2_with_the_reason() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("infeasible"));
-    let json: Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("walled/plan.json")).unwrap())
-            .unwrap();
+    let json: Value = serde_json::from_str(
+        &std::fs::read_to_string(report_of(&dir, Some(&problem("walled.toml"))).join("plan.json"))
+            .unwrap(),
+    )
+    .unwrap();
     assert!(
         json["status"]
             .as_str()
@@ -274,7 +276,7 @@ fn compare_writes_both_methods_side_by_side() {
         .arg(&dir)
         .assert()
         .success();
-    let report = dir.join("corridor");
+    let report = report_of(&dir, Some(&problem("corridor.toml")));
     let json: Value =
         serde_json::from_str(&std::fs::read_to_string(report.join("compare.json")).unwrap())
             .unwrap();

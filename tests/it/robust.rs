@@ -2,7 +2,7 @@
 //! mutated files, a new user's mistakes): each test is named after the defect it keeps fixed.
 
 use crate::cli::{coplan, tempdir};
-use crate::support::{BASE, assert_single, base_file, issues};
+use crate::support::{BASE, assert_single, base_file, issues, report_of};
 use crate::twin::plan_violations;
 use coplan::generator::{Family, generate};
 use coplan::geom::{Point, Polyline};
@@ -295,23 +295,65 @@ fn switching_method_removes_the_old_field_figure_and_a_failed_simulate_its_old_s
             .output()
             .unwrap()
     };
+    let report = report_of(&dir, Some(&file));
     assert!(run(&["plan", "--method", "field"]).status.success());
-    assert!(dir.join("base/field.svg").exists());
+    assert!(report.join("field.svg").exists());
     assert!(run(&["plan", "--method", "voronoi"]).status.success());
-    assert!(!dir.join("base/field.svg").exists(), "stale field.svg");
-    assert!(dir.join("base/roadmap.svg").exists());
+    assert!(!report.join("field.svg").exists(), "stale field.svg");
+    assert!(report.join("roadmap.svg").exists());
     assert!(run(&["simulate"]).status.success());
-    assert!(dir.join("base/sim.json").exists());
-    // Now a scenario of the same name that cannot be planned (team_min above the fleet).
-    let unplannable = BASE.replace(
+    assert!(report.join("sim.json").exists());
+    // A scenario of the same name that cannot be planned (team_min above the fleet) has a
+    // folder of its own: its failed simulate writes no sim files and leaves the first alone.
+    let blocked = BASE.replace(
         "position_m = [9000.0, 9000.0]",
         "position_m = [9000.0, 9000.0]\nteam_min = 2",
     );
-    std::fs::write(&file, unplannable).unwrap();
+    std::fs::write(&file, &blocked).unwrap();
+    let blocked_report = report_of(&dir, Some(&file));
+    assert_ne!(blocked_report, report, "another scenario, another folder");
     assert_eq!(run(&["simulate"]).status.code(), Some(2));
+    assert!(!blocked_report.join("sim.json").exists());
     assert!(
-        !dir.join("base/sim.json").exists(),
-        "stale sim.json after a failed simulate"
+        report.join("sim.json").exists(),
+        "a scenario of the same name must not touch the first one's report"
+    );
+}
+
+#[test]
+fn two_scenarios_of_one_name_never_share_a_report_folder() {
+    // Copies of one file with another λ: same `name`, different content, so different
+    // folders; the same content written differently (comments, spacing, JSON) shares one.
+    let dir = tempdir();
+    let (a, b, c) = (dir.join("a.toml"), dir.join("b.toml"), dir.join("c.toml"));
+    std::fs::write(&a, BASE).unwrap();
+    std::fs::write(&b, format!("{BASE}\n[planner]\nlambda = 0.3\n")).unwrap();
+    std::fs::write(&c, format!("# the same scenario\n\n{BASE}")).unwrap();
+    let (ra, rb, rc) = (
+        report_of(&dir, Some(&a)),
+        report_of(&dir, Some(&b)),
+        report_of(&dir, Some(&c)),
+    );
+    let d = dir.join("d.json");
+    let parsed = Scenario::load(&a).unwrap();
+    std::fs::write(&d, serde_json::to_string(parsed.file()).unwrap()).unwrap();
+    assert_ne!(ra, rb);
+    assert_eq!(ra, rc);
+    assert_eq!(ra, report_of(&dir, Some(&d)), "the same scenario as JSON");
+    for f in [&a, &b] {
+        let o = coplan()
+            .arg("plan")
+            .arg(f)
+            .arg("-o")
+            .arg(&dir)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let json = |r: &std::path::Path| std::fs::read_to_string(r.join("plan.json")).unwrap();
+    assert!(
+        json(&ra) != json(&rb),
+        "the second plan overwrote the first"
     );
 }
 

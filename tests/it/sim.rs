@@ -3,7 +3,7 @@
 //! property test over random scenarios, determinism and the binary's files.
 
 use crate::cli::{coplan, tempdir};
-use crate::support::xorshift;
+use crate::support::{report_of, xorshift};
 use coplan::Scenario;
 use coplan::geom::{Circle, KeepOut, Point, Polyline, point_segment_distance};
 use coplan::plan::plan;
@@ -424,7 +424,7 @@ fn simulate_writes_the_contract_files() {
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{stdout}");
-    let report = dir.join("paper");
+    let report = report_of(&dir, None);
     for f in ["sim.json", "sim.md", "sim.svg", "sim-anim.svg"] {
         assert!(report.join(f).is_file(), "{f}");
     }

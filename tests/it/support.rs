@@ -67,6 +67,16 @@ pub fn assert_single(file: ScenarioFile, rule: Rule, field: &str) -> Issue {
 }
 
 /// Path of a file in problems/.
+/// The report folder that `plan`, `simulate` and `compare` write for the scenario in `file`
+/// (the built-in paper scenario for `None`) under `dir`.
+pub fn report_of(dir: &std::path::Path, file: Option<&std::path::Path>) -> PathBuf {
+    let s = match file {
+        Some(f) => Scenario::load(f).unwrap(),
+        None => Scenario::paper().unwrap(),
+    };
+    dir.join(s.report_folder())
+}
+
 pub fn problem(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("problems")
