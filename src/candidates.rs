@@ -22,6 +22,13 @@ pub enum Source {
     Voronoi(u32),
 }
 
+impl Source {
+    /// Whether the potential field generated it (steady, repulse, snapshot or sink).
+    pub fn is_field(&self) -> bool {
+        !matches!(self, Self::Voronoi(_))
+    }
+}
+
 impl std::fmt::Display for Source {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

@@ -23,3 +23,27 @@ pub mod timing;
 
 pub use error::{Error, Issue, Result, Rule};
 pub use scenario::Scenario;
+
+/// The names most programs need: `use coplan::prelude::*;`.
+///
+/// ```
+/// use coplan::prelude::*;
+/// let s = Scenario::paper()?;
+/// let p = plan(&s, Method::Field);
+/// assert!(p.ok(), "{}", p.status());
+/// let sim = simulate(&s, &p);
+/// assert_eq!(sim.status, "ok");
+/// # Ok::<(), coplan::Error>(())
+/// ```
+pub mod prelude {
+    pub use crate::candidates::{Candidate, Source};
+    pub use crate::geom::Point;
+    pub use crate::plan::{CandidateSet, Plan, generate_candidates, plan, plan_with};
+    pub use crate::report::{write_plan, write_sim};
+    pub use crate::scenario::{
+        AssignOptions, AssignWeights, Method, Objective, Scenario, ScenarioFile, Target, TargetId,
+        Threat, ThreatId, Vehicle, VehicleId,
+    };
+    pub use crate::sim::{Event, EventKind, Simulation, simulate};
+    pub use crate::{Error, Result};
+}

@@ -87,11 +87,11 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
     if method != Method::Both || pooled.ok() {
         return pooled;
     }
-    for alone in ["field", "voronoi"] {
+    for field_alone in [true, false] {
         let subset: Vec<Candidate> = pooled
             .candidates
             .iter()
-            .filter(|c| c.source.to_string().starts_with(alone))
+            .filter(|c| c.source.is_field() == field_alone)
             .cloned()
             .collect();
         let mut retry = Plan {
@@ -116,14 +116,50 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
 }
 
 fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
+    let set = generate_candidates(scenario, method);
     let mut out = Plan {
         method,
-        field: None,
-        roadmap: None,
-        candidates: Vec::new(),
+        field: set.field,
+        roadmap: set.roadmap,
+        candidates: set.candidates,
         assignment: None,
         assigned: Vec::new(),
         teams: Vec::new(),
+        stages: set.stages,
+    };
+    assign_and_time(scenario, opts, &mut out);
+    out
+}
+
+/// The candidate table of one method and what made it.
+#[derive(Debug, Clone)]
+pub struct CandidateSet {
+    /// Field results (method `field` or `both`), with the steady fields for figures.
+    pub field: Option<FieldCandidates>,
+    /// The roadmap and its pairs (method `voronoi` or `both`).
+    pub roadmap: Option<(Roadmap, Vec<RoadmapPair>)>,
+    /// Every candidate of every pair, flyable at each vehicle's turn radius (field ones
+    /// first), in the order the assignment numbers its options.
+    pub candidates: Vec<Candidate>,
+    /// The generators' stages (`field`, `roadmap`): status and wall time.
+    pub stages: Vec<Stage>,
+}
+
+/// The candidate paths of every (vehicle, target) pair from `method`'s generator(s), made
+/// flyable: the one entry point for both generators, which [`plan`] assigns and times.
+///
+/// ```
+/// use coplan::{Scenario, plan::generate_candidates, scenario::Method};
+/// let s = Scenario::paper().unwrap();
+/// let set = generate_candidates(&s, Method::Field);
+/// assert!(set.stages.iter().all(|st| st.ok));
+/// assert!(set.candidates.iter().all(|c| c.source.is_field()));
+/// ```
+pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet {
+    let mut out = CandidateSet {
+        field: None,
+        roadmap: None,
+        candidates: Vec::new(),
         stages: Vec::new(),
     };
     if matches!(method, Method::Field | Method::Both) {
@@ -159,7 +195,6 @@ fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) ->
         out.roadmap = Some((r, pairs));
     }
     make_flyable(scenario, &mut out.candidates);
-    assign_and_time(scenario, opts, &mut out);
     out
 }
 

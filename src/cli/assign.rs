@@ -44,7 +44,7 @@ pub struct AssignArgs {
 pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     let method = args.method.unwrap_or(s.planner().method);
     let opts = options(s, args)?;
-    let candidates = super::candidates_of(s, method);
+    let candidates = coplan::plan::generate_candidates(s, method).candidates;
     let problem = AssignProblem::from_candidates(s, &candidates);
     let result = assign(&problem, &opts);
     outln!(

@@ -27,7 +27,7 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
         ("compare.json", report::compare_json(s, &plans)),
         ("compare.svg", report::compare_svg(s, &plans)),
     ];
-    super::publish(&dir, &files, &[])?;
+    coplan::report::write_folder(&dir, &files, &[])?;
     for p in &plans {
         let tots: Vec<String> = p
             .teams

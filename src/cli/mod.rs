@@ -191,28 +191,6 @@ fn with_solver(s: Scenario, solver: Option<coplan::scenario::MilpSolver>) -> Res
     Ok(Scenario::new(file, s.name())?)
 }
 
-/// The candidate table of `method`: field and/or Voronoi candidates of every pair.
-fn candidates_of(
-    s: &Scenario,
-    method: coplan::scenario::Method,
-) -> Vec<coplan::candidates::Candidate> {
-    use coplan::scenario::Method;
-    let mut out = Vec::new();
-    if matches!(method, Method::Field | Method::Both) {
-        out.extend(
-            coplan::field::generate(s)
-                .pairs
-                .into_iter()
-                .flat_map(|p| p.candidates),
-        );
-    }
-    if matches!(method, Method::Voronoi | Method::Both) {
-        let r = coplan::roadmap::Roadmap::build(s);
-        out.extend(r.candidates(s).into_iter().flat_map(|p| p.candidates));
-    }
-    out
-}
-
 /// One line per candidate: source, length, exposure, cost, arrival window.
 fn print_candidates(candidates: &[coplan::candidates::Candidate]) {
     for c in candidates {
@@ -243,46 +221,6 @@ fn check_json_arg(json: Option<&Path>) -> Result<()> {
         ),
         _ => Ok(()),
     }
-}
-
-/// Writes a report's `files` into `dir` all or nothing: into a fresh sibling folder first,
-/// then moved into place; files of the same report (`family`) that this run did not write
-/// are removed, so no stale figure or JSON of an earlier run stays beside the new ones.
-fn publish(dir: &Path, files: &[(&str, String)], family: &[&str]) -> Result<()> {
-    let parent = dir.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent)
-        .with_context(|| format!("cannot create folder {}", parent.display()))?;
-    let leaf = dir
-        .file_name()
-        .map_or("report".into(), |n| n.to_string_lossy().into_owned());
-    let staging = parent.join(format!(".{leaf}.partial-{}", std::process::id()));
-    let staged = (|| -> Result<()> {
-        std::fs::create_dir_all(&staging)
-            .with_context(|| format!("cannot create folder {}", staging.display()))?;
-        for (name, text) in files {
-            write_file(&staging.join(name), text)?;
-        }
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("cannot create folder {}", dir.display()))?;
-        for stale in family
-            .iter()
-            .filter(|f| !files.iter().any(|(n, _)| n == *f))
-        {
-            let path = dir.join(stale);
-            if path.exists() {
-                std::fs::remove_file(&path)
-                    .with_context(|| format!("cannot remove stale {}", path.display()))?;
-            }
-        }
-        for (name, _) in files {
-            let (from, to) = (staging.join(name), dir.join(name));
-            std::fs::rename(&from, &to)
-                .with_context(|| format!("cannot move {} into place", to.display()))?;
-        }
-        Ok(())
-    })();
-    let _ = std::fs::remove_dir_all(&staging);
-    staged
 }
 
 /// Writes `text` to `path`, creating parent folders.

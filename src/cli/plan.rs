@@ -3,9 +3,8 @@
 
 use anyhow::Result;
 use coplan::Scenario;
-use coplan::plan::{Plan, plan};
+use coplan::plan::plan;
 use coplan::report;
-use std::path::Path;
 use std::process::ExitCode;
 
 pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
@@ -13,7 +12,7 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
     let dir = super::report_dir(&args.output, s);
-    let files = write_report(s, &p, &dir)?;
+    let files = report::write_plan(&dir, s, &p)?;
     if let Some(json) = &args.json {
         super::write_file(json, &report::plan_json(s, &p))?;
     }
@@ -56,47 +55,4 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     } else {
         super::nothing_usable(format!("plan not OK: {}", p.status()))
     })
-}
-
-/// Every file a plan report may hold.
-pub const PLAN_FILES: &[&str] = &[
-    "plan.json",
-    "map.svg",
-    "field.svg",
-    "roadmap.svg",
-    "tot.svg",
-    "candidates.csv",
-    "summary.md",
-];
-
-/// Writes every report file of `p` into `dir`; returns their names.
-pub fn write_report(s: &Scenario, p: &Plan, dir: &Path) -> Result<Vec<&'static str>> {
-    let mut files: Vec<(&'static str, String)> = vec![
-        ("plan.json", report::plan_json(s, p)),
-        ("map.svg", report::plan_map_svg(s, p)),
-    ];
-    if let Some(f) = &p.field {
-        let first = s.targets().first().map(|t| t.id.clone());
-        let cands: Vec<_> = p
-            .candidates
-            .iter()
-            .filter(|c| {
-                Some(&c.target) == first.as_ref() && c.source.to_string().starts_with("field")
-            })
-            .cloned()
-            .collect();
-        if let Some(field) = f.steady.first() {
-            files.push(("field.svg", report::field_svg(s, field, &cands)));
-        }
-    }
-    if let Some((roadmap, pairs)) = &p.roadmap {
-        files.push(("roadmap.svg", report::roadmap_svg(s, roadmap, pairs)));
-    }
-    files.push(("tot.svg", report::tot_svg(s, p)));
-    files.push(("candidates.csv", report::candidates_csv(p)));
-    let mut names: Vec<&'static str> = files.iter().map(|f| f.0).collect();
-    names.push("summary.md");
-    files.push(("summary.md", report::summary_md(s, p, &names)));
-    super::publish(dir, &files, PLAN_FILES)?;
-    Ok(names)
 }

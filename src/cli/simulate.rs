@@ -8,9 +8,6 @@ use coplan::report;
 use coplan::sim::{EventKind, simulate};
 use std::process::ExitCode;
 
-/// Every file a simulation report may hold.
-const SIM_FILES: &[&str] = &["sim.json", "sim.md", "sim.svg", "sim-anim.svg"];
-
 pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     super::check_json_arg(args.json.as_deref())?;
     let method = args.method.unwrap_or(s.planner().method);
@@ -18,23 +15,17 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     let dir = super::report_dir(&args.output, s);
     if !p.ok() {
         // No flight: an earlier run's sim files must not stay beside this scenario's report.
-        super::publish(&dir, &[], SIM_FILES)?;
+        report::write_folder(&dir, &[], report::SIM_FILES)?;
         return Ok(super::nothing_usable(format!(
             "no plan to fly: {}",
             p.status()
         )));
     }
     let sim = simulate(s, &p);
-    let json = report::sim_json(s, &sim);
-    let files = [
-        ("sim.json", json.clone()),
-        ("sim.md", report::sim_md(s, &sim)),
-        ("sim.svg", report::sim_svg(s, &sim)),
-        ("sim-anim.svg", report::sim_animation_svg(s, &sim)),
-    ];
-    super::publish(&dir, &files, SIM_FILES)?;
+    let files = report::sim_files(s, &sim);
+    report::write_folder(&dir, &files, report::SIM_FILES)?;
     if let Some(path) = &args.json {
-        super::write_file(path, &json)?;
+        super::write_file(path, &files[0].1)?;
     }
     outln!(
         "simulation of {} ({}): {}",

@@ -5,6 +5,7 @@
 mod chart;
 mod compare;
 mod field_map;
+mod folder;
 mod map;
 mod plan_json;
 mod raster;
@@ -17,6 +18,10 @@ mod tot;
 pub use chart::{Chart, PANEL, SERIES, document, panel_origin};
 pub use compare::{compare_json, compare_md, compare_svg};
 pub use field_map::{field_svg, source_style};
+pub use folder::{
+    PLAN_FILES, ReportFile, SIM_FILES, WriteError, plan_files, sim_files, write_folder, write_plan,
+    write_sim,
+};
 pub use map::{map_svg, plan_map_svg};
 pub use plan_json::{PlanFile, candidates_csv, plan_file, plan_json, pretty_json};
 pub use raster::{field_json, field_png};
