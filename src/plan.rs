@@ -61,11 +61,11 @@ impl Plan {
 
     /// Total length of every member's path as flown (start to target), m.
     pub fn flown_length_m(&self) -> f64 {
+        // A fold from +0: `sum` of no members is −0, printed "-0.00 km".
         self.teams
             .iter()
             .flat_map(|t| &t.members)
-            .map(|m| m.path.length())
-            .sum()
+            .fold(0.0, |total, m| total + m.path.length())
     }
 
     /// Total wall time of the stages, ms.
@@ -195,11 +195,21 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
         out.roadmap = Some((r, pairs));
     }
     make_flyable(scenario, &mut out.candidates);
+    if out.candidates.is_empty() {
+        // Nothing to assign: the generators failed, and the stages after them do not run.
+        for stage in &mut out.stages {
+            stage.ok = false;
+        }
+    }
     out
 }
 
-/// The assignment and timing stages over `out.candidates`.
+/// The assignment and timing stages over `out.candidates`; skipped when a stage before them
+/// failed.
 fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
+    if !out.ok() {
+        return;
+    }
     let t0 = Instant::now();
     let problem = AssignProblem::from_candidates(scenario, &out.candidates);
     let a = assign(&problem, opts);

@@ -63,8 +63,15 @@ fn every_problem_with_every_method_is_ok_or_says_why() {
         for method in [Method::Field, Method::Voronoi, Method::Both] {
             let (ok, status, json) = plan_value(&s, method);
             if s.name() == "walled" {
+                // The generators fail (no path for U1), so the assignment does not run.
                 assert!(!ok, "walled must not plan");
-                assert!(status.contains("infeasible"), "{status}");
+                assert!(status.contains("no path for U1→T1"), "{status}");
+                let stages = json["stages"].as_array().unwrap();
+                assert!(stages.iter().all(|st| st["ok"] == false), "{stages:?}");
+                assert!(
+                    !stages.iter().any(|st| st["name"] == "assign"),
+                    "{stages:?}"
+                );
             } else {
                 assert!(ok, "{} {}: {status}", s.name(), method.as_str());
             }
@@ -254,7 +261,8 @@ fn walled_target_exits_2_with_the_reason() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("infeasible"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("roadmap: no path for U1→T1"), "{err}");
     let json: Value = serde_json::from_str(
         &std::fs::read_to_string(report_of(&dir, Some(&problem("walled.toml"))).join("plan.json"))
             .unwrap(),
@@ -264,7 +272,7 @@ fn walled_target_exits_2_with_the_reason() {
         json["status"]
             .as_str()
             .unwrap()
-            .starts_with("assign: infeasible")
+            .starts_with("roadmap: no path for U1→T1")
     );
 }
 
