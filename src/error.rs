@@ -6,8 +6,9 @@ use std::path::PathBuf;
 /// Everything that can go wrong before planning starts.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// A file could not be read or written.
-    #[error("{path}: {source}")]
+    /// A file could not be read or written. The message names the file; the OS's reason is
+    /// the error's `source` (printed after it by `{:#}` in anyhow, or walked by the caller).
+    #[error("cannot read {path}")]
     Io {
         /// The file.
         path: PathBuf,
@@ -107,6 +108,8 @@ pub enum Rule {
     InsideDetection,
     /// An array stands where the format wants a table (`{ min = …, max = … }`).
     NotATable,
+    /// A key the format does not define (a typo, or an option of another version).
+    UnknownKey,
     /// The option names a part this build leaves out (a cargo feature not enabled).
     NotBuilt,
 }

@@ -1,7 +1,8 @@
 //! Reading scenario text: file → UTF-8 text → TOML/JSON → [`ScenarioFile`].
 //!
-//! TOML accepts `nan` and `inf`, and serde passes them on silently, so every number in the
-//! document is checked for finiteness here, by path, before the typed model sees it.
+//! Unknown keys are collected, not fatal at the first (serde_ignored), so that a file's every
+//! mistake is reported at once; non-finite numbers are found in the model by path
+//! ([`non_finite`]), for files and for models built in code alike.
 
 use super::model::ScenarioFile;
 use crate::error::{Error, Issue, Result, Rule};
@@ -52,48 +53,171 @@ pub fn read(path: &Path) -> Result<(String, Format)> {
     Ok((text, if is_json { Format::Json } else { Format::Toml }))
 }
 
-/// Parses scenario text into the file model, rejecting non-finite numbers by path.
-pub fn parse(text: &str, format: Format, origin: &str) -> Result<ScenarioFile> {
+/// Parses scenario text into the file model. Text that is not a scenario at all (not TOML or
+/// JSON, a value of the wrong type, a missing key) is an error; the rest is returned as
+/// issues beside the model, so that the caller reports them with the validation rules, all
+/// at once: every unknown key (with its line and column in TOML, and its item's id) and every
+/// array written where a table belongs. Non-finite numbers are left to validation.
+pub fn parse(text: &str, format: Format, origin: &str) -> Result<(ScenarioFile, Vec<Issue>)> {
     if text.trim().is_empty() {
         return Err(parse_error(
             origin,
             "the file is empty; a scenario needs at least `name`, `[area]`, one `[[vehicle]]` and one `[[target]]` (see docs/scenario-format.md)".into(),
         ));
     }
-    let (file, document): (ScenarioFile, serde_json::Value) = match format {
-        Format::Toml => parse_toml(text, origin)?,
+    let mut unknown: Vec<String> = Vec::new();
+    let mut note = |path: serde_ignored::Path| unknown.push(path.to_string());
+    let (parsed, document) = match format {
+        Format::Toml => {
+            let table: toml::Table =
+                toml::from_str(text).map_err(|e| parse_error(origin, e.to_string()))?;
+            let document =
+                serde_json::to_value(&table).map_err(|e| parse_error(origin, e.to_string()))?;
+            let de = toml::de::Deserializer::parse(text)
+                .map_err(|e| parse_error(origin, e.to_string()))?;
+            let parsed = serde_ignored::deserialize(de, &mut note).map_err(|e| e.to_string());
+            (parsed, document)
+        }
         // JSON cannot spell NaN or infinity, and serde_json rejects out-of-range numbers.
         Format::Json => {
             let document: serde_json::Value =
                 serde_json::from_str(text).map_err(|e| parse_error(origin, e.to_string()))?;
-            let file = serde_json::from_value(document.clone())
-                .map_err(|e| parse_error(origin, e.to_string()))?;
-            (file, document)
+            let parsed =
+                serde_ignored::deserialize(document.clone(), &mut note).map_err(|e| e.to_string());
+            (parsed, document)
         }
     };
-    tables_are_tables(&file, &document, origin)?;
-    Ok(file)
+    let locate = |key: &str| match format {
+        Format::Toml => toml_position(text, key),
+        Format::Json => None,
+    };
+    let file: ScenarioFile = match parsed {
+        Ok(file) => file,
+        Err(message) if unknown.is_empty() => return Err(parse_error(origin, message)),
+        // A misspelt required key is both unknown and missing: name the unknown ones too.
+        Err(message) => {
+            let keys: Vec<String> = unknown
+                .iter()
+                .map(|k| match locate(k) {
+                    Some((line, column)) => format!("`{k}` (line {line}, column {column})"),
+                    None => format!("`{k}`"),
+                })
+                .collect();
+            let message = format!("{message}\nunknown key(s): {}", keys.join(", "));
+            return Err(parse_error(origin, message));
+        }
+    };
+    let mut issues: Vec<Issue> = unknown
+        .iter()
+        .map(|path| unknown_key(&file, path, locate(path)))
+        .collect();
+    issues.extend(positional_issues(&file, &document, origin)?);
+    Ok((file, issues))
+}
+
+/// The issue of an unknown key at `path` (serde_ignored's dotted path, e.g.
+/// `vehicle.0.sensr`): its item named by id where it has one, and where it stands.
+fn unknown_key(file: &ScenarioFile, path: &str, at: Option<(usize, usize)>) -> Issue {
+    let parts: Vec<&str> = path.split('.').collect();
+    let index = parts.get(1).and_then(|i| i.parse::<usize>().ok());
+    let id = match (parts[0], index) {
+        ("vehicle", Some(i)) => file.vehicles.get(i).map(|v| v.id.to_string()),
+        ("target", Some(i)) => file.targets.get(i).map(|t| t.id.to_string()),
+        ("threat", Some(i)) => file.threats.get(i).map(|t| t.id.to_string()),
+        ("obstacle", Some(i)) => file.obstacles.get(i).map(|o| o.id.to_string()),
+        _ => None,
+    };
+    let (item, key) = match id {
+        Some(id) => (format!("{} {id}", parts[0]), parts[2..].join(".")),
+        None if parts.len() > 1 => (
+            parts[..parts.len() - 1].join("."),
+            parts[parts.len() - 1].into(),
+        ),
+        None => ("scenario".into(), path.to_owned()),
+    };
+    let place = at.map_or(String::new(), |(line, column)| {
+        format!(" (line {line}, column {column})")
+    });
+    let last = parts[parts.len() - 1];
+    let fix = match closest_key(file, &parts[..parts.len() - 1], last) {
+        Some(known) => format!("did you mean `{known}`? (docs/scenario-format.md lists every key)"),
+        None => "check the spelling against docs/scenario-format.md, or remove it".into(),
+    };
+    Issue {
+        rule: Rule::UnknownKey,
+        item,
+        field: key,
+        value: format!("written{place}"),
+        problem: "is not a key of the scenario format".into(),
+        fix,
+    }
+}
+
+/// The key of the model's table at `parent` nearest to `key` in spelling (an edit distance
+/// of at most a third of its length), for a "did you mean" hint.
+fn closest_key(file: &ScenarioFile, parent: &[&str], key: &str) -> Option<String> {
+    let mut value = serde_json::to_value(file).ok()?;
+    for part in parent {
+        value = match part.parse::<usize>() {
+            Ok(i) => value.get(i)?.clone(),
+            Err(_) => value.get(*part)?.clone(),
+        };
+    }
+    let known = value.as_object()?;
+    known
+        .keys()
+        .map(|k| (strsim::levenshtein(k, key), k))
+        .filter(|(d, _)| *d <= key.chars().count().div_ceil(3))
+        .min()
+        .map(|(_, k)| k.clone())
+}
+
+/// Line and column (1-based) of the key at dotted `path` in TOML `text`, found by walking
+/// the document with spans: `[[vehicle]]` tables by index, others by key.
+fn toml_position(text: &str, path: &str) -> Option<(usize, usize)> {
+    use toml::de::{DeTable, DeValue};
+    let root = DeTable::parse(text).ok()?;
+    let mut table = root.get_ref();
+    let mut parts = path.split('.').peekable();
+    while let Some(part) = parts.next() {
+        let (key, value) = table.get_key_value(part)?;
+        if parts.peek().is_none() {
+            return Some(line_column(text, key.span().start));
+        }
+        let mut value = value.get_ref();
+        if let DeValue::Array(items) = value {
+            let i: usize = parts.next()?.parse().ok()?;
+            value = items.get(i)?.get_ref();
+            parts.peek()?; // a path never ends at an array element's index
+        }
+        let DeValue::Table(inner) = value else {
+            return None;
+        };
+        table = inner;
+    }
+    None
+}
+
+/// 1-based line and column of byte `offset` in `text`.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
 }
 
 /// serde fills a struct from an array by position (`speed_mps = [80, 90]` would read as
 /// min = 80, max = 90, and `planner = []` as all defaults), which hides mistakes: every place
 /// where the model holds a table must be written as a table.
-fn tables_are_tables(
+fn positional_issues(
     file: &ScenarioFile,
     document: &serde_json::Value,
     origin: &str,
-) -> Result<()> {
+) -> Result<Vec<Issue>> {
     let model = serde_json::to_value(file).map_err(|e| parse_error(origin, e.to_string()))?;
     let mut issues = Vec::new();
     find_positional(document, &model, "", &mut issues);
-    if issues.is_empty() {
-        Ok(())
-    } else {
-        Err(Error::Invalid {
-            origin: origin.to_owned(),
-            issues,
-        })
-    }
+    Ok(issues)
 }
 
 fn find_positional(
@@ -133,22 +257,15 @@ fn find_positional(
     }
 }
 
-fn parse_toml(text: &str, origin: &str) -> Result<(ScenarioFile, serde_json::Value)> {
-    let table: toml::Table =
-        toml::from_str(text).map_err(|e| parse_error(origin, e.to_string()))?;
+/// Every number of `file` that is NaN or infinite, by its dotted path (`threat[0].power`):
+/// TOML accepts `nan` and `inf`, serde passes them on, and a model built in code may hold
+/// them, so validation checks the model itself.
+pub fn non_finite(file: &ScenarioFile) -> Vec<Issue> {
     let mut issues = Vec::new();
-    find_non_finite(&toml::Value::Table(table.clone()), "", &mut issues);
-    if !issues.is_empty() {
-        return Err(Error::Invalid {
-            origin: origin.to_owned(),
-            issues,
-        });
+    if let Ok(value) = toml::Value::try_from(file) {
+        find_non_finite(&value, "", &mut issues);
     }
-    let document = serde_json::to_value(&table).map_err(|e| parse_error(origin, e.to_string()))?;
-    let file = toml::Value::Table(table)
-        .try_into()
-        .map_err(|e: toml::de::Error| parse_error(origin, e.to_string()))?;
-    Ok((file, document))
+    issues
 }
 
 /// Records every float in `value` that is NaN or infinite, with its dotted path.

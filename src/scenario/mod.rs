@@ -20,7 +20,7 @@ pub use options::{
 };
 pub use validate::{MAX_AREA_EXTENT_M, MAX_GRID_CELLS};
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::geom::Polygon;
 use std::path::Path;
 
@@ -58,7 +58,22 @@ impl Scenario {
 
     /// Parses and validates scenario text.
     pub fn from_str_as(text: &str, format: Format, origin: &str) -> Result<Self> {
-        Self::new(load::parse(text, format, origin)?, origin)
+        let (file, mut issues) = load::parse(text, format, origin)?;
+        match Self::new(file, origin) {
+            Ok(s) if issues.is_empty() => Ok(s),
+            Ok(_) => Err(Error::Invalid {
+                origin: origin.to_owned(),
+                issues,
+            }),
+            Err(Error::Invalid { issues: rules, .. }) => {
+                issues.extend(rules);
+                Err(Error::Invalid {
+                    origin: origin.to_owned(),
+                    issues,
+                })
+            }
+            Err(other) => Err(other),
+        }
     }
 
     /// The built-in paper scenario.

@@ -7,7 +7,6 @@ use serde::{Deserialize, Serialize};
 
 /// One planning problem: the battlefield and everything in it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
     /// Name used in report titles and output folders.
     pub name: String,
@@ -41,7 +40,6 @@ pub struct ScenarioFile {
 
 /// The battlefield rectangle, m; origin at the lower-left corner by convention.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Area {
     /// Lower-left corner, m.
     pub min_m: Point,
@@ -68,7 +66,6 @@ impl Area {
 
 /// Speed envelope, m/s.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct SpeedRange {
     /// Slowest sustainable speed, m/s (> 0).
     pub min: f64,
@@ -78,7 +75,6 @@ pub struct SpeedRange {
 
 /// An unmanned air vehicle.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Vehicle {
     /// Unique id.
     pub id: VehicleId,
@@ -108,7 +104,6 @@ impl Vehicle {
 
 /// A defended target the team must reach at one time over target.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Target {
     /// Unique id.
     pub id: TargetId,
@@ -136,7 +131,6 @@ impl Target {
 
 /// A radar threat with a critical (never entered) and a danger (less dangerous) ring.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Threat {
     /// Unique id.
     pub id: ThreatId,
@@ -171,7 +165,6 @@ impl Threat {
 
 /// A real obstacle as written in the file: a simple polygon, m.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
     /// Unique id.
     pub id: ObstacleId,

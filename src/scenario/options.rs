@@ -28,7 +28,7 @@ impl Method {
 
 /// Options of the planner. Every field is optional in the file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct PlannerOptions {
     /// Candidate generator. Default `field`.
     pub method: Method,
@@ -79,7 +79,7 @@ pub enum StretchMethod {
 
 /// Options of the simultaneous-arrival stage, `[planner.timing]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct TimingOptions {
     /// What TOT* minimises. Default `sum`.
     pub criterion: TotCriterion,
@@ -178,7 +178,7 @@ impl MilpSolver {
 
 /// Weights of the four objective terms (dimensionless; each term is normalised).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct AssignWeights {
     /// Group path length Σ L / L̄ (L̄ the longest candidate). Default 1.
     pub length: f64,
@@ -203,7 +203,7 @@ impl Default for AssignWeights {
 
 /// Options of the target assignment, `[planner.assign]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct AssignOptions {
     /// The objective. Default `weighted`.
     pub objective: Objective,
@@ -245,7 +245,7 @@ impl Default for AssignOptions {
 
 /// Options of the Voronoi roadmap, `[planner.roadmap]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct RoadmapOptions {
     /// Diversity filter: a path sharing more than this fraction of its length with a cheaper
     /// kept path is dropped (Yen is then asked for more paths, up to 4k). In (0, 1]; default 1,
@@ -263,7 +263,7 @@ impl Default for RoadmapOptions {
 
 /// Options of the diffusion potential field (paper Eq. 4–7), `[planner.field]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct FieldOptions {
     /// Diffusivity a, m²/s (> 0). Default 1. Only the ratio g/a shapes the steady field.
     pub diffusivity_m2ps: f64,
@@ -364,7 +364,6 @@ pub enum ReplanStrategy {
 
 /// A vehicle that leaves the mission at a given time (`[[sim.dropout]]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Dropout {
     /// The vehicle's id.
     pub vehicle: String,
@@ -374,7 +373,7 @@ pub struct Dropout {
 
 /// Options of the flight simulation, `[sim]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct SimOptions {
     /// Sample spacing of the recorded tracks, s (> 0). Default 0.5.
     pub dt_s: f64,
@@ -410,7 +409,7 @@ impl Default for SimOptions {
 /// Budgets that stop work before it would exhaust memory or time (`[limits]`). Checked by
 /// `check` before anything is allocated; raise one to allow a larger run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct Limits {
     /// Most vehicles. Default 200.
     pub max_vehicles: u32,

@@ -22,7 +22,10 @@ const MAX_NAME_CHARS: usize = 200;
 
 /// Checks every rule; on success returns the obstacles as validated polygons.
 pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
-    let mut v = Validator::default();
+    let mut v = Validator {
+        issues: super::load::non_finite(file),
+        ..Validator::default()
+    };
     v.area(&file.area);
     v.counts(file);
     v.ids(file);
@@ -36,6 +39,7 @@ pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
     v.text(file);
     v.edges(file);
     v.keep_out(file, &obstacles);
+    drop_echoes_of_non_finite(&mut v.issues);
     if v.issues.is_empty() {
         Ok(obstacles)
     } else {
@@ -44,6 +48,20 @@ pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
             issues: v.issues,
         })
     }
+}
+
+/// A NaN or an infinity breaks every rule that reads it ("danger radius below critical
+/// radius inf"); those echoes say nothing the non-finite issue does not, so they go, and
+/// every other rule's issue stays.
+fn drop_echoes_of_non_finite(issues: &mut Vec<Issue>) {
+    if !issues.iter().any(|i| i.rule == Rule::NonFinite) {
+        return;
+    }
+    let echoes = |text: &str| {
+        text.split(|c: char| !c.is_ascii_alphanumeric())
+            .any(|word| matches!(word, "NaN" | "inf"))
+    };
+    issues.retain(|i| i.rule == Rule::NonFinite || !(echoes(&i.value) || echoes(&i.problem)));
 }
 
 #[derive(Default)]

@@ -1,4 +1,5 @@
-//! The examples in docs/scenario-format.md parse and validate, so the docs cannot drift.
+//! The examples in docs/scenario-format.md and docs/contract.md parse and validate, so the
+//! docs cannot drift.
 
 use coplan::Scenario;
 use coplan::scenario::Format;
@@ -41,6 +42,15 @@ fn scenario_format_examples_are_valid() {
         Scenario::from_str_as(j, Format::Json, &format!("json example {i}"))
             .unwrap_or_else(|e| panic!("{e}"));
     }
+}
+
+#[test]
+fn the_contracts_scenario_example_is_valid() {
+    let doc = include_str!("../../docs/contract.md");
+    let toml = code_blocks(doc, "toml");
+    assert_eq!(toml.len(), 1, "the contract lost its scenario example");
+    Scenario::from_str_as(&toml[0], Format::Toml, "contract example")
+        .unwrap_or_else(|e| panic!("{e}"));
 }
 
 #[test]

@@ -371,3 +371,79 @@ fn sim_options_out_of_range() {
     let msg = parse_err(&format!("{BASE}\n[sim]\nreplan = \"teleport\"\n"));
     assert!(msg.contains("replan") || msg.contains("teleport"), "{msg}");
 }
+
+#[test]
+fn every_unknown_key_and_every_broken_rule_is_reported_at_once() {
+    // Two typos in a vehicle, one in [planner], a NaN and a negative radius: five issues in
+    // one message, the keys with their line and column and their item's id, no echo of the
+    // NaN in other rules.
+    let text = BASE
+        .replace(
+            "sensor_range_m = 1500.0",
+            "sensor_range_m = 1500.0\nsensr = 3\nspeeed = 2",
+        )
+        .replace("critical_radius_m = 800.0", "critical_radius_m = nan")
+        .replace("detection_radius_m = 1000.0", "detection_radius_m = -5.0")
+        + "\n[planner]\nlambdaa = 0.3\n";
+    let Err(Error::Invalid { issues, .. }) = Scenario::from_str_as(&text, Format::Toml, "t") else {
+        panic!("accepted");
+    };
+    let line_of = |needle: &str| 1 + text[..text.find(needle).unwrap()].matches('\n').count();
+    let unknown: Vec<_> = issues
+        .iter()
+        .filter(|i| i.rule == Rule::UnknownKey)
+        .collect();
+    assert_eq!(unknown.len(), 3, "{issues:#?}");
+    for (item, key) in [
+        ("vehicle U1", "sensr"),
+        ("vehicle U1", "speeed"),
+        ("planner", "lambdaa"),
+    ] {
+        let i = unknown
+            .iter()
+            .find(|i| i.item == item && i.field == key)
+            .unwrap_or_else(|| panic!("{item} {key}: {issues:#?}"));
+        let at = format!("line {}, column 1", line_of(&format!("{key} =")));
+        assert!(i.value.contains(&at), "{i:?} should say {at}");
+    }
+    assert!(
+        unknown
+            .iter()
+            .any(|i| i.fix.contains("did you mean `lambda`"))
+    );
+    assert!(issues.iter().any(|i| i.rule == Rule::NonFinite));
+    assert!(
+        issues
+            .iter()
+            .any(|i| i.rule == Rule::NonPositive && i.field == "detection_radius_m")
+    );
+    assert_eq!(issues.len(), 5, "{issues:#?}");
+}
+
+#[test]
+fn a_misspelt_required_key_is_named_with_the_missing_one() {
+    let text = BASE.replace("sensor_range_m = 1500.0", "sensor_rnage_m = 1500.0");
+    let msg = parse_err(&text);
+    assert!(msg.contains("missing field `sensor_range_m`"), "{msg}");
+    assert!(
+        msg.contains("sensor_rnage_m") && msg.contains("line 12"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn a_model_built_in_code_with_nan_is_rejected_by_path() {
+    // TOML is not the only way in: Scenario::new on a model holding NaN or infinity names
+    // the field, as a file would.
+    let mut f = base_file();
+    f.threats[0].power = f64::NAN;
+    f.vehicles[0].start_m = Point::new(1000.0, f64::INFINITY);
+    let found = issues(f);
+    let paths: Vec<&str> = found
+        .iter()
+        .filter(|i| i.rule == Rule::NonFinite)
+        .map(|i| i.field.as_str())
+        .collect();
+    assert!(paths.contains(&"threat[0].power"), "{found:#?}");
+    assert!(paths.contains(&"vehicle[0].start_m[1]"), "{found:#?}");
+}
