@@ -34,14 +34,15 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
         sim.status
     );
     for e in &sim.events {
-        let extra = match &e.kind {
-            EventKind::Replanned {
-                strategy, wall_ms, ..
-            } => format!(" {strategy} ({wall_ms:.2} ms)"),
-            EventKind::PopupDetected { range_m, .. } => format!(" at {range_m:.0} m"),
+        let wall = match &e.kind {
+            EventKind::Replanned { wall_ms, .. } => format!(" ({wall_ms:.2} ms)"),
             _ => String::new(),
         };
-        outln!("  {:>7.1} s  {}{}", e.t_s, e.kind.name(), extra);
+        outln!(
+            "  {:>7.1} s  {}{wall}",
+            e.t_s,
+            report::event_text(s, &e.kind)
+        );
     }
     for t in &sim.teams {
         let arrivals: Vec<String> = t

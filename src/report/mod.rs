@@ -26,7 +26,7 @@ pub use map::{map_svg, plan_map_svg};
 pub use plan_json::{PlanFile, candidates_csv, plan_file, plan_json, pretty_json};
 pub use raster::{field_json, field_png};
 pub use roadmap_map::roadmap_svg;
-pub use sim_files::{sim_animation_svg, sim_json, sim_md, sim_svg};
+pub use sim_files::{event_text, sim_animation_svg, sim_json, sim_md, sim_svg};
 pub use summary::summary_md;
 pub use svg::{Canvas, Style};
 pub use tot::tot_svg;

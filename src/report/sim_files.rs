@@ -137,6 +137,62 @@ fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
     v
 }
 
+/// One event in words, with the vehicles', threats' and targets' ids (the timeline of
+/// `sim.md` and of `coplan simulate`'s console).
+pub fn event_text(s: &Scenario, kind: &EventKind) -> String {
+    let vid = |v: usize| s.vehicles()[v].id.to_string();
+    let vids = |vs: &[usize]| vs.iter().map(|&v| vid(v)).collect::<Vec<_>>().join(", ");
+    match kind {
+        EventKind::PopupDetected {
+            vehicle,
+            threat,
+            range_m,
+        } => format!(
+            "{} detects pop-up threat {} at {:.0} m",
+            vid(*vehicle),
+            s.threats()[*threat].id,
+            range_m
+        ),
+        EventKind::DangerCheck { threat, vehicles } => format!(
+            "danger check for {}: {}",
+            s.threats()[*threat].id,
+            if vehicles.is_empty() {
+                "no path enters its danger area".to_string()
+            } else {
+                format!("{} enter(s) its danger area", vids(vehicles))
+            }
+        ),
+        EventKind::NoReplanNeeded { threat } => format!(
+            "no path enters the danger area of {}: no replanning",
+            s.threats()[*threat].id
+        ),
+        EventKind::Replanned {
+            vehicles,
+            strategy,
+            tot_s,
+            ..
+        } => format!(
+            "replanned {} by {}; TOT* {}",
+            vids(vehicles),
+            strategy,
+            tot_s
+                .iter()
+                .map(|(t, v)| format!("{} {v:.1} s", s.targets()[*t].id))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        EventKind::Arrived { vehicle, target } => format!(
+            "{} reaches the detection circle of {}",
+            vid(*vehicle),
+            s.targets()[*target].id
+        ),
+        EventKind::Returned { vehicle, reason } => {
+            format!("{} returns: {reason}", vid(*vehicle))
+        }
+        EventKind::DroppedOut { vehicle } => format!("{} drops out", vid(*vehicle)),
+    }
+}
+
 /// `sim.md`: the timeline, each vehicle's arrival, the smallest clearance from every
 /// critical area (pop-ups included), and the replanning wall times.
 pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
@@ -149,68 +205,7 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
         sim.dt_s
     );
     for e in &sim.events {
-        let text = match &e.kind {
-            EventKind::PopupDetected {
-                vehicle,
-                threat,
-                range_m,
-            } => format!(
-                "{} detects pop-up threat {} at {:.0} m",
-                vid(*vehicle),
-                s.threats()[*threat].id,
-                range_m
-            ),
-            EventKind::DangerCheck { threat, vehicles } => format!(
-                "danger check for {}: {}",
-                s.threats()[*threat].id,
-                if vehicles.is_empty() {
-                    "no path enters its danger area".to_string()
-                } else {
-                    format!(
-                        "{} enter(s) its danger area",
-                        vehicles
-                            .iter()
-                            .map(|&v| vid(v))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    )
-                }
-            ),
-            EventKind::NoReplanNeeded { threat } => format!(
-                "no path enters the danger area of {}: no replanning",
-                s.threats()[*threat].id
-            ),
-            EventKind::Replanned {
-                vehicles,
-                strategy,
-                tot_s,
-                ..
-            } => format!(
-                "replanned {} by {}; TOT* {}",
-                vehicles
-                    .iter()
-                    .map(|&v| vid(v))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                strategy,
-                tot_s
-                    .iter()
-                    .map(|(t, v)| format!("{} {v:.1} s", s.targets()[*t].id))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            EventKind::Arrived { vehicle, target } => {
-                format!(
-                    "{} reaches the detection circle of {}",
-                    vid(*vehicle),
-                    s.targets()[*target].id
-                )
-            }
-            EventKind::Returned { vehicle, reason } => {
-                format!("{} returns: {reason}", vid(*vehicle))
-            }
-            EventKind::DroppedOut { vehicle } => format!("{} drops out", vid(*vehicle)),
-        };
+        let text = event_text(s, &e.kind);
         let _ = writeln!(md, "| {:.1} | {text} |", e.t_s);
     }
     md.push_str("\n## Arrivals\n\n| team | TOT* (s) | vehicle | arrival (s) | phase |\n|---|---:|---|---:|---|\n");

@@ -531,3 +531,25 @@ fn a_wrong_target_flag_is_refused_before_any_field_is_solved() {
     );
     assert!(!svg.exists());
 }
+
+#[test]
+fn the_simulate_console_names_vehicles_threats_and_targets() {
+    // The timeline in words, as sim.md has it, not the contract's event kinds.
+    let dir = tempdir();
+    let o = coplan()
+        .args(["simulate", "-o"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    for expected in [
+        "U1 detects pop-up threat P1 at 1499 m",
+        "danger check for P1: U1",
+        "replanned U1 by chain_of_masses",
+        "U2 reaches the detection circle of T1",
+    ] {
+        assert!(text.contains(expected), "{expected:?} missing:\n{text}");
+    }
+    assert!(!text.contains("popup_detected"), "{text}");
+}
