@@ -57,10 +57,10 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     );
     print_choice(s, &problem, &candidates, &result.chosen);
     outln!(
-        "objective {:.6}  bound {:.6}  gap {:.2e}  nodes {}  LP iterations {}  unresolved {}  wall {:.1} ms",
+        "objective {:.6}  bound {:.6}  {}  nodes {}  LP iterations {}  unresolved {}  wall {:.1} ms",
         result.objective,
         result.bound,
-        result.gap,
+        coplan::report::gap_text(result.gap),
         result.nodes,
         result.lp_iterations,
         result.unresolved,

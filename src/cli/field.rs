@@ -132,11 +132,11 @@ fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
     let t = &r.timings;
     let g = &r.steady[0].grid;
     outln!(
-        "timings (grid {} × {}, {} target(s), {} vehicle(s)):",
+        "timings (grid {} × {}, {}, {}):",
         g.nx,
         g.ny,
-        s.targets().len(),
-        s.vehicles().len()
+        coplan::report::count(s.targets().len(), "target"),
+        coplan::report::count(s.vehicles().len(), "vehicle")
     );
     outln!(
         "  steady solve     {:8.2} ms  (CG iterations {:?}, convergence factor {} per iteration)",

@@ -20,13 +20,13 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     super::timing::print_teams(s, &p);
     if let Some(a) = &p.assignment {
         outln!(
-            "assignment ({}): {}, objective {:.6}, bound {:.6}, gap {:.2e}, {} node(s), {} LP iterations, {} unresolved{}",
+            "assignment ({}): {}, objective {:.6}, bound {:.6}, {}, {}, {} LP iterations, {} unresolved{}",
             s.planner().assign.solver.as_str(),
             a.status.as_str(),
             a.objective,
             a.bound,
-            a.gap,
-            a.nodes,
+            report::gap_text(a.gap),
+            report::count(a.nodes, "node"),
             a.lp_iterations,
             a.unresolved,
             a.stopped_by

@@ -30,3 +30,31 @@ pub use sim_files::{event_text, sim_animation_svg, sim_json, sim_md, sim_svg};
 pub use summary::summary_md;
 pub use svg::{Canvas, Style};
 pub use tot::tot_svg;
+
+/// `n` and the noun, in the plural unless `n` is 1: "1 vehicle", "3 targets", "0 obstacles".
+///
+/// ```
+/// assert_eq!(coplan::report::count(1, "vehicle"), "1 vehicle");
+/// assert_eq!(coplan::report::count(0, "obstacle"), "0 obstacles");
+/// ```
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("{n} {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// A relative optimality gap for people: "gap 0" when proven, else "gap 1.2e-3 (0.12 %)".
+///
+/// ```
+/// assert_eq!(coplan::report::gap_text(0.0), "gap 0");
+/// assert_eq!(coplan::report::gap_text(0.0012), "gap 1.2e-3 (0.12 %)");
+/// ```
+pub fn gap_text(gap: f64) -> String {
+    if gap == 0.0 {
+        "gap 0".into()
+    } else {
+        format!("gap {gap:.1e} ({:.2} %)", 100.0 * gap)
+    }
+}

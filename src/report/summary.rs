@@ -81,27 +81,29 @@ fn scenario_paragraph(s: &Scenario) -> String {
         })
         .collect();
     format!(
-        "A {:.1} × {:.1} km battlefield with {} vehicles ({}), {} target(s) ({}), {} known \
-         threat(s){} and {} obstacle(s). Paths avoid every critical area and obstacle; each team \
+        "A {:.1} × {:.1} km battlefield with {} ({}), {} ({}), {}{} and {}. Paths avoid every critical area and obstacle; each team \
          crosses its target's detection circle at one time over target (TOT*), through distinct \
          entry points. λ = {} weighs length against exposure.\n\n",
         a.width() / 1000.0,
         a.height() / 1000.0,
-        s.vehicles().len(),
+        super::count(s.vehicles().len(), "vehicle"),
         s.vehicles()
             .iter()
             .map(|v| v.id.to_string())
             .collect::<Vec<_>>()
             .join(", "),
-        s.targets().len(),
+        super::count(s.targets().len(), "target"),
         targets.join("; "),
-        known,
+        super::count(known, "known threat"),
         if popups > 0 {
-            format!(" (plus {popups} pop-up threat(s) hidden from this plan)")
+            format!(
+                " (plus {} hidden from this plan)",
+                super::count(popups, "pop-up threat")
+            )
         } else {
             String::new()
         },
-        s.obstacles().len(),
+        super::count(s.obstacles().len(), "obstacle"),
         s.planner().lambda
     )
 }
@@ -181,7 +183,7 @@ fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
     let _ = writeln!(
         md,
         "## Assignment\n\nObjective `{}` with weights length {}, exposure {}, vehicles per target {}, targets attacked {}, solved by `{}`: \
-         status **{}**{}, objective {:.6}, bound {:.6}, gap {:.2e}, {} branch-and-bound node(s), {} LP iterations, {} unresolved node(s).\n",
+         status **{}**{}, objective {:.6}, bound {:.6}, {}, {}, {} LP iterations, {}.\n",
         o.objective.as_str(),
         o.weights.length,
         o.weights.exposure,
@@ -194,10 +196,10 @@ fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
             .unwrap_or_default(),
         a.objective,
         a.bound,
-        a.gap,
-        a.nodes,
+        super::gap_text(a.gap),
+        super::count(a.nodes, "branch-and-bound node"),
         a.lp_iterations,
-        a.unresolved
+        super::count(a.unresolved, "unresolved node")
     );
     let _ = writeln!(
         md,
