@@ -164,10 +164,16 @@ pub fn panel_origin(row: usize, col: usize) -> (f64, f64) {
     )
 }
 
-/// Colours for series (vehicles), cycled.
+/// The vehicles' colours: Okabe and Ito's palette for colour-blind readers, less its yellow
+/// (unreadable on white), plus a dark blue-grey; cycled for more vehicles.
 pub const SERIES: [&str; 8] = [
-    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf",
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#44546A",
 ];
+
+/// The colour of vehicle `v` (its index in the scenario) in every figure of every report.
+pub fn vehicle_colour(v: usize) -> &'static str {
+    SERIES[v % SERIES.len()]
+}
 
 fn widen((lo, hi): (f64, f64)) -> (f64, f64) {
     if !(lo.is_finite() && hi.is_finite()) {

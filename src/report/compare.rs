@@ -3,7 +3,7 @@
 //! planning time (`compare.md`, `compare.json`), and each vehicle's candidate arrival windows
 //! with TOT* marked (`compare.svg`, paper Fig. 18).
 
-use super::chart::{Chart, SERIES, document, panel_origin};
+use super::chart::{Chart, document, panel_origin, vehicle_colour};
 use super::plan_json::pretty_json;
 use super::svg::Style;
 use crate::plan::Plan;
@@ -254,7 +254,7 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
                 .enumerate()
                 .filter(|(_, c)| c.vehicle == v.id)
                 .collect();
-            let colour = SERIES[vi % SERIES.len()];
+            let colour = vehicle_colour(vi);
             for (k, (i, cand)) in own.iter().enumerate() {
                 let y =
                     (n - 1 - vi) as f64 - 0.35 + 0.7 * (k as f64 + 0.5) / own.len().max(1) as f64;
@@ -291,12 +291,7 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
             .vehicles()
             .iter()
             .enumerate()
-            .map(|(vi, v)| {
-                (
-                    Style::line(SERIES[vi % SERIES.len()], 3.0),
-                    v.id.to_string(),
-                )
-            })
+            .map(|(vi, v)| (Style::line(vehicle_colour(vi), 3.0), v.id.to_string()))
             .collect();
         c.legend(&legend);
         body.push_str(&c.finish(&format!("windows-{}", p.method.as_str())));

@@ -2,7 +2,7 @@
 //! rings (pop-ups dashed), targets with detection circles, vehicles with headings, obstacles,
 //! and a legend. Every item is a `<g>` whose id is `<kind>-<id>`.
 
-use super::chart::SERIES;
+use super::chart::vehicle_colour;
 use super::svg::{Canvas, Style};
 use crate::scenario::{Scenario, Threat, Vehicle};
 
@@ -45,7 +45,7 @@ pub fn plan_map_svg(scenario: &Scenario, plan: &crate::plan::Plan) -> String {
     for team in &plan.teams {
         for m in &team.members {
             let v = &scenario.vehicles()[m.vehicle];
-            let colour = SERIES[m.vehicle % SERIES.len()];
+            let colour = vehicle_colour(m.vehicle);
             let title = format!(
                 "{} → {}: {} ({}), {:.2} km to entry at {:.1} m/s, arrives {:.1} s",
                 v.id,
@@ -73,7 +73,7 @@ pub fn plan_map_svg(scenario: &Scenario, plan: &crate::plan::Plan) -> String {
     rows.push((FAINT, false, "candidate path".into()));
     for team in &plan.teams {
         for m in &team.members {
-            let colour = SERIES[m.vehicle % SERIES.len()];
+            let colour = vehicle_colour(m.vehicle);
             rows.push((
                 Style::line(colour, 3.0),
                 false,

@@ -15,7 +15,7 @@ mod summary;
 mod svg;
 mod tot;
 
-pub use chart::{Chart, PANEL, SERIES, document, panel_origin};
+pub use chart::{Chart, PANEL, SERIES, document, panel_origin, vehicle_colour};
 pub use compare::{compare_json, compare_md, compare_svg};
 pub use field_map::{field_svg, source_style};
 pub use folder::{

@@ -12,10 +12,6 @@ const CORNER: Style = Style::line("#5d4037", 1.0).dashed("6 2");
 const HOOK: Style = Style::line("#90a4ae", 0.8).dashed("2 2");
 const CRITICAL: Style = Style::line("#b00020", 1.0).filled("#d32f2f", 0.35);
 const DANGER: Style = Style::line("#ef6c00", 0.8).filled("#ffb74d", 0.10);
-/// One colour per vehicle, cycled.
-const PALETTE: [&str; 8] = [
-    "#1e88e5", "#43a047", "#8e24aa", "#fb8c00", "#00acc1", "#6d4c41", "#d81b60", "#3949ab",
-];
 
 /// Draws the roadmap of `scenario` with the candidate paths of `pairs`.
 pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]) -> String {
@@ -56,7 +52,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         (CORNER, false, "around an obstacle".into()),
     ];
     for (vi, v) in scenario.vehicles().iter().enumerate() {
-        let colour = PALETTE[vi % PALETTE.len()];
+        let colour = super::chart::vehicle_colour(vi);
         for pair in pairs.iter().filter(|p| p.vehicle == v.id) {
             for (rank, cand) in pair.candidates.iter().enumerate() {
                 let width = if rank == 0 { 2.6 } else { 1.3 };

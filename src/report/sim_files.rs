@@ -3,7 +3,7 @@
 //! flown paths, detection points and ranges, pop-up danger areas; paper Fig. 13–14) and
 //! `sim-anim.svg` (the flight animated).
 
-use super::chart::SERIES;
+use super::chart::vehicle_colour;
 use super::plan_json::pretty_json;
 use super::svg::{Canvas, Style};
 use crate::scenario::Scenario;
@@ -287,7 +287,7 @@ fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
         );
     }
     for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
-        let colour = SERIES[f.vehicle % SERIES.len()];
+        let colour = vehicle_colour(f.vehicle);
         let id = &s.vehicles()[f.vehicle].id;
         c.open_group(
             &format!("initial-{id}"),
@@ -358,7 +358,7 @@ fn legend_rows(s: &Scenario, sim: &Simulation) -> Vec<(Style, bool, String)> {
         ),
     ];
     for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
-        let colour = SERIES[f.vehicle % SERIES.len()];
+        let colour = vehicle_colour(f.vehicle);
         rows.push((
             Style::line(colour, 2.6),
             false,
@@ -391,7 +391,7 @@ pub fn sim_animation_svg(s: &Scenario, sim: &Simulation) -> String {
     let speedup = 20.0;
     let mut anim = String::new();
     for f in sim.flights.iter().filter(|f| f.xy_m.len() > 1) {
-        let colour = SERIES[f.vehicle % SERIES.len()];
+        let colour = vehicle_colour(f.vehicle);
         let path: Vec<String> = f
             .xy_m
             .iter()

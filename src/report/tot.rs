@@ -2,7 +2,7 @@
 //! TOT* marked (paper Fig. 11(b), 12(d), 18), and each member's remaining distance to its
 //! entry point against time (Fig. 11(c), 12(e)).
 
-use super::chart::{Chart, SERIES, document, panel_origin};
+use super::chart::{Chart, document, panel_origin, vehicle_colour};
 use super::svg::Style;
 use crate::plan::Plan;
 use crate::scenario::Scenario;
@@ -81,7 +81,7 @@ fn coordination_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> Stri
     let mut legend = Vec::new();
     for (k, curve) in curves.iter().enumerate() {
         let id = &scenario.vehicles()[team.vehicles[k]].id;
-        let style = Style::line(SERIES[k % SERIES.len()], 1.8);
+        let style = Style::line(vehicle_colour(team.vehicles[k]), 1.8);
         c.line(curve, style, &format!("φ of {id}"));
         legend.push((style, format!("φ {id}")));
     }
@@ -110,9 +110,9 @@ fn distance_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> String {
         "distance along the path (km)",
     );
     let mut legend = Vec::new();
-    for (k, m) in team.members.iter().enumerate() {
+    for m in &team.members {
         let v = &scenario.vehicles()[m.vehicle];
-        let style = Style::line(SERIES[k % SERIES.len()], 1.8);
+        let style = Style::line(vehicle_colour(m.vehicle), 1.8);
         let pts = [
             Some((v.start_s, m.length_to_entry_m / 1000.0)),
             Some((m.arrival_s, 0.0)),

@@ -341,3 +341,54 @@ fn the_binary_exits_0_on_every_problem_but_the_walled_one() {
         );
     }
 }
+
+#[test]
+fn each_vehicle_has_one_colour_in_every_figure_of_a_report() {
+    // The first stroke after each vehicle's own element: its flown path in map.svg, its
+    // coordination function in tot.svg, its best roadmap path in roadmap.svg, its track in
+    // sim.svg. One colour per vehicle across the four, and a different one per vehicle.
+    // two_targets.toml: the second team's members are not the first vehicles, so a colour
+    // by position in the team would differ from the colour by vehicle.
+    for s in [
+        Scenario::paper().unwrap(),
+        Scenario::load(&problem("two_targets.toml")).unwrap(),
+    ] {
+        colours_agree_across_figures(&s);
+    }
+}
+
+fn colours_agree_across_figures(s: &Scenario) {
+    let p = plan(s, Method::Both);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(s, &p);
+    let mut files = coplan::report::plan_files(s, &p);
+    files.extend(coplan::report::sim_files(s, &sim));
+    let svg = |name: &str| &files.iter().find(|f| f.0 == name).unwrap().1;
+    let stroke_after = |text: &str, marker: &str| -> String {
+        let at = text
+            .find(marker)
+            .unwrap_or_else(|| panic!("{marker} missing"));
+        let rest = &text[at..];
+        let s = rest.find("stroke=\"").expect("a stroke") + 8;
+        rest[s..s + rest[s..].find('"').unwrap()].to_string()
+    };
+    let mut seen = std::collections::BTreeSet::new();
+    for m in p.teams.iter().flat_map(|t| &t.members) {
+        let id = &s.vehicles()[m.vehicle].id;
+        let colours = [
+            stroke_after(svg("map.svg"), &format!("<g id=\"plan-{id}\"")),
+            stroke_after(svg("tot.svg"), &format!("<title>φ of {id}</title>")),
+            stroke_after(svg("roadmap.svg"), &format!("<g id=\"candidate-{id}-")),
+            stroke_after(svg("sim.svg"), &format!("<g id=\"flown-{id}\"")),
+        ];
+        assert!(
+            colours.iter().all(|c| *c == colours[0]),
+            "{id}: {colours:?}"
+        );
+        assert!(
+            seen.insert(colours[0].clone()),
+            "{id} shares {}",
+            colours[0]
+        );
+    }
+}
