@@ -51,7 +51,7 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
         .collect();
     super::write_file(
         &args.output,
-        &coplan::report::field_svg(s, &shown.0, &cands),
+        &coplan::report::field_svg(s, &shown.1, &shown.0, &cands),
     )?;
     outln!("wrote {}", args.output.display());
     if let Some(path) = &args.export {

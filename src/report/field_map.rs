@@ -5,7 +5,7 @@ use super::raster::{LOG_DECADES, field_png};
 use super::svg::{Canvas, Style};
 use crate::candidates::{Candidate, Source};
 use crate::field::Field;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, TargetId};
 
 const CRITICAL: Style = Style::line("#ffffff", 1.0);
 const DANGER: Style = Style::line("#ffb74d", 1.0).dashed("4 3");
@@ -26,8 +26,14 @@ pub fn source_style(s: Source) -> Style {
     }
 }
 
-/// Draws `field` with the scenario's threats and the `candidates` over it.
-pub fn field_svg(scenario: &Scenario, field: &Field, candidates: &[Candidate]) -> String {
+/// Draws `field`, the field of `target`, with the scenario's threats and the `candidates`
+/// over it; the title names the target and the field (steady, or the snapshot's step).
+pub fn field_svg(
+    scenario: &Scenario,
+    target: &TargetId,
+    field: &Field,
+    candidates: &[Candidate],
+) -> String {
     let mut c = Canvas::new(*scenario.area(), 260.0);
     c.axes();
     c.image_over_area(&field_png(field));
@@ -69,7 +75,7 @@ pub fn field_svg(scenario: &Scenario, field: &Field, candidates: &[Candidate]) -
         ),
     ]);
     c.finish(&format!(
-        "coplan: potential field, scenario {} ({})",
+        "coplan: potential field of target {target}, scenario {} ({})",
         scenario.name(),
         field.kind.label()
     ))

@@ -47,15 +47,15 @@ pub fn plan_files(s: &Scenario, p: &Plan) -> Vec<ReportFile> {
         ("plan.json", super::plan_json(s, p)),
         ("map.svg", super::plan_map_svg(s, p)),
     ];
-    if let Some(field) = p.field.as_ref().and_then(|f| f.steady.first()) {
-        let first = s.targets().first().map(|t| &t.id);
+    let steady = p.field.as_ref().and_then(|f| f.steady.first());
+    if let (Some(field), Some(target)) = (steady, s.targets().first()) {
         let cands: Vec<_> = p
             .candidates
             .iter()
-            .filter(|c| Some(&c.target) == first && c.source.is_field())
+            .filter(|c| c.target == target.id && c.source.is_field())
             .cloned()
             .collect();
-        files.push(("field.svg", super::field_svg(s, field, &cands)));
+        files.push(("field.svg", super::field_svg(s, &target.id, field, &cands)));
     }
     if let Some((roadmap, pairs)) = &p.roadmap {
         files.push(("roadmap.svg", super::roadmap_svg(s, roadmap, pairs)));

@@ -553,3 +553,28 @@ fn the_simulate_console_names_vehicles_threats_and_targets() {
     }
     assert!(!text.contains("popup_detected"), "{text}");
 }
+
+#[test]
+fn the_field_figure_names_its_target_and_snapshot() {
+    let dir = tempdir();
+    let svg = dir.join("f.svg");
+    coplan()
+        .args([
+            "field",
+            "problems/two_targets.toml",
+            "--target",
+            "T2",
+            "--snapshot",
+            "1000",
+            "-o",
+        ])
+        .arg(&svg)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("potential field of target T2") && text.contains("step:1000"),
+        "{}",
+        &text[..text.len().min(400)]
+    );
+}
