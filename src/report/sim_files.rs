@@ -392,19 +392,22 @@ pub fn sim_animation_svg(s: &Scenario, sim: &Simulation) -> String {
     let mut anim = String::new();
     for f in sim.flights.iter().filter(|f| f.xy_m.len() > 1) {
         let colour = vehicle_colour(f.vehicle);
+        // The marker stands at the start, and the motion path is relative to it, so that a
+        // viewer without SMIL shows it there and not at the figure's corner.
+        let (x0, y0) = c.px(f.xy_m[0]);
         let path: Vec<String> = f
             .xy_m
             .iter()
             .map(|&p| {
                 let (x, y) = c.px(p);
-                format!("{x:.1},{y:.1}")
+                format!("{:.1},{:.1}", x - x0, y - y0)
             })
             .collect();
         // keyTimes spread the samples over the mission's duration (all tracks share it).
         let last = f.t_s.last().copied().unwrap_or(0.0);
         let _ = write!(
             anim,
-            r#"<circle r="6" fill="{colour}" stroke="black"><animateMotion dur="{:.1}s" repeatCount="indefinite" path="M{}" keyPoints="0;1;1" keyTimes="0;{:.4};1" calcMode="linear"/></circle>"#,
+            r#"<circle cx="{x0:.1}" cy="{y0:.1}" r="6" fill="{colour}" stroke="black"><animateMotion dur="{:.1}s" repeatCount="indefinite" path="M{}" keyPoints="0;1;1" keyTimes="0;{:.4};1" calcMode="linear"/></circle>"#,
             end / speedup,
             path.join(" L"),
             (last / end).clamp(0.0, 1.0)

@@ -481,8 +481,32 @@ fn simulate_writes_the_contract_files() {
         doc.descendants()
             .any(|n| n.attribute("class") == Some("detection"))
     );
-    roxmltree::Document::parse(&std::fs::read_to_string(report.join("sim-anim.svg")).unwrap())
-        .unwrap();
+    let anim = std::fs::read_to_string(report.join("sim-anim.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&anim).unwrap();
+    // Without SMIL a marker stands where its cx/cy put it: at its vehicle's start, which is
+    // also where its (relative) motion path begins, never at the figure's corner.
+    let markers: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.children().any(|c| c.has_tag_name("animateMotion")))
+        .collect();
+    assert!(!markers.is_empty());
+    for m in markers {
+        let at = |a: &str| {
+            m.attribute(a)
+                .and_then(|v| v.parse::<f64>().ok())
+                .unwrap_or(0.0)
+        };
+        assert!(
+            at("cx") > 1.0 && at("cy") > 1.0,
+            "{:?}",
+            m.attributes().collect::<Vec<_>>()
+        );
+        let motion = m
+            .children()
+            .find(|c| c.has_tag_name("animateMotion"))
+            .unwrap();
+        assert!(motion.attribute("path").unwrap().starts_with("M0.0,0.0"));
+    }
 }
 
 #[test]
