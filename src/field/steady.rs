@@ -30,10 +30,10 @@ const MAX_ROUNDS: usize = 16;
 
 /// A cell leaves the next round's residual once its backward error is below `tol` by this
 /// factor. Dropping cells just under `tol` let the round's corrections push them back over
-/// it: every solve ended a round at 1.00–1.02·tol and paid a third round for the last 2 %.
-/// [measured] On 52 solves (shipped problems, six cluttered layouts, the 60 km layout, each
-/// at h and h/2): 1 → 982 CG iterations, 15 of them in 3 rounds; 10⁻³ → 808 with the
-/// reduction below.
+/// it: rounds ended at 1.00–1.02·tol and paid another round for the last 2 %. [measured] On
+/// 52 solves (shipped problems, six cluttered layouts, the 60 km layout, each at h and h/2),
+/// with the round targets below: factor 1 → 792 CG iterations but 5 solves in 4 rounds;
+/// 10⁻³ → 808, none in more than 3.
 const SETTLED: f64 = 1e-3;
 
 /// A round aims at the backward error `tol`·this from the error it starts with (see
