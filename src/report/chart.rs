@@ -40,6 +40,21 @@ impl Chart {
 
     /// Frame, ticks, axis labels and a title.
     pub fn axes(&mut self, title: &str, x_label: &str, y_label: &str) {
+        let rows: Vec<(f64, String)> = ticks(self.y.0, self.y.1, tick_step_m(self.y.1 - self.y.0))
+            .map(|ty| (ty, tick(ty)))
+            .collect();
+        self.axes_with_rows(title, x_label, y_label, &rows);
+    }
+
+    /// Frame, x ticks, a tick and a name at each of `rows`' y values (categories such as
+    /// vehicles instead of numbers), axis labels and a title.
+    pub fn axes_with_rows(
+        &mut self,
+        title: &str,
+        x_label: &str,
+        y_label: &str,
+        rows: &[(f64, String)],
+    ) {
         let ((x0, y0), (w, h)) = (self.origin, self.size);
         let _ = write!(
             self.body,
@@ -54,14 +69,14 @@ impl Chart {
             );
             self.text(px, py + 18.0, &tick(tx), "middle");
         }
-        for ty in ticks(self.y.0, self.y.1, tick_step_m(self.y.1 - self.y.0)) {
-            let (px, py) = self.px(self.x.0, ty);
+        for (ty, name) in rows {
+            let (px, py) = self.px(self.x.0, *ty);
             let _ = write!(
                 self.body,
                 r#"<line x1="{:.2}" y1="{py:.2}" x2="{px:.2}" y2="{py:.2}" stroke="black"/>"#,
                 px - 5.0
             );
-            self.text(px - 8.0, py + 4.0, &tick(ty), "end");
+            self.text(px - 8.0, py + 4.0, name, "end");
         }
         self.text(x0 + w / 2.0, y0 + h + 36.0, x_label, "middle");
         self.text(x0, y0 - 8.0, y_label, "start");
@@ -92,6 +107,12 @@ impl Chart {
 
     /// A vertical marker at x with a label at the top (none when empty).
     pub fn vline(&mut self, x: f64, style: Style, label: &str) {
+        self.vline_at_row(x, style, label, 0);
+    }
+
+    /// [`Self::vline`] with its label on text row `row` from the top, so that the labels of
+    /// markers close together do not print over each other.
+    pub fn vline_at_row(&mut self, x: f64, style: Style, label: &str, row: usize) {
         let (px, top) = self.px(x, self.y.1);
         let (_, bottom) = self.px(x, self.y.0);
         let _ = write!(
@@ -100,7 +121,7 @@ impl Chart {
             style.attrs()
         );
         if !label.is_empty() {
-            self.text(px + 4.0, top + 14.0, label, "start");
+            self.text(px + 4.0, top + 14.0 * (row + 1) as f64, label, "start");
         }
     }
 

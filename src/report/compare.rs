@@ -237,10 +237,17 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
             (-0.5, n as f64 - 0.5),
             panel_origin(0, col),
         );
-        c.axes(
+        let rows: Vec<(f64, String)> = s
+            .vehicles()
+            .iter()
+            .enumerate()
+            .map(|(vi, v)| ((n - 1 - vi) as f64, v.id.to_string()))
+            .collect();
+        c.axes_with_rows(
             &format!("{}: candidate arrival windows", p.method.as_str()),
             "arrival at the detection circle (s)",
             "vehicle (row) · candidates",
+            &rows,
         );
         let chosen: Vec<usize> = p
             .teams
@@ -278,12 +285,13 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
                 );
             }
         }
-        for t in &p.teams {
+        for (row, t) in p.teams.iter().enumerate() {
             if let Some(tot) = t.tot_s {
-                c.vline(
+                c.vline_at_row(
                     tot,
                     Style::line("#000", 1.2).dashed("5 3"),
                     &format!("TOT* {} {tot:.1} s", s.targets()[t.target].id),
+                    row,
                 );
             }
         }

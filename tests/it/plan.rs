@@ -392,3 +392,45 @@ fn colours_agree_across_figures(s: &Scenario) {
         );
     }
 }
+
+#[test]
+fn compare_figure_names_its_vehicle_rows_and_keeps_tot_labels_apart() {
+    // Vehicle ids on the y axis (not −0.5…4.5), and two teams' TOT* labels on two text rows.
+    let dir = tempdir();
+    coplan()
+        .args(["compare", "problems/two_targets.toml", "-o"])
+        .arg(&dir)
+        .assert()
+        .success();
+    let report = report_of(&dir, Some(&problem("two_targets.toml")));
+    let svg = std::fs::read_to_string(report.join("compare.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let texts: Vec<(String, String)> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| {
+            (
+                n.text().unwrap_or("").to_string(),
+                n.attribute("y").unwrap_or("").to_string(),
+            )
+        })
+        .collect();
+    let s = Scenario::load(&problem("two_targets.toml")).unwrap();
+    for v in s.vehicles() {
+        assert!(
+            texts.iter().any(|(t, _)| *t == v.id.0),
+            "no axis label {}",
+            v.id
+        );
+    }
+    assert!(
+        !texts.iter().any(|(t, _)| t == "-0.5" || t == "0.5"),
+        "{texts:?}"
+    );
+    let tot_rows: std::collections::BTreeSet<&str> = texts
+        .iter()
+        .filter(|(t, _)| t.starts_with("TOT* "))
+        .map(|(_, y)| y.as_str())
+        .collect();
+    assert!(tot_rows.len() >= 2, "TOT* labels on one row: {texts:?}");
+}
