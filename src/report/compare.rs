@@ -302,6 +302,9 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
             .map(|(vi, v)| (Style::line(vehicle_colour(vi), 3.0), v.id.to_string()))
             .collect();
         c.legend(&legend);
+        if !p.ok() {
+            c.notice(&format!("no plan: {}", p.status()));
+        }
         body.push_str(&c.finish(&format!("windows-{}", p.method.as_str())));
     }
     document(

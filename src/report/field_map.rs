@@ -74,6 +74,9 @@ pub fn field_svg(
             &scale,
         ),
     ]);
+    if candidates.is_empty() {
+        c.notice(&format!("no streamline reaches target {target}"));
+    }
     c.finish(&format!(
         "coplan: potential field of target {target}, scenario {} ({})",
         scenario.name(),

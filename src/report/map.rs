@@ -82,6 +82,9 @@ pub fn plan_map_svg(scenario: &Scenario, plan: &crate::plan::Plan) -> String {
         }
     }
     c.legend(&rows);
+    if !plan.ok() {
+        c.notice(&format!("no plan: {}", plan.status()));
+    }
     c.finish(&format!(
         "coplan: plan of {} ({}), {}",
         scenario.name(),

@@ -77,6 +77,9 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         .map(|(s, m, t)| (*s, *m, t.as_str()))
         .collect();
     c.legend(&rows);
+    if pairs.iter().all(|p| p.candidates.is_empty()) {
+        c.notice("no roadmap path reaches any target");
+    }
     c.finish(&format!(
         "coplan: Voronoi roadmap, scenario {}",
         scenario.name()

@@ -196,6 +196,17 @@ impl Canvas {
         );
     }
 
+    /// A warning in words above the drawing area (a failed plan says so on its figure, not
+    /// only in its title).
+    pub fn notice(&mut self, text: &str) {
+        let (x, y) = (self.margin, self.margin * 0.5);
+        let _ = write!(
+            self.body,
+            r##"<text class="notice" x="{x:.2}" y="{y:.2}" font-size="14" font-weight="bold" fill="#b00020">{}</text>"##,
+            esc(text)
+        );
+    }
+
     /// The area's frame with km tick marks on both axes.
     pub fn axes(&mut self) {
         let (a, m) = (self.area, self.margin);

@@ -18,6 +18,11 @@ pub fn tot_svg(scenario: &Scenario, plan: &Plan) -> String {
         body.push_str(&coordination_panel(scenario, team, row));
         body.push_str(&distance_panel(scenario, team, row));
     }
+    if plan.teams.is_empty() {
+        let mut c = Chart::new((0.0, 1.0), (0.0, 1.0), panel_origin(0, 0));
+        c.notice(&format!("no team to time: {}", plan.status()));
+        body.push_str(&c.finish("no-teams"));
+    }
     let title = format!(
         "{}: time over target ({})",
         scenario.name(),

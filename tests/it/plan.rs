@@ -434,3 +434,34 @@ fn compare_figure_names_its_vehicle_rows_and_keeps_tot_labels_apart() {
         .collect();
     assert!(tot_rows.len() >= 2, "TOT* labels on one row: {texts:?}");
 }
+
+#[test]
+fn every_figure_of_a_failed_plan_says_so_in_words_and_an_ok_plan_has_no_notice() {
+    let notices = |s: &Scenario| -> Vec<(&'static str, String)> {
+        let p = plan(s, Method::Both);
+        let mut files = coplan::report::plan_files(s, &p);
+        let plans = [p.clone()];
+        files.push(("compare.svg", coplan::report::compare_svg(s, &plans)));
+        files
+            .into_iter()
+            .filter(|(name, _)| name.ends_with(".svg"))
+            .map(|(name, text)| {
+                let doc = roxmltree::Document::parse(&text).unwrap();
+                let words: Vec<String> = doc
+                    .descendants()
+                    .filter(|n| n.attribute("class") == Some("notice"))
+                    .filter_map(|n| n.text().map(str::to_string))
+                    .collect();
+                (name, words.join(" | "))
+            })
+            .collect()
+    };
+    let walled = Scenario::load(&problem("walled.toml")).unwrap();
+    for (name, words) in notices(&walled) {
+        assert!(!words.is_empty(), "{name} of walled.toml says nothing");
+        assert!(words.contains("no "), "{name}: {words}");
+    }
+    for (name, words) in notices(&Scenario::paper().unwrap()) {
+        assert!(words.is_empty(), "{name} of an OK plan: {words}");
+    }
+}
