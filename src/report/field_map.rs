@@ -14,6 +14,8 @@ const REPULSE: Style = Style::line("#00e5ff", 2.0);
 const SNAPSHOT: Style = Style::line("#ff9100", 1.8).dashed("8 4");
 const SINK: Style = Style::line("#ff4081", 1.0);
 const VOR: Style = Style::line("#c6ff00", 1.4);
+/// The field ramp's dark end (see `raster::ramp`), under the legend's swatches.
+const FIELD_BACKDROP: &str = "#440154";
 
 /// The style of a candidate's source.
 pub fn source_style(s: Source) -> Style {
@@ -56,24 +58,28 @@ pub fn field_svg(
     }
     super::map::target_markers(&mut c, scenario);
     let scale = format!("colour: log₁₀ u over {LOG_DECADES} decades");
-    c.legend(&[
-        (STEADY, false, "steady streamline"),
-        (REPULSE, false, "with repulsion (Eq. 7)"),
-        (SNAPSHOT, false, "unsteady snapshot"),
-        (SINK, false, "sink-at-start field"),
-        (CRITICAL, true, "critical area"),
-        (DANGER, true, "danger area"),
-        (
-            Style::line("#464646", 1.0).filled("#464646", 1.0),
-            true,
-            "held at 0 (with √2·h margin)",
-        ),
-        (
-            Style::line("#fde725", 1.0).filled("#fde725", 1.0),
-            true,
-            &scale,
-        ),
-    ]);
+    // The swatches sit on the field's dark end: the streamlines and critical rings are light.
+    c.legend_on(
+        &[
+            (STEADY, false, "steady streamline"),
+            (REPULSE, false, "with repulsion (Eq. 7)"),
+            (SNAPSHOT, false, "unsteady snapshot"),
+            (SINK, false, "sink-at-start field"),
+            (CRITICAL, true, "critical area"),
+            (DANGER, true, "danger area"),
+            (
+                Style::line("#464646", 1.0).filled("#464646", 1.0),
+                true,
+                "held at 0 (with √2·h margin)",
+            ),
+            (
+                Style::line("#fde725", 1.0).filled("#fde725", 1.0),
+                true,
+                &scale,
+            ),
+        ],
+        Some(FIELD_BACKDROP),
+    );
     if candidates.is_empty() {
         c.notice(&format!("no streamline reaches target {target}"));
     }

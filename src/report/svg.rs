@@ -241,10 +241,24 @@ impl Canvas {
 
     /// A legend box at the right: one row per (style, marker?, text).
     pub fn legend<S: AsRef<str>>(&mut self, rows: &[(Style, bool, S)]) {
+        self.legend_on(rows, None);
+    }
+
+    /// [`Self::legend`] with each swatch drawn on a `backdrop`-coloured tile: the figure's own
+    /// background, so that light styles drawn over a dark image stay visible in the legend.
+    pub fn legend_on<S: AsRef<str>>(&mut self, rows: &[(Style, bool, S)], backdrop: Option<&str>) {
         let x0 = self.margin * 1.5 + self.area.width() * self.scale;
         self.body.push_str(r#"<g id="legend">"#);
         for (i, (style, marker, text)) in rows.iter().enumerate() {
             let y = self.margin + 10.0 + 22.0 * i as f64;
+            if let Some(fill) = backdrop {
+                let _ = write!(
+                    self.body,
+                    r#"<rect class="swatch" x="{:.2}" y="{:.2}" width="28" height="16" fill="{fill}"/>"#,
+                    x0 - 2.0,
+                    y - 8.0
+                );
+            }
             if *marker {
                 let _ = write!(
                     self.body,

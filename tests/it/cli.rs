@@ -577,4 +577,22 @@ fn the_field_figure_names_its_target_and_snapshot() {
         "{}",
         &text[..text.len().min(400)]
     );
+    // The white streamline and critical-ring swatches sit on the field's dark end, one tile
+    // per legend row, so none is white on white.
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let legend = doc
+        .descendants()
+        .find(|n| n.attribute("id") == Some("legend"))
+        .unwrap();
+    let rows = legend.children().filter(|n| n.has_tag_name("text")).count();
+    let tiles = legend
+        .children()
+        .filter(|n| {
+            n.attribute("class") == Some("swatch") && n.attribute("fill") == Some("#440154")
+        })
+        .count();
+    assert!(
+        rows >= 6 && tiles == rows,
+        "{rows} legend rows, {tiles} dark tiles"
+    );
 }
