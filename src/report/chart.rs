@@ -128,11 +128,7 @@ impl Chart {
     /// A warning in words across the top of the panel (nothing to draw, and why).
     pub fn notice(&mut self, text: &str) {
         let (x, y) = (self.origin.0 + 10.0, self.origin.1 + 40.0);
-        let _ = write!(
-            self.body,
-            r##"<text class="notice" x="{x:.2}" y="{y:.2}" font-size="14" font-weight="bold" fill="#b00020">{}</text>"##,
-            esc(text)
-        );
+        self.body.push_str(&super::svg::notice_element(x, y, text));
     }
 
     /// A dot at a data point.

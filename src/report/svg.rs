@@ -64,6 +64,14 @@ impl Style {
     }
 }
 
+/// The `<text class="notice">` of a warning in words at (x, y) px: bold, dark red.
+pub fn notice_element(x: f64, y: f64, text: &str) -> String {
+    format!(
+        r##"<text class="notice" x="{x:.2}" y="{y:.2}" font-size="14" font-weight="bold" fill="#b00020">{}</text>"##,
+        esc(text)
+    )
+}
+
 /// An SVG document whose drawing area shows `area` (y up) inside a margin for axes and legend.
 pub struct Canvas {
     area: Area,
@@ -200,11 +208,7 @@ impl Canvas {
     /// only in its title).
     pub fn notice(&mut self, text: &str) {
         let (x, y) = (self.margin, self.margin * 0.5);
-        let _ = write!(
-            self.body,
-            r##"<text class="notice" x="{x:.2}" y="{y:.2}" font-size="14" font-weight="bold" fill="#b00020">{}</text>"##,
-            esc(text)
-        );
+        self.body.push_str(&notice_element(x, y, text));
     }
 
     /// The area's frame with km tick marks on both axes.
