@@ -204,3 +204,23 @@ fn the_raster_oracle_finds_the_paper_reachable_and_the_walled_target_not() {
     assert!(raster_reachable(&load("paper.toml")));
     assert!(!raster_reachable(&load("walled.toml")));
 }
+
+#[test]
+#[ignore = "issue 16: Voronoi-only plans that fail where the field plans (seeds 7000..7040)"]
+fn voronoi_plans_the_campaign_scenarios_it_failed() {
+    // Found by the campaign on new seeds; the same on 2dd4c74, so not from this change. The
+    // field plans each one; the roadmap's candidates are too sharp for R_min (7016), cannot
+    // reach spread entry points (7006), or leave the assignment infeasible (7015, 7022).
+    for (family, seed) in [
+        (Family::Mixed, 7006),
+        (Family::Cluttered, 7015),
+        (Family::Mixed, 7016),
+        (Family::Cluttered, 7022),
+    ] {
+        let s = generate(family, seed);
+        let field = plan(&s, Method::Field);
+        assert!(field.ok(), "{}: {}", s.name(), field.status());
+        let voronoi = plan(&s, Method::Voronoi);
+        assert!(voronoi.ok(), "{}: {}", s.name(), voronoi.status());
+    }
+}
