@@ -87,10 +87,9 @@ pub fn parse(text: &str, format: Format, origin: &str) -> Result<(ScenarioFile, 
             (parsed, document)
         }
     };
-    let locate = |key: &str| match format {
-        Format::Toml => toml_position(text, key),
-        Format::Json => None,
-    };
+    // Built once for every unknown key: a file may hold thousands of them.
+    let positions = (format == Format::Toml).then(|| TomlPositions::new(text));
+    let locate = |key: &str| positions.as_ref().and_then(|p| p.of(key));
     let file: ScenarioFile = match parsed {
         Ok(file) => file,
         Err(message) if unknown.is_empty() => return Err(parse_error(origin, message)),
@@ -107,17 +106,24 @@ pub fn parse(text: &str, format: Format, origin: &str) -> Result<(ScenarioFile, 
             return Err(parse_error(origin, message));
         }
     };
+    let model = serde_json::to_value(&file).map_err(|e| parse_error(origin, e.to_string()))?;
     let mut issues: Vec<Issue> = unknown
         .iter()
-        .map(|path| unknown_key(&file, path, locate(path)))
+        .map(|path| unknown_key(&file, &model, path, locate(path)))
         .collect();
-    issues.extend(positional_issues(&file, &document, origin)?);
+    find_positional(&document, &model, "", &mut issues);
     Ok((file, issues))
 }
 
 /// The issue of an unknown key at `path` (serde_ignored's dotted path, e.g.
 /// `vehicle.0.sensr`): its item named by id where it has one, and where it stands.
-fn unknown_key(file: &ScenarioFile, path: &str, at: Option<(usize, usize)>) -> Issue {
+/// `model` is `file` as JSON, for the nearest known key.
+fn unknown_key(
+    file: &ScenarioFile,
+    model: &serde_json::Value,
+    path: &str,
+    at: Option<(usize, usize)>,
+) -> Issue {
     let parts: Vec<&str> = path.split('.').collect();
     let index = parts.get(1).and_then(|i| i.parse::<usize>().ok());
     let id = match (parts[0], index) {
@@ -139,7 +145,7 @@ fn unknown_key(file: &ScenarioFile, path: &str, at: Option<(usize, usize)>) -> I
         format!(" (line {line}, column {column})")
     });
     let last = parts[parts.len() - 1];
-    let fix = match closest_key(file, &parts[..parts.len() - 1], last) {
+    let fix = match closest_key(model, &parts[..parts.len() - 1], last) {
         Some(known) => format!("did you mean `{known}`? (docs/scenario-format.md lists every key)"),
         None => "check the spelling against docs/scenario-format.md, or remove it".into(),
     };
@@ -153,14 +159,14 @@ fn unknown_key(file: &ScenarioFile, path: &str, at: Option<(usize, usize)>) -> I
     }
 }
 
-/// The key of the model's table at `parent` nearest to `key` in spelling (an edit distance
-/// of at most a third of its length), for a "did you mean" hint.
-fn closest_key(file: &ScenarioFile, parent: &[&str], key: &str) -> Option<String> {
-    let mut value = serde_json::to_value(file).ok()?;
+/// The key of `model`'s table at `parent` nearest to `key` in spelling (an edit distance of
+/// at most a third of its length), for a "did you mean" hint.
+fn closest_key(model: &serde_json::Value, parent: &[&str], key: &str) -> Option<String> {
+    let mut value = model;
     for part in parent {
         value = match part.parse::<usize>() {
-            Ok(i) => value.get(i)?.clone(),
-            Err(_) => value.get(*part)?.clone(),
+            Ok(i) => value.get(i)?,
+            Err(_) => value.get(*part)?,
         };
     }
     let known = value.as_object()?;
@@ -172,54 +178,69 @@ fn closest_key(file: &ScenarioFile, parent: &[&str], key: &str) -> Option<String
         .map(|(_, k)| k.clone())
 }
 
-/// Line and column (1-based) of the key at dotted `path` in TOML `text`, found by walking
-/// the document with spans: `[[vehicle]]` tables by index, others by key.
-fn toml_position(text: &str, path: &str) -> Option<(usize, usize)> {
-    use toml::de::{DeTable, DeValue};
-    let root = DeTable::parse(text).ok()?;
-    let mut table = root.get_ref();
-    let mut parts = path.split('.').peekable();
-    while let Some(part) = parts.next() {
-        let (key, value) = table.get_key_value(part)?;
-        if parts.peek().is_none() {
-            return Some(line_column(text, key.span().start));
-        }
-        let mut value = value.get_ref();
-        if let DeValue::Array(items) = value {
-            let i: usize = parts.next()?.parse().ok()?;
-            value = items.get(i)?.get_ref();
-            parts.peek()?; // a path never ends at an array element's index
-        }
-        let DeValue::Table(inner) = value else {
-            return None;
-        };
-        table = inner;
-    }
-    None
+/// Where the keys of a TOML text stand: its document with spans and the offset of every
+/// line, parsed once and asked for each unknown key.
+struct TomlPositions<'t> {
+    root: Option<toml::Spanned<toml::de::DeTable<'t>>>,
+    /// Byte offset of the start of each line.
+    line_starts: Vec<usize>,
+    text: &'t str,
 }
 
-/// 1-based line and column of byte `offset` in `text`.
-fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, column)
+impl<'t> TomlPositions<'t> {
+    fn new(text: &'t str) -> Self {
+        let line_starts = std::iter::once(0)
+            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+            .collect();
+        Self {
+            root: toml::de::DeTable::parse(text).ok(),
+            line_starts,
+            text,
+        }
+    }
+
+    /// Line and column (1-based) of the key at dotted `path`, found by walking the document:
+    /// `[[vehicle]]` tables by index, others by key.
+    fn of(&self, path: &str) -> Option<(usize, usize)> {
+        use toml::de::DeValue;
+        let mut table = self.root.as_ref()?.get_ref();
+        let mut parts = path.split('.').peekable();
+        while let Some(part) = parts.next() {
+            let (key, value) = table.get_key_value(part)?;
+            if parts.peek().is_none() {
+                return Some(self.line_column(key.span().start));
+            }
+            let mut value = value.get_ref();
+            if let DeValue::Array(items) = value {
+                let i: usize = parts.next()?.parse().ok()?;
+                value = items.get(i)?.get_ref();
+                parts.peek()?; // a path never ends at an array element's index
+            }
+            let DeValue::Table(inner) = value else {
+                return None;
+            };
+            table = inner;
+        }
+        None
+    }
+
+    /// 1-based line and column of byte `offset`.
+    fn line_column(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let line = self.line_starts.partition_point(|&start| start <= offset);
+        let start = self.line_starts[line - 1];
+        let column = self
+            .text
+            .get(start..offset)
+            .map_or(0, |t| t.chars().count())
+            + 1;
+        (line, column)
+    }
 }
 
 /// serde fills a struct from an array by position (`speed_mps = [80, 90]` would read as
 /// min = 80, max = 90, and `planner = []` as all defaults), which hides mistakes: every place
 /// where the model holds a table must be written as a table.
-fn positional_issues(
-    file: &ScenarioFile,
-    document: &serde_json::Value,
-    origin: &str,
-) -> Result<Vec<Issue>> {
-    let model = serde_json::to_value(file).map_err(|e| parse_error(origin, e.to_string()))?;
-    let mut issues = Vec::new();
-    find_positional(document, &model, "", &mut issues);
-    Ok(issues)
-}
-
 fn find_positional(
     written: &serde_json::Value,
     model: &serde_json::Value,

@@ -447,3 +447,24 @@ fn a_model_built_in_code_with_nan_is_rejected_by_path() {
     assert!(paths.contains(&"threat[0].power"), "{found:#?}");
     assert!(paths.contains(&"vehicle[0].start_m[1]"), "{found:#?}");
 }
+
+#[test]
+fn thousands_of_unknown_keys_are_each_reported_at_their_line() {
+    // One parse of the document serves every key (each key used to reparse the whole text:
+    // 7.5 s for 5000 keys, quadratic in the file); lines are found by the table of line starts.
+    let keys = 2000;
+    let extra: String = (0..keys).map(|k| format!("zz{k} = {k}\n")).collect();
+    let text = BASE.replacen("[area]", &format!("{extra}[area]"), 1);
+    let Err(Error::Invalid { issues, .. }) = Scenario::from_str_as(&text, Format::Toml, "t") else {
+        panic!("accepted");
+    };
+    let first_line = 1 + text[..text.find("zz0 =").unwrap()].matches('\n').count();
+    let mut found = 0;
+    for i in issues.iter().filter(|i| i.rule == Rule::UnknownKey) {
+        let k: usize = i.field.trim_start_matches("zz").parse().unwrap();
+        let at = format!("line {}, column 1", first_line + k);
+        assert!(i.value.contains(&at), "{i:?} should say {at}");
+        found += 1;
+    }
+    assert_eq!(found, keys);
+}
