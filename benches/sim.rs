@@ -67,8 +67,7 @@ fn benches(c: &mut Criterion) {
     let rest: Polyline = u1.slice(detect, f64::INFINITY);
     let mut threats: Vec<_> = s.known_threats().cloned().collect();
     threats.push(popup.clone());
-    let mut keep_out = s.known_keep_out();
-    keep_out.circles.push(popup.critical_circle());
+    let keep_out = s.known_keep_out().with_circles([popup.critical_circle()]);
     g.bench_function("chain of masses, U1 at detection (voronoi plan)", |b| {
         b.iter(|| chain_of_masses(&rest, &popup, &threats, &keep_out, 24, 800.0).expect("clears"))
     });

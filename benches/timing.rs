@@ -40,13 +40,7 @@ fn stretch_case() -> (Polyline, KeepOut) {
             )
         })
         .collect();
-    (
-        Polyline::new(vec![a, b]),
-        KeepOut {
-            circles,
-            polygons: Vec::new(),
-        },
-    )
+    (Polyline::new(vec![a, b]), KeepOut::new(circles, Vec::new()))
 }
 
 fn benches(c: &mut Bench) {

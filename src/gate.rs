@@ -13,8 +13,11 @@
 //!
 //! Entry points: [`Hazards`], [`check_path`], [`check_route`], [`Violation`].
 
-use crate::geom::{Circle, Point, Polyline, flyable_radius_leaving, point_segment_distance};
+use crate::geom::{
+    Circle, KeepOut, Point, Polyline, Shape, flyable_radius_leaving, point_segment_distance,
+};
 use crate::scenario::{ObstacleId, Scenario, ThreatId};
+use std::collections::BTreeSet;
 use std::fmt;
 
 /// Round-off allowed in every geometric test, m.
@@ -143,6 +146,8 @@ pub struct Hazards<'a> {
     scenario: &'a Scenario,
     /// Indices (in `scenario.threats()`) of the threats whose critical areas are keep-out.
     threats: Vec<usize>,
+    /// Their critical areas (in the order of `threats`) and the obstacles, indexed.
+    keep_out: KeepOut,
 }
 
 impl<'a> Hazards<'a> {
@@ -151,7 +156,11 @@ impl<'a> Hazards<'a> {
         let threats = (0..scenario.threats().len())
             .filter(|&t| scenario.threats()[t].known)
             .collect();
-        Self { scenario, threats }
+        Self {
+            scenario,
+            threats,
+            keep_out: scenario.known_keep_out(),
+        }
     }
 
     fn critical(&self) -> impl Iterator<Item = (&ThreatId, Circle)> + '_ {
@@ -159,6 +168,15 @@ impl<'a> Hazards<'a> {
             let threat = &self.scenario.threats()[t];
             (&threat.id, threat.critical_circle())
         })
+    }
+
+    /// Every shape whose bounding box some segment of `path` meets, in order (discs first).
+    fn near(&self, path: &Polyline) -> BTreeSet<Shape> {
+        let single = (path.points.len() == 1).then(|| (path.points[0], path.points[0]));
+        path.segments()
+            .chain(single)
+            .flat_map(|(a, b)| self.keep_out.near_segment(a, b))
+            .collect()
     }
 }
 
@@ -186,21 +204,30 @@ pub fn check_route(hazards: &Hazards, path: &Polyline) -> Vec<Violation> {
     }) {
         out.push(Violation::OutsideArea { at });
     }
-    for (id, circle) in hazards.critical() {
-        if let Some(v) = deepest_entry(path, &circle) {
-            out.push(Violation::CriticalArea {
-                threat: id.clone(),
-                depth_m: v.0,
-                at: v.1,
-            });
-        }
-    }
-    for o in hazards.scenario.obstacles() {
-        if let Some((a, _)) = path.segments().find(|&(a, b)| o.polygon.segment_hits(a, b)) {
-            out.push(Violation::Obstacle {
-                obstacle: o.id.clone(),
-                at: a,
-            });
+    // The broad phase names the shapes a segment may enter; the closed forms decide, in the
+    // order of the scenario (threats, then obstacles).
+    for shape in hazards.near(path) {
+        match shape {
+            Shape::Circle(i) => {
+                let circle = hazards.keep_out.circles()[i];
+                if let Some(v) = deepest_entry(path, &circle) {
+                    let threat = &hazards.scenario.threats()[hazards.threats[i]];
+                    out.push(Violation::CriticalArea {
+                        threat: threat.id.clone(),
+                        depth_m: v.0,
+                        at: v.1,
+                    });
+                }
+            }
+            Shape::Polygon(o) => {
+                let o = &hazards.scenario.obstacles()[o];
+                if let Some((a, _)) = path.segments().find(|&(a, b)| o.polygon.segment_hits(a, b)) {
+                    out.push(Violation::Obstacle {
+                        obstacle: o.id.clone(),
+                        at: a,
+                    });
+                }
+            }
         }
     }
     out

@@ -105,11 +105,11 @@ impl Grid {
     /// a streamline that ascends from a positive value can never enter one.
     pub fn fix_keep_out(&mut self, keep_out: &KeepOut) {
         let margin = std::f64::consts::SQRT_2 * self.cell_m;
-        for c in &keep_out.circles {
+        for c in keep_out.circles() {
             let r = c.radius + margin;
             self.fix_where(c.center, r, |p| p.distance(c.center) < r);
         }
-        for o in &keep_out.polygons {
+        for o in keep_out.polygons() {
             let (lo, hi) = bounds(o.vertices());
             let centre = (lo + hi) * 0.5;
             let reach = lo.distance(hi) * 0.5 + margin;

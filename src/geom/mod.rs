@@ -14,7 +14,7 @@ mod polyline;
 
 pub use circle::Circle;
 pub use depart::{depart, departure_length, fillet};
-pub use keepout::KeepOut;
+pub use keepout::{KeepOut, Shape};
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
 pub use polyline::{

@@ -5,7 +5,7 @@ use super::voronoi::voronoi_diagram;
 use super::yen::yen;
 use crate::candidates::{Candidate, Source, normalise_costs};
 use crate::cost::segment_exposure_exact;
-use crate::geom::{KeepOut, Point, Polyline};
+use crate::geom::{KeepOut, Point, Polyline, Shape};
 use crate::scenario::{Scenario, TargetId, VehicleId};
 use petgraph::graph::{DiGraph, NodeIndex};
 
@@ -234,14 +234,10 @@ fn blocker(
     names: &[String],
     scenario: &Scenario,
 ) -> Option<String> {
-    if let Some(i) = keep_out.circles.iter().position(|c| c.segment_hits(p, q)) {
-        return Some(format!("critical area of {}", names[i]));
-    }
-    let o = keep_out
-        .polygons
-        .iter()
-        .position(|o| o.segment_hits(p, q))?;
-    Some(format!("obstacle {}", scenario.obstacles()[o].id))
+    Some(match keep_out.first_hit(p, q)? {
+        Shape::Circle(i) => format!("critical area of {}", names[i]),
+        Shape::Polygon(o) => format!("obstacle {}", scenario.obstacles()[o].id),
+    })
 }
 
 #[derive(Default)]

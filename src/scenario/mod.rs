@@ -167,10 +167,10 @@ impl Scenario {
 
     /// The hard keep-out of the initial plan: critical areas of the known threats, obstacles.
     pub fn known_keep_out(&self) -> crate::geom::KeepOut {
-        crate::geom::KeepOut {
-            circles: self.known_threats().map(Threat::critical_circle).collect(),
-            polygons: self.obstacles.iter().map(|o| o.polygon.clone()).collect(),
-        }
+        crate::geom::KeepOut::new(
+            self.known_threats().map(Threat::critical_circle).collect(),
+            self.obstacles.iter().map(|o| o.polygon.clone()).collect(),
+        )
     }
 
     /// The configured drop-outs as (vehicle index, time s), in file order.

@@ -262,8 +262,7 @@ impl<'a> Sim<'a> {
         let circle = self.target_circle(v);
         // The corner at the entry point stays sharp: its fillet would cross the detection
         // circle before the entry point, and the vehicle would arrive early.
-        let mut keep_out = self.world.known_keep_out();
-        keep_out.circles.extend(circle);
+        let keep_out = self.world.known_keep_out().with_circles(circle);
         let reference = Reference::clear_of(&path, r_min, &keep_out);
         let entry_s = circle
             .and_then(|c| reference.polyline().first_entry(&c))
@@ -665,8 +664,7 @@ impl<'a> Sim<'a> {
             .map(|t| self.world.targets()[t].detection_circle());
         let heading = Some(Point::from_angle(pose.heading));
         // Easing keeps out of the pop-up's danger area too, which the replanners avoid.
-        let mut ease_keep_out = keep_out.clone();
-        ease_keep_out.circles.push(popup.danger_circle());
+        let ease_keep_out = keep_out.clone().with_circles([popup.danger_circle()]);
         let tag = |p: Option<Polyline>, name: &str| {
             let p = p?;
             // The chain of masses and the scanning route are smooth where they bend round

@@ -44,7 +44,7 @@ pub struct Corridor<'a> {
 
 impl Corridor<'_> {
     fn circles(&self) -> impl Iterator<Item = &Circle> {
-        self.keep_out.circles.iter().chain(&self.avoid)
+        self.keep_out.circles().iter().chain(&self.avoid)
     }
 
     /// `path` stays in the battlefield and out of every keep-out region and avoided disc
@@ -548,7 +548,7 @@ fn add_keep_out_rows(
             half_plane(j, normal, normal.dot(c) + r + margin(d - r, frame));
         }
     }
-    for polygon in &corridor.keep_out.polygons {
+    for polygon in corridor.keep_out.polygons() {
         let verts: Vec<Point> = polygon.vertices().iter().map(|&v| frame.to(v)).collect();
         for j in 0..n - 1 {
             let Some((on_seg, on_poly)) = nearest_pair(z[j], z[j + 1], &verts) else {
@@ -962,7 +962,7 @@ fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
         && c.y + r <= corridor.area_max.y
         && corridor
             .keep_out
-            .circles
+            .circles()
             .iter()
             .all(|k| c.distance(k.center) >= kept + k.radius)
         && corridor
@@ -971,7 +971,7 @@ fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
             .all(|k| c.distance(k.center) >= r + k.radius)
         && corridor
             .keep_out
-            .polygons
+            .polygons()
             .iter()
             .all(|p| !p.contains(c) && p.boundary_distance(c) >= kept)
 }

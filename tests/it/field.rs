@@ -150,7 +150,7 @@ fn every_candidate_reaches_its_goal_and_never_enters_a_keep_out() {
                 let pts = &c.path.points;
                 assert_eq!(pts[0], v.start_m);
                 assert_eq!(*pts.last().unwrap(), t.position_m);
-                for circle in &keep_out.circles {
+                for circle in keep_out.circles() {
                     assert!(
                         c.path.clearance(circle) >= 0.0,
                         "{} {}: enters a critical area",
@@ -158,7 +158,7 @@ fn every_candidate_reaches_its_goal_and_never_enters_a_keep_out() {
                         c.source
                     );
                 }
-                for o in &keep_out.polygons {
+                for o in keep_out.polygons() {
                     assert!(
                         !c.path.hits_polygon(o),
                         "{} {}: enters an obstacle",

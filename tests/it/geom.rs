@@ -1,6 +1,6 @@
 //! Geometry cross-checked against independent closed forms and dense sampling.
 
-use coplan::geom::{Circle, Point, Polygon, Polyline, point_segment_distance};
+use coplan::geom::{Circle, KeepOut, Point, Polygon, Polyline, Shape, point_segment_distance};
 use proptest::prelude::*;
 
 fn pt() -> impl Strategy<Value = Point> {
@@ -38,8 +38,63 @@ fn star_polygon() -> impl Strategy<Value = Vec<Point>> {
     })
 }
 
+/// A keep-out of up to 60 discs and 6 polygons, with the segments to ask it about: random
+/// ones, axis-parallel ones, points, and tangents and chords ending on a disc's boundary (the
+/// cases where a broad phase's box test and the exact test are closest).
+fn keep_out_and_queries() -> impl Strategy<Value = (KeepOut, Vec<(Point, Point)>)> {
+    let discs = prop::collection::vec((pt(), 1.0..150.0f64), 0..60);
+    let polygons = prop::collection::vec(star_polygon(), 0..6);
+    let queries = prop::collection::vec((pt(), pt(), 0..5u8, 0.0..std::f64::consts::TAU), 1..40);
+    (discs, polygons, queries).prop_map(|(discs, polygons, queries)| {
+        let circles: Vec<Circle> = discs.iter().map(|&(c, r)| Circle::new(c, r)).collect();
+        let segments = queries
+            .into_iter()
+            .enumerate()
+            .map(|(i, (a, b, kind, angle))| {
+                let on = circles.get(i % circles.len().max(1)).copied();
+                match (kind, on) {
+                    (1, _) => (a, Point::new(b.x, a.y)),
+                    (2, _) => (a, a),
+                    (3, Some(c)) => {
+                        // A tangent at a boundary point, both ways from it.
+                        let touch = c.center + Point::from_angle(angle) * c.radius;
+                        let along = Point::from_angle(angle + std::f64::consts::FRAC_PI_2);
+                        (touch - along * 300.0, touch + along * 300.0)
+                    }
+                    (4, Some(c)) => (a, c.center + Point::from_angle(angle) * c.radius),
+                    _ => (a, b),
+                }
+            })
+            .collect();
+        let polygons = polygons
+            .into_iter()
+            .map(|p| Polygon::new(p).unwrap())
+            .collect();
+        (KeepOut::new(circles, polygons), segments)
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(500))]
+
+    #[test]
+    fn keep_out_broad_phase_answers_as_the_linear_scan((keep_out, segments) in keep_out_and_queries()) {
+        for (a, b) in segments {
+            prop_assert_eq!(keep_out.segment_hits(a, b), keep_out.scan_segment_hits(a, b));
+            let first = keep_out
+                .circles()
+                .iter()
+                .position(|c| c.segment_hits(a, b))
+                .map(Shape::Circle)
+                .or_else(|| {
+                    keep_out.polygons().iter().position(|o| o.segment_hits(a, b)).map(Shape::Polygon)
+                });
+            prop_assert_eq!(keep_out.first_hit(a, b), first);
+            let inside = keep_out.circles().iter().any(|c| c.contains(a))
+                || keep_out.polygons().iter().any(|o| o.contains(a));
+            prop_assert_eq!(keep_out.contains(a), inside);
+        }
+    }
 
     #[test]
     fn polygon_containment_matches_ray_cast(poly in star_polygon(), p in pt()) {

@@ -177,7 +177,7 @@ fn a_popup_beside_every_path_is_detected_but_causes_no_replanning() {
                 p.segments()
                     .all(|(a, b)| point_segment_distance(*c, a, b) >= popup.danger_radius_m + 100.0)
             }) && keep_out
-                .circles
+                .circles()
                 .iter()
                 .all(|k| k.center.distance(*c) > k.radius + popup.critical_radius_m)
                 && c.distance(s.targets()[0].position_m)
@@ -228,10 +228,7 @@ known = false
         );
         let s = Scenario::from_str_as(&file, Format::Toml, "chain").unwrap();
         let popup = s.threats()[0].clone();
-        let keep_out = KeepOut {
-            circles: vec![popup.critical_circle()],
-            polygons: Vec::new(),
-        };
+        let keep_out = KeepOut::new(vec![popup.critical_circle()], Vec::new());
         let rest = Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)]);
         let pose = Pose {
             at: Point::new(4000.0, 0.0),

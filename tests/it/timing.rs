@@ -253,10 +253,7 @@ mod entry {
             Point::new(4000.0, 0.0),
             Point::new(10_000.0, 0.0),
         ]);
-        let keep_out = KeepOut {
-            circles: vec![Circle::new(Point::new(5000.0, 3000.0), 500.0)],
-            polygons: vec![],
-        };
+        let keep_out = KeepOut::new(vec![Circle::new(Point::new(5000.0, 3000.0), 500.0)], vec![]);
         for theta in [PI - 0.6, PI - 0.2, PI + 0.4] {
             let new = redirect(&path, &circle, theta, 1000.0, &keep_out).expect("reachable entry");
             let (first, _) = new.first_entry(&circle).unwrap();
@@ -301,13 +298,13 @@ mod stretching {
 
     #[test]
     fn reference_segment_reaches_130_past_two_circles() {
-        let keep_out = KeepOut {
-            circles: vec![
+        let keep_out = KeepOut::new(
+            vec![
                 Circle::new(Point::new(35.0, 12.0), 8.0),
                 Circle::new(Point::new(65.0, -12.0), 8.0),
             ],
-            polygons: Vec::new(),
-        };
+            Vec::new(),
+        );
         let c = corridor(&keep_out, 200.0);
         let seed = line(Point::new(0.0, 0.0), Point::new(100.0, 0.0));
         let out = stretch(&seed, 130.0, &c, &StretchSettings::default()).unwrap();
@@ -409,7 +406,7 @@ mod stretching {
                 ];
                 polygons.push(coplan::geom::Polygon::new(pts).unwrap());
             }
-            let keep_out = KeepOut { circles, polygons };
+            let keep_out = KeepOut::new(circles, polygons);
             let c = corridor(&keep_out, 20_000.0);
             let target = 10_000.0 * (1.1 + 0.4 * unit());
             let settings = StretchSettings {
@@ -436,10 +433,10 @@ mod stretching {
 
     #[test]
     fn loiter_adds_the_exact_extra_length_clear_of_keep_out() {
-        let keep_out = KeepOut {
-            circles: vec![Circle::new(Point::new(5000.0, 1500.0), 1000.0)],
-            polygons: Vec::new(),
-        };
+        let keep_out = KeepOut::new(
+            vec![Circle::new(Point::new(5000.0, 1500.0), 1000.0)],
+            Vec::new(),
+        );
         let c = corridor(&keep_out, 20_000.0);
         let seed = Polyline::new(vec![
             Point::new(0.0, 0.0),
