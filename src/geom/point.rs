@@ -103,3 +103,16 @@ pub fn num(v: f64) -> String {
         format!("{v:e}")
     }
 }
+
+/// The same vector in nalgebra, for the rotations and frames of the simulator.
+impl From<Point> for nalgebra::Vector2<f64> {
+    fn from(p: Point) -> Self {
+        Self::new(p.x, p.y)
+    }
+}
+
+impl From<nalgebra::Vector2<f64>> for Point {
+    fn from(v: nalgebra::Vector2<f64>) -> Self {
+        Self::new(v.x, v.y)
+    }
+}

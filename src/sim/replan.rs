@@ -41,7 +41,10 @@ pub fn span_inside(path: &Polyline, circle: &Circle) -> Option<(f64, f64)> {
 }
 
 /// The energy of the chain in km: springs (k_s/2)Σ‖x_{i+1} − x_i‖² plus Σ_i Σ_j c_j/‖x_i − r_j‖⁴;
-/// the ends are fixed, the parameters are the interior masses (x, y interleaved).
+/// the ends are fixed, the parameters are the interior masses (x, y interleaved, km) in one
+/// nalgebra vector, argmin's nalgebra backend doing L-BFGS's vector algebra.
+type Masses = nalgebra::DVector<f64>;
+
 struct Chain {
     a: Point,
     b: Point,
@@ -51,7 +54,7 @@ struct Chain {
 }
 
 impl Chain {
-    fn node(&self, x: &[f64], i: usize, n: usize) -> Point {
+    fn node(&self, x: &Masses, i: usize, n: usize) -> Point {
         if i == 0 {
             self.a
         } else if i == n {
@@ -63,9 +66,9 @@ impl Chain {
 }
 
 impl CostFunction for Chain {
-    type Param = Vec<f64>;
+    type Param = Masses;
     type Output = f64;
-    fn cost(&self, x: &Vec<f64>) -> Result<f64, Error> {
+    fn cost(&self, x: &Masses) -> Result<f64, Error> {
         let n = x.len() / 2 + 1;
         let mut e = 0.0;
         for i in 0..n {
@@ -84,11 +87,11 @@ impl CostFunction for Chain {
 }
 
 impl Gradient for Chain {
-    type Param = Vec<f64>;
-    type Gradient = Vec<f64>;
-    fn gradient(&self, x: &Vec<f64>) -> Result<Vec<f64>, Error> {
+    type Param = Masses;
+    type Gradient = Masses;
+    fn gradient(&self, x: &Masses) -> Result<Masses, Error> {
         let n = x.len() / 2 + 1;
-        let mut g = vec![0.0; x.len()];
+        let mut g = Masses::zeros(x.len());
         for i in 1..n {
             let p = self.node(x, i, n);
             let spring = (p * 2.0 - self.node(x, i - 1, n) - self.node(x, i + 1, n)) * self.spring;
@@ -144,10 +147,10 @@ pub fn chain_of_masses(
         .iter()
         .filter(|t| t.center_m.distance(a).min(t.center_m.distance(b)) < reach)
         .collect();
-    let x0: Vec<f64> = init[1..n]
-        .iter()
-        .flat_map(|p| [km(*p).x, km(*p).y])
-        .collect();
+    let x0 = Masses::from_iterator(
+        2 * (n - 1),
+        init[1..n].iter().flat_map(|p| [km(*p).x, km(*p).y]),
+    );
     let r_km = danger.radius * 1e-3;
     // The weakest chain that clears would skim the other critical areas it bends towards; it
     // keeps the tracking margin from them (or the section's own clearance, when less).
@@ -163,7 +166,7 @@ pub fn chain_of_masses(
             .fold(f64::INFINITY, f64::min)
     };
     let keep_m = clearance(&section).min(TRACKING_MARGIN_M);
-    let equilibrium = |strength: f64, x: Vec<f64>| -> Option<(Vec<f64>, Option<Polyline>)> {
+    let equilibrium = |strength: f64, x: Masses| -> Option<(Masses, Option<Polyline>)> {
         let chain = Chain {
             a: km(a),
             b: km(b),
@@ -178,7 +181,7 @@ pub fn chain_of_masses(
         };
         let x = minimise(chain, x)?;
         let pts: Vec<Point> = std::iter::once(a)
-            .chain(x.chunks(2).map(|c| m(Point::new(c[0], c[1]))))
+            .chain(x.as_slice().chunks(2).map(|c| m(Point::new(c[0], c[1]))))
             .chain(std::iter::once(b))
             .collect();
         let line = Polyline::new(pts);
@@ -231,7 +234,7 @@ fn push_out(p: Point, danger: &Circle, chord: Point) -> Point {
     danger.center + dir * (1.05 * danger.radius)
 }
 
-fn minimise(chain: Chain, x0: Vec<f64>) -> Option<Vec<f64>> {
+fn minimise(chain: Chain, x0: Masses) -> Option<Masses> {
     let solver = LBFGS::new(MoreThuenteLineSearch::new(), 7)
         .with_tolerance_grad(1e-10)
         .ok()?;

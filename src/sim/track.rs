@@ -8,6 +8,7 @@
 //! e(t) = (e₀ + (v·e₀/L + e₀′)·t)·e^(−vt/L) — the closed form the tests check.
 
 use crate::geom::{KeepOut, Point, Polyline, corner_half_tangents, corner_share};
+use nalgebra::{Isometry2, Point2, Rotation2, UnitComplex, Vector2};
 
 /// A densely sampled flyable reference: points, headings, curvatures, arc lengths.
 #[derive(Debug, Clone, PartialEq)]
@@ -205,33 +206,30 @@ pub fn errors(pose: Pose, reference: &Reference, k: usize) -> (f64, f64, f64) {
         (k.saturating_sub(1), k)
     };
     let (a, b) = (reference.points[i], reference.points[j]);
+    // The segment's frame: origin a, x along a→b. The lateral error is the pose's y in it
+    // (the same for every foot point on the segment's line), the heading error its angle.
     let d = b - a;
-    let len = d.norm().max(1e-12);
-    let u = d * (1.0 / len);
-    let t = ((pose.at - a).dot(u) / len).clamp(0.0, 1.0);
-    let foot = a + d * t;
-    let e = u.cross(pose.at - foot);
-    let heading = u.y.atan2(u.x);
-    let theta_e = wrap(pose.heading - heading);
-    (e, theta_e, reference.curvature[i])
+    let frame = Isometry2::new(a.into(), d.y.atan2(d.x));
+    let local = frame.inverse_transform_point(&Point2::from(Vector2::from(pose.at)));
+    let theta_e = (frame.rotation.inverse() * UnitComplex::new(pose.heading)).angle();
+    (local.y, theta_e, reference.curvature[i])
 }
 
 /// One exact unicycle step of `h` seconds at speed `v` and turn rate `omega`.
 pub fn step(pose: Pose, v: f64, omega: f64, h: f64) -> Pose {
     let psi = pose.heading;
-    let at = if omega.abs() < 1e-12 {
-        pose.at + Point::from_angle(psi) * (v * h)
+    let turn = omega * h;
+    // The displacement in the body frame (x ahead, y left): a chord of the turn circle,
+    // (r·sin Δ, r·(1 − cos Δ)) with 1 − cos Δ = 2·sin²(Δ/2) (no cancellation for small Δ).
+    let ahead = if omega.abs() < 1e-12 {
+        Vector2::new(v * h, 0.0)
     } else {
         let r = v / omega;
-        pose.at
-            + Point::new(
-                r * ((psi + omega * h).sin() - psi.sin()),
-                r * (psi.cos() - (psi + omega * h).cos()),
-            )
+        Vector2::new(r * turn.sin(), 2.0 * r * (0.5 * turn).sin().powi(2))
     };
     Pose {
-        at,
-        heading: wrap(psi + omega * h),
+        at: pose.at + Point::from(Rotation2::new(psi) * ahead),
+        heading: wrap(psi + turn),
     }
 }
 
