@@ -15,6 +15,7 @@ pub mod gate;
 pub mod generator;
 pub mod geom;
 pub mod plan;
+pub mod progress;
 pub mod report;
 pub mod roadmap;
 pub mod scenario;

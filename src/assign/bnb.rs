@@ -12,6 +12,7 @@
 
 use super::lp::{LpAccuracy, LpOutcome, solve_lp, solve_lp_with};
 use super::milp::Milp;
+use crate::progress::{Meter, Task};
 use std::time::{Duration, Instant};
 
 /// Settings of the search.
@@ -179,7 +180,11 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
         parent_bound: f64::NEG_INFINITY,
     });
     let mut root_bound = None;
+    let meter = Meter::start(Task::BranchAndBound, s.node_limit as u64);
     while let Some(node) = open.next() {
+        if out.nodes % 16 == 0 {
+            meter.set(out.nodes as u64, || node_note(best, &open));
+        }
         if pruned_by(node.parent_bound, best) {
             continue;
         }
@@ -257,6 +262,16 @@ pub fn branch_and_bound(milp: &Milp, s: &BnbSettings) -> BnbResult {
     }
     let open = open.bounds();
     finish(milp, out, &open, &unresolved, best, root_bound)
+}
+
+/// How the search stands, for a progress bar: incumbent and best open bound (perturbed costs).
+fn node_note(best: f64, open: &OpenNodes) -> String {
+    let bound = open.bounds().into_iter().fold(f64::INFINITY, f64::min);
+    if best.is_finite() {
+        format!("incumbent {best:.6}, open bound {bound:.6}")
+    } else {
+        "no incumbent yet".to_owned()
+    }
 }
 
 /// The nodes not yet explored, in the order of best-bound search with depth-first dives: the

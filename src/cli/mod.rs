@@ -38,6 +38,7 @@ mod compare;
 mod field;
 mod generate;
 mod plan;
+mod progress;
 mod roadmap;
 mod show;
 mod simulate;
@@ -134,6 +135,7 @@ pub fn run() -> Result<ExitCode> {
             return Ok(ExitCode::from(u8::from(usage_error)));
         }
     };
+    progress::install();
     let code = dispatch(cli)?;
     if let Some(e) = stdout_error() {
         anyhow::bail!("cannot write to standard output: {e}");

@@ -9,6 +9,7 @@ use super::{
 use crate::candidates::{Candidate, Source, near_duplicate, normalise_costs};
 use crate::cost::Radar;
 use crate::geom::{KeepOut, Polyline};
+use crate::progress::{Meter, Task};
 use crate::scenario::{Scenario, Target, TargetId, Vehicle, VehicleId};
 use std::time::Instant;
 
@@ -83,6 +84,8 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         steady: Vec::new(),
     };
     let ctx = Context::new(scenario);
+    let solves = scenario.targets().len() * (1 + scenario.vehicles().len());
+    let meter = Meter::start(Task::FieldSolves, solves as u64);
     for target in scenario.targets() {
         let grid = goal_grid(scenario, target);
         let sinks = SinkJobs::new(scenario.vehicles());
@@ -94,7 +97,7 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                     let t = Instant::now();
                     let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
                     let elapsed = ms(t.elapsed());
-                    (snaps, elapsed, sinks.drain(&ctx, target))
+                    (snaps, elapsed, sinks.drain(&ctx, target, &meter))
                 });
                 let t = Instant::now();
                 // One hierarchy per target: the steady field and every vehicle's sink field.
@@ -102,13 +105,14 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                 let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
                     .expect("the solver of the grid itself");
                 let steady_ms = ms(t.elapsed());
+                meter.add(1);
                 let _ = sinks.steady.set((solver, steady));
                 // Every core takes sink fields; the snapshot thread joins in when it is done.
                 let busy = if snapshots.is_finished() { 1 } else { 2 };
                 let helpers: Vec<_> = (0..cores().saturating_sub(busy))
-                    .map(|_| scope.spawn(|| sinks.drain(&ctx, target)))
+                    .map(|_| scope.spawn(|| sinks.drain(&ctx, target, &meter)))
                     .collect();
-                let mut done = sinks.drain(&ctx, target);
+                let mut done = sinks.drain(&ctx, target, &meter);
                 done.extend(helpers.into_iter().flat_map(join));
                 let (snaps, snapshots_ms, theirs) = join(snapshots);
                 done.extend(theirs);
@@ -199,7 +203,7 @@ impl<'a> SinkJobs<'a> {
     /// Takes vehicles until none is left (none before the steady field is set); returns
     /// their outcomes by vehicle index. Which thread takes which vehicle does not change any
     /// outcome.
-    fn drain(&self, ctx: &Context, target: &Target) -> Vec<(usize, SinkOutcome)> {
+    fn drain(&self, ctx: &Context, target: &Target, meter: &Meter) -> Vec<(usize, SinkOutcome)> {
         let Some((solver, steady)) = self.steady.get() else {
             return Vec::new();
         };
@@ -211,6 +215,7 @@ impl<'a> SinkJobs<'a> {
             };
             let mut timings = FieldTimings::default();
             let (reached, stopped) = ctx.sink_paths(v, target, solver, steady, &mut timings);
+            meter.add(1);
             mine.push((
                 k,
                 SinkOutcome {

@@ -26,6 +26,7 @@ pub use steady::{
 pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer, sink_starts};
 
 use crate::geom::{Point, Polyline};
+use crate::progress::{Meter, Task};
 use crate::scenario::{FieldOptions, Scenario, Target};
 
 /// Which field a set of values is.
@@ -119,10 +120,16 @@ pub fn snapshot_fields(grid: &Grid, opts: &FieldOptions, steps: &[u32]) -> Vec<F
         opts.time_step_fraction,
         &zeros,
     );
+    let meter = sorted
+        .last()
+        .map(|&last| Meter::start(Task::UnsteadySteps, last.into()));
     sorted
         .into_iter()
         .map(|step| {
             scheme.run(step as usize - scheme.steps().min(step as usize));
+            if let Some(m) = &meter {
+                m.set(step.into(), String::new);
+            }
             let kind = FieldKind::Snapshot {
                 step,
                 time_s: f64::from(step) * tau,

@@ -15,6 +15,7 @@ use crate::flyable::ease_corners;
 use crate::gate::{Hazards, check_route, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
 use crate::plan::Plan;
+use crate::progress::{Meter, Task};
 use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
 use crate::timing::{Corridor, StretchSettings, insert_loiter, stretch};
 use replan::{chain_of_masses, scanning_route};
@@ -291,6 +292,7 @@ impl<'a> Sim<'a> {
         self.record();
         // Time as a step count times h, so it always advances (t += h stalls for tiny h).
         let mut step: u64 = 0;
+        let meter = Meter::start(Task::Simulation, t_max.ceil() as u64);
         while self.flights.iter().any(|f| f.phase == Phase::Flying) && self.t < t_max {
             for _ in 0..sub {
                 self.advance(h);
@@ -300,6 +302,10 @@ impl<'a> Sim<'a> {
                 self.sense();
             }
             self.record();
+            meter.set(self.t as u64, || {
+                let flying = self.flights.iter().filter(|f| f.phase == Phase::Flying);
+                format!("t = {:.0} s, {} flying", self.t, flying.count())
+            });
         }
     }
 

@@ -9,6 +9,7 @@ mod field;
 mod fuzzed;
 mod geom;
 mod plan;
+mod progress;
 mod roadmap;
 mod robust;
 mod sim;
