@@ -30,7 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             team.tot_s
         );
     }
-    if sim.status != "ok" {
+    if !sim.status.is_ok() {
         std::process::exit(2);
     }
     Ok(())

@@ -33,7 +33,7 @@ pub use scenario::Scenario;
 /// let p = plan(&s, Method::Field);
 /// assert!(p.ok(), "{}", p.status());
 /// let sim = simulate(&s, &p);
-/// assert_eq!(sim.status, "ok");
+/// assert!(sim.status.is_ok(), "{}", sim.status);
 /// # Ok::<(), coplan::Error>(())
 /// ```
 pub mod prelude {
@@ -45,6 +45,6 @@ pub mod prelude {
         AssignOptions, AssignWeights, Method, Objective, Scenario, ScenarioFile, Target, TargetId,
         Threat, ThreatId, Vehicle, VehicleId,
     };
-    pub use crate::sim::{Event, EventKind, Simulation, simulate};
+    pub use crate::sim::{Event, EventKind, SimStatus, Simulation, simulate};
     pub use crate::{Error, Result};
 }

@@ -11,17 +11,86 @@ use crate::scenario::{AssignOptions, Method, Scenario};
 use crate::timing::{TeamStatus, TimedTeam, coordinate};
 use std::time::Instant;
 
+/// A step of the pipeline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StageName {
+    /// Field candidates.
+    Field,
+    /// Voronoi roadmap candidates.
+    Roadmap,
+    /// Target assignment.
+    Assign,
+    /// Time over target and path stretching.
+    Timing,
+}
+
+impl StageName {
+    /// The contract's name: `field`, `roadmap`, `assign` or `timing`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Field => "field",
+            Self::Roadmap => "roadmap",
+            Self::Assign => "assign",
+            Self::Timing => "timing",
+        }
+    }
+}
+
+impl std::fmt::Display for StageName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.as_str())
+    }
+}
+
+/// How a stage ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StageStatus {
+    /// Everything it should.
+    Ok,
+    /// Enough for the next stage, with a shortfall, in words (some pairs without a path, an
+    /// assignment not proven optimal).
+    Partial(String),
+    /// Not enough for the next stage; why, in words.
+    Failed(String),
+}
+
+impl StageStatus {
+    /// The stage went well enough for the next one.
+    pub fn ok(&self) -> bool {
+        !matches!(self, Self::Failed(_))
+    }
+
+    /// `ok`, or the shortfall or failure in words (the contract's `status` string).
+    pub fn text(&self) -> &str {
+        match self {
+            Self::Ok => "ok",
+            Self::Partial(why) | Self::Failed(why) => why,
+        }
+    }
+}
+
+impl std::fmt::Display for StageStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.text())
+    }
+}
+
 /// One stage's outcome.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stage {
-    /// `field`, `roadmap`, `assign` or `timing`.
-    pub name: &'static str,
-    /// The stage went well enough for the next one.
-    pub ok: bool,
-    /// `ok`, or what went wrong, in words.
-    pub status: String,
+    /// Which stage.
+    pub name: StageName,
+    /// How it ended.
+    pub status: StageStatus,
     /// Wall time, ms (not deterministic).
     pub wall_ms: f64,
+}
+
+impl Stage {
+    /// The stage went well enough for the next one.
+    pub fn ok(&self) -> bool {
+        self.status.ok()
+    }
 }
 
 /// Everything the planner produced.
@@ -48,14 +117,14 @@ pub struct Plan {
 impl Plan {
     /// Every stage is OK.
     pub fn ok(&self) -> bool {
-        self.stages.iter().all(|s| s.ok)
+        self.stages.iter().all(Stage::ok)
     }
 
     /// `ok`, or the first failing stage's name and status.
     pub fn status(&self) -> String {
         self.stages
             .iter()
-            .find(|s| !s.ok)
+            .find(|s| !s.ok())
             .map_or_else(|| "ok".to_string(), |s| format!("{}: {}", s.name, s.status))
     }
 
@@ -102,7 +171,7 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
             stages: pooled
                 .stages
                 .iter()
-                .filter(|s| s.name == "field" || s.name == "roadmap")
+                .filter(|s| matches!(s.name, StageName::Field | StageName::Roadmap))
                 .cloned()
                 .collect(),
             ..pooled.clone()
@@ -152,7 +221,7 @@ pub struct CandidateSet {
 /// use coplan::{Scenario, plan::generate_candidates, scenario::Method};
 /// let s = Scenario::paper().unwrap();
 /// let set = generate_candidates(&s, Method::Field);
-/// assert!(set.stages.iter().all(|st| st.ok));
+/// assert!(set.stages.iter().all(|st| st.ok()));
 /// assert!(set.candidates.iter().all(|c| c.source.is_field()));
 /// ```
 pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet {
@@ -173,9 +242,11 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
             .collect();
         out.candidates
             .extend(f.pairs.iter().flat_map(|p| p.candidates.clone()));
-        let mut stage = candidate_stage("field", &missing, t0);
+        let mut stage = candidate_stage(StageName::Field, &missing, t0);
         if let Some(cell) = refined_m {
-            stage.status = format!("{} (grid refined to {cell} m)", stage.status);
+            // Every pair reached on the finer grid still says which grid it took.
+            stage.status =
+                StageStatus::Partial(format!("{} (grid refined to {cell} m)", stage.status));
         }
         out.stages.push(stage);
         out.field = Some(f);
@@ -191,14 +262,19 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
             .collect();
         out.candidates
             .extend(pairs.iter().flat_map(|p| p.candidates.clone()));
-        out.stages.push(candidate_stage("roadmap", &missing, t0));
+        out.stages
+            .push(candidate_stage(StageName::Roadmap, &missing, t0));
         out.roadmap = Some((r, pairs));
     }
     make_flyable(scenario, &mut out.candidates);
     if out.candidates.is_empty() {
         // Nothing to assign: the generators failed, and the stages after them do not run.
         for stage in &mut out.stages {
-            stage.ok = false;
+            let why = match &stage.status {
+                StageStatus::Ok => "no candidate path".to_owned(),
+                other => other.text().to_owned(),
+            };
+            stage.status = StageStatus::Failed(why);
         }
     }
     out
@@ -218,12 +294,11 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         AssignStatus::Optimal | AssignStatus::Feasible { .. }
     );
     out.stages.push(Stage {
-        name: "assign",
-        ok,
+        name: StageName::Assign,
         status: match a.status {
-            AssignStatus::Optimal => "ok".into(),
-            AssignStatus::Feasible { .. } => a.unproven().unwrap_or_default(),
-            _ => assign_reason(a.status, &out.candidates),
+            AssignStatus::Optimal => StageStatus::Ok,
+            AssignStatus::Feasible { .. } => StageStatus::Partial(a.unproven().unwrap_or_default()),
+            _ => StageStatus::Failed(assign_reason(a.status, &out.candidates)),
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
     });
@@ -239,12 +314,11 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         .map(|t| team_reason(scenario, t))
         .collect();
     out.stages.push(Stage {
-        name: "timing",
-        ok: failed.is_empty(),
+        name: StageName::Timing,
         status: if failed.is_empty() {
-            "ok".into()
+            StageStatus::Ok
         } else {
-            failed.join("; ")
+            StageStatus::Failed(failed.join("; "))
         },
         wall_ms,
     });
@@ -306,14 +380,13 @@ fn field_candidates(scenario: &Scenario) -> (FieldCandidates, Option<f64>) {
     (best, refined)
 }
 
-fn candidate_stage(name: &'static str, missing: &[String], t0: Instant) -> Stage {
+fn candidate_stage(name: StageName, missing: &[String], t0: Instant) -> Stage {
     Stage {
         name,
-        ok: true,
         status: if missing.is_empty() {
-            "ok".into()
+            StageStatus::Ok
         } else {
-            format!("no path for {}", missing.join(", "))
+            StageStatus::Partial(format!("no path for {}", missing.join(", ")))
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
     }

@@ -3,7 +3,7 @@
 
 use anyhow::Result;
 use coplan::Scenario;
-use coplan::plan::plan;
+use coplan::plan::{StageName, StageStatus, plan};
 use coplan::report;
 use std::process::ExitCode;
 
@@ -46,7 +46,7 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     if let Some(st) = p
         .stages
         .iter()
-        .find(|st| st.name == "assign" && st.ok && st.status != "ok")
+        .find(|st| st.name == StageName::Assign && matches!(st.status, StageStatus::Partial(_)))
     {
         eprintln!("coplan: warning: {}: {}", st.name, st.status);
     }

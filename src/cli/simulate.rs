@@ -65,7 +65,7 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
         sim.wall_ms,
         dir.display()
     );
-    Ok(if sim.status == "ok" {
+    Ok(if sim.status.is_ok() {
         ExitCode::SUCCESS
     } else {
         super::nothing_usable(format!("simulate: {}", sim.status))

@@ -175,9 +175,9 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
             .stages
             .iter()
             .map(|s| StageJson {
-                name: s.name,
-                ok: s.ok,
-                status: s.status.clone(),
+                name: s.name.as_str(),
+                ok: s.ok(),
+                status: s.status.to_string(),
             })
             .collect(),
         timings_ms,

@@ -59,7 +59,7 @@ pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
     pretty_json(&json!({
         "scenario": s.name(),
         "method": sim.method.as_str(),
-        "status": sim.status,
+        "status": sim.status.to_string(),
         "dt_s": sim.dt_s,
         "tracks": tracks,
         "events": events,
@@ -114,7 +114,7 @@ fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
                 "vehicles".into(),
                 json!(vehicles.iter().map(vid).collect::<Vec<_>>()),
             );
-            o.insert("strategy".into(), json!(strategy));
+            o.insert("strategy".into(), json!(strategy.to_string()));
             o.insert("wall_ms".into(), json!(wall_ms));
             let tots: Map<String, Value> = tot_s
                 .iter()

@@ -100,8 +100,8 @@ pub enum EventKind {
     Replanned {
         /// Vehicle indices.
         vehicles: Vec<usize>,
-        /// `chain_of_masses`, `scanning`, `rediffusion`, `voronoi`, `reassignment`.
-        strategy: String,
+        /// How, one entry per method used (in the order of their names).
+        strategy: Strategies,
         /// Wall time of the replanning, ms (not deterministic).
         wall_ms: f64,
         /// TOT* of each affected team after re-timing, (target, s).
@@ -143,6 +143,63 @@ impl EventKind {
     }
 }
 
+/// One way of giving vehicles new paths or times in flight.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Replanner {
+    /// The chain of masses around the pop-up.
+    ChainOfMasses,
+    /// The scanning route (paper Fig. 10).
+    Scanning,
+    /// The field re-diffused with the pop-up.
+    Rediffusion,
+    /// The roadmap rebuilt with the pop-up.
+    Voronoi,
+    /// A new assignment of the vehicles still flying (after a drop-out).
+    Reassignment,
+    /// New times only, same paths (after a drop-out the team survives).
+    Retime,
+}
+
+impl Replanner {
+    /// The contract's name, e.g. `chain_of_masses`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::ChainOfMasses => "chain_of_masses",
+            Self::Scanning => "scanning",
+            Self::Rediffusion => "rediffusion",
+            Self::Voronoi => "voronoi",
+            Self::Reassignment => "reassignment",
+            Self::Retime => "retime",
+        }
+    }
+}
+
+/// The methods of one replanning, each once, in the order of their names; shown joined by
+/// "+" (the contract's `strategy`, e.g. `chain_of_masses+scanning`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Strategies(Vec<Replanner>);
+
+impl Strategies {
+    /// The methods used, each once, sorted by name.
+    pub fn new(mut used: Vec<Replanner>) -> Self {
+        used.sort_unstable_by_key(|r| r.as_str());
+        used.dedup();
+        Self(used)
+    }
+
+    /// The methods, sorted by name.
+    pub fn used(&self) -> &[Replanner] {
+        &self.0
+    }
+}
+
+impl std::fmt::Display for Strategies {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = self.0.iter().map(|r| r.as_str()).collect();
+        f.pad(&names.join("+"))
+    }
+}
+
 /// A team as the simulation keeps it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimTeam {
@@ -154,13 +211,42 @@ pub struct SimTeam {
     pub members: Vec<usize>,
 }
 
+/// How the simulated mission ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimStatus {
+    /// Every team arrived together, every track clear.
+    Ok,
+    /// Not flown at all; why, with the fix.
+    NotFlown(String),
+    /// Flown, with these problems (a team that did not arrive together, a breach, ...).
+    Problems(Vec<String>),
+}
+
+impl SimStatus {
+    /// The mission went as planned.
+    pub fn is_ok(&self) -> bool {
+        *self == Self::Ok
+    }
+}
+
+impl std::fmt::Display for SimStatus {
+    /// The contract's `status` string: `ok`, or the reasons joined by "; ".
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Ok => f.write_str("ok"),
+            Self::NotFlown(why) => f.write_str(why),
+            Self::Problems(all) => f.write_str(&all.join("; ")),
+        }
+    }
+}
+
 /// The whole simulated mission.
 #[derive(Debug, Clone)]
 pub struct Simulation {
     /// Method of the plan flown.
     pub method: Method,
-    /// `ok`, or what went wrong.
-    pub status: String,
+    /// How it ended.
+    pub status: SimStatus,
     /// Sample spacing, s.
     pub dt_s: f64,
     /// One flight per vehicle (scenario order).
@@ -183,9 +269,9 @@ pub fn simulate(scenario: &Scenario, plan: &Plan) -> Simulation {
     let (budget, limit) = (sim.step_budget(), scenario.file().limits.max_sim_steps);
     if budget > limit {
         let mut out = sim.finish();
-        out.status = format!(
+        out.status = SimStatus::NotFlown(format!(
             "not flown: the mission may take {budget:.3e} integration steps, more than [limits] max_sim_steps = {limit:.3e}; raise [sim] dt_s, lower substeps, or raise the limit"
-        );
+        ));
         return out;
     }
     sim.run();
@@ -412,7 +498,7 @@ impl<'a> Sim<'a> {
         if flying.len() as u32 >= self.scenario.targets()[target].team_min {
             let t0 = Instant::now();
             let tots = self.retime(&[k]);
-            self.push_replanned(flying, "retime".into(), t0, tots);
+            self.push_replanned(flying, Strategies::new(vec![Replanner::Retime]), t0, tots);
             return;
         }
         self.reassign();
@@ -487,7 +573,12 @@ impl<'a> Sim<'a> {
                 self.send_home(v, "not needed by the reassignment");
             }
         }
-        self.push_replanned(sent, "reassignment".into(), t0, tots);
+        self.push_replanned(
+            sent,
+            Strategies::new(vec![Replanner::Reassignment]),
+            t0,
+            tots,
+        );
     }
 
     /// The scenario of the current state: the `vehicles` at their positions departing now,
@@ -595,8 +686,6 @@ impl<'a> Sim<'a> {
                 None => self.send_home(v, "no path around the pop-up threat"),
             }
         }
-        strategies.sort_unstable();
-        strategies.dedup();
         if strategies.is_empty() {
             return; // every affected vehicle was sent home (logged as `returned`)
         }
@@ -605,13 +694,13 @@ impl<'a> Sim<'a> {
         teams_sorted.sort_unstable();
         teams_sorted.dedup();
         let tots = self.retime(&teams_sorted);
-        self.push_replanned(affected, strategies.join("+"), t0, tots);
+        self.push_replanned(affected, Strategies::new(strategies), t0, tots);
     }
 
     fn push_replanned(
         &mut self,
         vehicles: Vec<usize>,
-        strategy: String,
+        strategy: Strategies,
         t0: Instant,
         tot_s: Vec<(usize, f64)>,
     ) {
@@ -651,7 +740,7 @@ impl<'a> Sim<'a> {
         popup: &Threat,
         threats: &[Threat],
         keep_out: &KeepOut,
-    ) -> Option<(Polyline, String)> {
+    ) -> Option<(Polyline, Replanner)> {
         let o = &self.scenario.file().sim;
         let rest = self.remaining(v);
         let r_min = self.vehicle(v).min_turn_radius_m;
@@ -671,23 +760,21 @@ impl<'a> Sim<'a> {
         let heading = Some(Point::from_angle(pose.heading));
         // Easing keeps out of the pop-up's danger area too, which the replanners avoid.
         let ease_keep_out = keep_out.clone().with_circles([popup.danger_circle()]);
-        let tag = |p: Option<Polyline>, name: &str| {
+        let tag = |p: Option<Polyline>, how: Replanner| {
             let p = p?;
             // The chain of masses and the scanning route are smooth where they bend round
             // the pop-up; easing would replace their arcs by chords the vehicle cuts inside.
-            let graph = matches!(name, "voronoi" | "rediffusion");
+            let graph = matches!(how, Replanner::Voronoi | Replanner::Rediffusion);
             let p = match circle {
                 Some(c) if graph => ease_corners(&p, r_min, &c, &ease_keep_out),
                 _ => p,
             };
             let p = depart(&p, pose.heading, r_min, clear_as(&hazards, &p));
-            check_route(&hazards, &p)
-                .is_empty()
-                .then(|| (p, name.to_string()))
+            check_route(&hazards, &p).is_empty().then_some((p, how))
         };
         // Whether the section to the entry point can be flown at the turn radius (a corner
         // that cannot is cut short in flight, through whatever lies inside it).
-        let flyable = |(p, _): &(Polyline, String)| {
+        let flyable = |(p, _): &(Polyline, Replanner)| {
             circle.is_none_or(|c| {
                 turn_ok(
                     flyable_radius_leaving(&p.split_at_entry(&c).0, heading),
@@ -701,20 +788,20 @@ impl<'a> Sim<'a> {
             let gated: Vec<_> = self
                 .voronoi(v)
                 .into_iter()
-                .filter_map(|p| tag(Some(p), "voronoi"))
+                .filter_map(|p| tag(Some(p), Replanner::Voronoi))
                 .collect();
             let first_flyable = gated.iter().position(&flyable).unwrap_or(0);
             gated.into_iter().nth(first_flyable)
         };
         match o.replan {
-            ReplanStrategy::ChainOfMasses => tag(chain(), "chain_of_masses"),
-            ReplanStrategy::Scanning => tag(scan(), "scanning"),
-            ReplanStrategy::Rediffusion => tag(self.rediffusion(v), "rediffusion"),
+            ReplanStrategy::ChainOfMasses => tag(chain(), Replanner::ChainOfMasses),
+            ReplanStrategy::Scanning => tag(scan(), Replanner::Scanning),
+            ReplanStrategy::Rediffusion => tag(self.rediffusion(v), Replanner::Rediffusion),
             ReplanStrategy::Voronoi => voronoi(),
-            ReplanStrategy::Auto => tag(chain(), "chain_of_masses")
-                .or_else(|| tag(scan(), "scanning"))
+            ReplanStrategy::Auto => tag(chain(), Replanner::ChainOfMasses)
+                .or_else(|| tag(scan(), Replanner::Scanning))
                 .or_else(|| match self.plan.method {
-                    Method::Field => tag(self.rediffusion(v), "rediffusion"),
+                    Method::Field => tag(self.rediffusion(v), Replanner::Rediffusion),
                     _ => voronoi(),
                 }),
         }
@@ -953,9 +1040,9 @@ impl<'a> Sim<'a> {
         Simulation {
             method: self.plan.method,
             status: if problems.is_empty() {
-                "ok".into()
+                SimStatus::Ok
             } else {
-                problems.join("; ")
+                SimStatus::Problems(problems)
             },
             dt_s: self.scenario.file().sim.dt_s,
             flights: self.flights,

@@ -542,10 +542,14 @@ fn a_search_stopped_by_its_node_limit_says_so_and_repeats_exactly() {
         a.status
     );
     assert_eq!(a.stopped_by, Some(coplan::assign::BnbLimit::Nodes));
-    let stage = p.stages.iter().find(|st| st.name == "assign").unwrap();
-    assert!(stage.ok, "a feasible assignment is still timed");
+    let stage = p
+        .stages
+        .iter()
+        .find(|st| st.name == coplan::plan::StageName::Assign)
+        .unwrap();
+    assert!(stage.ok(), "a feasible assignment is still timed");
     assert!(
-        stage.status.starts_with("feasible") && stage.status.contains("node_limit"),
+        matches!(&stage.status, coplan::plan::StageStatus::Partial(why) if why.starts_with("feasible") && why.contains("node_limit")),
         "{}",
         stage.status
     );

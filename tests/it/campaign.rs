@@ -89,12 +89,12 @@ fn run(seeds: std::ops::Range<u64>) -> Tally {
 fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
     let sim = coplan::sim::simulate(s, p);
     let calm = s.popup_threats().next().is_none() && s.file().sim.dropout.is_empty();
-    let ok = sim.status == "ok";
+    let ok = sim.status.is_ok();
     for (k, hit) in [true, ok, calm, calm && ok].into_iter().enumerate() {
         tally.flown[k] += usize::from(hit);
     }
     tally.breaches.extend(track_breaches(s, &sim));
-    if sim.status.contains("breach") {
+    if sim.status.to_string().contains("breach") {
         let line = format!("{}: {}", s.name(), sim.status);
         if seen_from_inside(s, &sim) {
             tally.unavoidable.push(line);
@@ -106,7 +106,7 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
         let line = format!("{}: {}", s.name(), sim.status);
         // With no pop-up and no drop-out every team arrives within 1 s; otherwise a team
         // that does not names the member and the reason it was sent home.
-        if calm || !sim.status.contains("returned:") {
+        if calm || !sim.status.to_string().contains("returned:") {
             tally.sim_unexplained.push(line.clone());
         }
         tally.sim_failures.push(line);
@@ -116,8 +116,8 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
 /// Every pop-up named in a breach of `sim`'s status was first detected from inside its
 /// critical area (from the detection event's range and the scenario's radius alone).
 fn seen_from_inside(s: &coplan::Scenario, sim: &coplan::sim::Simulation) -> bool {
-    let breached: Vec<&str> = sim
-        .status
+    let status = sim.status.to_string();
+    let breached: Vec<&str> = status
         .split("breach of the critical area of ")
         .skip(1)
         .filter_map(|rest| rest.split(' ').next())

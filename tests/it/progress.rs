@@ -25,13 +25,17 @@ impl Observer for Forward {
         let mut m = self.0.meters.lock().unwrap();
         m.insert(id, (task, total, Vec::new(), false));
     }
+    // Meters that tests beside this one started before the observer was installed are
+    // unknown here and ignored.
     fn update(&self, id: u64, done: u64, _note: &str) {
-        let mut m = self.0.meters.lock().unwrap();
-        m.get_mut(&id).expect("started before updated").2.push(done);
+        if let Some(m) = self.0.meters.lock().unwrap().get_mut(&id) {
+            m.2.push(done);
+        }
     }
     fn finish(&self, id: u64) {
-        let mut m = self.0.meters.lock().unwrap();
-        m.get_mut(&id).expect("started before finished").3 = true;
+        if let Some(m) = self.0.meters.lock().unwrap().get_mut(&id) {
+            m.3 = true;
+        }
     }
 }
 
@@ -46,7 +50,7 @@ fn meters_count_up_to_their_totals_and_field_solves_reach_theirs() {
     let p = plan(&s, Method::Field);
     assert!(p.ok(), "{}", p.status());
     let sim = simulate(&s, &p);
-    assert_eq!(sim.status, "ok");
+    assert!(sim.status.is_ok(), "{}", sim.status);
     // Meters of tests running beside this one are recorded too; all obey the same rules.
     let meters = recorder.meters.lock().unwrap();
     let mut seen = std::collections::HashSet::new();

@@ -404,7 +404,7 @@ fn a_popup_that_appears_after_the_mission_is_never_a_breach() {
     let p = plan(&s, Method::Voronoi);
     assert!(p.ok(), "{}", p.status());
     let sim = coplan::sim::simulate(&s, &p);
-    assert!(!sim.status.contains("breach"), "{}", sim.status);
+    assert!(!sim.status.to_string().contains("breach"), "{}", sim.status);
 }
 
 #[test]
@@ -467,7 +467,7 @@ fn a_vehicle_facing_away_from_its_route_still_arrives_with_its_team() {
         let json = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
         assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
         let sim = coplan::sim::simulate(&s, &p);
-        assert_eq!(sim.status, "ok", "{method:?}");
+        assert!(sim.status.is_ok(), "{}: {method:?}", sim.status);
         let arrivals: Vec<f64> = sim.flights.iter().filter_map(|f| f.arrival_s).collect();
         assert_eq!(arrivals.len(), 2);
         assert!((arrivals[0] - arrivals[1]).abs() <= 1.0, "{arrivals:?}");
@@ -534,7 +534,12 @@ fn planned_clean(s: &Scenario, method: Method) -> coplan::plan::Plan {
 fn planned_and_flown(s: &Scenario, method: Method) -> Vec<f64> {
     let p = planned_clean(s, method);
     let sim = coplan::sim::simulate(s, &p);
-    assert_eq!(sim.status, "ok", "{} {method:?}", s.name());
+    assert!(
+        sim.status.is_ok(),
+        "{}: {} {method:?}",
+        sim.status,
+        s.name()
+    );
     sim.teams
         .iter()
         .map(|t| {
@@ -648,7 +653,7 @@ fn a_replanned_roadmap_path_too_sharp_to_fly_is_not_flown_through_an_obstacle() 
         "the pop-up forces a replanning"
     );
     assert_eq!(crate::twin::track_breaches(&s, &sim), Vec::<String>::new());
-    assert_eq!(sim.status, "ok");
+    assert!(sim.status.is_ok(), "{}", sim.status);
 }
 
 #[test]
@@ -677,9 +682,13 @@ fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
         let s = generate(family, seed);
         let p = plan(&s, Method::Field);
         assert!(p.ok(), "{}: {}", s.name(), p.status());
-        let field = p.stages.iter().find(|st| st.name == "field").unwrap();
+        let field = p
+            .stages
+            .iter()
+            .find(|st| st.name == coplan::plan::StageName::Field)
+            .unwrap();
         assert!(
-            field.status.contains("grid refined to 100 m"),
+            field.status.text().contains("grid refined to 100 m"),
             "{}",
             field.status
         );
@@ -696,9 +705,12 @@ fn a_popup_that_appears_on_a_vehicle_is_a_named_unavoidable_breach() {
     let s = generate(Family::Cluttered, 0);
     let sim = voronoi_flight(&s);
     assert!(
-        sim.status.contains("breach of the critical area of P27")
+        sim.status
+            .to_string()
+            .contains("breach of the critical area of P27")
             && sim
                 .status
+                .to_string()
                 .contains("P27 appeared 455 m from U1, inside its 532 m critical radius"),
         "{}",
         sim.status

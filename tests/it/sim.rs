@@ -114,7 +114,7 @@ fn the_paper_popup_is_detected_and_replanned_around_with_both_methods() {
     for method in [Method::Field, Method::Voronoi] {
         let p = plan(&s, method);
         let sim = simulate(&s, &p);
-        assert_eq!(sim.status, "ok", "{}", method.as_str());
+        assert!(sim.status.is_ok(), "{}: {}", sim.status, method.as_str());
         let detected = sim
             .events
             .iter()
@@ -190,7 +190,7 @@ fn a_popup_beside_every_path_is_detected_but_causes_no_replanning() {
     assert!(kinds.contains(&"popup_detected"), "{kinds:?}");
     assert!(kinds.contains(&"no_replan_needed"), "{kinds:?}");
     assert!(!kinds.contains(&"replanned"), "{kinds:?}");
-    assert_eq!(sim.status, "ok");
+    assert!(sim.status.is_ok(), "{}", sim.status);
 }
 
 #[test]
@@ -284,7 +284,7 @@ fn a_dropout_retimes_the_rest_or_sends_them_home_with_a_status() {
     );
     // Two members are enough: the rest (reassigned with the vehicle left at its start when
     // the plan did not need it) still arrive together.
-    assert_eq!(sim.status, "ok", "{:?}", sim.events);
+    assert!(sim.status.is_ok(), "{}: {:?}", sim.status, sim.events);
     assert!(sim.flights[2].arrival_s.is_none());
     assert_simultaneous(&s, &sim);
     assert!(sim.teams[0].members.len() >= 2);
@@ -298,7 +298,7 @@ fn a_dropout_retimes_the_rest_or_sends_them_home_with_a_status() {
         .filter(|e| matches!(e.kind, EventKind::Returned { .. }))
         .count();
     assert_eq!(returned, 2, "{:?}", sim.events);
-    assert!(sim.status.contains("T1"), "{}", sim.status);
+    assert!(sim.status.to_string().contains("T1"), "{}", sim.status);
 }
 
 /// A random layout: 6–10 threats in a 20 km square, 2–3 vehicles in the south-west, one
@@ -382,10 +382,14 @@ fn random_popups_along_random_paths_never_cause_a_breach() {
         let sim = simulate(&s, &p);
         flown += 1;
         assert_no_breach(&s, &sim);
-        if sim.status == "ok" {
+        if sim.status.is_ok() {
             assert_simultaneous(&s, &sim);
         } else {
-            assert!(sim.status.contains("T:"), "case {case}: {}", sim.status);
+            assert!(
+                sim.status.to_string().contains("T:"),
+                "case {case}: {}",
+                sim.status
+            );
         }
     }
     assert!(flown >= 25, "only {flown} cases flown");
@@ -524,11 +528,11 @@ fn random_popups_in_the_tight_paper_layout_never_cause_a_breach() {
             let sim = simulate(&moved, &p);
             flown += 1;
             assert_no_breach(&moved, &sim);
-            if sim.status == "ok" {
+            if sim.status.is_ok() {
                 assert_simultaneous(&moved, &sim);
             } else {
                 assert!(
-                    sim.status.contains("T1"),
+                    sim.status.to_string().contains("T1"),
                     "{} case {case}: {}",
                     method.as_str(),
                     sim.status
@@ -555,16 +559,21 @@ fn every_replanning_strategy_clears_the_paper_popup_with_both_methods() {
             file.sim.replan = strategy;
             let s = Scenario::new(file, "strategy").unwrap();
             let sim = simulate(&s, &p);
-            let used: Vec<&str> = sim
+            let used: Vec<String> = sim
                 .events
                 .iter()
                 .filter_map(|e| match &e.kind {
-                    EventKind::Replanned { strategy, .. } => Some(strategy.as_str()),
+                    EventKind::Replanned { strategy, .. } => Some(strategy.to_string()),
                     _ => None,
                 })
                 .collect();
             assert_eq!(used, [name], "{} {name}", method.as_str());
-            assert_eq!(sim.status, "ok", "{} {name}", method.as_str());
+            assert!(
+                sim.status.is_ok(),
+                "{}: {} {name}",
+                sim.status,
+                method.as_str()
+            );
             assert_no_breach(&s, &sim);
             assert_simultaneous(&s, &sim);
         }
@@ -582,7 +591,13 @@ fn every_problem_flies_with_both_methods_without_a_breach() {
                 continue;
             }
             let sim = simulate(&s, &p);
-            assert_eq!(sim.status, "ok", "{} {}", s.name(), method.as_str());
+            assert!(
+                sim.status.is_ok(),
+                "{}: {} {}",
+                sim.status,
+                s.name(),
+                method.as_str()
+            );
             assert_no_breach(&s, &sim);
             assert_simultaneous(&s, &sim);
             // A detection is always followed by its danger check.

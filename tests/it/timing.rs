@@ -714,14 +714,17 @@ stretch = "{stretch}"
         // With stretching off the assignment itself sees the windows do not meet.
         let p = plan(&s, Method::Voronoi);
         assert!(!p.ok());
-        assert_eq!(p.stages.last().unwrap().name, "assign");
+        assert_eq!(
+            p.stages.last().unwrap().name,
+            coplan::plan::StageName::Assign
+        );
         // Without the assignment's timing rows, the timing stage reports it.
         let mut opts = s.planner().assign.clone();
         opts.timing = false;
         let p = coplan::plan::plan_with(&s, Method::Voronoi, &opts);
         let timing = p.stages.last().unwrap();
-        assert_eq!(timing.name, "timing");
-        assert!(!timing.ok);
+        assert_eq!(timing.name, coplan::plan::StageName::Timing);
+        assert!(!timing.ok());
         assert_eq!(p.teams[0].status, TeamStatus::NoCommonTime);
         assert!(p.teams[0].members.is_empty());
     }
