@@ -9,7 +9,7 @@ mod common;
 
 use coplan::Scenario;
 use coplan::assign::{AssignOption, AssignProblem, AssignStatus, AssignTarget, assign};
-use coplan::scenario::{AssignOptions, Method, MilpSolver, Objective};
+use coplan::scenario::{AssignOptions, Method, MilpSolver, Objective, TargetIx, VehicleIx};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -28,8 +28,8 @@ fn instance(vehicles: usize, targets: usize, k: usize) -> AssignProblem {
                 let stretch = 1.0 + 0.3 * rnd();
                 let length_m = straight * stretch;
                 options.push(AssignOption {
-                    vehicle: v,
-                    target: t,
+                    vehicle: VehicleIx(v),
+                    target: TargetIx(t),
                     length_m,
                     exposure: 10.0 * (1.4 - stretch) + rnd(),
                     window_s: [length_m / 80.0, length_m / 50.0],

@@ -16,7 +16,7 @@
 use crate::geom::{
     Circle, KeepOut, Point, Polyline, Shape, flyable_radius_leaving, point_segment_distance,
 };
-use crate::scenario::{ObstacleId, Scenario, ThreatId};
+use crate::scenario::{ObstacleId, Scenario, TargetIx, ThreatId, VehicleIx};
 use std::collections::BTreeSet;
 use std::fmt;
 
@@ -272,8 +272,8 @@ pub fn turn_ok(radius_m: f64, min_m: f64) -> bool {
 /// crossing of the detection circle (from the vehicle's initial heading, when it has one), and `speed_mps` lies in the vehicle's envelope.
 pub fn check_path(
     hazards: &Hazards,
-    vehicle: usize,
-    target: usize,
+    vehicle: VehicleIx,
+    target: TargetIx,
     path: &Polyline,
     speed_mps: f64,
 ) -> Vec<Violation> {

@@ -7,7 +7,7 @@ use crate::candidates::Candidate;
 use crate::field::{self, FieldCandidates, PairStatus};
 use crate::flyable::make_flyable;
 use crate::roadmap::{Roadmap, RoadmapPair};
-use crate::scenario::{AssignOptions, Method, Scenario};
+use crate::scenario::{AssignOptions, Method, Scenario, TargetIx, VehicleIx};
 use crate::timing::{TeamStatus, TimedTeam, coordinate};
 use std::time::Instant;
 
@@ -106,8 +106,9 @@ pub struct Plan {
     pub candidates: Vec<Candidate>,
     /// The assignment (None when no stage before it succeeded).
     pub assignment: Option<Assignment>,
-    /// Target index of each vehicle (None: not sent; empty without an assignment).
-    pub assigned: Vec<Option<usize>>,
+    /// Target of each vehicle, by vehicle position (None: not sent; empty without an
+    /// assignment).
+    pub assigned: Vec<Option<TargetIx>>,
     /// Timed teams, in target order.
     pub teams: Vec<TimedTeam>,
     /// Stages in the order they ran.
@@ -331,13 +332,17 @@ pub fn assigned_targets(
     scenario: &Scenario,
     candidates: &[Candidate],
     assignment: &Assignment,
-) -> Vec<Option<usize>> {
+) -> Vec<Option<TargetIx>> {
     assignment
         .chosen
         .iter()
         .map(|c| {
             let target = &candidates.get((*c)?)?.target;
-            scenario.targets().iter().position(|t| &t.id == target)
+            scenario
+                .targets()
+                .iter()
+                .position(|t| &t.id == target)
+                .map(TargetIx)
         })
         .collect()
 }
@@ -423,7 +428,7 @@ fn team_reason(scenario: &Scenario, t: &TimedTeam) -> String {
 
 fn team_status_words(scenario: &Scenario, t: &TimedTeam) -> String {
     let target = &scenario.targets()[t.target].id;
-    let vehicle = |v: usize| scenario.vehicles()[v].id.to_string();
+    let vehicle = |v: VehicleIx| scenario.vehicles()[v].id.to_string();
     match t.status {
         TeamStatus::Ok => format!("{target}: ok"),
         TeamStatus::NoCommonTime => {

@@ -23,7 +23,7 @@ pub use model::{AssignModel, AssignOption, AssignProblem, AssignTarget, Scales, 
 pub use threshold::{Bottleneck, threshold_search};
 
 use crate::candidates::Candidate;
-use crate::scenario::{AssignOptions, MilpSolver, Scenario};
+use crate::scenario::{AssignOptions, MilpSolver, Scenario, TargetIx, VehicleIx};
 use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
 
@@ -199,8 +199,8 @@ impl AssignProblem {
                 let (vi, ti) = (v_index(c)?, t_index(c)?);
                 let depart = scenario.vehicles()[vi].start_s;
                 Some(AssignOption {
-                    vehicle: vi,
-                    target: ti,
+                    vehicle: VehicleIx(vi),
+                    target: TargetIx(ti),
                     length_m: c.length_m,
                     exposure: c.exposure,
                     window_s: [
@@ -257,7 +257,7 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
         .map(|v| {
             let x = r.x.as_ref()?;
             (0..problem.options.len())
-                .find(|&i| problem.options[i].vehicle == v && x[model.x[i]] > 0.5)
+                .find(|&i| problem.options[i].vehicle == VehicleIx(v) && x[model.x[i]] > 0.5)
         })
         .collect();
     let gap = if r.x.is_some() {

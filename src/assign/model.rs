@@ -7,16 +7,16 @@
 
 use super::milp::{Milp, Sense};
 use super::threshold::Bottleneck;
-use crate::scenario::{AssignOptions, Objective};
+use crate::scenario::{AssignOptions, Objective, TargetIx, VehicleIx};
 use serde::{Deserialize, Serialize};
 
 /// One option: a candidate path of a vehicle to a target, with what the model needs of it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AssignOption {
-    /// Vehicle index.
-    pub vehicle: usize,
-    /// Target index.
-    pub target: usize,
+    /// The vehicle.
+    pub vehicle: VehicleIx,
+    /// The target.
+    pub target: TargetIx,
     /// Path length, m.
     pub length_m: f64,
     /// Exposure at nominal speed, s·km⁻⁴.
@@ -139,7 +139,7 @@ pub fn build(p: &AssignProblem, opts: &AssignOptions) -> AssignModel {
         .iter()
         .enumerate()
         .map(|(j, t)| {
-            let reachable = p.options.iter().any(|o| o.target == j);
+            let reachable = p.options.iter().any(|o| o.target == TargetIx(j));
             let lower = if opts.attack_all { 1.0 } else { 0.0 };
             m.var(
                 format!("y{j}"),
@@ -151,7 +151,7 @@ pub fn build(p: &AssignProblem, opts: &AssignOptions) -> AssignModel {
         })
         .collect();
     for v in 0..p.vehicles {
-        let row: Vec<(usize, f64)> = options_of(p, |o| o.vehicle == v)
+        let row: Vec<(usize, f64)> = options_of(p, |o| o.vehicle == VehicleIx(v))
             .map(|i| (x[i], 1.0))
             .collect();
         if !row.is_empty() {
@@ -201,8 +201,8 @@ fn team_rows(
     target: &AssignTarget,
     w_vehicles: f64,
 ) {
-    let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
-    let mut distinct: Vec<usize> = members.iter().map(|&i| p.options[i].vehicle).collect();
+    let members: Vec<usize> = options_of(p, |o| o.target == TargetIx(j)).collect();
+    let mut distinct: Vec<VehicleIx> = members.iter().map(|&i| p.options[i].vehicle).collect();
     distinct.sort_unstable();
     distinct.dedup();
     let n: Vec<(usize, f64)> = members.iter().map(|&i| (x[i], 1.0)).collect();
@@ -243,7 +243,7 @@ fn timing_rows(
     y: usize,
     j: usize,
 ) -> Vec<(usize, f64)> {
-    let members: Vec<usize> = options_of(p, |o| o.target == j).collect();
+    let members: Vec<usize> = options_of(p, |o| o.target == TargetIx(j)).collect();
     let thetas = breakpoints(members.iter().map(|&i| p.options[i].window_s));
     let w: Vec<usize> = (0..thetas.len())
         .map(|k| m.var(format!("tot_t{j}_{k}"), 0.0, 0.0, 1.0, true))

@@ -2,6 +2,7 @@
 //! distance, TOT distributions), as SVG fragments placed side by side in one document.
 
 use super::svg::{Style, esc, tick_step_m, ticks};
+use crate::scenario::VehicleIx;
 use std::fmt::Write;
 
 /// One panel: data ranges, pixel frame, and the SVG drawn so far.
@@ -197,9 +198,9 @@ pub const SERIES: [&str; 8] = [
     "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#44546A",
 ];
 
-/// The colour of vehicle `v` (its index in the scenario) in every figure of every report.
-pub fn vehicle_colour(v: usize) -> &'static str {
-    SERIES[v % SERIES.len()]
+/// The colour of vehicle `v` in every figure of every report.
+pub fn vehicle_colour(v: VehicleIx) -> &'static str {
+    SERIES[v.0 % SERIES.len()]
 }
 
 fn widen((lo, hi): (f64, f64)) -> (f64, f64) {

@@ -7,7 +7,7 @@ use super::chart::{Chart, document, panel_origin, vehicle_colour};
 use super::plan_json::pretty_json;
 use super::svg::Style;
 use crate::plan::Plan;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, VehicleIx};
 use crate::timing::{Criterion, tot_star};
 use serde_json::{Value, json};
 use std::fmt::Write;
@@ -261,7 +261,7 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
                 .enumerate()
                 .filter(|(_, c)| c.vehicle == v.id)
                 .collect();
-            let colour = vehicle_colour(vi);
+            let colour = vehicle_colour(VehicleIx(vi));
             for (k, (i, cand)) in own.iter().enumerate() {
                 let y =
                     (n - 1 - vi) as f64 - 0.35 + 0.7 * (k as f64 + 0.5) / own.len().max(1) as f64;
@@ -299,7 +299,12 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
             .vehicles()
             .iter()
             .enumerate()
-            .map(|(vi, v)| (Style::line(vehicle_colour(vi), 3.0), v.id.to_string()))
+            .map(|(vi, v)| {
+                (
+                    Style::line(vehicle_colour(VehicleIx(vi)), 3.0),
+                    v.id.to_string(),
+                )
+            })
             .collect();
         c.legend(&legend);
         if !p.ok() {

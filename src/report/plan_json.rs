@@ -6,7 +6,7 @@
 use crate::candidates::Candidate;
 use crate::geom::{Point, Polyline};
 use crate::plan::Plan;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, VehicleIx};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -92,7 +92,7 @@ struct StageJson {
 
 /// The serialisable view of `plan`.
 pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
-    let vid = |v: usize| scenario.vehicles()[v].id.to_string();
+    let vid = |v: VehicleIx| scenario.vehicles()[v].id.to_string();
     let teams = plan
         .teams
         .iter()
@@ -133,12 +133,12 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
             }
         })
         .collect();
-    let in_team: Vec<usize> = plan
+    let in_team: Vec<VehicleIx> = plan
         .teams
         .iter()
         .flat_map(|t| t.members.iter().map(|m| m.vehicle))
         .collect();
-    let unassigned = (0..scenario.vehicles().len())
+    let unassigned = VehicleIx::all(scenario.vehicles().len())
         .filter(|v| !in_team.contains(v))
         .map(vid)
         .collect();

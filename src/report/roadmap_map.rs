@@ -52,7 +52,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         (CORNER, false, "around an obstacle".into()),
     ];
     for (vi, v) in scenario.vehicles().iter().enumerate() {
-        let colour = super::chart::vehicle_colour(vi);
+        let colour = super::chart::vehicle_colour(crate::scenario::VehicleIx(vi));
         for pair in pairs.iter().filter(|p| p.vehicle == v.id) {
             for (rank, cand) in pair.candidates.iter().enumerate() {
                 let width = if rank == 0 { 2.6 } else { 1.3 };

@@ -6,14 +6,14 @@
 use super::chart::vehicle_colour;
 use super::plan_json::pretty_json;
 use super::svg::{Canvas, Style};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, ThreatIx, VehicleIx};
 use crate::sim::{EventKind, Phase, Simulation};
 use serde_json::{Map, Value, json};
 use std::fmt::Write;
 
 /// `sim.json`: everything except `wall_ms` (in events and `timings_ms`) is deterministic.
 pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
-    let vid = |v: usize| s.vehicles()[v].id.to_string();
+    let vid = |v: VehicleIx| s.vehicles()[v].id.to_string();
     let tracks: Vec<Value> = sim
         .flights
         .iter()
@@ -80,8 +80,8 @@ fn phase_name(p: Phase) -> &'static str {
 }
 
 fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
-    let vid = |v: &usize| s.vehicles()[*v].id.to_string();
-    let tid = |t: &usize| s.threats()[*t].id.to_string();
+    let vid = |v: &VehicleIx| s.vehicles()[*v].id.to_string();
+    let tid = |t: &ThreatIx| s.threats()[*t].id.to_string();
     let mut v = json!({ "t_s": t_s, "kind": e.name() });
     let o = v.as_object_mut().expect("an object");
     match e {
@@ -140,8 +140,8 @@ fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
 /// One event in words, with the vehicles', threats' and targets' ids (the timeline of
 /// `sim.md` and of `coplan simulate`'s console).
 pub fn event_text(s: &Scenario, kind: &EventKind) -> String {
-    let vid = |v: usize| s.vehicles()[v].id.to_string();
-    let vids = |vs: &[usize]| vs.iter().map(|&v| vid(v)).collect::<Vec<_>>().join(", ");
+    let vid = |v: VehicleIx| s.vehicles()[v].id.to_string();
+    let vids = |vs: &[VehicleIx]| vs.iter().map(|&v| vid(v)).collect::<Vec<_>>().join(", ");
     match kind {
         EventKind::PopupDetected {
             vehicle,
@@ -196,7 +196,7 @@ pub fn event_text(s: &Scenario, kind: &EventKind) -> String {
 /// `sim.md`: the timeline, each vehicle's arrival, the smallest clearance from every
 /// critical area (pop-ups included), and the replanning wall times.
 pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
-    let vid = |v: usize| s.vehicles()[v].id.to_string();
+    let vid = |v: VehicleIx| s.vehicles()[v].id.to_string();
     let mut md = format!(
         "# Simulation: {} ({})\n\n**Status: {}.** Fixed-step unicycle flight ({} s samples), pop-up threats sensed within each vehicle's sensor range and shared at once.\n\n## Timeline\n\n| t (s) | event |\n|---:|---|\n",
         s.name(),

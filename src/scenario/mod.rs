@@ -10,7 +10,7 @@ mod model;
 mod options;
 mod validate;
 
-pub use ids::{ObstacleId, TargetId, ThreatId, VehicleId};
+pub use ids::{ObstacleId, TargetId, TargetIx, ThreatId, ThreatIx, VehicleId, VehicleIx};
 pub use load::Format;
 pub use model::{Area, ObstacleSpec, ScenarioFile, SpeedRange, Target, Threat, Vehicle};
 pub use options::{
@@ -174,13 +174,13 @@ impl Scenario {
     }
 
     /// The configured drop-outs as (vehicle index, time s), in file order.
-    pub fn sim_dropouts(&self) -> Vec<(usize, f64)> {
+    pub fn sim_dropouts(&self) -> Vec<(VehicleIx, f64)> {
         self.file
             .sim
             .dropout
             .iter()
             .filter_map(|d| {
-                let v = self.vehicles().iter().position(|v| v.id.0 == d.vehicle)?;
+                let v = VehicleIx(self.vehicles().iter().position(|v| v.id.0 == d.vehicle)?);
                 Some((v, d.at_s))
             })
             .collect()

@@ -16,7 +16,7 @@ use crate::gate::{Hazards, check_route, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
 use crate::plan::Plan;
 use crate::progress::{Meter, Task};
-use crate::scenario::{Method, ReplanStrategy, Scenario, Threat};
+use crate::scenario::{Method, ReplanStrategy, Scenario, TargetIx, Threat, ThreatIx, VehicleIx};
 use crate::timing::{Corridor, StretchSettings, insert_loiter, stretch};
 use replan::{chain_of_masses, scanning_route};
 use std::time::Instant;
@@ -41,9 +41,9 @@ pub enum Phase {
 #[derive(Debug, Clone)]
 pub struct Flight {
     /// Index in the scenario.
-    pub vehicle: usize,
+    pub vehicle: VehicleIx,
     /// Target index while in a team.
-    pub target: Option<usize>,
+    pub target: Option<TargetIx>,
     /// Where it is in the mission.
     pub phase: Phase,
     /// Sample times, s.
@@ -77,9 +77,9 @@ pub enum EventKind {
     /// A vehicle sensed a pop-up threat at `range_m` from its centre.
     PopupDetected {
         /// Vehicle index.
-        vehicle: usize,
+        vehicle: VehicleIx,
         /// Threat index.
-        threat: usize,
+        threat: ThreatIx,
         /// Distance to the threat's centre, m.
         range_m: f64,
     },
@@ -87,44 +87,44 @@ pub enum EventKind {
     /// threat's danger area (empty: none, followed by `no_replan_needed`).
     DangerCheck {
         /// Threat index.
-        threat: usize,
+        threat: ThreatIx,
         /// Vehicles to replan.
-        vehicles: Vec<usize>,
+        vehicles: Vec<VehicleIx>,
     },
     /// No current path enters the new threat's danger area.
     NoReplanNeeded {
         /// Threat index.
-        threat: usize,
+        threat: ThreatIx,
     },
     /// New paths for these vehicles, and the teams re-timed.
     Replanned {
         /// Vehicle indices.
-        vehicles: Vec<usize>,
+        vehicles: Vec<VehicleIx>,
         /// How, one entry per method used (in the order of their names).
         strategy: Strategies,
         /// Wall time of the replanning, ms (not deterministic).
         wall_ms: f64,
         /// TOT* of each affected team after re-timing, (target, s).
-        tot_s: Vec<(usize, f64)>,
+        tot_s: Vec<(TargetIx, f64)>,
     },
     /// Inside the detection circle.
     Arrived {
         /// Vehicle index.
-        vehicle: usize,
+        vehicle: VehicleIx,
         /// Target index.
-        target: usize,
+        target: TargetIx,
     },
     /// Sent home.
     Returned {
         /// Vehicle index.
-        vehicle: usize,
+        vehicle: VehicleIx,
         /// Why.
         reason: String,
     },
     /// A configured drop-out.
     DroppedOut {
         /// Vehicle index.
-        vehicle: usize,
+        vehicle: VehicleIx,
     },
 }
 
@@ -200,15 +200,42 @@ impl std::fmt::Display for Strategies {
     }
 }
 
+// The flights by vehicle, in a Vec or a slice of one.
+impl std::ops::Index<VehicleIx> for [Flight] {
+    type Output = Flight;
+    fn index(&self, v: VehicleIx) -> &Flight {
+        &self[v.0]
+    }
+}
+
+impl std::ops::IndexMut<VehicleIx> for [Flight] {
+    fn index_mut(&mut self, v: VehicleIx) -> &mut Flight {
+        &mut self[v.0]
+    }
+}
+
+impl std::ops::Index<VehicleIx> for Vec<Flight> {
+    type Output = Flight;
+    fn index(&self, v: VehicleIx) -> &Flight {
+        &self.as_slice()[v]
+    }
+}
+
+impl std::ops::IndexMut<VehicleIx> for Vec<Flight> {
+    fn index_mut(&mut self, v: VehicleIx) -> &mut Flight {
+        &mut self.as_mut_slice()[v]
+    }
+}
+
 /// A team as the simulation keeps it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimTeam {
     /// Target index.
-    pub target: usize,
+    pub target: TargetIx,
     /// Current TOT*, s.
     pub tot_s: f64,
     /// Vehicle indices (members that dropped out or returned stay listed).
-    pub members: Vec<usize>,
+    pub members: Vec<VehicleIx>,
 }
 
 /// How the simulated mission ended.
@@ -297,7 +324,7 @@ struct Sim<'a> {
 impl<'a> Sim<'a> {
     fn new(scenario: &'a Scenario, plan: &'a Plan) -> Self {
         let n = scenario.vehicles().len();
-        let mut flights: Vec<Flight> = (0..n)
+        let mut flights: Vec<Flight> = VehicleIx::all(n)
             .map(|v| {
                 let start = scenario.vehicles()[v].start_m;
                 idle_flight(v, start, heading_of(scenario, v, None))
@@ -330,7 +357,7 @@ impl<'a> Sim<'a> {
             min_clearance: vec![f64::INFINITY; scenario.threats().len()],
             t: 0.0,
         };
-        for v in 0..n {
+        for v in VehicleIx::all(n) {
             if sim.flights[v].phase == Phase::Flying {
                 let path = sim.flights[v].initial_path.clone();
                 sim.set_path(v, path);
@@ -339,12 +366,12 @@ impl<'a> Sim<'a> {
         sim
     }
 
-    fn vehicle(&self, v: usize) -> &crate::scenario::Vehicle {
+    fn vehicle(&self, v: VehicleIx) -> &crate::scenario::Vehicle {
         &self.scenario.vehicles()[v]
     }
 
     /// Gives `v` a new path from where it is (the reference restarts at its first point).
-    fn set_path(&mut self, v: usize, path: Polyline) {
+    fn set_path(&mut self, v: VehicleIx, path: Polyline) {
         let r_min = self.vehicle(v).min_turn_radius_m;
         let circle = self.target_circle(v);
         // The corner at the entry point stays sharp: its fillet would cross the detection
@@ -361,12 +388,12 @@ impl<'a> Sim<'a> {
         f.path = path;
     }
 
-    fn target_circle(&self, v: usize) -> Option<Circle> {
+    fn target_circle(&self, v: VehicleIx) -> Option<Circle> {
         let t = self.flights[v].target?;
         Some(self.scenario.targets()[t].detection_circle())
     }
 
-    fn team_of(&self, v: usize) -> Option<usize> {
+    fn team_of(&self, v: VehicleIx) -> Option<usize> {
         self.teams.iter().position(|t| t.members.contains(&v))
     }
 
@@ -420,7 +447,7 @@ impl<'a> Sim<'a> {
 
     fn advance(&mut self, h: f64) {
         let l = self.scenario.file().sim.tracking_length_m;
-        for v in 0..self.flights.len() {
+        for v in VehicleIx::all(self.flights.len()) {
             let depart = self.vehicle(v).start_s;
             if self.flights[v].phase != Phase::Flying || self.t < depart {
                 continue;
@@ -455,7 +482,7 @@ impl<'a> Sim<'a> {
                 // The track ends with its first sample inside the circle.
                 f.t_s.push(self.t + h);
                 f.xy_m.push(at);
-                let target = f.target.unwrap_or(0);
+                let target = f.target.unwrap_or(TargetIx(0));
                 self.events.push(Event {
                     t_s: self.t + h,
                     kind: EventKind::Arrived { vehicle: v, target },
@@ -465,7 +492,7 @@ impl<'a> Sim<'a> {
     }
 
     fn dropouts(&mut self) {
-        let due: Vec<(usize, usize)> = self
+        let due: Vec<(usize, VehicleIx)> = self
             .scenario
             .sim_dropouts()
             .iter()
@@ -489,7 +516,7 @@ impl<'a> Sim<'a> {
 
     /// The rest of the dropped vehicle's team carries on if it is still large enough, else
     /// every vehicle still flying is reassigned from where it is (Voronoi roadmap: fast).
-    fn after_dropout(&mut self, v: usize) {
+    fn after_dropout(&mut self, v: VehicleIx) {
         let Some(k) = self.team_of(v) else {
             return;
         };
@@ -504,7 +531,7 @@ impl<'a> Sim<'a> {
         self.reassign();
     }
 
-    fn flying_members(&self, team: usize) -> Vec<usize> {
+    fn flying_members(&self, team: usize) -> Vec<VehicleIx> {
         self.teams[team]
             .members
             .iter()
@@ -517,10 +544,10 @@ impl<'a> Sim<'a> {
     /// current state by the whole planner.
     fn reassign(&mut self) {
         let t0 = Instant::now();
-        let flying: Vec<usize> = (0..self.flights.len())
+        let flying: Vec<VehicleIx> = VehicleIx::all(self.flights.len())
             .filter(|&v| matches!(self.flights[v].phase, Phase::Flying | Phase::Idle))
             .collect();
-        let unreached: Vec<usize> = self
+        let unreached: Vec<TargetIx> = self
             .teams
             .iter()
             .filter(|t| {
@@ -544,13 +571,15 @@ impl<'a> Sim<'a> {
             }
             return;
         };
-        // Map the sub-scenario's indices back.
+        // Map the sub-scenario's positions back (its vehicles are `flying`, its targets
+        // `unreached`, in order).
         self.teams.retain(|t| !unreached.contains(&t.target));
         let mut tots = Vec::new();
         for team in &p.teams {
-            let target = unreached[team.target];
+            let target = unreached[team.target.0];
             let tot = team.tot_s.unwrap_or(self.t);
-            let members: Vec<usize> = team.members.iter().map(|m| flying[m.vehicle]).collect();
+            let members: Vec<VehicleIx> =
+                team.members.iter().map(|m| flying[m.vehicle.0]).collect();
             for (m, &v) in team.members.iter().zip(&members) {
                 self.flights[v].target = Some(target);
                 self.flights[v].phase = Phase::Flying;
@@ -563,10 +592,10 @@ impl<'a> Sim<'a> {
             });
             tots.push((target, tot));
         }
-        let sent: Vec<usize> = p
+        let sent: Vec<VehicleIx> = p
             .teams
             .iter()
-            .flat_map(|t| t.members.iter().map(|m| flying[m.vehicle]))
+            .flat_map(|t| t.members.iter().map(|m| flying[m.vehicle.0]))
             .collect();
         for &v in flying.iter().filter(|v| !sent.contains(v)) {
             if self.flights[v].phase == Phase::Flying {
@@ -583,7 +612,7 @@ impl<'a> Sim<'a> {
 
     /// The scenario of the current state: the `vehicles` at their positions departing now,
     /// the `targets`, every detected pop-up known.
-    fn state_scenario(&self, vehicles: &[usize], targets: &[usize]) -> Option<Scenario> {
+    fn state_scenario(&self, vehicles: &[VehicleIx], targets: &[TargetIx]) -> Option<Scenario> {
         let mut file = self.world.file().clone();
         file.vehicles = vehicles
             .iter()
@@ -603,7 +632,7 @@ impl<'a> Sim<'a> {
         Scenario::new(file, "replanning").ok()
     }
 
-    fn send_home(&mut self, v: usize, reason: &str) {
+    fn send_home(&mut self, v: VehicleIx, reason: &str) {
         self.flights[v].phase = Phase::Returned;
         self.events.push(Event {
             t_s: self.t,
@@ -617,16 +646,17 @@ impl<'a> Sim<'a> {
     /// Pop-ups that have appeared and come within a flying vehicle's sensor range.
     fn sense(&mut self) {
         for (k, threat) in self.scenario.threats().iter().enumerate() {
-            if threat.known || self.detected[k] || threat.appears_s > self.t {
+            let k = ThreatIx(k);
+            if threat.known || self.detected[k.0] || threat.appears_s > self.t {
                 continue;
             }
-            let seen = (0..self.flights.len())
+            let seen = VehicleIx::all(self.flights.len())
                 .filter(|&v| self.flights[v].phase == Phase::Flying)
                 .map(|v| (v, self.flights[v].pose.at.distance(threat.center_m)))
                 .filter(|&(v, d)| d <= self.vehicle(v).sensor_range_m)
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((v, range_m)) = seen {
-                self.detected[k] = true;
+                self.detected[k.0] = true;
                 self.events.push(Event {
                     t_s: self.t,
                     kind: EventKind::PopupDetected {
@@ -642,9 +672,9 @@ impl<'a> Sim<'a> {
     }
 
     /// The pop-up becomes known to everyone.
-    fn learn(&mut self, threat: usize) {
+    fn learn(&mut self, threat: ThreatIx) {
         let mut file = self.world.file().clone();
-        file.threats[threat].known = true;
+        file.threats[threat.0].known = true;
         if let Ok(s) = Scenario::new(file, "world") {
             self.world = s;
         }
@@ -652,11 +682,11 @@ impl<'a> Sim<'a> {
 
     /// Danger check, then new paths for every vehicle whose remaining path enters the
     /// pop-up's danger area, then re-timing of their teams.
-    fn replan(&mut self, threat: usize) {
+    fn replan(&mut self, threat: ThreatIx) {
         let t0 = Instant::now();
         let popup = self.scenario.threats()[threat].clone();
         let danger = popup.danger_circle();
-        let affected: Vec<usize> = (0..self.flights.len())
+        let affected: Vec<VehicleIx> = VehicleIx::all(self.flights.len())
             .filter(|&v| self.flights[v].phase == Phase::Flying)
             .filter(|&v| self.remaining(v).hits_circle(&danger))
             .collect();
@@ -699,10 +729,10 @@ impl<'a> Sim<'a> {
 
     fn push_replanned(
         &mut self,
-        vehicles: Vec<usize>,
+        vehicles: Vec<VehicleIx>,
         strategy: Strategies,
         t0: Instant,
-        tot_s: Vec<(usize, f64)>,
+        tot_s: Vec<(TargetIx, f64)>,
     ) {
         self.events.push(Event {
             t_s: self.t,
@@ -716,7 +746,7 @@ impl<'a> Sim<'a> {
     }
 
     /// The path `v` still has to fly: from where it is, through the rest of its current path.
-    fn remaining(&self, v: usize) -> Polyline {
+    fn remaining(&self, v: VehicleIx) -> Polyline {
         let f = &self.flights[v];
         let p = &f.path.points;
         // The segment nearest the vehicle, searched over the whole (short) path.
@@ -736,7 +766,7 @@ impl<'a> Sim<'a> {
     /// A new path for `v` around `popup` by the configured strategy chain, with its name.
     fn new_path(
         &self,
-        v: usize,
+        v: VehicleIx,
         popup: &Threat,
         threats: &[Threat],
         keep_out: &KeepOut,
@@ -811,11 +841,11 @@ impl<'a> Sim<'a> {
     /// a zero region and a sink where the vehicle is; the shortest clear streamline.
     /// (A plan made without the field has no previous field: the initial scenario's steady
     /// field is solved first, once per replanning.)
-    fn rediffusion(&self, v: usize) -> Option<Polyline> {
+    fn rediffusion(&self, v: VehicleIx) -> Option<Polyline> {
         let t = self.flights[v].target?;
         let target = &self.world.targets()[t];
         let solved;
-        let previous = match self.plan.field.as_ref().and_then(|f| f.steady.get(t)) {
+        let previous = match self.plan.field.as_ref().and_then(|f| f.steady.get(t.0)) {
             Some(f) => f,
             None => {
                 let grid = crate::field::goal_grid(self.scenario, target);
@@ -833,7 +863,7 @@ impl<'a> Sim<'a> {
 
     /// Voronoi replanning: the roadmap rebuilt with the pop-up, from where the vehicle is;
     /// its k shortest paths, shortest first.
-    fn voronoi(&self, v: usize) -> Vec<Polyline> {
+    fn voronoi(&self, v: VehicleIx) -> Vec<Polyline> {
         let Some(s) = self.flights[v]
             .target
             .and_then(|t| self.state_scenario(&[v], &[t]))
@@ -853,7 +883,7 @@ impl<'a> Sim<'a> {
     /// Keeps each team's TOT* when every flying member can still make it; else the earliest
     /// time they all can, lengthening (convex programs, then loiter) the paths of members
     /// that would otherwise be too early. Returns (target, TOT*) per team.
-    fn retime(&mut self, teams: &[usize]) -> Vec<(usize, f64)> {
+    fn retime(&mut self, teams: &[usize]) -> Vec<(TargetIx, f64)> {
         let mut out = Vec::new();
         for &k in teams {
             let members = self.flying_members(k);
@@ -865,7 +895,7 @@ impl<'a> Sim<'a> {
                     (f.entry_s - f.reference.s[f.progress]).max(0.0)
                 })
                 .collect();
-            let fits = |tot: f64, v: usize, l: f64| {
+            let fits = |tot: f64, v: VehicleIx, l: f64| {
                 let sp = self.vehicle(v).speed_mps;
                 let flight = tot - t.max(self.vehicle(v).start_s);
                 flight > 0.0 && l / flight >= sp.min && l / flight <= 0.98 * sp.max
@@ -897,7 +927,7 @@ impl<'a> Sim<'a> {
     }
 
     /// Adds `extra_m` to `v`'s remaining path before its entry point.
-    fn lengthen(&mut self, v: usize, extra_m: f64) {
+    fn lengthen(&mut self, v: VehicleIx, extra_m: f64) {
         let Some(circle) = self.target_circle(v) else {
             return;
         };
@@ -938,7 +968,7 @@ impl<'a> Sim<'a> {
     /// The vehicle that first detected pop-up `k` and its range, when that range lay inside
     /// the pop-up's critical radius (it appeared on the vehicle, or its critical radius
     /// exceeds the sensor range).
-    fn seen_from_inside(&self, k: usize) -> Option<(usize, f64)> {
+    fn seen_from_inside(&self, k: ThreatIx) -> Option<(VehicleIx, f64)> {
         let first = self.events.iter().find_map(|e| match e.kind {
             EventKind::PopupDetected {
                 vehicle,
@@ -952,7 +982,7 @@ impl<'a> Sim<'a> {
 
     /// Why vehicle `v` has not arrived, in words: the reason it was sent home, else that it
     /// was still flying when the simulation stopped.
-    fn missing_reason(&self, v: usize) -> String {
+    fn missing_reason(&self, v: VehicleIx) -> String {
         let id = &self.vehicle(v).id;
         let reason = self.events.iter().rev().find_map(|e| match &e.kind {
             EventKind::Returned { vehicle, reason } if *vehicle == v => Some(reason.clone()),
@@ -1026,7 +1056,7 @@ impl<'a> Sim<'a> {
                 "breach of the critical area of {} by {:.1} m{}",
                 threat.id,
                 -c,
-                self.seen_from_inside(k)
+                self.seen_from_inside(ThreatIx(k))
                     .map(|(v, range_m)| format!(
                         " ({} appeared {range_m:.0} m from {}, inside its {:.0} m critical \
                          radius: no path could have avoided it)",
@@ -1054,7 +1084,7 @@ impl<'a> Sim<'a> {
     }
 }
 
-fn idle_flight(v: usize, start: Point, heading: f64) -> Flight {
+fn idle_flight(v: VehicleIx, start: Point, heading: f64) -> Flight {
     Flight {
         vehicle: v,
         target: None,
@@ -1072,7 +1102,7 @@ fn idle_flight(v: usize, start: Point, heading: f64) -> Flight {
 }
 
 /// The vehicle's initial heading: from the file, else along its path's first segment.
-fn heading_of(scenario: &Scenario, v: usize, path: Option<&Polyline>) -> f64 {
+fn heading_of(scenario: &Scenario, v: VehicleIx, path: Option<&Polyline>) -> f64 {
     if let Some(deg) = scenario.vehicles()[v].heading_deg {
         return deg.to_radians();
     }

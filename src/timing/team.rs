@@ -11,7 +11,9 @@ use crate::cost::{ExposureRule, spatial_exposure};
 use crate::flyable::{depart_as_flown, departure_of};
 use crate::gate::{Hazards, TURN_MARGIN, check_path, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, fillet, flyable_radius_leaving};
-use crate::scenario::{Scenario, StretchMethod, TimingOptions, TotCriterion, Vehicle};
+use crate::scenario::{
+    Scenario, StretchMethod, TargetIx, TimingOptions, TotCriterion, Vehicle, VehicleIx,
+};
 use std::time::Instant;
 
 /// Members are timed at most this fraction below their top speed, so that in flight a member
@@ -47,8 +49,8 @@ impl StretchUsed {
 /// One member's timed plan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimedMember {
-    /// Index of the vehicle in the scenario.
-    pub vehicle: usize,
+    /// The vehicle.
+    pub vehicle: VehicleIx,
     /// Index of the chosen candidate in the candidate table.
     pub candidate: usize,
     /// The path as flown, start to target, m.
@@ -81,11 +83,11 @@ pub enum TeamStatus {
     /// The entry points cannot be spread the configured angle apart.
     EntryCrowded,
     /// This vehicle's path could be neither stretched nor given a loiter orbit.
-    StretchFailed(usize),
+    StretchFailed(VehicleIx),
     /// This vehicle's path cannot be flown at its minimum turn radius, even after smoothing.
-    TurnRadius(usize),
+    TurnRadius(VehicleIx),
     /// Every candidate of this vehicle breaks a hard constraint once timed (the final gate).
-    Unsafe(usize),
+    Unsafe(VehicleIx),
 }
 
 impl TeamStatus {
@@ -105,16 +107,16 @@ impl TeamStatus {
 /// One team's timing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimedTeam {
-    /// Index of the target in the scenario.
-    pub target: usize,
-    /// Indices of the vehicles, as assigned.
-    pub vehicles: Vec<usize>,
+    /// The target.
+    pub target: TargetIx,
+    /// The vehicles, as assigned.
+    pub vehicles: Vec<VehicleIx>,
     /// How it went.
     pub status: TeamStatus,
     /// TOT*, s from the common epoch (when a common time exists).
     pub tot_s: Option<f64>,
     /// The vehicle that sets TOT* (cannot arrive earlier on its path).
-    pub critical: Option<usize>,
+    pub critical: Option<VehicleIx>,
     /// The members' timed plans (empty unless a common time was found).
     pub members: Vec<TimedMember>,
     /// Each member's candidates as the coordination functions saw them (lengths and
@@ -132,14 +134,14 @@ pub struct TimedTeam {
 pub fn coordinate(
     scenario: &Scenario,
     candidates: &[Candidate],
-    assigned: &[Option<usize>],
+    assigned: &[Option<TargetIx>],
 ) -> (Vec<TimedTeam>, f64) {
     let t0 = Instant::now();
     let keep_out = scenario.known_keep_out();
-    let teams = (0..scenario.targets().len())
+    let teams = TargetIx::all(scenario.targets().len())
         .filter_map(|t| {
-            let vehicles: Vec<usize> = (0..assigned.len())
-                .filter(|&v| assigned[v] == Some(t))
+            let vehicles: Vec<VehicleIx> = VehicleIx::all(assigned.len())
+                .filter(|&v| assigned[v.0] == Some(t))
                 .collect();
             (!vehicles.is_empty()).then(|| time_team(scenario, candidates, &keep_out, t, vehicles))
         })
@@ -158,8 +160,8 @@ struct Options {
 fn member_options(
     scenario: &Scenario,
     candidates: &[Candidate],
-    vehicle: usize,
-    target: usize,
+    vehicle: VehicleIx,
+    target: TargetIx,
 ) -> Options {
     let (v, t) = (&scenario.vehicles()[vehicle], &scenario.targets()[target]);
     let circle = t.detection_circle();
@@ -219,8 +221,8 @@ fn time_team(
     scenario: &Scenario,
     candidates: &[Candidate],
     keep_out: &KeepOut,
-    target: usize,
-    vehicles: Vec<usize>,
+    target: TargetIx,
+    vehicles: Vec<VehicleIx>,
 ) -> TimedTeam {
     let opts = &scenario.planner().timing;
     let vs: Vec<&Vehicle> = vehicles.iter().map(|&v| &scenario.vehicles()[v]).collect();
@@ -339,8 +341,8 @@ struct Blocked {
 struct Attempt<'a> {
     scenario: &'a Scenario,
     keep_out: &'a KeepOut,
-    target: usize,
-    vehicles: &'a [usize],
+    target: TargetIx,
+    vehicles: &'a [VehicleIx],
     vs: &'a [&'a Vehicle],
     w: f64,
 }
@@ -352,7 +354,7 @@ impl Attempt<'_> {
         &self,
         options: &[Options],
         not_before_s: f64,
-    ) -> Result<(f64, usize, Vec<TimedMember>), Blocked> {
+    ) -> Result<(f64, VehicleIx, Vec<TimedMember>), Blocked> {
         let scenario = self.scenario;
         let opts = &scenario.planner().timing;
         let circle = scenario.targets()[self.target].detection_circle();
@@ -514,7 +516,7 @@ fn angle_gap(a: f64, b: f64) -> f64 {
 
 /// Who a member is, as the team knows it before timing.
 struct Member {
-    vehicle: usize,
+    vehicle: VehicleIx,
     candidate: usize,
     path: Polyline,
     redirected: bool,

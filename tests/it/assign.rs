@@ -6,7 +6,7 @@ use coplan::assign::{
     AssignOption, AssignProblem, AssignStatus, AssignTarget, BnbSettings, BnbStatus,
     FailureInjection, assign, branch_and_bound, build, to_mps,
 };
-use coplan::scenario::{AssignOptions, AssignWeights, MilpSolver, Objective};
+use coplan::scenario::{AssignOptions, AssignWeights, MilpSolver, Objective, TargetIx, VehicleIx};
 
 /// A random instance: 2–6 vehicles, 1–3 targets, 0–3 candidates per pair; lengths drawn from
 /// a small set so exact ties are common.
@@ -39,8 +39,8 @@ fn random_problem_of(
                 let length_m = 1000.0 * (10 + next() % 6) as f64;
                 let depart = 20.0 * (next() % 3) as f64;
                 options.push(AssignOption {
-                    vehicle: v,
-                    target: t,
+                    vehicle: VehicleIx(v),
+                    target: TargetIx(t),
                     length_m,
                     exposure: (next() % 4) as f64,
                     window_s: [depart + length_m / 80.0, depart + length_m / 50.0],
@@ -81,7 +81,7 @@ fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> O
             .iter()
             .flatten()
             .map(|&i| &p.options[i])
-            .filter(|op| op.target == j)
+            .filter(|op| op.target == TargetIx(j))
             .collect();
         let n = members.len() as u32;
         if n == 0 {
@@ -124,7 +124,7 @@ fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
             std::iter::once(None)
                 .chain(
                     (0..p.options.len())
-                        .filter(|&i| p.options[i].vehicle == v)
+                        .filter(|&i| p.options[i].vehicle == VehicleIx(v))
                         .map(Some),
                 )
                 .collect()
@@ -293,8 +293,8 @@ fn equals_kuhn_munkres_on_200_one_to_one_instances() {
         let options = (0..n)
             .flat_map(|v| (0..n).map(move |t| (v, t)))
             .map(|(v, t)| AssignOption {
-                vehicle: v,
-                target: t,
+                vehicle: VehicleIx(v),
+                target: TargetIx(t),
                 length_m: costs[v][t] as f64,
                 exposure: 0.0,
                 window_s: [0.0, 1.0],
@@ -343,8 +343,8 @@ fn option(
     window_s: [f64; 2],
 ) -> AssignOption {
     AssignOption {
-        vehicle,
-        target,
+        vehicle: VehicleIx(vehicle),
+        target: TargetIx(target),
         length_m,
         exposure,
         window_s,
@@ -401,7 +401,7 @@ fn totals(p: &AssignProblem, a: &coplan::assign::Assignment) -> (f64, usize) {
         .flatten()
         .map(|&i| p.options[i].exposure)
         .sum();
-    let mut attacked: Vec<usize> = a
+    let mut attacked: Vec<TargetIx> = a
         .chosen
         .iter()
         .flatten()
@@ -482,13 +482,13 @@ fn symmetric_fleet_ties_give_an_integral_optimum() {
     };
     let a = assign(&p, &AssignOptions::default());
     assert_eq!(a.status, AssignStatus::Optimal);
-    let mut t: Vec<usize> = a
+    let mut t: Vec<TargetIx> = a
         .chosen
         .iter()
         .map(|c| p.options[c.unwrap()].target)
         .collect();
     t.sort_unstable();
-    assert_eq!(t, vec![0, 1, 2]);
+    assert_eq!(t, [0, 1, 2].map(TargetIx));
 }
 
 #[test]

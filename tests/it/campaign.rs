@@ -130,7 +130,7 @@ fn seen_from_inside(s: &coplan::Scenario, sim: &coplan::sim::Simulation) -> bool
             let first = sim.events.iter().find_map(|e| match e.kind {
                 coplan::sim::EventKind::PopupDetected {
                     threat, range_m, ..
-                } if threat == k => Some(range_m),
+                } if threat.0 == k => Some(range_m),
                 _ => None,
             });
             first.is_some_and(|r| r < s.threats()[k].critical_radius_m)

@@ -7,7 +7,7 @@ use crate::support::{report_of, xorshift};
 use coplan::Scenario;
 use coplan::geom::{Circle, KeepOut, Point, Polyline, point_segment_distance};
 use coplan::plan::plan;
-use coplan::scenario::{Format, Method, ScenarioFile};
+use coplan::scenario::{Format, Method, ScenarioFile, VehicleIx};
 use coplan::sim::replan::{chain_of_masses, scanning_route};
 use coplan::sim::track::{Pose, Reference, errors, step, turn_rate};
 use coplan::sim::{EventKind, Simulation, simulate};
@@ -277,11 +277,12 @@ fn dropout_case(team_min: u32) -> Scenario {
 fn a_dropout_retimes_the_rest_or_sends_them_home_with_a_status() {
     let s = dropout_case(2);
     let sim = simulate(&s, &plan(&s, Method::Voronoi));
-    assert!(
-        sim.events
-            .iter()
-            .any(|e| matches!(e.kind, EventKind::DroppedOut { vehicle: 2 }))
-    );
+    assert!(sim.events.iter().any(|e| matches!(
+        e.kind,
+        EventKind::DroppedOut {
+            vehicle: VehicleIx(2)
+        }
+    )));
     // Two members are enough: the rest (reassigned with the vehicle left at its start when
     // the plan did not need it) still arrive together.
     assert!(sim.status.is_ok(), "{}: {:?}", sim.status, sim.events);

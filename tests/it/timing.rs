@@ -693,7 +693,11 @@ stretch = "{stretch}"
             assert!(p.ok(), "{method}: {}", p.status());
             check_teams(&s, &p);
             let t = &p.teams[0];
-            let u1 = t.members.iter().find(|m| m.vehicle == 0).unwrap();
+            let u1 = t
+                .members
+                .iter()
+                .find(|m| m.vehicle == coplan::scenario::VehicleIx(0))
+                .unwrap();
             assert_eq!(u1.stretch.as_str(), want);
             // L* = v·(TOT − departure) with v just above v_min: within 0.1 %.
             let l_star = 50.0 * (1.0 + 1e-3) * t.tot_s.unwrap();
