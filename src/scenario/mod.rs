@@ -4,6 +4,7 @@
 //!
 //! Entry points: [`Scenario::load`], [`Scenario::from_str_as`], [`Scenario::paper`].
 
+mod checks;
 mod ids;
 mod load;
 mod model;

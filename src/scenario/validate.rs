@@ -2,8 +2,8 @@
 //! each naming the item, the field, the value and the fix.
 
 use super::Obstacle;
+use super::checks::Checks;
 use super::model::{Area, ScenarioFile, Target, Threat, Vehicle};
-use super::options::FieldOptions;
 use crate::error::{Error, Issue, Result, Rule};
 use crate::geom::{Point, Polygon, num};
 use std::collections::BTreeMap;
@@ -23,7 +23,9 @@ const MAX_NAME_CHARS: usize = 200;
 /// Checks every rule; on success returns the obstacles as validated polygons.
 pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
     let mut v = Validator {
-        issues: super::load::non_finite(file),
+        checks: Checks {
+            issues: super::load::non_finite(file),
+        },
         ..Validator::default()
     };
     v.area(&file.area);
@@ -39,13 +41,13 @@ pub fn validate(file: &ScenarioFile, origin: &str) -> Result<Vec<Obstacle>> {
     v.text(file);
     v.edges(file);
     v.keep_out(file, &obstacles);
-    drop_echoes_of_non_finite(&mut v.issues);
-    if v.issues.is_empty() {
+    drop_echoes_of_non_finite(&mut v.checks.issues);
+    if v.checks.issues.is_empty() {
         Ok(obstacles)
     } else {
         Err(Error::Invalid {
             origin: origin.to_owned(),
-            issues: v.issues,
+            issues: v.checks.issues,
         })
     }
 }
@@ -66,7 +68,7 @@ fn drop_echoes_of_non_finite(issues: &mut Vec<Issue>) {
 
 #[derive(Default)]
 struct Validator {
-    issues: Vec<Issue>,
+    checks: Checks,
     /// The area itself is broken, so "outside the area" would only repeat that.
     area_broken: bool,
 }
@@ -81,14 +83,7 @@ impl Validator {
         problem: &str,
         fix: &str,
     ) {
-        self.issues.push(Issue {
-            rule,
-            item: item.to_owned(),
-            field: field.to_owned(),
-            value,
-            problem: problem.to_owned(),
-            fix: fix.to_owned(),
-        });
+        self.checks.push(rule, item, field, value, problem, fix);
     }
 
     fn positive(&mut self, item: &str, field: &str, value: f64) {
@@ -141,7 +136,7 @@ impl Validator {
                 "use metres and a battlefield of at most 10 000 km",
             );
         }
-        self.area_broken = !self.issues.is_empty(); // the area is checked first
+        self.area_broken = !self.checks.issues.is_empty(); // the area is checked first
     }
 
     fn counts(&mut self, file: &ScenarioFile) {
@@ -336,197 +331,9 @@ impl Validator {
         out
     }
 
-    fn field_options(&mut self, f: &FieldOptions) {
-        let item = "planner.field";
-        let checks: [(&str, f64, bool, &str); 8] = [
-            (
-                "diffusivity_m2ps",
-                f.diffusivity_m2ps,
-                f.diffusivity_m2ps > 0.0,
-                "give a diffusivity > 0 in m²/s",
-            ),
-            (
-                "decay_per_s",
-                f.decay_per_s,
-                f.decay_per_s >= 0.0,
-                "give a decay rate ≥ 0 in 1/s",
-            ),
-            (
-                "goal_value",
-                f.goal_value,
-                f.goal_value > 0.0,
-                "the goal must hold a positive value (paper: 1000)",
-            ),
-            (
-                "sink_strength",
-                f.sink_strength,
-                f.sink_strength > 0.0,
-                "give a sink strength > 0 (10 is a good start)",
-            ),
-            (
-                "time_step_fraction",
-                f.time_step_fraction,
-                f.time_step_fraction > 0.0 && f.time_step_fraction <= 1.0,
-                "pick a fraction in (0, 1]; above 1 the explicit scheme diverges",
-            ),
-            (
-                "repulsion_gain",
-                f.repulsion_gain,
-                f.repulsion_gain >= 0.0,
-                "give a gain ≥ 0 (0.25 is a good start)",
-            ),
-            (
-                "tolerance",
-                f.tolerance,
-                f.tolerance > 0.0 && f.tolerance <= 1e-2,
-                "pick a relative residual in (0, 0.01]",
-            ),
-            (
-                "step_cells",
-                f.step_cells,
-                f.step_cells > 0.0 && f.step_cells <= 2.0,
-                "pick a step of 0.1 to 2 cells",
-            ),
-        ];
-        for (field, value, ok, fix) in checks {
-            if !ok {
-                self.push(
-                    Rule::OutOfRange,
-                    item,
-                    field,
-                    num(value),
-                    "is out of range",
-                    fix,
-                );
-            }
-        }
-        if f.simplify_m < 0.0 {
-            self.push(
-                Rule::OutOfRange,
-                item,
-                "simplify_m",
-                num(f.simplify_m),
-                "is negative",
-                "give a tolerance ≥ 0 in metres",
-            );
-        }
-        if f.sink_directions > 360 {
-            self.push(
-                Rule::OutOfRange,
-                item,
-                "sink_directions",
-                f.sink_directions.to_string(),
-                "is above 360",
-                "ask for at most 360 directions",
-            );
-        }
-        if let Some(&big) = f.snapshot_steps.iter().find(|&&s| s > 10_000_000) {
-            self.push(
-                Rule::OutOfRange,
-                item,
-                "snapshot_steps",
-                big.to_string(),
-                "is above 10 000 000 steps",
-                "the steady field is the limit of long runs: ask for fewer steps",
-            );
-        }
-    }
-
-    fn assign_options(&mut self, a: &super::options::AssignOptions) {
-        let w = &a.weights;
-        for (field, v) in [
-            ("weights.length", w.length),
-            ("weights.exposure", w.exposure),
-            ("weights.vehicles", w.vehicles),
-            ("weights.targets", w.targets),
-        ] {
-            if v < 0.0 {
-                self.push(
-                    Rule::OutOfRange,
-                    "planner.assign",
-                    field,
-                    num(v),
-                    "is negative",
-                    "give a weight ≥ 0",
-                );
-            }
-        }
-        if let Some(q) = a.satisficing.filter(|q| *q < 0.0) {
-            self.push(
-                Rule::OutOfRange,
-                "planner.assign",
-                "satisficing",
-                num(q),
-                "is negative",
-                "give q ≥ 0 (acceptability ≥ q·rejectability)",
-            );
-        }
-        if let Some(limit) = a.time_limit_s.filter(|&t| t <= 0.0) {
-            self.push(
-                Rule::OutOfRange,
-                "planner.assign",
-                "time_limit_s",
-                num(limit),
-                "must be positive",
-                "give a time limit in seconds, or leave it out for none",
-            );
-        }
-        if !a.solver.available() {
-            self.push(
-                Rule::NotBuilt,
-                "planner.assign",
-                "solver",
-                format!("{:?}", a.solver.as_str()),
-                "is not in this build of coplan",
-                "build with `cargo build --release --features highs` (needs cmake, a C++ compiler \
-                 and libclang), or use solver = \"coplan\"",
-            );
-        }
-    }
-
-    fn sim_options(&mut self, file: &ScenarioFile) {
-        let o = &file.sim;
-        let item = "sim";
-        for (field, v, fix) in [
-            (
-                "dt_s",
-                o.dt_s,
-                "give the sample spacing in seconds, e.g. 0.5",
-            ),
-            (
-                "tracking_length_m",
-                o.tracking_length_m,
-                "give the path-following length scale in metres, e.g. 150",
-            ),
-        ] {
-            if v <= 0.0 {
-                self.push(
-                    Rule::OutOfRange,
-                    item,
-                    field,
-                    num(v),
-                    "must be positive",
-                    fix,
-                );
-            }
-        }
-        for (field, v, lo, hi) in [
-            ("substeps", o.substeps, 1, 1000),
-            ("chain_masses", o.chain_masses, 4, 1000),
-            ("rediffusion_steps", o.rediffusion_steps, 1, 1_000_000),
-        ] {
-            if !(lo..=hi).contains(&v) {
-                self.push(
-                    Rule::OutOfRange,
-                    item,
-                    field,
-                    v.to_string(),
-                    &format!("is outside {lo}..={hi}"),
-                    "give a count inside that range",
-                );
-            }
-        }
-        for d in &o.dropout {
+    /// Every drop-out names a vehicle of the scenario.
+    fn dropouts(&mut self, file: &ScenarioFile) {
+        for d in &file.sim.dropout {
             if !file.vehicles.iter().any(|v| v.id.0 == d.vehicle) {
                 self.push(
                     Rule::OutOfRange,
@@ -537,84 +344,15 @@ impl Validator {
                     "name one of the [[vehicle]] ids",
                 );
             }
-            if d.at_s < 0.0 {
-                self.push(
-                    Rule::OutOfRange,
-                    "sim.dropout",
-                    "at_s",
-                    num(d.at_s),
-                    "is negative",
-                    "give a time ≥ 0 in seconds",
-                );
-            }
         }
     }
 
-    fn timing_options(&mut self, t: &super::options::TimingOptions) {
-        let item = "planner.timing";
-        if !(0.0..180.0).contains(&t.entry_separation_deg) {
-            self.push(
-                Rule::OutOfRange,
-                item,
-                "entry_separation_deg",
-                num(t.entry_separation_deg),
-                "is outside [0, 180)",
-                "give the smallest angle between entry points in degrees, e.g. 20",
-            );
-        }
-        if t.approach_m <= 0.0 {
-            self.push(
-                Rule::OutOfRange,
-                item,
-                "approach_m",
-                num(t.approach_m),
-                "must be positive",
-                "give the distance outside the detection circle where a member turns to its entry point, m",
-            );
-        }
-        if !(4..=2000).contains(&t.stretch_segments) {
-            self.push(
-                Rule::OutOfRange,
-                item,
-                "stretch_segments",
-                t.stretch_segments.to_string(),
-                "is outside 4..=2000",
-                "give the number of segments of a stretched path, e.g. 50",
-            );
-        }
-    }
-
+    /// The options' own rules, then the grid's size against the area and `[limits]`.
     fn planner(&mut self, file: &ScenarioFile) {
         let p = &file.planner;
-        self.field_options(&p.field);
-        self.assign_options(&p.assign);
-        self.timing_options(&p.timing);
-        self.sim_options(file);
-        let share = p.roadmap.max_shared_fraction;
-        if !(share > 0.0 && share <= 1.0) {
-            self.push(Rule::OutOfRange, "planner.roadmap", "max_shared_fraction", num(share), "is outside (0, 1]",
-                "give the largest fraction of a path's length it may share with a cheaper one (1 keeps all)");
-        }
-        if !(0.0..=1.0).contains(&p.lambda) {
-            self.push(
-                Rule::OutOfRange,
-                "planner",
-                "lambda",
-                num(p.lambda),
-                "is outside [0, 1]",
-                "λ weighs length against exposure: pick a value from 0 to 1",
-            );
-        }
-        if p.k_paths > 1000 {
-            self.push(
-                Rule::OutOfRange,
-                "planner",
-                "k_paths",
-                p.k_paths.to_string(),
-                "is above 1000",
-                "ask for at most 1000 paths per vehicle and target",
-            );
-        }
+        self.checks.issues.extend(p.validate());
+        self.checks.issues.extend(file.sim.validate());
+        self.dropouts(file);
         if self.area_broken {
             return; // no meaningful grid size without an area
         }
@@ -654,7 +392,7 @@ impl Validator {
                 ("start_s", v.start_s, 0.0, 86_400.0),
             ];
             let all: Vec<_> = fields.into_iter().chain(heading).collect();
-            self.in_ranges(&format!("vehicle {}", v.id), &all);
+            self.checks.in_ranges(&format!("vehicle {}", v.id), &all);
         }
         for t in &file.targets {
             let fields = [
@@ -662,7 +400,7 @@ impl Validator {
                 ("priority", t.priority, 0.0, 1e6),
                 ("team_min", f64::from(t.team_min), 1.0, 1e4),
             ];
-            self.in_ranges(&format!("target {}", t.id), &fields);
+            self.checks.in_ranges(&format!("target {}", t.id), &fields);
         }
         for t in &file.threats {
             let fields = [
@@ -671,72 +409,7 @@ impl Validator {
                 ("power", t.power, 0.0, 1e6),
                 ("appears_s", t.appears_s, 0.0, 1e6),
             ];
-            self.in_ranges(&format!("threat {}", t.id), &fields);
-        }
-        let p = &file.planner;
-        let (a, f, o) = (&p.assign, &p.field, &file.sim);
-        self.in_ranges("planner", &[("grid_cell_m", p.grid_cell_m, 0.0, 1e5)]);
-        self.in_ranges(
-            "planner.assign",
-            &[
-                ("weights.length", a.weights.length, 0.0, 1e6),
-                ("weights.exposure", a.weights.exposure, 0.0, 1e6),
-                ("weights.vehicles", a.weights.vehicles, 0.0, 1e6),
-                ("weights.targets", a.weights.targets, 0.0, 1e6),
-                ("satisficing", a.satisficing.unwrap_or(0.0), 0.0, 1e6),
-                ("time_limit_s", a.time_limit_s.unwrap_or(1.0), 0.0, 1e6),
-            ],
-        );
-        self.in_ranges(
-            "planner.field",
-            &[
-                ("diffusivity_m2ps", f.diffusivity_m2ps, 0.0, 1e9),
-                ("decay_per_s", f.decay_per_s, 0.0, 1e3),
-                ("goal_value", f.goal_value, 0.0, 1e9),
-                ("sink_strength", f.sink_strength, 0.0, 1e6),
-                ("repulsion_gain", f.repulsion_gain, 0.0, 100.0),
-                ("simplify_m", f.simplify_m, 0.0, 1e5),
-            ],
-        );
-        let approach = p.timing.approach_m;
-        self.in_ranges("planner.timing", &[("approach_m", approach, 0.0, 1e6)]);
-        self.in_ranges(
-            "sim",
-            &[
-                ("dt_s", o.dt_s, 0.01, 10.0),
-                ("tracking_length_m", o.tracking_length_m, 0.0, 1e5),
-            ],
-        );
-        for d in &o.dropout {
-            self.in_ranges("sim.dropout", &[("at_s", d.at_s, 0.0, 1e6)]);
-        }
-        let step = o.dt_s / f64::from(o.substeps.max(1));
-        if o.dt_s >= 0.01 && step < 1e-3 {
-            self.push(
-                Rule::OutOfRange,
-                "sim",
-                "substeps",
-                o.substeps.to_string(),
-                &format!("makes the integration step dt_s/substeps = {step:.2e} s, below 1 ms"),
-                "use fewer substeps or a larger dt_s",
-            );
-        }
-    }
-
-    /// Each `(field, value, lo, hi)` of `item` inside [lo, hi]. Values ≤ 0 already have their
-    /// own rule (positive, at least 1), so only positive values below `lo` are reported here.
-    fn in_ranges(&mut self, item: &str, fields: &[(&str, f64, f64, f64)]) {
-        for &(field, v, lo, hi) in fields {
-            if v > hi || (v < lo && v > 0.0) {
-                self.push(
-                    Rule::OutOfRange,
-                    item,
-                    field,
-                    num(v),
-                    &format!("is outside [{}, {}]", num(lo), num(hi)),
-                    "give a value inside that range (docs/scenario-format.md gives every field's range)",
-                );
-            }
+            self.checks.in_ranges(&format!("threat {}", t.id), &fields);
         }
     }
 

@@ -468,3 +468,77 @@ fn thousands_of_unknown_keys_are_each_reported_at_their_line() {
     }
     assert_eq!(found, keys);
 }
+
+#[test]
+fn every_options_struct_validates_itself() {
+    use coplan::scenario::{
+        AssignOptions, FieldOptions, PlannerOptions, RoadmapOptions, SimOptions, TimingOptions,
+    };
+    // Defaults are valid, table by table.
+    assert_eq!(PlannerOptions::default().validate(), []);
+    assert_eq!(SimOptions::default().validate(), []);
+    // One broken field gives one issue naming its table and field, without a scenario.
+    let cases: Vec<(Vec<coplan::Issue>, &str, &str)> = vec![
+        (
+            FieldOptions {
+                tolerance: 0.5,
+                ..FieldOptions::default()
+            }
+            .validate(),
+            "planner.field",
+            "tolerance",
+        ),
+        (
+            AssignOptions {
+                time_limit_s: Some(-1.0),
+                ..AssignOptions::default()
+            }
+            .validate(),
+            "planner.assign",
+            "time_limit_s",
+        ),
+        (
+            TimingOptions {
+                stretch_segments: 3,
+                ..TimingOptions::default()
+            }
+            .validate(),
+            "planner.timing",
+            "stretch_segments",
+        ),
+        (
+            RoadmapOptions {
+                max_shared_fraction: 0.0,
+            }
+            .validate(),
+            "planner.roadmap",
+            "max_shared_fraction",
+        ),
+        (
+            SimOptions {
+                chain_masses: 2,
+                ..SimOptions::default()
+            }
+            .validate(),
+            "sim",
+            "chain_masses",
+        ),
+        (
+            PlannerOptions {
+                lambda: 1.5,
+                ..PlannerOptions::default()
+            }
+            .validate(),
+            "planner",
+            "lambda",
+        ),
+    ];
+    for (issues, item, field) in cases {
+        assert_eq!(issues.len(), 1, "{item}.{field}: {issues:?}");
+        assert_eq!(
+            (issues[0].item.as_str(), issues[0].field.as_str()),
+            (item, field)
+        );
+        assert_eq!(issues[0].rule, Rule::OutOfRange);
+    }
+}

@@ -1,0 +1,138 @@
+//! Options of the flight simulation, `[sim]`.
+
+use crate::error::Issue;
+use crate::error::Rule;
+use crate::scenario::checks::Checks;
+use serde::{Deserialize, Serialize};
+
+/// How the simulation replans after a pop-up threat enters a path's danger area
+/// (`[sim] replan`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReplanStrategy {
+    /// Chain of masses, then the scanning route, then the global method of the plan
+    /// (re-diffusion for the field, the rebuilt roadmap for Voronoi). Default.
+    #[default]
+    Auto,
+    /// Chain of masses only.
+    ChainOfMasses,
+    /// Scanning route only.
+    Scanning,
+    /// Re-diffusion of the field only.
+    Rediffusion,
+    /// Rebuilt Voronoi roadmap only.
+    Voronoi,
+}
+
+/// A vehicle that leaves the mission at a given time (`[[sim.dropout]]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Dropout {
+    /// The vehicle's id.
+    pub vehicle: String,
+    /// When it drops out, s from the common epoch (≥ 0).
+    pub at_s: f64,
+}
+
+/// Options of the flight simulation, `[sim]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SimOptions {
+    /// Sample spacing of the recorded tracks, s (> 0). Default 0.5.
+    pub dt_s: f64,
+    /// Integration steps per sample (≥ 1). Default 10.
+    pub substeps: u32,
+    /// Length scale L of the path-following law, m (> 0): lateral errors decay like
+    /// (1 + vt/L)·e^(−vt/L). Default 150.
+    pub tracking_length_m: f64,
+    /// Replanning strategy. Default `auto`.
+    pub replan: ReplanStrategy,
+    /// Masses of the chain (≥ 4). Default 24.
+    pub chain_masses: u32,
+    /// Explicit steps of the warm-started re-diffusion (≥ 1). Default 400.
+    pub rediffusion_steps: u32,
+    /// Vehicles that drop out, and when.
+    pub dropout: Vec<Dropout>,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self {
+            dt_s: 0.5,
+            substeps: 10,
+            tracking_length_m: 150.0,
+            replan: ReplanStrategy::Auto,
+            chain_masses: 24,
+            rediffusion_steps: 400,
+            dropout: Vec::new(),
+        }
+    }
+}
+
+impl SimOptions {
+    /// Every broken rule of `[sim]` that needs nothing else of the file (that each drop-out
+    /// names a vehicle is the scenario validator's).
+    pub fn validate(&self) -> Vec<Issue> {
+        let item = "sim";
+        let mut c = Checks::default();
+        for (field, v, fix) in [
+            (
+                "dt_s",
+                self.dt_s,
+                "give the sample spacing in seconds, e.g. 0.5",
+            ),
+            (
+                "tracking_length_m",
+                self.tracking_length_m,
+                "give the path-following length scale in metres, e.g. 150",
+            ),
+        ] {
+            c.range(v > 0.0, item, field, v, "must be positive", fix);
+        }
+        for (field, v, lo, hi) in [
+            ("substeps", self.substeps, 1, 1000),
+            ("chain_masses", self.chain_masses, 4, 1000),
+            ("rediffusion_steps", self.rediffusion_steps, 1, 1_000_000),
+        ] {
+            if !(lo..=hi).contains(&v) {
+                c.push(
+                    Rule::OutOfRange,
+                    item,
+                    field,
+                    v.to_string(),
+                    &format!("is outside {lo}..={hi}"),
+                    "give a count inside that range",
+                );
+            }
+        }
+        for d in &self.dropout {
+            c.range(
+                d.at_s >= 0.0,
+                "sim.dropout",
+                "at_s",
+                d.at_s,
+                "is negative",
+                "give a time ≥ 0 in seconds",
+            );
+            c.in_ranges("sim.dropout", &[("at_s", d.at_s, 0.0, 1e6)]);
+        }
+        c.in_ranges(
+            item,
+            &[
+                ("dt_s", self.dt_s, 0.01, 10.0),
+                ("tracking_length_m", self.tracking_length_m, 0.0, 1e5),
+            ],
+        );
+        let step = self.dt_s / f64::from(self.substeps.max(1));
+        if self.dt_s >= 0.01 && step < 1e-3 {
+            c.push(
+                Rule::OutOfRange,
+                item,
+                "substeps",
+                self.substeps.to_string(),
+                &format!("makes the integration step dt_s/substeps = {step:.2e} s, below 1 ms"),
+                "use fewer substeps or a larger dt_s",
+            );
+        }
+        c.issues
+    }
+}
