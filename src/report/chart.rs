@@ -14,6 +14,13 @@ pub struct Chart {
     body: String,
 }
 
+/// Width of the legend column right of every panel, px (the legend never covers data), and
+/// the height of one legend row.
+const LEGEND_STRIP: f64 = 150.0;
+const LEGEND_ROW: f64 = 16.0;
+/// Most legend rows: a longer legend ends with "… and N more".
+const LEGEND_ROWS: usize = 20;
+
 /// Width and height of one panel's plotting area, px.
 pub const PANEL: (f64, f64) = (420.0, 280.0);
 
@@ -118,7 +125,7 @@ impl Chart {
         let (_, bottom) = self.px(x, self.y.0);
         let _ = write!(
             self.body,
-            r#"<line x1="{px:.2}" y1="{top:.2}" x2="{px:.2}" y2="{bottom:.2}" {}/>"#,
+            r#"<line class="marker" x1="{px:.2}" y1="{top:.2}" x2="{px:.2}" y2="{bottom:.2}" {}/>"#,
             style.attrs()
         );
         if !label.is_empty() {
@@ -143,11 +150,29 @@ impl Chart {
         );
     }
 
-    /// Legend rows inside the panel's top-right corner.
+    /// Legend rows in the column right of the panel, outside the data (at most
+    /// [`LEGEND_ROWS`]; the rest counted in a last row).
     pub fn legend(&mut self, rows: &[(Style, String)]) {
-        let x0 = self.origin.0 + self.size.0 - 130.0;
-        for (i, (style, text)) in rows.iter().enumerate() {
-            let y = self.origin.1 + 16.0 + 16.0 * i as f64;
+        let shown = if rows.len() > LEGEND_ROWS {
+            &rows[..LEGEND_ROWS - 1]
+        } else {
+            rows
+        };
+        let more = rows.len() - shown.len();
+        let lines = shown.len() + usize::from(more > 0);
+        let (bx, by) = (self.origin.0 + self.size.0 + 12.0, self.origin.1);
+        let (w, h) = (LEGEND_STRIP - 20.0, LEGEND_ROW * lines as f64 + 8.0);
+        let _ = write!(
+            self.body,
+            r##"<g class="legend"><rect class="legend-box" x="{bx:.2}" y="{by:.2}" width="{w:.2}" height="{h:.2}" fill="white" stroke="#bbb"/>"##
+        );
+        if more > 0 {
+            let y = by + 12.0 + LEGEND_ROW * shown.len() as f64;
+            self.text(bx + 4.0, y + 4.0, &format!("… and {more} more"), "start");
+        }
+        let x0 = bx + 4.0;
+        for (i, (style, text)) in shown.iter().enumerate() {
+            let y = by + 12.0 + LEGEND_ROW * i as f64;
             let _ = write!(
                 self.body,
                 r#"<line x1="{x0:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" {}/>"#,
@@ -156,6 +181,7 @@ impl Chart {
             );
             self.text(x0 + 26.0, y + 4.0, text, "start");
         }
+        self.body.push_str("</g>");
     }
 
     fn text(&mut self, x: f64, y: f64, text: &str, anchor: &str) {
@@ -175,7 +201,7 @@ impl Chart {
 /// A whole document of `rows` × `cols` panels (each [`PANEL`] plus margins) around `body`.
 pub fn document(title: &str, rows: usize, cols: usize, body: &str) -> String {
     let (w, h) = (
-        cols as f64 * (PANEL.0 + 110.0) + 20.0,
+        cols as f64 * (PANEL.0 + 110.0 + LEGEND_STRIP) + 20.0,
         rows as f64 * (PANEL.1 + 110.0) + 20.0,
     );
     format!(
@@ -187,7 +213,7 @@ pub fn document(title: &str, rows: usize, cols: usize, body: &str) -> String {
 /// Top-left corner of the plotting area of panel (row, col), px.
 pub fn panel_origin(row: usize, col: usize) -> (f64, f64) {
     (
-        80.0 + col as f64 * (PANEL.0 + 110.0),
+        80.0 + col as f64 * (PANEL.0 + 110.0 + LEGEND_STRIP),
         60.0 + row as f64 * (PANEL.1 + 110.0),
     )
 }

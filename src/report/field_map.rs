@@ -1,7 +1,7 @@
 //! The field figure (`coplan field`): the potential on a log colour scale, critical and danger
 //! areas, and every candidate streamline coloured by its source (paper Fig. 7, 8 and 12(b)).
 
-use super::raster::{LOG_DECADES, field_png};
+use super::raster::{LOG_DECADES, colour_bar_png, field_png, top_decade};
 use super::svg::{Canvas, Style};
 use crate::candidates::{Candidate, Source};
 use crate::field::Field;
@@ -57,29 +57,23 @@ pub fn field_svg(
         c.label(v.start_m, 8.0, 14.0, &v.id.0);
     }
     super::map::target_markers(&mut c, scenario);
-    let scale = format!("colour: log₁₀ u over {LOG_DECADES} decades");
     // The swatches sit on the field's dark end: the streamlines and critical rings are light.
-    c.legend_on(
-        &[
-            (STEADY, false, "steady streamline"),
-            (REPULSE, false, "with repulsion (Eq. 7)"),
-            (SNAPSHOT, false, "unsteady snapshot"),
-            (SINK, false, "sink-at-start field"),
-            (CRITICAL, true, "critical area"),
-            (DANGER, true, "danger area"),
-            (
-                Style::line("#464646", 1.0).filled("#464646", 1.0),
-                true,
-                "held at 0 (with √2·h margin)",
-            ),
-            (
-                Style::line("#fde725", 1.0).filled("#fde725", 1.0),
-                true,
-                &scale,
-            ),
-        ],
-        Some(FIELD_BACKDROP),
-    );
+    let rows = [
+        (STEADY, false, "steady streamline"),
+        (REPULSE, false, "with repulsion (Eq. 7)"),
+        (SNAPSHOT, false, "unsteady snapshot"),
+        (SINK, false, "sink-at-start field"),
+        (CRITICAL, true, "critical area"),
+        (DANGER, true, "danger area"),
+        (
+            Style::line("#464646", 1.0).filled("#464646", 1.0),
+            true,
+            "held at 0 (with √2·h margin)",
+        ),
+    ];
+    c.legend_on(&rows, Some(FIELD_BACKDROP));
+    colour_bar(&mut c, field, rows.len());
+    c.caption(&format!("target {target}: {}", field.kind.label()));
     if candidates.is_empty() {
         c.notice(&format!("no streamline reaches target {target}"));
     }
@@ -88,4 +82,26 @@ pub fn field_svg(
         scenario.name(),
         field.kind.label()
     ))
+}
+
+/// The field's colour scale beside the legend: u from its largest value down
+/// [`LOG_DECADES`] decades, a label every three decades.
+fn colour_bar(c: &mut Canvas, field: &Field, legend_rows: usize) {
+    const HEIGHT_PX: f64 = 240.0;
+    let top = top_decade(field);
+    let labels: Vec<(f64, String)> = (0..=(LOG_DECADES as i32))
+        .step_by(3)
+        .map(|d| {
+            let exponent = top - f64::from(d);
+            (f64::from(d) / LOG_DECADES, format!("u = 10^{exponent:.1}"))
+        })
+        .collect();
+    let top_px = c.below_legend(legend_rows) + 18.0;
+    c.colour_bar(
+        top_px,
+        HEIGHT_PX,
+        &colour_bar_png(64),
+        "colour: log₁₀ u",
+        &labels,
+    );
 }

@@ -6,14 +6,14 @@ use super::chart::vehicle_colour;
 use super::svg::{Canvas, Style};
 use crate::scenario::{Scenario, Threat, Vehicle};
 
-const CRITICAL: Style = Style::line("#b00020", 1.0).filled("#d32f2f", 0.45);
-const DANGER: Style = Style::line("#ef6c00", 1.2).filled("#ffb74d", 0.15);
+pub(super) const CRITICAL: Style = Style::line("#b00020", 1.0).filled("#d32f2f", 0.45);
+pub(super) const DANGER: Style = Style::line("#ef6c00", 1.2).filled("#ffb74d", 0.15);
 const POPUP_CRITICAL: Style = CRITICAL.dashed("6 4");
 const POPUP_DANGER: Style = DANGER.dashed("6 4");
-const DETECTION: Style = Style::line("#1565c0", 1.5).dashed("3 3");
-const TARGET: Style = Style::line("#0d47a1", 1.5).filled("#1e88e5", 1.0);
+pub(super) const DETECTION: Style = Style::line("#1565c0", 1.5).dashed("3 3");
+pub(super) const TARGET: Style = Style::line("#0d47a1", 1.5).filled("#1e88e5", 1.0);
 const VEHICLE: Style = Style::line("#1b5e20", 1.0).filled("#43a047", 1.0);
-const OBSTACLE: Style = Style::line("#424242", 1.0).filled("#9e9e9e", 0.7);
+pub(super) const OBSTACLE: Style = Style::line("#424242", 1.0).filled("#9e9e9e", 0.7);
 
 /// Draws the scenario's battlefield as a standalone SVG document.
 pub fn map_svg(scenario: &Scenario) -> String {
@@ -150,18 +150,25 @@ fn draw_threat(c: &mut Canvas, t: &Threat) {
     } else {
         (POPUP_DANGER, POPUP_CRITICAL)
     };
-    threat_rings(c, t, danger, critical, &title);
+    labelled_threat(c, t, danger, critical, &title);
+}
+
+/// [`threat_rings`] with the threat's id at its centre.
+pub(super) fn labelled_threat(
+    c: &mut Canvas,
+    t: &Threat,
+    danger: Style,
+    critical: Style,
+    title: &str,
+) {
+    threat_rings(c, t, danger, critical, title);
     c.label(t.center_m, -8.0, 4.0, &t.id.0);
 }
 
 /// A dot and the id at every target (the overlays of the field and roadmap figures).
 pub(super) fn target_markers(c: &mut Canvas, scenario: &Scenario) {
     for t in scenario.targets() {
-        c.dot(
-            t.position_m,
-            6.0,
-            Style::line("#000000", 1.0).filled("#1e88e5", 1.0),
-        );
+        c.dot(t.position_m, 6.0, TARGET);
         c.label(t.position_m, 8.0, -8.0, &t.id.0);
     }
 }

@@ -10,12 +10,7 @@ pub const LOG_DECADES: f64 = 12.0;
 /// (sink fields) magenta.
 pub fn field_png(field: &Field) -> Vec<u8> {
     let (nx, ny) = (field.grid.nx, field.grid.ny);
-    let top = field
-        .u
-        .iter()
-        .copied()
-        .fold(f64::MIN_POSITIVE, f64::max)
-        .log10();
+    let top = top_decade(field);
     let mut rgb = Vec::with_capacity(nx * ny * 3);
     for j in (0..ny).rev() {
         for i in 0..nx {
@@ -33,13 +28,36 @@ pub fn field_png(field: &Field) -> Vec<u8> {
             rgb.extend_from_slice(&c);
         }
     }
+    rgb_png(&rgb, nx, ny)
+}
+
+/// log₁₀ of the field's largest value: the top of its colour scale.
+pub fn top_decade(field: &Field) -> f64 {
+    field
+        .u
+        .iter()
+        .copied()
+        .fold(f64::MIN_POSITIVE, f64::max)
+        .log10()
+}
+
+/// The colour scale itself as a PNG one pixel wide and `rows` tall, the top row the top of
+/// the scale (for the figure's colour bar).
+pub fn colour_bar_png(rows: usize) -> Vec<u8> {
+    let rgb: Vec<u8> = (0..rows)
+        .flat_map(|r| ramp(1.0 - r as f64 / (rows.max(2) - 1) as f64))
+        .collect();
+    rgb_png(&rgb, 1, rows)
+}
+
+fn rgb_png(rgb: &[u8], nx: usize, ny: usize) -> Vec<u8> {
     let mut out = Vec::new();
     let mut enc = png::Encoder::new(&mut out, nx as u32, ny as u32);
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
     // Writing to a Vec cannot fail for a well-sized buffer; an empty image is still a figure.
     if let Ok(mut w) = enc.write_header() {
-        let _ = w.write_image_data(&rgb);
+        let _ = w.write_image_data(rgb);
     }
     out
 }

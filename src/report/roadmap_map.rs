@@ -18,13 +18,10 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
     let mut c = Canvas::new(*scenario.area(), 240.0);
     c.axes();
     for t in scenario.known_threats() {
-        super::map::threat_rings(&mut c, t, DANGER, CRITICAL, &format!("threat {}", t.id));
+        super::map::labelled_threat(&mut c, t, DANGER, CRITICAL, &format!("threat {}", t.id));
     }
     for o in scenario.obstacles() {
-        c.polygon(
-            o.polygon.vertices(),
-            Style::line("#424242", 1.0).filled("#9e9e9e", 0.7),
-        );
+        c.polygon(o.polygon.vertices(), super::map::OBSTACLE);
     }
     for (i, e) in roadmap.pruned.iter().enumerate() {
         c.open_group(

@@ -4,6 +4,7 @@
 //! `sim-anim.svg` (the flight animated).
 
 use super::chart::vehicle_colour;
+use super::map::{CRITICAL, DANGER, DETECTION, OBSTACLE, TARGET};
 use super::plan_json::pretty_json;
 use super::svg::{Canvas, Style};
 use crate::scenario::{Scenario, ThreatIx, VehicleIx};
@@ -250,41 +251,35 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
 
 /// The battlefield with the pop-ups, the initial (dashed) and flown paths, each detection
 /// with the sensor range, and the legend.
+/// A pop-up threat's danger and critical areas in the flight figures (purple: it was not
+/// in the plan).
+const POPUP_DANGER: Style = Style::line("#6a1b9a", 1.5)
+    .filled("#ce93d8", 0.25)
+    .dashed("6 4");
+const POPUP_CRITICAL: Style = Style::line("#4a148c", 1.5)
+    .filled("#8e24aa", 0.5)
+    .dashed("6 4");
+/// The detecting vehicle's sensor range and position at a detection.
+const SENSOR: Style = Style::line("#000000", 1.0).dashed("2 3");
+const DETECTED: Style = Style::line("#000000", 1.0).filled("#ffeb3b", 1.0);
+
 fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
     let mut c = Canvas::new(*s.area(), 230.0);
     c.axes();
     for t in s.threats() {
         let (danger, critical) = if t.known {
-            (
-                Style::line("#ef6c00", 1.0).filled("#ffb74d", 0.15),
-                Style::line("#b00020", 1.0).filled("#d32f2f", 0.45),
-            )
+            (DANGER, CRITICAL)
         } else {
-            (
-                Style::line("#6a1b9a", 1.5)
-                    .filled("#ce93d8", 0.25)
-                    .dashed("6 4"),
-                Style::line("#4a148c", 1.5)
-                    .filled("#8e24aa", 0.5)
-                    .dashed("6 4"),
-            )
+            (POPUP_DANGER, POPUP_CRITICAL)
         };
-        super::map::threat_rings(&mut c, t, danger, critical, &format!("threat {}", t.id));
-        c.label(t.center_m, -8.0, 4.0, &t.id.0);
+        super::map::labelled_threat(&mut c, t, danger, critical, &format!("threat {}", t.id));
     }
     for o in s.obstacles() {
-        c.polygon(
-            o.polygon.vertices(),
-            Style::line("#424242", 1.0).filled("#9e9e9e", 0.7),
-        );
+        c.polygon(o.polygon.vertices(), OBSTACLE);
     }
     super::map::target_markers(&mut c, s);
     for t in s.targets() {
-        c.circle(
-            t.position_m,
-            t.detection_radius_m,
-            Style::line("#1565c0", 1.2).dashed("3 3"),
-        );
+        c.circle(t.position_m, t.detection_radius_m, DETECTION);
     }
     for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
         let colour = vehicle_colour(f.vehicle);
@@ -323,12 +318,8 @@ fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
                     "detection",
                     &format!("detection at t = {:.1} s, {:.0} m", e.t_s, range_m),
                 );
-                c.circle(
-                    at,
-                    s.vehicles()[vehicle].sensor_range_m,
-                    Style::line("#000000", 1.0).dashed("2 3"),
-                );
-                c.dot(at, 5.0, Style::line("#000000", 1.0).filled("#ffeb3b", 1.0));
+                c.circle(at, s.vehicles()[vehicle].sensor_range_m, SENSOR);
+                c.dot(at, 5.0, DETECTED);
                 c.close_group();
             }
         }
@@ -338,25 +329,26 @@ fn sim_canvas(s: &Scenario, sim: &Simulation) -> Canvas {
 }
 
 fn legend_rows(s: &Scenario, sim: &Simulation) -> Vec<(Style, bool, String)> {
-    let mut rows = vec![
-        (
-            Style::line("#b00020", 1.0).filled("#d32f2f", 0.45),
-            true,
-            "critical area".to_string(),
-        ),
-        (
-            Style::line("#6a1b9a", 1.5)
-                .filled("#ce93d8", 0.25)
-                .dashed("6 4"),
-            true,
-            "pop-up threat".into(),
-        ),
-        (
-            Style::line("#000000", 1.0).dashed("2 3"),
-            false,
-            "sensor range at detection".into(),
-        ),
-    ];
+    // Only what the figure draws.
+    let popups = s.threats().iter().any(|t| !t.known);
+    let detected = sim
+        .events
+        .iter()
+        .any(|e| matches!(e.kind, EventKind::PopupDetected { .. }));
+    let mut rows: Vec<(Style, bool, String)> = [
+        (CRITICAL, true, "critical area", true),
+        (DANGER, true, "danger area", true),
+        (POPUP_DANGER, true, "pop-up threat", popups),
+        (SENSOR, false, "sensor range at detection", detected),
+        (DETECTED, true, "detection point", detected),
+        (TARGET, true, "target", true),
+        (DETECTION, false, "target detection circle", true),
+        (OBSTACLE, true, "obstacle", !s.obstacles().is_empty()),
+    ]
+    .into_iter()
+    .filter(|row| row.3)
+    .map(|(style, marker, text, _)| (style, marker, text.to_string()))
+    .collect();
     for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
         let colour = vehicle_colour(f.vehicle);
         rows.push((

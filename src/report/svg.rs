@@ -79,6 +79,9 @@ pub struct Canvas {
     margin: f64,
     legend_w: f64,
     body: String,
+    /// The drawing after the axes sits in a group clipped short of the legend column, so
+    /// a threat disc or a label at the area's right edge can never run under the legend.
+    clipped: bool,
 }
 
 /// Drawing width of the area, px.
@@ -94,6 +97,7 @@ impl Canvas {
             margin: 50.0,
             legend_w,
             body: String::new(),
+            clipped: false,
         }
     }
 
@@ -147,12 +151,17 @@ impl Canvas {
 
     /// A raster image (PNG bytes) stretched over the whole area.
     pub fn image_over_area(&mut self, png: &[u8]) {
-        use base64::Engine;
         let (x0, y0) = self.px(Point::new(self.area.min_m.x, self.area.max_m.y));
         let (w, h) = (
             self.area.width() * self.scale,
             self.area.height() * self.scale,
         );
+        self.image_px(x0, y0, w, h, png);
+    }
+
+    /// A raster image (PNG bytes) stretched over the pixel box at (`x0`, `y0`), `w` × `h`.
+    pub fn image_px(&mut self, x0: f64, y0: f64, w: f64, h: f64, png: &[u8]) {
+        use base64::Engine;
         let data = base64::engine::general_purpose::STANDARD.encode(png);
         let _ = write!(
             self.body,
@@ -207,6 +216,7 @@ impl Canvas {
     /// A warning in words above the drawing area (a failed plan says so on its figure, not
     /// only in its title).
     pub fn notice(&mut self, text: &str) {
+        self.unclip();
         let (x, y) = (self.margin, self.margin * 0.5);
         self.body.push_str(&notice_element(x, y, text));
     }
@@ -241,6 +251,81 @@ impl Canvas {
         self.text_px(m + w / 2.0, m + h + 36.0, "x (km east)", "middle");
         self.text_px(12.0, m - 12.0, "y (km north)", "start");
         self.body.push_str("</g>\n");
+        // Everything drawn from here to the legend is clipped at the legend column's edge.
+        let (right, bottom) = (self.legend_x() - 6.0, 2.0 * m + h);
+        let _ = write!(
+            self.body,
+            r#"<defs><clipPath id="plot"><rect x="0" y="0" width="{right:.2}" height="{bottom:.2}"/></clipPath></defs><g class="plot" clip-path="url(#plot)">"#
+        );
+        self.clipped = true;
+    }
+
+    /// A caption in bold above the legend column (what the figure shows).
+    pub fn caption(&mut self, text: &str) {
+        let (x, y) = (self.legend_x(), self.margin - 16.0);
+        let _ = write!(
+            self.body,
+            r#"<text class="caption" x="{x:.2}" y="{y:.2}" font-size="13" font-weight="bold">{}</text>"#,
+            esc(text)
+        );
+    }
+
+    /// A vertical colour bar in the legend column from `top_px` down under a `title`, `png`
+    /// one pixel wide (top row = top of the scale), with a label at each (fraction from the
+    /// top, text).
+    pub fn colour_bar(
+        &mut self,
+        top_px: f64,
+        height: f64,
+        png: &[u8],
+        title: &str,
+        labels: &[(f64, String)],
+    ) {
+        self.unclip();
+        let x = self.legend_x();
+        self.body.push_str(r#"<g id="colour-bar" class="legend">"#);
+        let _ = write!(
+            self.body,
+            r#"<rect class="legend-box" x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="none" stroke="none"/>"#,
+            x - 4.0,
+            top_px - 22.0,
+            self.legend_w - 20.0,
+            height + 26.0
+        );
+        self.text_px(x, top_px - 8.0, title, "start");
+        self.image_px(x, top_px, 16.0, height, png);
+        let _ = write!(
+            self.body,
+            r#"<rect x="{x:.2}" y="{top_px:.2}" width="16" height="{height:.2}" fill="none" stroke="black"/>"#
+        );
+        for (f, text) in labels {
+            let y = top_px + f * height;
+            let _ = write!(
+                self.body,
+                r#"<line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="black"/>"#,
+                x + 16.0,
+                x + 21.0
+            );
+            self.text_px(x + 24.0, y + 4.0, text, "start");
+        }
+        self.body.push_str("</g>\n");
+    }
+
+    /// Top of the legend column's free space below `rows` legend rows, px.
+    pub fn below_legend(&self, rows: usize) -> f64 {
+        self.margin + 22.0 * rows as f64 + 16.0
+    }
+
+    /// Left edge of the legend column, px.
+    fn legend_x(&self) -> f64 {
+        self.margin * 1.5 + self.area.width() * self.scale
+    }
+
+    /// Ends the clipped drawing group, if open.
+    fn unclip(&mut self) {
+        if std::mem::take(&mut self.clipped) {
+            self.body.push_str("</g>\n");
+        }
     }
 
     /// A legend box at the right: one row per (style, marker?, text).
@@ -251,8 +336,16 @@ impl Canvas {
     /// [`Self::legend`] with each swatch drawn on a `backdrop`-coloured tile: the figure's own
     /// background, so that light styles drawn over a dark image stay visible in the legend.
     pub fn legend_on<S: AsRef<str>>(&mut self, rows: &[(Style, bool, S)], backdrop: Option<&str>) {
-        let x0 = self.margin * 1.5 + self.area.width() * self.scale;
-        self.body.push_str(r#"<g id="legend">"#);
+        self.unclip();
+        let x0 = self.legend_x();
+        let height = 22.0 * rows.len() as f64;
+        let _ = write!(
+            self.body,
+            r##"<g id="legend" class="legend"><rect class="legend-box" x="{:.2}" y="{:.2}" width="{:.2}" height="{height:.2}" fill="none" stroke="none"/>"##,
+            x0 - 4.0,
+            self.margin - 2.0,
+            self.legend_w - 20.0
+        );
         for (i, (style, marker, text)) in rows.iter().enumerate() {
             let y = self.margin + 10.0 + 22.0 * i as f64;
             if let Some(fill) = backdrop {
@@ -284,7 +377,8 @@ impl Canvas {
     }
 
     /// The finished document.
-    pub fn finish(self, title: &str) -> String {
+    pub fn finish(mut self, title: &str) -> String {
+        self.unclip();
         let w = 2.0 * self.margin + self.area.width() * self.scale + self.legend_w;
         let h = 2.0 * self.margin + self.area.height() * self.scale;
         format!(

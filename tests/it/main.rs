@@ -6,6 +6,7 @@ mod cli;
 mod cost;
 mod docs;
 mod field;
+mod figures;
 mod fuzzed;
 mod geom;
 mod plan;
