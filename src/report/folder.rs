@@ -39,29 +39,131 @@ pub struct WriteError {
     pub source: std::io::Error,
 }
 
+/// One file of a report, rendered from the scenario and a result `T` (a [`Plan`] or a
+/// [`Simulation`]): the shape of hyperfine's `Exporter`. Every file coplan writes is one;
+/// a program adds its own with [`files_of`] and [`write_folder`].
+pub trait Exporter<T>: Sync {
+    /// The file's name in the report folder, e.g. `plan.json`.
+    fn file_name(&self) -> &'static str;
+    /// The file's text; `None` when the result has nothing for it (no field, no roadmap).
+    fn export(&self, s: &Scenario, result: &T) -> Option<String>;
+}
+
+/// An [`Exporter`] from a name and a rendering function.
+pub struct Export<T: 'static> {
+    /// The file's name.
+    pub name: &'static str,
+    /// Renders it, `None` when it does not apply.
+    pub render: fn(&Scenario, &T) -> Option<String>,
+}
+
+impl<T> Exporter<T> for Export<T> {
+    fn file_name(&self) -> &'static str {
+        self.name
+    }
+
+    fn export(&self, s: &Scenario, result: &T) -> Option<String> {
+        (self.render)(s, result)
+    }
+}
+
+/// The first target's steady field with its field candidates (when the field ran).
+fn field_figure(s: &Scenario, p: &Plan) -> Option<String> {
+    let field = p.field.as_ref()?.steady.first()?;
+    let target = s.targets().first()?;
+    let cands: Vec<_> = p
+        .candidates
+        .iter()
+        .filter(|c| c.target == target.id && c.source.is_field())
+        .cloned()
+        .collect();
+    Some(super::field_svg(s, &target.id, field, &cands))
+}
+
+/// The exporters of a plan's report, in the order of [`PLAN_FILES`] (`summary.md`, which
+/// lists the others, is rendered after them by [`plan_files`]).
+pub static PLAN_EXPORTERS: [Export<Plan>; 6] = [
+    Export {
+        name: "plan.json",
+        render: |s, p| Some(super::plan_json(s, p)),
+    },
+    Export {
+        name: "map.svg",
+        render: |s, p| Some(super::plan_map_svg(s, p)),
+    },
+    Export {
+        name: "field.svg",
+        render: field_figure,
+    },
+    Export {
+        name: "roadmap.svg",
+        render: |s, p| {
+            let (roadmap, pairs) = p.roadmap.as_ref()?;
+            Some(super::roadmap_svg(s, roadmap, pairs))
+        },
+    },
+    Export {
+        name: "tot.svg",
+        render: |s, p| Some(super::tot_svg(s, p)),
+    },
+    Export {
+        name: "candidates.csv",
+        render: |_, p| Some(super::candidates_csv(p)),
+    },
+];
+
+/// The exporters of a simulation's report, in the order of [`SIM_FILES`].
+pub static SIM_EXPORTERS: [Export<Simulation>; 4] = [
+    Export {
+        name: "sim.json",
+        render: |s, sim| Some(super::sim_json(s, sim)),
+    },
+    Export {
+        name: "sim.md",
+        render: |s, sim| Some(super::sim_md(s, sim)),
+    },
+    Export {
+        name: "sim.svg",
+        render: |s, sim| Some(super::sim_svg(s, sim)),
+    },
+    Export {
+        name: "sim-anim.svg",
+        render: |s, sim| Some(super::sim_animation_svg(s, sim)),
+    },
+];
+
+/// The files `exporters` render from `result`, in their order (those that apply).
+///
+/// ```
+/// use coplan::prelude::*;
+/// use coplan::report::{Export, Exporter, files_of};
+/// let s = Scenario::paper()?;
+/// let p = plan(&s, Method::Voronoi);
+/// let total = Export {
+///     name: "total.txt",
+///     render: |_, p: &Plan| Some(format!("{:.0} m\n", p.flown_length_m())),
+/// };
+/// let files = files_of(&s, &p, &[&total as &dyn Exporter<Plan>]);
+/// assert_eq!(files[0].0, "total.txt");
+/// assert!(files[0].1.ends_with(" m\n"));
+/// # Ok::<(), coplan::Error>(())
+/// ```
+pub fn files_of<T>(s: &Scenario, result: &T, exporters: &[&dyn Exporter<T>]) -> Vec<ReportFile> {
+    exporters
+        .iter()
+        .filter_map(|e| Some((e.file_name(), e.export(s, result)?)))
+        .collect()
+}
+
 /// The files of a plan's report: `plan.json`, `map.svg`, `field.svg` (when the field ran:
 /// the first target's steady field with its field candidates), `roadmap.svg` (when the
 /// roadmap ran), `tot.svg`, `candidates.csv` and `summary.md` (which lists the others).
 pub fn plan_files(s: &Scenario, p: &Plan) -> Vec<ReportFile> {
-    let mut files: Vec<ReportFile> = vec![
-        ("plan.json", super::plan_json(s, p)),
-        ("map.svg", super::plan_map_svg(s, p)),
-    ];
-    let steady = p.field.as_ref().and_then(|f| f.steady.first());
-    if let (Some(field), Some(target)) = (steady, s.targets().first()) {
-        let cands: Vec<_> = p
-            .candidates
-            .iter()
-            .filter(|c| c.target == target.id && c.source.is_field())
-            .cloned()
-            .collect();
-        files.push(("field.svg", super::field_svg(s, &target.id, field, &cands)));
-    }
-    if let Some((roadmap, pairs)) = &p.roadmap {
-        files.push(("roadmap.svg", super::roadmap_svg(s, roadmap, pairs)));
-    }
-    files.push(("tot.svg", super::tot_svg(s, p)));
-    files.push(("candidates.csv", super::candidates_csv(p)));
+    let exporters: Vec<&dyn Exporter<Plan>> = PLAN_EXPORTERS
+        .iter()
+        .map(|e| e as &dyn Exporter<Plan>)
+        .collect();
+    let mut files = files_of(s, p, &exporters);
     let mut names: Vec<&'static str> = files.iter().map(|f| f.0).collect();
     names.push("summary.md");
     files.push(("summary.md", super::summary_md(s, p, &names)));
@@ -70,12 +172,11 @@ pub fn plan_files(s: &Scenario, p: &Plan) -> Vec<ReportFile> {
 
 /// The files of a simulation's report: `sim.json`, `sim.md`, `sim.svg`, `sim-anim.svg`.
 pub fn sim_files(s: &Scenario, sim: &Simulation) -> Vec<ReportFile> {
-    vec![
-        ("sim.json", super::sim_json(s, sim)),
-        ("sim.md", super::sim_md(s, sim)),
-        ("sim.svg", super::sim_svg(s, sim)),
-        ("sim-anim.svg", super::sim_animation_svg(s, sim)),
-    ]
+    let exporters: Vec<&dyn Exporter<Simulation>> = SIM_EXPORTERS
+        .iter()
+        .map(|e| e as &dyn Exporter<Simulation>)
+        .collect();
+    files_of(s, sim, &exporters)
 }
 
 /// Writes `p`'s report into `dir` (see [`plan_files`]); returns the names written.

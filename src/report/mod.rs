@@ -19,8 +19,8 @@ pub use chart::{Chart, PANEL, SERIES, document, panel_origin, vehicle_colour};
 pub use compare::{compare_json, compare_md, compare_svg};
 pub use field_map::{field_svg, source_style};
 pub use folder::{
-    PLAN_FILES, ReportFile, SIM_FILES, WriteError, plan_files, sim_files, write_folder, write_plan,
-    write_sim,
+    Export, Exporter, PLAN_EXPORTERS, PLAN_FILES, ReportFile, SIM_EXPORTERS, SIM_FILES, WriteError,
+    files_of, plan_files, sim_files, write_folder, write_plan, write_sim,
 };
 pub use map::{map_svg, plan_map_svg};
 pub use plan_json::{PlanFile, candidates_csv, plan_file, plan_json, pretty_json};

@@ -222,3 +222,20 @@ fn the_field_figure_has_a_colour_bar_and_names_its_target_and_field() {
         ]
     );
 }
+
+#[test]
+fn the_exporters_are_the_report_files_in_order() {
+    use coplan::report::{Exporter, PLAN_EXPORTERS, PLAN_FILES, SIM_EXPORTERS, SIM_FILES};
+    let plan_names: Vec<&str> = PLAN_EXPORTERS.iter().map(|e| e.file_name()).collect();
+    assert_eq!([plan_names, vec!["summary.md"]].concat(), PLAN_FILES);
+    let sim_names: Vec<&str> = SIM_EXPORTERS.iter().map(|e| e.file_name()).collect();
+    assert_eq!(sim_names, SIM_FILES);
+    // An exporter that does not apply writes nothing: a Voronoi plan has no field figure.
+    let s = Scenario::paper().unwrap();
+    let p = plan(&s, Method::Voronoi);
+    let names: Vec<&str> = coplan::report::plan_files(&s, &p)
+        .iter()
+        .map(|f| f.0)
+        .collect();
+    assert!(!names.contains(&"field.svg") && names.contains(&"roadmap.svg"));
+}
