@@ -145,6 +145,18 @@ impl Plan {
 }
 
 /// Plans `scenario` with `method` and the scenario's assignment options.
+///
+/// ```
+/// use coplan::prelude::*;
+/// let s = Scenario::paper()?;
+/// let p = plan(&s, Method::Voronoi);
+/// assert!(p.ok(), "{}", p.status());
+/// // One team at T1, every member timed to the same TOT*.
+/// let team = &p.teams[0];
+/// let tot = team.tot_s.unwrap();
+/// assert!(team.members.iter().all(|m| (m.arrival_s - tot).abs() < 1e-6));
+/// # Ok::<(), coplan::Error>(())
+/// ```
 pub fn plan(scenario: &Scenario, method: Method) -> Plan {
     plan_with(scenario, method, &scenario.planner().assign)
 }

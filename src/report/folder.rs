@@ -180,6 +180,16 @@ pub fn sim_files(s: &Scenario, sim: &Simulation) -> Vec<ReportFile> {
 }
 
 /// Writes `p`'s report into `dir` (see [`plan_files`]); returns the names written.
+///
+/// ```
+/// use coplan::prelude::*;
+/// let s = Scenario::paper()?;
+/// let dir = std::env::temp_dir().join(format!("coplan-doc-{}", std::process::id()));
+/// let written = write_plan(&dir, &s, &plan(&s, Method::Voronoi)).expect("a writable folder");
+/// assert!(written.contains(&"plan.json") && dir.join("summary.md").exists());
+/// # std::fs::remove_dir_all(&dir).ok();
+/// # Ok::<(), coplan::Error>(())
+/// ```
 pub fn write_plan(dir: &Path, s: &Scenario, p: &Plan) -> Result<Vec<&'static str>, WriteError> {
     let files = plan_files(s, p);
     write_folder(dir, &files, PLAN_FILES)?;

@@ -290,6 +290,16 @@ pub struct Simulation {
 }
 
 /// Flies `plan` over `scenario` (the same scenario the plan was made for).
+///
+/// ```
+/// use coplan::prelude::*;
+/// let s = Scenario::paper()?;
+/// let sim = simulate(&s, &plan(&s, Method::Voronoi));
+/// // The paper's pop-up P1 is detected and the path through it replanned.
+/// let detected = sim.events.iter().any(|e| matches!(e.kind, EventKind::PopupDetected { .. }));
+/// assert!(detected && sim.status.is_ok(), "{}", sim.status);
+/// # Ok::<(), coplan::Error>(())
+/// ```
 pub fn simulate(scenario: &Scenario, plan: &Plan) -> Simulation {
     let t0 = Instant::now();
     let mut sim = Sim::new(scenario, plan);
