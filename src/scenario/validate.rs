@@ -74,21 +74,9 @@ struct Validator {
 }
 
 impl Validator {
-    fn push(
-        &mut self,
-        rule: Rule,
-        item: &str,
-        field: &str,
-        value: String,
-        problem: &str,
-        fix: &str,
-    ) {
-        self.checks.push(rule, item, field, value, problem, fix);
-    }
-
     fn positive(&mut self, item: &str, field: &str, value: f64) {
         if value <= 0.0 {
-            self.push(
+            self.checks.push(
                 Rule::NonPositive,
                 item,
                 field,
@@ -102,7 +90,7 @@ impl Validator {
     fn inside_area(&mut self, item: &str, field: &str, p: Point, area: &Area) {
         if !self.area_broken && !area.contains(p) {
             let problem = format!("lies outside the area {} – {}", area.min_m, area.max_m);
-            self.push(
+            self.checks.push(
                 Rule::OutsideArea,
                 item,
                 field,
@@ -116,7 +104,7 @@ impl Validator {
     fn area(&mut self, area: &Area) {
         if !(area.min_m.x < area.max_m.x && area.min_m.y < area.max_m.y) {
             let value = format!("min {} max {}", area.min_m, area.max_m);
-            self.push(
+            self.checks.push(
                 Rule::AreaOrder,
                 "area",
                 "min_m/max_m",
@@ -127,7 +115,7 @@ impl Validator {
         } else if area.width().max(area.height()) > MAX_AREA_EXTENT_M || !area.width().is_finite() {
             let value = format!("{} m × {} m", num(area.width()), num(area.height()));
             let problem = format!("is larger than {MAX_AREA_EXTENT_M} m on a side");
-            self.push(
+            self.checks.push(
                 Rule::AreaTooLarge,
                 "area",
                 "min_m/max_m",
@@ -141,7 +129,7 @@ impl Validator {
 
     fn counts(&mut self, file: &ScenarioFile) {
         if file.vehicles.is_empty() {
-            self.push(
+            self.checks.push(
                 Rule::NoVehicle,
                 "scenario",
                 "vehicle",
@@ -151,7 +139,7 @@ impl Validator {
             );
         }
         if file.targets.is_empty() {
-            self.push(
+            self.checks.push(
                 Rule::NoTarget,
                 "scenario",
                 "target",
@@ -173,7 +161,7 @@ impl Validator {
             .chain(file.obstacles.iter().map(|x| ("obstacle", x.id.0.as_str())));
         for (kind, id) in all {
             if id.trim().is_empty() {
-                self.push(
+                self.checks.push(
                     Rule::DuplicateId,
                     kind,
                     "id",
@@ -183,7 +171,7 @@ impl Validator {
                 );
             } else if let Some(first) = seen.insert(id, kind) {
                 let problem = format!("is already the id of a {first}");
-                self.push(
+                self.checks.push(
                     Rule::DuplicateId,
                     &format!("{kind} {id}"),
                     "id",
@@ -200,7 +188,7 @@ impl Validator {
         self.inside_area(&item, "start_m", x.start_m, area);
         let s = x.speed_mps;
         if s.min <= 0.0 {
-            self.push(
+            self.checks.push(
                 Rule::SpeedRange,
                 &item,
                 "speed_mps.min",
@@ -209,7 +197,7 @@ impl Validator {
                 "give the slowest sustainable speed in m/s",
             );
         } else if s.min > s.max {
-            self.push(
+            self.checks.push(
                 Rule::SpeedRange,
                 &item,
                 "speed_mps",
@@ -221,7 +209,7 @@ impl Validator {
         self.positive(&item, "min_turn_radius_m", x.min_turn_radius_m);
         self.positive(&item, "sensor_range_m", x.sensor_range_m);
         if x.start_s < 0.0 {
-            self.push(
+            self.checks.push(
                 Rule::OutOfRange,
                 &item,
                 "start_s",
@@ -237,7 +225,7 @@ impl Validator {
         self.inside_area(&item, "position_m", x.position_m, area);
         self.positive(&item, "detection_radius_m", x.detection_radius_m);
         if x.priority < 0.0 {
-            self.push(
+            self.checks.push(
                 Rule::OutOfRange,
                 &item,
                 "priority",
@@ -247,7 +235,7 @@ impl Validator {
             );
         }
         if x.team_min == 0 {
-            self.push(
+            self.checks.push(
                 Rule::OutOfRange,
                 &item,
                 "team_min",
@@ -258,7 +246,7 @@ impl Validator {
         }
         if let Some(max) = x.team_max.filter(|&m| m < x.team_min) {
             let problem = format!("is below team_min = {}", x.team_min);
-            self.push(
+            self.checks.push(
                 Rule::OutOfRange,
                 &item,
                 "team_max",
@@ -275,7 +263,7 @@ impl Validator {
         self.positive(&item, "critical_radius_m", x.critical_radius_m);
         if x.danger_radius_m < x.critical_radius_m {
             let problem = format!("is below critical_radius_m = {}", x.critical_radius_m);
-            self.push(
+            self.checks.push(
                 Rule::DangerBelowCritical,
                 &item,
                 "danger_radius_m",
@@ -285,7 +273,7 @@ impl Validator {
             );
         }
         if x.power <= 0.0 {
-            self.push(
+            self.checks.push(
                 Rule::NonPositive,
                 &item,
                 "power",
@@ -295,7 +283,7 @@ impl Validator {
             );
         }
         if x.appears_s < 0.0 {
-            self.push(
+            self.checks.push(
                 Rule::OutOfRange,
                 &item,
                 "appears_s",
@@ -318,7 +306,7 @@ impl Validator {
                     id: spec.id.clone(),
                     polygon,
                 }),
-                Err(e) => self.push(
+                Err(e) => self.checks.push(
                     Rule::BadPolygon,
                     &item,
                     "polygon_m",
@@ -335,7 +323,7 @@ impl Validator {
     fn dropouts(&mut self, file: &ScenarioFile) {
         for d in &file.sim.dropout {
             if !file.vehicles.iter().any(|v| v.id.0 == d.vehicle) {
-                self.push(
+                self.checks.push(
                     Rule::OutOfRange,
                     "sim.dropout",
                     "vehicle",
@@ -369,7 +357,7 @@ impl Validator {
                 "gives a grid of {cells:.3e} cells, more than [limits] max_grid_cells = {max_cells}"
             );
             let fix = format!("use grid_cell_m = {min_cell} or more");
-            self.push(
+            self.checks.push(
                 Rule::GridTooLarge,
                 "planner",
                 "grid_cell_m",
@@ -436,7 +424,7 @@ impl Validator {
         ];
         for (field, n, max, limit) in counts {
             if n > f64::from(max) {
-                self.push(
+                self.checks.push(
                     Rule::TooMuchWork,
                     "scenario",
                     field,
@@ -482,7 +470,7 @@ impl Validator {
         ];
         for (field, need, max, limit, what) in work {
             if need > max {
-                self.push(
+                self.checks.push(
                     Rule::TooMuchWork,
                     "planner",
                     field,
@@ -512,7 +500,7 @@ impl Validator {
             };
             let long = text.chars().count() > max;
             if long || text.chars().any(char::is_control) {
-                self.push(
+                self.checks.push(
                     Rule::BadText,
                     kind,
                     field,
@@ -547,7 +535,7 @@ impl Validator {
                 .min(p.y - a.min_m.y)
                 .min(a.max_m.y - p.y);
             if a.contains(p) && edge < h {
-                self.push(
+                self.checks.push(
                     Rule::OnEdge,
                     &item,
                     field,
@@ -568,7 +556,7 @@ impl Validator {
                 .filter(|t| t.detection_circle().radius > 0.0)
             {
                 if v.start_m.distance(t.position_m) <= t.detection_radius_m {
-                    self.push(
+                    self.checks.push(
                         Rule::InsideDetection,
                         &format!("vehicle {}", v.id),
                         "start_m",
@@ -607,7 +595,7 @@ impl Validator {
                         "lies inside the critical area of threat {} (radius {} m)",
                         t.id, t.critical_radius_m
                     );
-                    self.push(
+                    self.checks.push(
                         Rule::InsideCritical,
                         &item,
                         field,
@@ -619,7 +607,7 @@ impl Validator {
             }
             for o in obstacles.iter().filter(|o| o.polygon.contains(p)) {
                 let problem = format!("lies inside obstacle {}", o.id);
-                self.push(
+                self.checks.push(
                     Rule::InsideObstacle,
                     &item,
                     field,
