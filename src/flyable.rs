@@ -10,7 +10,9 @@
 use crate::candidates::{Candidate, normalise_costs};
 use crate::field::simplify;
 use crate::gate::{Hazards, TURN_MARGIN, check_route, clear_as, turn_ok};
-use crate::geom::{Circle, KeepOut, Polyline, depart, departure_length, flyable_radius};
+use crate::geom::{
+    Circle, KeepOut, Polyline, depart, departure_length, flyable_radius, flyable_radius_leaving,
+};
 use crate::scenario::{Scenario, Vehicle};
 
 /// Easing tolerances tried, in multiples of the minimum turn radius (the smallest first, so a
@@ -20,19 +22,33 @@ const EASE_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
 /// Every candidate eased ([`ease_corners`]) and begun with its departure turn ([`depart`])
 /// when its vehicle has a `heading_deg`, so lengths, arrival windows and the timing see the
 /// path the vehicle can fly. A candidate whose changed path leaves the area or enters a
-/// keep-out is dropped. Costs are normalised again within each (vehicle, target) set.
-pub fn make_flyable(scenario: &Scenario, candidates: &mut Vec<Candidate>) {
+/// keep-out is dropped, and so is one whose section up to the entry point still cannot be
+/// flown at the vehicle's minimum turn radius: those are returned. Costs are normalised
+/// again within each (vehicle, target) set.
+pub fn make_flyable(scenario: &Scenario, candidates: &mut Vec<Candidate>) -> Vec<Candidate> {
     let hazards = Hazards::known(scenario);
     let keep_out = scenario.known_keep_out();
     let radars = scenario.known_radars();
     let mut changed = false;
+    let mut unflyable = Vec::new();
     candidates.retain_mut(|c| {
         let vehicle = scenario.vehicles().iter().find(|v| v.id == c.vehicle);
         let target = scenario.targets().iter().find(|t| t.id == c.target);
         let (Some(v), Some(t)) = (vehicle, target) else {
             return true;
         };
-        let path = flown_from_start(v, &c.path, &t.detection_circle(), &keep_out, &hazards);
+        let circle = t.detection_circle();
+        let path = flown_from_start(v, &c.path, &circle, &keep_out, &hazards);
+        let section = path.split_at_entry(&circle).0;
+        if !turn_ok(
+            flyable_radius_leaving(&section, v.heading()),
+            v.min_turn_radius_m,
+        ) {
+            // No easing rounds it at the turn radius: the candidate goes, not its team.
+            changed = true;
+            unflyable.push(c.clone());
+            return false;
+        }
         if path == c.path {
             return true;
         }
@@ -50,6 +66,7 @@ pub fn make_flyable(scenario: &Scenario, candidates: &mut Vec<Candidate>) {
             normalise_costs(set, lambda);
         }
     }
+    unflyable
 }
 
 /// `path` eased for `v`'s turn radius, then begun with the turn from its heading (clear of

@@ -279,7 +279,8 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
             .push(candidate_stage(StageName::Roadmap, &missing, t0));
         out.roadmap = Some((r, pairs));
     }
-    make_flyable(scenario, &mut out.candidates);
+    let unflyable = make_flyable(scenario, &mut out.candidates);
+    report_unflyable(&mut out.stages, &unflyable);
     if out.candidates.is_empty() {
         // Nothing to assign: the generators failed, and the stages after them do not run.
         for stage in &mut out.stages {
@@ -291,6 +292,30 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
         }
     }
     out
+}
+
+/// Each generator's stage names the candidates of its own that were dropped because no
+/// easing makes them flyable at the turn radius (a shortfall, not a failure).
+fn report_unflyable(stages: &mut [Stage], unflyable: &[Candidate]) {
+    for stage in stages.iter_mut() {
+        let mine: Vec<String> = unflyable
+            .iter()
+            .filter(|c| c.source.is_field() == (stage.name == StageName::Field))
+            .map(|c| format!("{}→{} {}", c.vehicle, c.target, c.source))
+            .collect();
+        if mine.is_empty() {
+            continue;
+        }
+        let note = format!(
+            "{} dropped, too sharp for the turn radius: {}",
+            crate::report::count(mine.len(), "candidate"),
+            mine.join(", ")
+        );
+        stage.status = StageStatus::Partial(match &stage.status {
+            StageStatus::Ok => note,
+            other => format!("{}; {note}", other.text()),
+        });
+    }
 }
 
 /// The assignment and timing stages over `out.candidates`; skipped when a stage before them

@@ -206,17 +206,35 @@ fn the_raster_oracle_finds_the_paper_reachable_and_the_walled_target_not() {
 }
 
 #[test]
+fn voronoi_plans_the_campaign_scenarios_with_unflyable_candidates() {
+    // Found by the campaign on seeds 7000..7040: the roadmap's candidates for one vehicle were
+    // all too sharp for R_min, and timing failed the whole team on them (7016: after 11 s of
+    // stretch programs; 7006: no clear approach to the spread entry points). Candidates that
+    // no easing makes flyable are now dropped before the assignment, and both plan.
+    for (family, seed) in [(Family::Mixed, 7006), (Family::Mixed, 7016)] {
+        let s = generate(family, seed);
+        let voronoi = plan(&s, Method::Voronoi);
+        assert!(voronoi.ok(), "{}: {}", s.name(), voronoi.status());
+        let roadmap = &voronoi.stages[0];
+        assert!(
+            roadmap
+                .status
+                .text()
+                .contains("too sharp for the turn radius"),
+            "{}: the dropped candidates are named: {}",
+            s.name(),
+            roadmap.status
+        );
+    }
+}
+
+#[test]
 #[ignore = "issue 16: Voronoi-only plans that fail where the field plans (seeds 7000..7040)"]
 fn voronoi_plans_the_campaign_scenarios_it_failed() {
     // Found by the campaign on new seeds; the same on 2dd4c74, so not from this change. The
-    // field plans each one; the roadmap's candidates are too sharp for R_min (7016), cannot
-    // reach spread entry points (7006), or leave the assignment infeasible (7015, 7022).
-    for (family, seed) in [
-        (Family::Mixed, 7006),
-        (Family::Cluttered, 7015),
-        (Family::Mixed, 7016),
-        (Family::Cluttered, 7022),
-    ] {
+    // field plans each one; the roadmap reaches no target for some vehicles and the
+    // assignment is infeasible.
+    for (family, seed) in [(Family::Cluttered, 7015), (Family::Cluttered, 7022)] {
         let s = generate(family, seed);
         let field = plan(&s, Method::Field);
         assert!(field.ok(), "{}: {}", s.name(), field.status());
