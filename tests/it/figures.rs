@@ -136,11 +136,9 @@ fn check_map(name: &str, svg: &str) {
         .descendants()
         .filter(|n| drawn.contains(&n.tag_name().name()))
     {
-        if inside(n, "legend") || n.ancestors().any(|a| a.has_tag_name("animateMotion")) {
-            continue;
-        }
         // The animation's moving markers are drawn over the finished map, inside the area.
-        if name == "sim-anim.svg" && !inside(n, "plot") {
+        let moving = n.children().any(|c| c.has_tag_name("animateMotion"));
+        if inside(n, "legend") || moving {
             continue;
         }
         assert!(
