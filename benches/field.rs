@@ -5,7 +5,9 @@
 //! `cargo bench --bench field` prints the ratios besides criterion's own figures.
 
 use coplan::Scenario;
-use coplan::field::{self, Explicit, Grid, componentwise_residual, relative_residual};
+use coplan::field::{
+    self, Explicit, Grid, SteadySolver, componentwise_residual, relative_residual,
+};
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Instant;
@@ -54,6 +56,42 @@ fn steady(c: &mut Criterion) {
             peak_rss_mb()
         );
     }
+    g.finish();
+}
+
+/// The sink-at-start fields of one target (fleet-24x6's first target, its first eight
+/// vehicles), each by the target's solver from its steady field, against the fresh steady
+/// solve: what each additional vehicle costs.
+fn sink_solves(c: &mut Criterion) {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/benches/scenarios/fleet-24x6.toml"
+    );
+    let s = Scenario::load(std::path::Path::new(path)).expect("bench scenario");
+    let opts = &s.planner().field;
+    let grid = field::goal_grid(&s, &s.targets()[0]);
+    let solver = SteadySolver::new(&grid, opts.gamma(grid.cell_m));
+    let (steady, _) = field::steady_field(&grid, opts);
+    let sinks: Vec<Grid> = s
+        .vehicles()
+        .iter()
+        .filter_map(|v| field::sink_grid(&grid, &steady.u, v.start_m, opts))
+        .take(8)
+        .collect();
+    let (tol, max_iter) = (opts.tolerance, 400);
+    let mut g = c.benchmark_group("sink_solves");
+    g.sample_size(10);
+    g.bench_function("fresh steady solve", |b| {
+        b.iter(|| solver.solve(&grid, None, tol, max_iter))
+    });
+    g.throughput(Throughput::Elements(sinks.len() as u64));
+    g.bench_function("8 sink fields", |b| {
+        b.iter(|| {
+            for sink in &sinks {
+                black_box(solver.solve(sink, Some(&steady.u), tol, max_iter));
+            }
+        })
+    });
     g.finish();
 }
 
@@ -171,5 +209,12 @@ fn peak_rss_mb() -> f64 {
         .map_or(0.0, |kb| kb / 1024.0)
 }
 
-criterion_group!(benches, explicit_step, steady, candidates, speedup_ratio);
+criterion_group!(
+    benches,
+    explicit_step,
+    steady,
+    sink_solves,
+    candidates,
+    speedup_ratio
+);
 criterion_main!(benches);

@@ -163,10 +163,11 @@ fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
         s.planner().field.snapshot_steps
     );
     outln!(
-        "  sink solves      {:8.2} ms  ({} solves, CG iterations {} in all)",
+        "  sink solves      {:8.2} ms  ({} solves, CG iterations {} in all, {})",
         t.sink_solve_ms,
         t.sink_solves,
-        t.sink_iterations
+        t.sink_iterations,
+        t.sink_route.label()
     );
     outln!("  tracing          {:8.2} ms", t.trace_ms);
     outln!("  total            {:8.2} ms", total_ms);

@@ -2,13 +2,14 @@
 //! streamline, the same with repulsion, one per unsteady snapshot, and the surviving
 //! streamlines of the sink-at-start field.
 
+use super::sink::{SinkRoute, SinkSolver, TargetField};
 use super::{
-    Field, Repulsor, SolveStats, SteadySolver, TraceEnd, TraceParams, Tracer, goal_grid, sink_grid,
-    sink_starts, snapshot_fields, steady_field_with,
+    Field, FieldKind, Grid, Repulsor, SolveStats, SteadySolver, TraceEnd, TraceParams, Tracer,
+    goal_grid, sink_starts, snapshot_fields, steady_field_with,
 };
 use crate::candidates::{Candidate, Source, near_duplicate, normalise_costs};
 use crate::cost::Radar;
-use crate::geom::{KeepOut, Polyline};
+use crate::geom::{KeepOut, Point, Polyline};
 use crate::progress::{Meter, Task};
 use crate::scenario::{Scenario, Target, TargetId, Vehicle, VehicleId};
 use std::time::Instant;
@@ -48,15 +49,18 @@ pub struct FieldTimings {
     pub steady_ms: f64,
     /// Unsteady snapshots (one run per target).
     pub snapshots_ms: f64,
-    /// Sink-at-start solves (one per pair).
+    /// Sink-at-start solves (see `sink_solves`).
     pub sink_solve_ms: f64,
     /// Streamline tracing, simplification and costing.
     pub trace_ms: f64,
-    /// Sink-at-start solves run, and their CG iterations in all (each starts from its
-    /// target's steady field with the target's hierarchy).
+    /// Solves run for the sink-at-start fields, and their CG iterations in all: on the
+    /// warm-start route one per pair; on the Green route one per target goal and one per
+    /// vehicle start (from 0), and one check per pair (from the superposition).
     pub sink_solves: usize,
     /// See `sink_solves`.
     pub sink_iterations: usize,
+    /// How the sink fields were solved.
+    pub sink_route: SinkRoute,
 }
 
 /// Every pair's result, in scenario order (targets outer, vehicles inner).
@@ -76,64 +80,99 @@ pub struct FieldCandidates {
 
 /// Generates the field candidates of every (vehicle, target) pair.
 pub fn generate(scenario: &Scenario) -> FieldCandidates {
+    let ctx = Context::new(scenario);
+    let (targets, vehicles) = (scenario.targets(), scenario.vehicles());
+    let meter = Meter::start(
+        Task::FieldSolves,
+        (targets.len() * (1 + vehicles.len())) as u64,
+    );
+    let grids: Vec<Grid> = targets.iter().map(|t| goal_grid(scenario, t)).collect();
+    let sinks = SinkJobs::new(vehicles);
+    let mut timings = FieldTimings::default();
+    // The unsteady snapshots do not depend on the steady solves: they run beside them, and
+    // the sink fields (which need only the steady fields) run beside the snapshots.
+    let (snaps, mut sink_results) = std::thread::scope(|scope| {
+        let snapshots = scope.spawn(|| {
+            let t = Instant::now();
+            let steps = &ctx.opts().snapshot_steps;
+            let snaps: Vec<Vec<Field>> = grids
+                .iter()
+                .map(|g| snapshot_fields(g, ctx.opts(), steps))
+                .collect();
+            let elapsed = ms(t.elapsed());
+            (snaps, elapsed, sinks.drain(&ctx, &meter))
+        });
+        let t = Instant::now();
+        // One hierarchy per target: its steady field and every vehicle's sink field.
+        let solved: Vec<TargetSolve> = grids
+            .iter()
+            .map(|grid| {
+                let solver = SteadySolver::new(grid, ctx.opts().gamma(grid.cell_m));
+                let (steady, stats) = steady_field_with(&solver, grid, None, ctx.opts())
+                    .expect("the solver of the grid itself");
+                meter.add(1);
+                TargetSolve {
+                    solver,
+                    steady,
+                    stats,
+                }
+            })
+            .collect();
+        timings.steady_ms = ms(t.elapsed());
+        let t = Instant::now();
+        let route = SinkRoute::for_pairs(targets.len(), vehicles.len());
+        let goals: Vec<Point> = targets.iter().map(|t| t.position_m).collect();
+        let grid_refs: Vec<&Grid> = grids.iter().collect();
+        let sink_solver = SinkSolver::new(route, &grid_refs, &goals, ctx.opts());
+        timings.sink_route = route;
+        timings.sink_solve_ms = ms(t.elapsed());
+        timings.sink_solves = sink_solver.cost.solves;
+        timings.sink_iterations = sink_solver.cost.iterations;
+        let _ = sinks.state.set((solved, sink_solver));
+        // Every core takes sink fields; the snapshot thread joins in when it is done.
+        let busy = if snapshots.is_finished() { 1 } else { 2 };
+        let helpers: Vec<_> = (0..cores().saturating_sub(busy))
+            .map(|_| scope.spawn(|| sinks.drain(&ctx, &meter)))
+            .collect();
+        let mut done = sinks.drain(&ctx, &meter);
+        done.extend(helpers.into_iter().flat_map(join));
+        let (snaps, snapshots_ms, theirs) = join(snapshots);
+        timings.snapshots_ms = snapshots_ms;
+        done.extend(theirs);
+        (snaps, done)
+    });
+    let (solved, _) = sinks
+        .state
+        .into_inner()
+        .expect("set once the steady solves return");
+    sink_results.sort_by_key(|(k, _, _)| *k);
+    let mut per_target: Vec<Vec<SinkOutcome>> = targets.iter().map(|_| Vec::new()).collect();
+    for (_, outcomes, t) in sink_results {
+        timings.sink_solve_ms += t.sink_solve_ms;
+        timings.sink_solves += t.sink_solves;
+        timings.sink_iterations += t.sink_iterations;
+        timings.trace_ms += t.trace_ms;
+        for (mine, outcome) in per_target.iter_mut().zip(outcomes) {
+            mine.push(outcome);
+        }
+    }
     let mut out = FieldCandidates {
         pairs: Vec::new(),
-        timings: FieldTimings::default(),
-        steady_iterations: Vec::new(),
-        steady_stats: Vec::new(),
+        timings,
+        steady_iterations: solved.iter().map(|s| s.stats.iterations).collect(),
+        steady_stats: solved.iter().map(|s| s.stats).collect(),
         steady: Vec::new(),
     };
-    let ctx = Context::new(scenario);
-    let solves = scenario.targets().len() * (1 + scenario.vehicles().len());
-    let meter = Meter::start(Task::FieldSolves, solves as u64);
-    for target in scenario.targets() {
-        let grid = goal_grid(scenario, target);
-        let sinks = SinkJobs::new(scenario.vehicles());
-        // The unsteady snapshots do not depend on the steady solve: they run beside it, and
-        // the sink fields (which need only the steady field) run beside the snapshots.
-        let (stats, steady_ms, snaps, snapshots_ms, mut sink_results) =
-            std::thread::scope(|scope| {
-                let snapshots = scope.spawn(|| {
-                    let t = Instant::now();
-                    let snaps = snapshot_fields(&grid, ctx.opts(), &ctx.opts().snapshot_steps);
-                    let elapsed = ms(t.elapsed());
-                    (snaps, elapsed, sinks.drain(&ctx, target, &meter))
-                });
-                let t = Instant::now();
-                // One hierarchy per target: the steady field and every vehicle's sink field.
-                let solver = SteadySolver::new(&grid, ctx.opts().gamma(grid.cell_m));
-                let (steady, stats) = steady_field_with(&solver, &grid, None, ctx.opts())
-                    .expect("the solver of the grid itself");
-                let steady_ms = ms(t.elapsed());
-                meter.add(1);
-                let _ = sinks.steady.set((solver, steady));
-                // Every core takes sink fields; the snapshot thread joins in when it is done.
-                let busy = if snapshots.is_finished() { 1 } else { 2 };
-                let helpers: Vec<_> = (0..cores().saturating_sub(busy))
-                    .map(|_| scope.spawn(|| sinks.drain(&ctx, target, &meter)))
-                    .collect();
-                let mut done = sinks.drain(&ctx, target, &meter);
-                done.extend(helpers.into_iter().flat_map(join));
-                let (snaps, snapshots_ms, theirs) = join(snapshots);
-                done.extend(theirs);
-                (stats, steady_ms, snaps, snapshots_ms, done)
-            });
-        let (_solver, steady) = sinks
-            .steady
-            .into_inner()
-            .expect("set once the steady solve returns");
-        sink_results.sort_by_key(|(k, _)| *k);
-        out.steady_iterations.push(stats.iterations);
-        out.steady_stats.push(stats);
-        out.timings.steady_ms += steady_ms;
-        out.timings.snapshots_ms += snapshots_ms;
+    for ((target, solve), (snaps, sinks)) in
+        targets.iter().zip(solved).zip(snaps.iter().zip(per_target))
+    {
         // One tracer (one gradient) per field, shared by every vehicle; the repulsion gain in
         // the trace parameters decides whether the repulsors act.
-        let steady_tracer = ctx.tracer(&steady);
+        let steady_tracer = ctx.tracer(&solve.steady);
         let snap_tracers: Vec<(u32, Tracer)> = snaps
             .iter()
             .filter_map(|f| match f.kind {
-                super::FieldKind::Snapshot { step, .. } => Some((step, ctx.tracer(f))),
+                FieldKind::Snapshot { step, .. } => Some((step, ctx.tracer(f))),
                 _ => None,
             })
             .collect();
@@ -141,25 +180,25 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
             steady_tracer: &steady_tracer,
             snaps: &snap_tracers,
         };
-        let jobs: Vec<(&Vehicle, SinkOutcome)> = scenario
-            .vehicles()
-            .iter()
-            .zip(sink_results.into_iter().map(|(_, r)| r))
-            .collect();
+        let jobs: Vec<(&Vehicle, SinkOutcome)> = vehicles.iter().zip(sinks).collect();
         let results = on_all_cores(&jobs, |(v, sink)| {
-            let mut t = sink.timings;
-            (ctx.pair(v, target, &fields, sink, &mut t), t)
+            let t0 = Instant::now();
+            (ctx.pair(v, target, &fields, sink), ms(t0.elapsed()))
         });
-        for (pair, t) in results {
+        for (pair, trace_ms) in results {
             out.pairs.push(pair);
-            out.timings.sink_solve_ms += t.sink_solve_ms;
-            out.timings.sink_solves += t.sink_solves;
-            out.timings.sink_iterations += t.sink_iterations;
-            out.timings.trace_ms += t.trace_ms;
+            out.timings.trace_ms += trace_ms;
         }
-        out.steady.push(steady);
+        out.steady.push(solve.steady);
     }
     out
+}
+
+/// One target's grid solver, steady field and how its solve went.
+struct TargetSolve {
+    solver: SteadySolver,
+    steady: Field,
+    stats: SolveStats,
 }
 
 /// The cores to work on.
@@ -174,21 +213,20 @@ fn join<T>(handle: std::thread::ScopedJoinHandle<'_, T>) -> T {
         .unwrap_or_else(|e| std::panic::resume_unwind(e))
 }
 
-/// One target's sink fields, taken by whichever thread is free: each vehicle's sink field
-/// solved from the steady field once it is set, and its streamlines traced.
+/// Every vehicle's sink fields, taken a vehicle at a time by whichever thread is free once the
+/// steady fields are set: its sink field for every target, and their streamlines traced.
 struct SinkJobs<'a> {
     vehicles: &'a [Vehicle],
     next: std::sync::atomic::AtomicUsize,
-    /// The target's solver and steady field.
-    steady: std::sync::OnceLock<(SteadySolver, Field)>,
+    /// Each target's solver and steady field, and the sink fields' solver.
+    state: std::sync::OnceLock<(Vec<TargetSolve>, SinkSolver)>,
 }
 
-/// One vehicle's sink-field streamlines: those that reached the target, how many stopped, and
-/// the time spent.
+/// One (vehicle, target) pair's sink-field streamlines: those that reached the target and how
+/// many stopped.
 struct SinkOutcome {
     reached: Vec<(Source, Polyline)>,
     stopped: usize,
-    timings: FieldTimings,
 }
 
 impl<'a> SinkJobs<'a> {
@@ -196,15 +234,15 @@ impl<'a> SinkJobs<'a> {
         Self {
             vehicles,
             next: std::sync::atomic::AtomicUsize::new(0),
-            steady: std::sync::OnceLock::new(),
+            state: std::sync::OnceLock::new(),
         }
     }
 
-    /// Takes vehicles until none is left (none before the steady field is set); returns
-    /// their outcomes by vehicle index. Which thread takes which vehicle does not change any
-    /// outcome.
-    fn drain(&self, ctx: &Context, target: &Target, meter: &Meter) -> Vec<(usize, SinkOutcome)> {
-        let Some((solver, steady)) = self.steady.get() else {
+    /// Takes vehicles until none is left (none before the steady fields are set); returns
+    /// their outcomes (one per target) and timings by vehicle index. Which thread takes which
+    /// vehicle does not change any outcome.
+    fn drain(&self, ctx: &Context, meter: &Meter) -> Vec<(usize, Vec<SinkOutcome>, FieldTimings)> {
+        let Some((solved, sink_solver)) = self.state.get() else {
             return Vec::new();
         };
         let mut mine = Vec::new();
@@ -214,16 +252,9 @@ impl<'a> SinkJobs<'a> {
                 return mine;
             };
             let mut timings = FieldTimings::default();
-            let (reached, stopped) = ctx.sink_paths(v, target, solver, steady, &mut timings);
-            meter.add(1);
-            mine.push((
-                k,
-                SinkOutcome {
-                    reached,
-                    stopped,
-                    timings,
-                },
-            ));
+            let outcomes = ctx.sink_paths(v, solved, sink_solver, &mut timings);
+            meter.add(solved.len() as u64);
+            mine.push((k, outcomes, timings));
         }
     }
 }
@@ -306,10 +337,8 @@ impl<'a> Context<'a> {
         target: &Target,
         fields: &TargetFields,
         sink: &SinkOutcome,
-        timings: &mut FieldTimings,
     ) -> PairResult {
         let (steady_tracer, snaps) = (fields.steady_tracer, fields.snaps);
-        let t0 = Instant::now();
         let (start, goal) = (v.start_m, target.position_m);
         let mut paths: Vec<(Source, Polyline)> = Vec::new();
         paths.extend(
@@ -334,47 +363,66 @@ impl<'a> Context<'a> {
             );
         }
         paths.extend(sink.reached.iter().cloned());
-        let result = self.finish(v, target, paths, sink.reached.len(), sink.stopped);
-        timings.trace_ms += ms(t0.elapsed());
-        result
+        self.finish(v, target, paths, sink.reached.len(), sink.stopped)
     }
 
-    /// Streamlines of the sink-at-start field along `sink_directions` initial directions.
-    /// The sink field is solved by the target's solver from its steady field: the two differ
-    /// by the sink cell alone, so the first residual is nonzero only beside it.
+    /// The streamlines of `v`'s sink-at-start field of every target along `sink_directions`
+    /// initial directions (see [`SinkSolver`] for how the fields are solved).
     fn sink_paths(
         &self,
         v: &Vehicle,
-        target: &Target,
-        solver: &SteadySolver,
-        steady: &Field,
+        solved: &[TargetSolve],
+        sink_solver: &SinkSolver,
         timings: &mut FieldTimings,
-    ) -> (Vec<(Source, Polyline)>, usize) {
+    ) -> Vec<SinkOutcome> {
         let n = self.opts().sink_directions;
-        let grid = &steady.grid;
-        let Some(sink_grid) = sink_grid(grid, &steady.u, v.start_m, self.opts()).filter(|_| n > 0)
-        else {
-            return (Vec::new(), n as usize);
-        };
+        let targets = self.scenario.targets();
+        if n == 0 {
+            return targets
+                .iter()
+                .map(|_| SinkOutcome {
+                    reached: Vec::new(),
+                    stopped: 0,
+                })
+                .collect();
+        }
         let t0 = Instant::now();
-        let (sink, stats) = steady_field_with(solver, &sink_grid, Some(&steady.u), self.opts())
-            .expect("a sink grid holds one cell more than its target's");
+        let target_fields: Vec<TargetField> = solved
+            .iter()
+            .map(|s| TargetField {
+                solver: &s.solver,
+                steady: &s.steady,
+            })
+            .collect();
+        let (fields, cost) = sink_solver.fields(&target_fields, v.start_m, self.opts());
         let t1 = Instant::now();
         timings.sink_solve_ms += ms(t1 - t0);
-        timings.sink_solves += 1;
-        timings.sink_iterations += stats.iterations;
-        let tracer = self.tracer(&sink);
-        let mut reached = Vec::new();
-        for (d, first) in (0..n).zip(sink_starts(v.start_m, n, grid.cell_m)) {
-            if let Some(p) =
-                self.reached(tracer.trace(v.start_m, first, target.position_m, &self.params))
-            {
-                reached.push((Source::FieldSink(d), p));
-            }
-        }
+        timings.sink_solves += cost.solves;
+        timings.sink_iterations += cost.iterations;
+        let outcomes = fields
+            .iter()
+            .zip(targets)
+            .map(|(field, target)| {
+                let Some(sink) = field else {
+                    return SinkOutcome {
+                        reached: Vec::new(),
+                        stopped: n as usize,
+                    };
+                };
+                let tracer = self.tracer(sink);
+                let mut reached = Vec::new();
+                for (d, first) in (0..n).zip(sink_starts(v.start_m, n, sink.grid.cell_m)) {
+                    let end = tracer.trace(v.start_m, first, target.position_m, &self.params);
+                    if let Some(p) = self.reached(end) {
+                        reached.push((Source::FieldSink(d), p));
+                    }
+                }
+                let stopped = n as usize - reached.len();
+                SinkOutcome { reached, stopped }
+            })
+            .collect();
         timings.trace_ms += ms(t1.elapsed());
-        let stopped = n as usize - reached.len();
-        (reached, stopped)
+        outcomes
     }
 
     /// A reached streamline, simplified within tolerance and verified clear.

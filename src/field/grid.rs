@@ -71,6 +71,12 @@ impl Grid {
         }
     }
 
+    /// Frees cell k.
+    pub fn free_cell(&mut self, k: usize) {
+        self.fixed[k] = false;
+        self.nonzero.remove(&k);
+    }
+
     /// The held value of cell k; 0 on a free cell.
     pub fn value(&self, k: usize) -> f64 {
         self.nonzero.get(&k).copied().unwrap_or(0.0)

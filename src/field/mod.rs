@@ -12,6 +12,7 @@ mod explicit;
 mod grid;
 mod multigrid;
 mod simplify;
+mod sink;
 mod steady;
 mod trace;
 mod wide;
@@ -20,6 +21,7 @@ pub use candidates::{FieldCandidates, FieldTimings, PairResult, PairStatus, gene
 pub use explicit::Explicit;
 pub use grid::Grid;
 pub use simplify::simplify;
+pub use sink::{SinkCost, SinkRoute, SinkSolver, TargetField};
 pub use steady::{
     SolveStats, SteadySolver, componentwise_residual, relative_residual, solve_steady,
 };
@@ -97,14 +99,18 @@ pub fn steady_field_with(
     start: Option<&[f64]>,
     opts: &FieldOptions,
 ) -> Option<(Field, SolveStats)> {
-    let max_iter = 50 + grid.nx.max(grid.ny);
-    let (u, stats) = solver.solve(grid, start, opts.tolerance, max_iter)?;
+    let (u, stats) = solver.solve(grid, start, opts.tolerance, max_iterations(grid))?;
     let field = Field {
         grid: grid.clone(),
         u,
         kind: FieldKind::Steady,
     };
     Some((field, stats))
+}
+
+/// The CG iterations one correction round of a steady solve on `grid` may take.
+fn max_iterations(grid: &Grid) -> usize {
+    50 + grid.nx.max(grid.ny)
 }
 
 /// Unsteady fields of `grid` after each of `steps` explicit steps from u = 0 (one run).

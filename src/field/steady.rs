@@ -109,7 +109,35 @@ impl SteadySolver {
             return None;
         }
         let b = rhs(grid, &free);
-        let live = reachable_from_sources(grid.nx, &free, &b);
+        self.solve_with(grid, &free, b, start, tol, max_iter)
+    }
+
+    /// A·x = e_k on `grid`'s free cells (the Green's function of cell k, which must be free).
+    pub fn solve_point(
+        &self,
+        grid: &Grid,
+        k: usize,
+        tol: f64,
+        max_iter: usize,
+    ) -> Option<(Vec<f64>, SolveStats)> {
+        let free: Vec<bool> = grid.fixed.iter().map(|f| !f).collect();
+        if !free.get(k).copied().unwrap_or(false) {
+            return None;
+        }
+        self.solve_with(grid, &free, vec![(k, 1.0)], None, tol, max_iter)
+    }
+
+    fn solve_with(
+        &self,
+        grid: &Grid,
+        free: &[bool],
+        b: Vec<(usize, f64)>,
+        start: Option<&[f64]>,
+        tol: f64,
+        max_iter: usize,
+    ) -> Option<(Vec<f64>, SolveStats)> {
+        let n = grid.len();
+        let live = reachable_from_sources(grid.nx, free, &b);
         let held: Vec<usize> = (0..n).filter(|&k| self.free[k] && !live[k]).collect();
         let b_norm = b.iter().map(|&(_, v)| v * v).sum::<f64>().sqrt();
         let mut stats = SolveStats {

@@ -364,6 +364,112 @@ fn a_sink_field_from_its_targets_solver_and_steady_field_equals_a_fresh_solve() 
     );
 }
 
+#[test]
+fn green_function_sink_fields_hold_every_equation_and_agree_with_the_warm_start() {
+    // The superposition route (one Green's function per goal and per start on the shared
+    // base operator, then a check by the target's solver) against the warm start, pair by
+    // pair: both must hold every equation of the pair's own sink grid to the tolerance
+    // (independent residual) and agree cell by cell. Also with a goal cell held by a
+    // critical area's margin, which the base operator holds already (then G_ts = G_s). Tolerance 1e-11, as in
+    // the test above, so that agreement tests the formulation, not the conditioning.
+    use coplan::field::{
+        SinkRoute, SinkSolver, SteadySolver, TargetField, componentwise_residual, steady_field_with,
+    };
+    use coplan::scenario::{Threat, ThreatId};
+    let two = Scenario::load(&problem("two_targets.toml")).unwrap();
+    let mut defended = two.file().clone();
+    // 50 m outside the critical circle, so inside the √2·h margin the grid holds.
+    defended.threats.push(Threat {
+        id: ThreatId("beside-T2".into()),
+        center_m: defended.targets[1].position_m - Point::new(350.0, 0.0),
+        critical_radius_m: 300.0,
+        danger_radius_m: 600.0,
+        power: 1.0,
+        known: true,
+        appears_s: 0.0,
+    });
+    let defended = Scenario::new(defended, "defended").unwrap();
+    for (s, held_goals) in [(two, 0), (defended, 1)] {
+        let mut opts = s.planner().field.clone();
+        opts.tolerance = 1e-11;
+        let grids: Vec<_> = s
+            .targets()
+            .iter()
+            .map(|t| field::goal_grid(&s, t))
+            .collect();
+        let gamma = opts.gamma(grids[0].cell_m);
+        let solved: Vec<_> = grids
+            .iter()
+            .map(|g| {
+                let solver = SteadySolver::new(g, gamma);
+                let (steady, _) = steady_field_with(&solver, g, None, &opts).unwrap();
+                (solver, steady)
+            })
+            .collect();
+        let targets: Vec<TargetField> = solved
+            .iter()
+            .map(|(solver, steady)| TargetField { solver, steady })
+            .collect();
+        let grid_refs: Vec<_> = grids.iter().collect();
+        let goals: Vec<Point> = s.targets().iter().map(|t| t.position_m).collect();
+        let green = SinkSolver::new(SinkRoute::Green, &grid_refs, &goals, &opts);
+        let warm = SinkSolver::new(SinkRoute::WarmStart, &grid_refs, &goals, &opts);
+        assert_eq!(green.route(), SinkRoute::Green);
+        let held = goals.iter().zip(&grids).filter(|(g, grid)| {
+            let (i, j) = grid.cell_of(**g).unwrap();
+            s.known_keep_out().circles().iter().any(|c| {
+                c.center.distance(grid.center(i, j)) < c.radius + 2f64.sqrt() * grid.cell_m
+            })
+        });
+        assert_eq!(held.count(), held_goals, "{}", s.name());
+        // One Green's function per goal that the base leaves free.
+        assert_eq!(green.cost.solves, goals.len() - held_goals, "{}", s.name());
+        let mut pairs = 0;
+        for v in s.vehicles() {
+            let (a, cost) = green.fields(&targets, v.start_m, &opts);
+            let (b, warm_cost) = warm.fields(&targets, v.start_m, &opts);
+            // The start's Green's function and one check per target, against one solve each.
+            assert_eq!(cost.solves, 1 + s.targets().len(), "{} {}", s.name(), v.id);
+            assert_eq!(warm_cost.solves, s.targets().len());
+            // The superposition is already accurate: its checks correct little.
+            assert!(
+                cost.check_iterations <= 2 * s.targets().len(),
+                "{} {}: {cost:?}",
+                s.name(),
+                v.id
+            );
+            for (t, (a, b)) in a.iter().zip(&b).enumerate() {
+                let (Some(a), Some(b)) = (a, b) else {
+                    assert!(a.is_none() && b.is_none());
+                    continue;
+                };
+                let what = format!("{} {} T{}", s.name(), v.id, t + 1);
+                for f in [a, b] {
+                    let backward = componentwise_residual(&f.grid, &f.u, gamma);
+                    assert!(backward <= opts.tolerance, "{what}: {backward:e}");
+                }
+                let nx = a.grid.nx;
+                for (k, (x, y)) in a.u.iter().zip(&b.u).enumerate() {
+                    let nbrs = [k.wrapping_sub(1), k + 1, k.wrapping_sub(nx), k + nx];
+                    let scale = nbrs
+                        .iter()
+                        .filter_map(|&m| b.u.get(m))
+                        .fold(x.abs().max(y.abs()), |s, v| s.max(v.abs()));
+                    assert!(
+                        (x - y).abs() <= 1e-6 * scale,
+                        "{what}: cell {k}: {x:e} vs {y:e}"
+                    );
+                }
+                pairs += 1;
+            }
+        }
+        assert!(pairs >= 8, "{}: {pairs} pairs", s.name());
+    }
+    assert_eq!(SinkRoute::for_pairs(1, 1000), SinkRoute::WarmStart);
+    assert_eq!(SinkRoute::for_pairs(2, 6), SinkRoute::WarmStart);
+    assert_eq!(SinkRoute::for_pairs(6, 24), SinkRoute::Green);
+}
+
 /// The paper scenario on a `side_km` square (vehicles and targets scaled with it) with `n`
 /// random critical discs of radius 600–2000 m that keep clear of every start and target
 /// (a deterministic generator, so the layout is the same on every machine).
