@@ -84,6 +84,9 @@ pub struct Stage {
     pub status: StageStatus,
     /// Wall time, ms (not deterministic).
     pub wall_ms: f64,
+    /// What the reader should know about how the stage ran that is not a shortfall (e.g.
+    /// snapshot steps raised to Eq. 8's bound).
+    pub notes: Vec<String>,
 }
 
 impl Stage {
@@ -256,6 +259,7 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
         out.candidates
             .extend(f.pairs.iter().flat_map(|p| p.candidates.clone()));
         let mut stage = candidate_stage(StageName::Field, &missing, t0);
+        stage.notes.clone_from(&f.notes);
         if let Some(cell) = refined_m {
             // Every pair reached on the finer grid still says which grid it took.
             stage.status =
@@ -339,6 +343,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
             _ => StageStatus::Failed(assign_reason(a.status, &out.candidates)),
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+        notes: Vec::new(),
     });
     out.assigned = assigned_targets(scenario, &out.candidates, &a);
     out.assignment = Some(a);
@@ -359,6 +364,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
             StageStatus::Failed(failed.join("; "))
         },
         wall_ms,
+        notes: Vec::new(),
     });
     out.teams = teams;
 }
@@ -431,6 +437,7 @@ fn candidate_stage(name: StageName, missing: &[String], t0: Instant) -> Stage {
             StageStatus::Partial(format!("no path for {}", missing.join(", ")))
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+        notes: Vec::new(),
     }
 }
 

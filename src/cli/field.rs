@@ -42,6 +42,9 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
     let result = field::generate(s);
     let total_ms = t0.elapsed().as_secs_f64() * 1e3;
     print_pairs(&result);
+    for note in &result.notes {
+        outln!("note: {note}");
+    }
     let shown = shown_field(s, args, index, &result);
     let cands: Vec<_> = result
         .pairs
@@ -148,10 +151,13 @@ fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let steps = s.planner().field.snapshot_steps.iter().max().copied();
-    let updates = steps.map_or(0.0, |n| {
-        f64::from(n) * g.len() as f64 * s.targets().len() as f64
-    });
+    // One run per target, to its largest step.
+    let updates: f64 = r
+        .snapshot_steps
+        .iter()
+        .filter_map(|steps| steps.iter().max())
+        .map(|&n| f64::from(n) * g.len() as f64)
+        .sum();
     let rate = if t.snapshots_ms > 0.0 {
         format!(", {:.2} G cell updates/s", updates / t.snapshots_ms / 1e6)
     } else {
@@ -160,7 +166,7 @@ fn print_timings(s: &Scenario, r: &FieldCandidates, total_ms: f64) {
     outln!(
         "  snapshots        {:8.2} ms  (steps {:?}{rate})",
         t.snapshots_ms,
-        s.planner().field.snapshot_steps
+        r.snapshot_steps
     );
     outln!(
         "  sink solves      {:8.2} ms  ({} solves, CG iterations {} in all, {})",

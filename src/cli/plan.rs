@@ -40,6 +40,9 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     );
     for st in &p.stages {
         outln!("  {:<8} {:>8.1} ms  {}", st.name, st.wall_ms, st.status);
+        for note in &st.notes {
+            outln!("           note: {note}");
+        }
     }
     outln!("  {:<8} {:>8.1} ms", "total", p.total_ms());
     outln!("wrote {} ({})", dir.display(), files.join(", "));

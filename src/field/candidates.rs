@@ -76,6 +76,11 @@ pub struct FieldCandidates {
     pub steady_stats: Vec<SolveStats>,
     /// Each target's steady field (scenario order), for figures and exports.
     pub steady: Vec<Field>,
+    /// Each target's snapshot steps as run: `snapshot_steps` with those below the target's
+    /// Eq. 8 bound raised to it.
+    pub snapshot_steps: Vec<Vec<u32>>,
+    /// What the reader should know about how the fields were made (raised snapshot steps).
+    pub notes: Vec<String>,
 }
 
 /// Generates the field candidates of every (vehicle, target) pair.
@@ -87,6 +92,7 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         (targets.len() * (1 + vehicles.len())) as u64,
     );
     let grids: Vec<Grid> = targets.iter().map(|t| goal_grid(scenario, t)).collect();
+    let (snapshot_steps, notes) = snapshot_plan(scenario, &grids);
     let sinks = SinkJobs::new(vehicles);
     let mut timings = FieldTimings::default();
     // The unsteady snapshots do not depend on the steady solves: they run beside them, and
@@ -94,10 +100,10 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
     let (snaps, mut sink_results) = std::thread::scope(|scope| {
         let snapshots = scope.spawn(|| {
             let t = Instant::now();
-            let steps = &ctx.opts().snapshot_steps;
             let snaps: Vec<Vec<Field>> = grids
                 .iter()
-                .map(|g| snapshot_fields(g, ctx.opts(), steps))
+                .zip(&snapshot_steps)
+                .map(|(g, steps)| snapshot_fields(g, ctx.opts(), steps))
                 .collect();
             let elapsed = ms(t.elapsed());
             (snaps, elapsed, sinks.drain(&ctx, &meter))
@@ -162,6 +168,8 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         steady_iterations: solved.iter().map(|s| s.stats.iterations).collect(),
         steady_stats: solved.iter().map(|s| s.stats).collect(),
         steady: Vec::new(),
+        snapshot_steps,
+        notes,
     };
     for ((target, solve), (snaps, sinks)) in
         targets.iter().zip(solved).zip(snaps.iter().zip(per_target))
@@ -192,6 +200,32 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         out.steady.push(solve.steady);
     }
     out
+}
+
+/// Each target's snapshot steps (paper Eq. 8: raised to the fewest steps that reach every
+/// start, within the explicit-update limit), and the notes saying which were raised.
+fn snapshot_plan(scenario: &Scenario, grids: &[Grid]) -> (Vec<Vec<u32>>, Vec<String>) {
+    let steps = &scenario.planner().field.snapshot_steps;
+    let starts: Vec<Point> = scenario.vehicles().iter().map(|v| v.start_m).collect();
+    let mut notes = Vec::new();
+    let per_target = scenario
+        .targets()
+        .iter()
+        .zip(grids)
+        .map(|(target, grid)| {
+            if steps.is_empty() {
+                return Vec::new();
+            }
+            let cells = grid.len() as f64 * scenario.targets().len() as f64;
+            let max_step = (scenario.file().limits.max_explicit_updates / cells).min(1e7) as u32;
+            let bound = super::snapshot_bound(grid, &starts);
+            let (raised, mine) =
+                super::raise_snapshot_steps(steps, bound, max_step, &target.id.to_string());
+            notes.extend(mine);
+            raised
+        })
+        .collect();
+    (per_target, notes)
 }
 
 /// One target's grid solver, steady field and how its solve went.

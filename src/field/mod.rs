@@ -149,6 +149,80 @@ pub fn snapshot_fields(grid: &Grid, opts: &FieldOptions, steps: &[u32]) -> Vec<F
         .collect()
 }
 
+/// Paper Eq. 8: the fewest explicit steps after which the unsteady field from u = 0 is nonzero
+/// at every one of `starts` — each start's distance from the goal in steps between free
+/// 4-neighbours (the scheme moves the front one cell a step), the largest of them. Starts on
+/// held cells or cut off from the goal do not count; `None` when none counts.
+///
+/// Necessary, not sufficient: at L steps the value at the start is of order (1/4)^L of the
+/// goal's, below f64's range once L passes ~500, so a snapshot just past the bound can still
+/// yield no streamline.
+pub fn snapshot_bound(grid: &Grid, starts: &[Point]) -> Option<u32> {
+    let nx = grid.nx;
+    let mut distance = vec![u32::MAX; grid.len()];
+    let mut queue = std::collections::VecDeque::new();
+    for (k, _) in grid.nonzero_held() {
+        distance[k] = 0;
+        queue.push_back(k);
+    }
+    while let Some(k) = queue.pop_front() {
+        let (i, j) = (k % nx, k / nx);
+        let neighbours = [
+            (i > 0).then(|| k - 1),
+            (i + 1 < nx).then(|| k + 1),
+            (j > 0).then(|| k - nx),
+            (j + 1 < grid.ny).then(|| k + nx),
+        ];
+        for m in neighbours.into_iter().flatten() {
+            if !grid.fixed[m] && distance[m] == u32::MAX {
+                distance[m] = distance[k] + 1;
+                queue.push_back(m);
+            }
+        }
+    }
+    starts
+        .iter()
+        .filter_map(|&p| grid.cell_of(p).map(|(i, j)| distance[grid.index(i, j)]))
+        .filter(|&d| d != u32::MAX && d > 0)
+        .max()
+}
+
+/// `steps` with every step below `bound` (Eq. 8) raised to it, as long as the raised run
+/// stays within `max_step`; duplicates merged, in increasing order. Returns the steps and a
+/// note per step changed (or left below the bound), naming `target`.
+pub fn raise_snapshot_steps(
+    steps: &[u32],
+    bound: Option<u32>,
+    max_step: u32,
+    target: &str,
+) -> (Vec<u32>, Vec<String>) {
+    let mut notes = Vec::new();
+    let mut out: Vec<u32> = steps
+        .iter()
+        .map(|&step| match bound {
+            Some(b) if step < b && b <= max_step => {
+                notes.push(format!(
+                    "target {target}: snapshot step {step} raised to {b}, the fewest steps \
+                     after which the unsteady field reaches every start (Eq. 8)"
+                ));
+                b
+            }
+            Some(b) if step < b => {
+                notes.push(format!(
+                    "target {target}: snapshot step {step} is below the {b} steps the unsteady \
+                     field needs to reach every start (Eq. 8), and raising it would pass \
+                     [limits] max_explicit_updates: it gives no candidate for the farthest starts"
+                ));
+                step
+            }
+            _ => step,
+        })
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    (out, notes)
+}
+
 /// `grid` with the cell of `start` held at −k·u(start), u the steady field of `grid` (see
 /// [`FieldOptions::sink_strength`]). `None` when the steady field is 0 at the start.
 pub fn sink_grid(grid: &Grid, steady_u: &[f64], start: Point, opts: &FieldOptions) -> Option<Grid> {

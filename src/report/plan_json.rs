@@ -20,7 +20,7 @@ pub struct PlanFile<'a> {
     unassigned: Vec<String>,
     candidates: Vec<CandidateJson<'a>>,
     assignment: Option<AssignmentJson>,
-    stages: Vec<StageJson>,
+    stages: Vec<StageJson<'a>>,
     timings_ms: BTreeMap<String, f64>,
 }
 
@@ -84,10 +84,13 @@ struct AssignmentJson {
 }
 
 #[derive(Debug, Serialize)]
-struct StageJson {
+struct StageJson<'a> {
     name: &'static str,
     ok: bool,
     status: String,
+    /// Present when the stage has notes.
+    #[serde(skip_serializing_if = "<[String]>::is_empty")]
+    notes: &'a [String],
 }
 
 /// The serialisable view of `plan`.
@@ -178,6 +181,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
                 name: s.name.as_str(),
                 ok: s.ok(),
                 status: s.status.to_string(),
+                notes: &s.notes,
             })
             .collect(),
         timings_ms,

@@ -29,6 +29,12 @@ pub fn summary_md(scenario: &Scenario, plan: &Plan, files: &[&str]) -> String {
         let _ = writeln!(md, "| {} | {} | {:.1} |", s.name, s.status, s.wall_ms);
     }
     let _ = writeln!(md, "| total | | {:.1} |\n", plan.total_ms());
+    for s in plan.stages.iter().filter(|s| !s.notes.is_empty()) {
+        for note in &s.notes {
+            let _ = writeln!(md, "- {}: {note}", s.name);
+        }
+        md.push('\n');
+    }
     md.push_str(
         "Wall times vary from run to run; everything else in this folder is deterministic.\n\n",
     );

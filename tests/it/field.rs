@@ -365,6 +365,136 @@ fn a_sink_field_from_its_targets_solver_and_steady_field_equals_a_fresh_solve() 
 }
 
 #[test]
+fn eq8_bound_is_the_first_step_at_which_the_unsteady_field_reaches_the_start() {
+    // Independent oracle: the explicit scheme itself. After L − 1 steps from u = 0 the
+    // field is exactly 0 at the start, after L steps positive (grids small enough that
+    // 4^−L stays in range), for every start of every shipped problem but the built-in
+    // paper one (the same as paper.toml) and the walled target.
+    let mut checked = 0;
+    for name in [
+        "open.toml",
+        "obstacle.toml",
+        "corridor.toml",
+        "two_targets.toml",
+    ] {
+        let mut file = Scenario::load(&problem(name)).unwrap().file().clone();
+        file.planner.grid_cell_m = 250.0;
+        let s = Scenario::new(file, name).unwrap();
+        let opts = &s.planner().field;
+        for target in s.targets() {
+            let grid = field::goal_grid(&s, target);
+            for v in s.vehicles() {
+                let l = field::snapshot_bound(&grid, &[v.start_m]).unwrap();
+                let (i, j) = grid.cell_of(v.start_m).unwrap();
+                let k = grid.index(i, j);
+                let zeros = vec![0.0; grid.len()];
+                let gamma = opts.gamma(grid.cell_m);
+                let mut scheme = Explicit::new(&grid, gamma, opts.time_step_fraction, &zeros);
+                scheme.run(l as usize - 1);
+                assert_eq!(scheme.field()[k], 0.0, "{name} {} L = {l}", v.id);
+                scheme.run(1);
+                assert!(scheme.field()[k] > 0.0, "{name} {} L = {l}", v.id);
+                checked += 1;
+            }
+            // The bound of several starts is the farthest one's.
+            let all: Vec<Point> = s.vehicles().iter().map(|v| v.start_m).collect();
+            let each = all
+                .iter()
+                .map(|&p| field::snapshot_bound(&grid, &[p]).unwrap());
+            assert_eq!(field::snapshot_bound(&grid, &all), each.max());
+        }
+    }
+    assert!(checked >= 10);
+    // Steps below the bound are raised to it and merged; past the run limit they stay.
+    let (steps, notes) = field::raise_snapshot_steps(&[10, 300, 500], Some(300), 1000, "T1");
+    assert_eq!(steps, vec![300, 500]);
+    assert_eq!(notes.len(), 1);
+    assert!(notes[0].contains("10 raised to 300") && notes[0].contains("T1"));
+    let (steps, notes) = field::raise_snapshot_steps(&[10], Some(300), 200, "T1");
+    assert_eq!((steps, notes.len()), (vec![10], 1));
+    assert_eq!(
+        field::raise_snapshot_steps(&[10], None, 200, "T1").1.len(),
+        0
+    );
+}
+
+#[test]
+fn a_raised_snapshot_step_is_run_and_noted_in_the_field_stage() {
+    use coplan::plan::plan;
+    use coplan::scenario::Method;
+    let mut file = Scenario::load(&problem("open.toml"))
+        .unwrap()
+        .file()
+        .clone();
+    file.planner.field.snapshot_steps = vec![5];
+    let s = Scenario::new(file, "early snapshot").unwrap();
+    let grid = field::goal_grid(&s, &s.targets()[0]);
+    let starts: Vec<Point> = s.vehicles().iter().map(|v| v.start_m).collect();
+    let l = field::snapshot_bound(&grid, &starts).unwrap();
+    assert!(l > 5);
+    let f = field::generate(&s);
+    assert_eq!(f.snapshot_steps, vec![vec![l]]);
+    let raised = coplan::candidates::Source::FieldSnapshot(l);
+    assert!(
+        f.pairs
+            .iter()
+            .any(|p| p.candidates.iter().any(|c| c.source == raised))
+    );
+    let p = plan(&s, Method::Field);
+    let note = format!("snapshot step 5 raised to {l}");
+    assert!(
+        p.stages[0].notes.iter().any(|n| n.contains(&note)),
+        "{:?}",
+        p.stages
+    );
+    let json = coplan::report::plan_json(&s, &p);
+    assert!(json.contains(&note));
+    // No note when nothing is raised.
+    let p = plan(
+        &Scenario::load(&problem("open.toml")).unwrap(),
+        Method::Field,
+    );
+    assert!(p.stages.iter().all(|st| st.notes.is_empty()));
+    assert!(!coplan::report::plan_json(&s, &p).contains("\"notes\""));
+}
+
+#[test]
+fn the_repulsive_term_gives_a_distinct_less_exposed_candidate_on_the_fig6_scenario() {
+    // Paper Fig. 6: the steady streamline runs inside a danger area; the repulsion candidate
+    // must survive the near-duplicate filter, keep farther from the radar and collect less
+    // exposure. With the gain at 0 it must not exist (Eq. 7 is what makes it).
+    let s = Scenario::load(&problem("repulsion.toml")).unwrap();
+    let radar = s.known_threats().next().unwrap().center_m;
+    let closest = |c: &coplan::candidates::Candidate| {
+        let pts = &c.path.points;
+        pts.windows(2)
+            .map(|w| coplan::geom::point_segment_distance(radar, w[0], w[1]))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let pair = &field::generate(&s).pairs[0];
+    let of = |source: Source| pair.candidates.iter().find(|c| c.source == source);
+    let steady = of(Source::FieldSteady).expect("a steady candidate");
+    let repulse = of(Source::FieldRepulse).expect("a distinct repulsion candidate");
+    assert!(
+        repulse.exposure < 0.8 * steady.exposure,
+        "exposure {} against {}",
+        repulse.exposure,
+        steady.exposure
+    );
+    assert!(closest(repulse) > closest(steady) + 300.0);
+    assert!(closest(steady) < s.known_threats().next().unwrap().danger_radius_m);
+    let mut off = s.file().clone();
+    off.planner.field.repulsion_gain = 0.0;
+    let off = Scenario::new(off, "no repulsion").unwrap();
+    let pair = &field::generate(&off).pairs[0];
+    assert!(
+        pair.candidates
+            .iter()
+            .all(|c| c.source != Source::FieldRepulse)
+    );
+}
+
+#[test]
 fn green_function_sink_fields_hold_every_equation_and_agree_with_the_warm_start() {
     // The superposition route (one Green's function per goal and per start on the shared
     // base operator, then a check by the target's solver) against the warm start, pair by
