@@ -18,7 +18,8 @@ pub use keepout::{KeepOut, Shape};
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};
 pub use polyline::{
-    Polyline, corner_half_tangents, corner_share, flyable_radius, flyable_radius_leaving,
+    Polyline, Smoothness, corner_half_tangents, corner_share, flyable_radius,
+    flyable_radius_leaving, smoothness,
 };
 
 /// Distance from `p` to the segment `a`–`b`, in metres (closed form).

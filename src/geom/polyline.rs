@@ -37,6 +37,13 @@ impl Polyline {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// Distance from `p` to the nearest point of the path, m (+∞ without a segment).
+    pub fn distance_to(&self, p: Point) -> f64 {
+        self.segments()
+            .map(|(a, b)| super::point_segment_distance(p, a, b))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Some segment passes strictly inside `circle`.
     pub fn hits_circle(&self, circle: &Circle) -> bool {
         self.clearance(circle) < 0.0
@@ -156,6 +163,37 @@ pub fn flyable_radius_leaving(path: &Polyline, heading: Option<Point>) -> f64 {
             }
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// How smooth a path is (paper §IV.C-2), from its geometry alone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Smoothness {
+    /// Σ of the absolute turn at every vertex, degrees.
+    pub total_turning_deg: f64,
+    /// The largest discrete curvature: the turn at a vertex over the mean length of its two
+    /// segments, 1/km (0 for a straight path). For a densely sampled smooth curve this is its
+    /// curvature; a sharp corner between long legs shows as a large value.
+    pub max_curvature_per_km: f64,
+    /// [`flyable_radius`], m (+∞ for a straight path).
+    pub flyable_radius_m: f64,
+}
+
+/// The [`Smoothness`] of `path`.
+pub fn smoothness(path: &Polyline) -> Smoothness {
+    let p = distinct(path.points.clone());
+    let (mut total, mut max_curvature) = (0.0_f64, 0.0_f64);
+    for w in p.windows(3) {
+        let (u, v) = (w[1] - w[0], w[2] - w[1]);
+        let turn = u.cross(v).atan2(u.dot(v)).abs();
+        total += turn;
+        let mean_m = 0.5 * (u.norm() + v.norm());
+        max_curvature = max_curvature.max(turn / mean_m * 1000.0);
+    }
+    Smoothness {
+        total_turning_deg: total.to_degrees(),
+        max_curvature_per_km: max_curvature,
+        flyable_radius_m: flyable_radius(path),
+    }
 }
 
 /// `points` without a vertex within [`SAME_POINT_M`] of the one kept before it.

@@ -6,6 +6,7 @@
 use super::chart::{Chart, document, panel_origin, vehicle_colour};
 use super::plan_json::pretty_json;
 use super::svg::Style;
+use crate::geom::{Smoothness, smoothness};
 use crate::plan::Plan;
 use crate::scenario::{Scenario, VehicleIx};
 use crate::timing::{Criterion, tot_star};
@@ -21,6 +22,9 @@ struct Row<'a> {
     earliest: Vec<Option<f64>>,
     /// (vehicle id, length m, exposure, cost) per member.
     members: Vec<(String, f64, f64, f64)>,
+    /// The members' paths taken together: total turning, the largest curvature and the
+    /// smallest fillet radius.
+    smooth: Smoothness,
 }
 
 fn row<'a>(s: &Scenario, plan: &'a Plan) -> Row<'a> {
@@ -47,11 +51,34 @@ fn row<'a>(s: &Scenario, plan: &'a Plan) -> Row<'a> {
             )
         })
         .collect();
+    // Each path up to its entry point, the part flown before the time over target.
+    let each: Vec<Smoothness> = plan
+        .teams
+        .iter()
+        .flat_map(|t| {
+            let circle = s.targets()[t.target].detection_circle();
+            t.members
+                .iter()
+                .map(move |m| smoothness(&m.path.split_at_entry(&circle).0))
+        })
+        .collect();
+    let smooth = Smoothness {
+        total_turning_deg: each.iter().map(|x| x.total_turning_deg).sum(),
+        max_curvature_per_km: each
+            .iter()
+            .map(|x| x.max_curvature_per_km)
+            .fold(0.0, f64::max),
+        flyable_radius_m: each
+            .iter()
+            .map(|x| x.flyable_radius_m)
+            .fold(f64::INFINITY, f64::min),
+    };
     Row {
         plan,
         tots,
         earliest,
         members,
+        smooth,
     }
 }
 
@@ -73,6 +100,9 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
                 "total_exposure": r.members.iter().map(|m| m.2).sum::<f64>(),
                 "total_cost": r.members.iter().map(|m| m.3).sum::<f64>(),
                 "candidates": p.candidates.len(),
+                "total_turning_deg": r.smooth.total_turning_deg,
+                "max_curvature_per_km": r.smooth.max_curvature_per_km,
+                "min_flyable_radius_m": finite(r.smooth.flyable_radius_m),
             })
         })
         .collect();
@@ -86,6 +116,11 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
         "methods": methods,
         "timings_ms": timings,
     }))
+}
+
+/// `v`, or null when it is not finite (a straight path's fillet radius).
+fn finite(v: f64) -> Value {
+    if v.is_finite() { json!(v) } else { Value::Null }
 }
 
 /// `compare.md`: a table of the methods, one of the vehicles, and what the comparison shows.
@@ -121,6 +156,21 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
             r.members.iter().map(|m| m.3).sum::<f64>(),
             r.plan.candidates.len(),
             r.plan.total_ms()
+        );
+    }
+    md.push_str("\n## Smoothness\n\nOver the members' paths up to their entry points (paper §IV.C-2): the total turning, the largest discrete curvature (the turn at a vertex over the mean of its two segments) and the smallest of the largest fillet radii each path can be flown with.\n\n| method | total turning (°) | max curvature (1/km) | smallest flyable radius (m) |\n|---|---:|---:|---:|\n");
+    for r in &rows {
+        let radius = if r.smooth.flyable_radius_m.is_finite() {
+            format!("{:.0}", r.smooth.flyable_radius_m)
+        } else {
+            "∞".into()
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {:.1} | {:.2} | {radius} |",
+            r.plan.method.as_str(),
+            r.smooth.total_turning_deg,
+            r.smooth.max_curvature_per_km
         );
     }
     md.push_str("\n## Per vehicle\n\n| vehicle |");

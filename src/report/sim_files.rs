@@ -7,8 +7,9 @@ use super::chart::vehicle_colour;
 use super::map::{CRITICAL, DANGER, DETECTION, OBSTACLE, TARGET};
 use super::plan_json::pretty_json;
 use super::svg::{Canvas, Style};
+use crate::geom::{Polyline, smoothness};
 use crate::scenario::{Scenario, ThreatIx, VehicleIx};
-use crate::sim::{EventKind, Phase, Simulation};
+use crate::sim::{EventKind, Flight, Phase, Simulation};
 use serde_json::{Map, Value, json};
 use std::fmt::Write;
 
@@ -27,6 +28,9 @@ pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
                 "target": f.target.map(|t| s.targets()[t].id.to_string()),
                 "arrival_s": f.arrival_s,
                 "phase": phase_name(f.phase),
+                "cross_track_rms_m": f.cross_track().rms_m(),
+                "cross_track_max_m": f.cross_track().max_m,
+                "flown_max_curvature_per_km": smoothness(&Polyline::new(f.xy_m.clone())).max_curvature_per_km,
             })
         })
         .collect();
@@ -234,6 +238,7 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
             c
         );
     }
+    tracking_table(&mut md, s, sim);
     md.push_str(
         "\n## Replanning wall time\n\n| t (s) | strategy | wall time (ms) |\n|---:|---|---:|\n",
     );
@@ -247,6 +252,43 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
     }
     let _ = writeln!(md, "\nWhole simulation: {:.1} ms wall time.", sim.wall_ms);
     md
+}
+
+/// How smooth each plan was and how closely it was flown (paper §IV.C-2): the initial plan's
+/// total turning, largest discrete curvature and fillet radius, the flown track's largest
+/// curvature against 1/R_min, and the cross-track distance from the plan being followed.
+fn tracking_table(md: &mut String, s: &Scenario, sim: &Simulation) {
+    md.push_str("\n## Smoothness and tracking\n\nPlanned: the initial path's (up to its entry point) total turning, largest discrete curvature (turn over the mean of the two adjacent segments) and the largest fillet radius it can be flown with; flown: the track's largest discrete curvature (samples `dt_s` apart) against 1/R_min; cross-track: each flown sample's distance from the path it was following.\n\n| vehicle | planned turning (°) | planned max curvature (1/km) | planned flyable radius (m) | flown max curvature (1/km) | 1/R_min (1/km) | cross-track RMS (m) | cross-track max (m) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    for f in sim.flights.iter().filter(|f| f.phase != Phase::Idle) {
+        let planned = smoothness(&to_entry(s, f, &f.initial_path));
+        let flown = smoothness(&Polyline::new(f.xy_m.clone()));
+        let ct = f.cross_track();
+        let radius = if planned.flyable_radius_m.is_finite() {
+            format!("{:.0}", planned.flyable_radius_m)
+        } else {
+            "∞".into()
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {:.1} | {:.2} | {radius} | {:.2} | {:.2} | {:.1} | {:.1} |",
+            s.vehicles()[f.vehicle].id,
+            planned.total_turning_deg,
+            planned.max_curvature_per_km,
+            flown.max_curvature_per_km,
+            1000.0 / s.vehicles()[f.vehicle].min_turn_radius_m,
+            ct.rms_m(),
+            ct.max_m,
+        );
+    }
+}
+
+/// `path` up to the entry point on the detection circle of `f`'s target (all of it without a
+/// target): the part the flight follows.
+fn to_entry(s: &Scenario, f: &Flight, path: &Polyline) -> Polyline {
+    match f.target {
+        Some(t) => path.split_at_entry(&s.targets()[t].detection_circle()).0,
+        None => path.clone(),
+    }
 }
 
 /// The battlefield with the pop-ups, the initial (dashed) and flown paths, each detection

@@ -60,6 +60,43 @@ pub struct Flight {
     reference: Reference,
     progress: usize,
     entry_s: f64,
+    cross_track: CrossTrack,
+}
+
+/// How closely a vehicle followed its plan: the distance of each flown sample from the path
+/// it was following then (the corners' fillets included, so a plan with sharp corners shows).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CrossTrack {
+    /// Samples measured (while flying).
+    pub samples: usize,
+    /// Σ distance², m².
+    sum_sq_m2: f64,
+    /// Largest distance, m.
+    pub max_m: f64,
+}
+
+impl CrossTrack {
+    fn add(&mut self, d: f64) {
+        self.samples += 1;
+        self.sum_sq_m2 += d * d;
+        self.max_m = self.max_m.max(d);
+    }
+
+    /// Root mean square distance, m (0 without samples).
+    pub fn rms_m(&self) -> f64 {
+        if self.samples == 0 {
+            0.0
+        } else {
+            (self.sum_sq_m2 / self.samples as f64).sqrt()
+        }
+    }
+}
+
+impl Flight {
+    /// Cross-track distance between the planned and the flown path.
+    pub fn cross_track(&self) -> CrossTrack {
+        self.cross_track
+    }
 }
 
 /// One line of the event log.
@@ -451,6 +488,9 @@ impl<'a> Sim<'a> {
             if f.phase == Phase::Flying || f.t_s.is_empty() {
                 f.t_s.push(t);
                 f.xy_m.push(f.pose.at);
+            }
+            if f.phase == Phase::Flying {
+                f.cross_track.add(f.path.distance_to(f.pose.at));
             }
         }
     }
@@ -1108,6 +1148,7 @@ fn idle_flight(v: VehicleIx, start: Point, heading: f64) -> Flight {
         reference: Reference::new(&Polyline::new(vec![start]), 1.0),
         progress: 0,
         entry_s: 0.0,
+        cross_track: CrossTrack::default(),
     }
 }
 

@@ -1,6 +1,8 @@
 //! Geometry cross-checked against independent closed forms and dense sampling.
 
-use coplan::geom::{Circle, KeepOut, Point, Polygon, Polyline, Shape, point_segment_distance};
+use coplan::geom::{
+    Circle, KeepOut, Point, Polygon, Polyline, Shape, point_segment_distance, smoothness,
+};
 use proptest::prelude::*;
 
 fn pt() -> impl Strategy<Value = Point> {
@@ -190,4 +192,40 @@ fn polyline_length_and_first_entry() {
         ),
         5.0
     );
+}
+
+#[test]
+fn smoothness_of_a_corner_an_arc_and_a_line_by_closed_forms() {
+    // A right-angle corner between 1 km legs: 90° of turning, curvature (π/2)/1 km, and the
+    // fillet R·tan(45°) = 1 km fits: radius 1000 m.
+    let corner = Polyline::new(vec![
+        Point::new(0.0, 0.0),
+        Point::new(1000.0, 0.0),
+        Point::new(1000.0, 1000.0),
+    ]);
+    let c = smoothness(&corner);
+    assert!((c.total_turning_deg - 90.0).abs() < 1e-9);
+    assert!((c.max_curvature_per_km - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+    assert!((c.flyable_radius_m - 1000.0).abs() < 1e-6);
+    // Half a circle of radius 2 km in 180 chords: 179 turns of 1°, curvature 1/R to the
+    // chord's second order, fillet radius ≈ R.
+    let r = 2000.0;
+    let arc = Polyline::new(
+        (0..=180)
+            .map(|k| Point::from_angle(f64::from(k).to_radians()) * r)
+            .collect(),
+    );
+    let a = smoothness(&arc);
+    assert!((a.total_turning_deg - 179.0).abs() < 1e-6, "{a:?}");
+    assert!((a.max_curvature_per_km - 0.5).abs() < 0.5 * 1e-4, "{a:?}");
+    assert!((a.flyable_radius_m - r).abs() < 1e-3 * r, "{a:?}");
+    let line = smoothness(&Polyline::new(vec![
+        Point::new(0.0, 0.0),
+        Point::new(5.0, 0.0),
+    ]));
+    assert_eq!(
+        (line.total_turning_deg, line.max_curvature_per_km),
+        (0.0, 0.0)
+    );
+    assert!(line.flyable_radius_m.is_infinite());
 }

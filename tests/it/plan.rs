@@ -305,8 +305,22 @@ fn compare_writes_both_methods_side_by_side() {
         assert!((total - m["total_length_m"].as_f64().unwrap()).abs() < 1e-6);
         let tot = m["teams"][0]["tot_s"].as_f64().unwrap();
         assert!(m["teams"][0]["earliest_tot_s"].as_f64().unwrap() <= tot + 1e-9);
+        // Smoothness of the paths to their entry points: made flyable before the
+        // assignment, so no fillet radius below the smallest R_min.
+        let s = Scenario::load(&problem("corridor.toml")).unwrap();
+        let r_min = s
+            .vehicles()
+            .iter()
+            .map(|v| v.min_turn_radius_m)
+            .fold(f64::INFINITY, f64::min);
+        assert!(m["total_turning_deg"].as_f64().unwrap() >= 0.0);
+        assert!(m["max_curvature_per_km"].as_f64().unwrap() >= 0.0);
+        if let Some(r) = m["min_flyable_radius_m"].as_f64() {
+            assert!(r >= r_min - 1e-6, "{r} < {r_min}");
+        }
     }
     let md = std::fs::read_to_string(report.join("compare.md")).unwrap();
+    assert!(md.contains("## Smoothness\n"), "{md}");
     assert!(
         md.contains("| field |") && md.contains("| voronoi |"),
         "{md}"

@@ -83,6 +83,58 @@ fn assert_no_breach(s: &Scenario, sim: &Simulation) {
     );
 }
 
+/// Every flown track turns no tighter than its vehicle's minimum radius: the circle through
+/// each three consecutive samples (Menger curvature 4·area / product of the sides, computed
+/// here from the samples alone) has a radius ≥ R_min, within 1 % for the sampling. And the
+/// cross-track distance the simulation reports is that of the samples from the plan.
+fn assert_flown_within_turn_radius(s: &Scenario, sim: &Simulation) {
+    for f in &sim.flights {
+        let r_min = s.vehicles()[f.vehicle].min_turn_radius_m;
+        for w in f.xy_m.windows(3) {
+            let (a, b, c) = (
+                w[0].distance(w[1]),
+                w[1].distance(w[2]),
+                w[0].distance(w[2]),
+            );
+            if a < 1e-6 || b < 1e-6 {
+                continue; // a vehicle waiting at its start
+            }
+            let area2 = (w[1] - w[0]).cross(w[2] - w[0]).abs();
+            let curvature = 2.0 * area2 / (a * b * c);
+            assert!(
+                curvature <= 1.01 / r_min,
+                "{}: {} turns at radius {:.1} m < R_min {r_min} m",
+                s.name(),
+                s.vehicles()[f.vehicle].id,
+                1.0 / curvature
+            );
+        }
+        let ct = f.cross_track();
+        assert!(ct.rms_m() <= ct.max_m && ct.max_m.is_finite());
+        if f.initial_path == f.path && ct.samples > 0 {
+            // Not replanned: every sample followed the initial plan. The simulation measures
+            // the samples taken while flying (all but an arrival's last one).
+            let distances: Vec<f64> = f
+                .xy_m
+                .iter()
+                .map(|&p| {
+                    f.path
+                        .points
+                        .windows(2)
+                        .map(|w| point_segment_distance(p, w[0], w[1]))
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .collect();
+            let worst = |d: &[f64]| d.iter().copied().fold(0.0, f64::max);
+            assert!(ct.max_m <= worst(&distances), "{:?}", ct);
+            assert!(
+                ct.max_m >= worst(&distances[..distances.len() - 1]),
+                "{ct:?}"
+            );
+        }
+    }
+}
+
 fn assert_simultaneous(s: &Scenario, sim: &Simulation) {
     for t in &sim.teams {
         let arrivals: Vec<f64> = t
@@ -133,6 +185,7 @@ fn the_paper_popup_is_detected_and_replanned_around_with_both_methods() {
         );
         assert_no_breach(&s, &sim);
         assert_simultaneous(&s, &sim);
+        assert_flown_within_turn_radius(&s, &sim);
         // The replanned path keeps out of the pop-up's danger area from detection on.
         let popup = s.threats().iter().find(|t| !t.known).unwrap();
         for f in &sim.flights {
@@ -383,6 +436,7 @@ fn random_popups_along_random_paths_never_cause_a_breach() {
         let sim = simulate(&s, &p);
         flown += 1;
         assert_no_breach(&s, &sim);
+        assert_flown_within_turn_radius(&s, &sim);
         if sim.status.is_ok() {
             assert_simultaneous(&s, &sim);
         } else {
@@ -434,6 +488,18 @@ fn simulate_writes_the_contract_files() {
         serde_json::from_str(&std::fs::read_to_string(report.join("sim.json")).unwrap()).unwrap();
     let dt = json["dt_s"].as_f64().unwrap();
     let s = paper();
+    let md = std::fs::read_to_string(report.join("sim.md")).unwrap();
+    assert!(md.contains("## Smoothness and tracking"), "{md}");
+    for track in json["tracks"].as_array().unwrap() {
+        let (rms, max) = (
+            track["cross_track_rms_m"].as_f64().unwrap(),
+            track["cross_track_max_m"].as_f64().unwrap(),
+        );
+        assert!(0.0 <= rms && rms <= max, "{rms} {max}");
+        let r_min = s.vehicles()[0].min_turn_radius_m;
+        let kappa = track["flown_max_curvature_per_km"].as_f64().unwrap();
+        assert!(kappa <= 1.01 * 1000.0 / r_min, "{kappa}");
+    }
     for track in json["tracks"].as_array().unwrap() {
         let t: Vec<f64> = track["t_s"]
             .as_array()
