@@ -148,21 +148,44 @@ impl Level {
     /// the others, in one pass over the rows: row j's first colour, then row j − 1's second
     /// (whose neighbours, all of the first colour, are then final). The same arithmetic as two
     /// half-sweeps, with the arrays streamed once instead of twice.
+    ///
+    /// Rows shorter than [`SHORT_ROW`] run the whole sweep in one vector-width dispatch (on
+    /// the coarse levels the per-row call costs as much as the row); longer rows dispatch per
+    /// row, which measured faster on the finest levels.
     fn sweep(&self, b: &[Real], x: &mut [Real], first: usize) {
+        if self.nx < SHORT_ROW {
+            return sweep_whole(self, b, x, first);
+        }
+        self.sweep_rows(b, x, first, |level, b, x, j, colour| {
+            level.relax_row(b, x, j, colour, true)
+        });
+    }
+
+    /// The row order of a sweep, each row relaxed by `relax`.
+    #[inline(always)]
+    fn sweep_rows(
+        &self,
+        b: &[Real],
+        x: &mut [Real],
+        first: usize,
+        relax: impl Fn(&Self, &[Real], &mut [Real], usize, usize),
+    ) {
         let last = self.ny - 2;
         for j in 1..=last {
-            self.relax_row(b, x, j, first);
+            relax(self, b, x, j, first);
             if j > 1 {
-                self.relax_row(b, x, j - 1, 1 - first);
+                relax(self, b, x, j - 1, 1 - first);
             }
         }
-        self.relax_row(b, x, last, 1 - first);
+        relax(self, b, x, last, 1 - first);
     }
 
     /// Gauss–Seidel on the cells of one colour in row j. Branch-free: inactive cells have
     /// `inv_diag` 0 and stay 0.
+    /// `dispatch`: call the row kernels through their vector-width dispatch (else inline, for
+    /// a caller that dispatched already).
     #[inline(always)]
-    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize) {
+    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize, dispatch: bool) {
         let n = self.nx;
         let row = j * n;
         let (below, rest) = x.split_at_mut(row);
@@ -171,14 +194,22 @@ impl Level {
         let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
         let start = 1 + (j + 1 + colour) % 2;
         if self.uniform_diag.is_some() {
-            return relax_uniform(start, rhs, inv, below, above, cur);
+            return if dispatch {
+                relax_uniform(start, rhs, inv, below, above, cur)
+            } else {
+                relax_uniform_row(start, rhs, inv, below, above, cur)
+            };
         }
         let (w, s, s_up) = (
             &self.west[row..row + n + 1],
             &self.south[row..row + n],
             &self.south[row + n..row + 2 * n],
         );
-        relax_general(start, rhs, inv, w, s, s_up, below, above, cur);
+        if dispatch {
+            relax_general(start, rhs, inv, w, s, s_up, below, above, cur);
+        } else {
+            relax_general_row(start, rhs, inv, w, s, s_up, below, above, cur);
+        }
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
@@ -283,6 +314,18 @@ wide_kernel! {
     }
 }
 
+/// Rows shorter than this (cells, ring included) relax a whole sweep per dispatch.
+const SHORT_ROW: usize = 64;
+
+wide_kernel! {
+    /// A whole sweep of `level` (see [`Level::sweep`]) in one dispatch.
+    fn sweep_whole(level: &Level, b: &[Real], x: &mut [Real], first: usize) {
+        level.sweep_rows(b, x, first, |level, b, x, j, colour| {
+            level.relax_row(b, x, j, colour, false)
+        });
+    }
+}
+
 wide_kernel! {
     /// Gauss–Seidel on every second cell of a row from `start`, finest level's shape.
     fn relax_uniform(
@@ -293,11 +336,24 @@ wide_kernel! {
         above: &[Real],
         cur: &mut [Real],
     ) {
-        let n = cur.len();
-        for i in (start..n - 1).step_by(2) {
-            let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
-            cur[i] = inv[i] * sum;
-        }
+        relax_uniform_row(start, rhs, inv, below, above, cur)
+    }
+}
+
+/// The loop of [`relax_uniform`].
+#[inline(always)]
+fn relax_uniform_row(
+    start: usize,
+    rhs: &[Real],
+    inv: &[Real],
+    below: &[Real],
+    above: &[Real],
+    cur: &mut [Real],
+) {
+    let n = cur.len();
+    for i in (start..n - 1).step_by(2) {
+        let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
+        cur[i] = inv[i] * sum;
     }
 }
 
@@ -316,15 +372,32 @@ wide_kernel! {
         above: &[Real],
         cur: &mut [Real],
     ) {
-        let n = cur.len();
-        for i in (start..n - 1).step_by(2) {
-            let sum = rhs[i]
-                + w[i] * cur[i - 1]
-                + w[i + 1] * cur[i + 1]
-                + s[i] * below[i]
-                + s_up[i] * above[i];
-            cur[i] = inv[i] * sum;
-        }
+        relax_general_row(start, rhs, inv, w, s, s_up, below, above, cur)
+    }
+}
+
+/// The loop of [`relax_general`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn relax_general_row(
+    start: usize,
+    rhs: &[Real],
+    inv: &[Real],
+    w: &[Real],
+    s: &[Real],
+    s_up: &[Real],
+    below: &[Real],
+    above: &[Real],
+    cur: &mut [Real],
+) {
+    let n = cur.len();
+    for i in (start..n - 1).step_by(2) {
+        let sum = rhs[i]
+            + w[i] * cur[i - 1]
+            + w[i + 1] * cur[i + 1]
+            + s[i] * below[i]
+            + s_up[i] * above[i];
+        cur[i] = inv[i] * sum;
     }
 }
 
