@@ -87,6 +87,20 @@ impl Grid {
         self.nonzero.iter().map(|(&k, &v)| (k, v))
     }
 
+    /// The cells sharing a side with cell k (two to four of them).
+    pub fn neighbours(&self, k: usize) -> impl Iterator<Item = usize> {
+        let (nx, ny) = (self.nx, self.ny);
+        let (i, j) = (k % nx, k / nx);
+        [
+            (i > 0).then(|| k - 1),
+            (i + 1 < nx).then(|| k + 1),
+            (j > 0).then(|| k - nx),
+            (j + 1 < ny).then(|| k + nx),
+        ]
+        .into_iter()
+        .flatten()
+    }
+
     /// Centre of cell (i, j), m.
     pub fn center(&self, i: usize, j: usize) -> Point {
         self.origin

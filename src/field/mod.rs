@@ -158,7 +158,6 @@ pub fn snapshot_fields(grid: &Grid, opts: &FieldOptions, steps: &[u32]) -> Vec<F
 /// goal's, below f64's range once L passes ~500, so a snapshot just past the bound can still
 /// yield no streamline.
 pub fn snapshot_bound(grid: &Grid, starts: &[Point]) -> Option<u32> {
-    let nx = grid.nx;
     let mut distance = vec![u32::MAX; grid.len()];
     let mut queue = std::collections::VecDeque::new();
     for (k, _) in grid.nonzero_held() {
@@ -166,14 +165,7 @@ pub fn snapshot_bound(grid: &Grid, starts: &[Point]) -> Option<u32> {
         queue.push_back(k);
     }
     while let Some(k) = queue.pop_front() {
-        let (i, j) = (k % nx, k / nx);
-        let neighbours = [
-            (i > 0).then(|| k - 1),
-            (i + 1 < nx).then(|| k + 1),
-            (j > 0).then(|| k - nx),
-            (j + 1 < grid.ny).then(|| k + nx),
-        ];
-        for m in neighbours.into_iter().flatten() {
+        for m in grid.neighbours(k) {
             if !grid.fixed[m] && distance[m] == u32::MAX {
                 distance[m] = distance[k] + 1;
                 queue.push_back(m);

@@ -389,17 +389,9 @@ fn reachable_from_sources(nx: usize, free: &[bool], b: &[(usize, f64)]) -> Vec<b
 /// Right-hand side: the fixed neighbours' values, from the few held cells that are not 0, as
 /// (cell, value) by increasing cell: nonzero only beside the goal and a sink.
 fn rhs(grid: &Grid, free: &[bool]) -> Vec<(usize, f64)> {
-    let nx = grid.nx;
     let mut b = std::collections::BTreeMap::new();
     for (k, v) in grid.nonzero_held() {
-        let (i, j) = (k % nx, k / nx);
-        let neighbours = [
-            (i > 0).then(|| k - 1),
-            (i + 1 < nx).then(|| k + 1),
-            (j > 0).then(|| k - nx),
-            (j + 1 < grid.ny).then(|| k + nx),
-        ];
-        for m in neighbours.into_iter().flatten() {
+        for m in grid.neighbours(k) {
             if free[m] {
                 *b.entry(m).or_insert(0.0) += v;
             }
