@@ -9,6 +9,7 @@ use crate::scenario::Scenario;
 const VORONOI: Style = Style::line("#546e7a", 1.0);
 const PRUNED: Style = Style::line("#e53935", 1.0).dashed("3 3");
 const CORNER: Style = Style::line("#5d4037", 1.0).dashed("6 2");
+const TANGENT: Style = Style::line("#b39ddb", 0.5).dashed("1 2");
 const HOOK: Style = Style::line("#90a4ae", 0.8).dashed("2 2");
 const CRITICAL: Style = Style::line("#b00020", 1.0).filled("#d32f2f", 0.35);
 const DANGER: Style = Style::line("#ef6c00", 0.8).filled("#ffb74d", 0.10);
@@ -37,6 +38,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         let style = match kind {
             EdgeKind::Voronoi => VORONOI,
             EdgeKind::Corner => CORNER,
+            EdgeKind::Tangent => TANGENT,
             EdgeKind::HookUp => HOOK,
         };
         c.polyline(&[roadmap.nodes[a], roadmap.nodes[b]], style);
@@ -47,6 +49,7 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         (PRUNED, false, "pruned (crosses keep-out)".into()),
         (HOOK, false, "hook-up".into()),
         (CORNER, false, "around an obstacle".into()),
+        (TANGENT, false, "around a critical area".into()),
     ];
     for (vi, v) in scenario.vehicles().iter().enumerate() {
         let colour = super::chart::vehicle_colour(crate::scenario::VehicleIx(vi));

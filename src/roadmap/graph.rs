@@ -13,6 +13,10 @@ use petgraph::graph::{DiGraph, NodeIndex};
 const HOOK_COUNT: usize = 4;
 /// Nearest nodes examined for visibility when hooking up.
 const HOOK_SEARCH: usize = 24;
+/// Nodes on the ring around each known critical area (a regular polygon circumscribing it).
+const RING_NODES: usize = 12;
+/// Gap between a critical circle and the chords of its ring, as a fraction of its radius.
+const RING_GAP: f64 = 0.01;
 
 /// What an edge of the roadmap is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -24,6 +28,10 @@ pub enum EdgeKind {
     Corner,
     /// A straight hook-up from a start or to a target.
     HookUp,
+    /// An edge along, from or to the ring of nodes around a critical area: the tangents a
+    /// shortest path takes around a threat where the Voronoi diagram has few edges (with
+    /// no or one threat it has none).
+    Tangent,
 }
 
 /// A Voronoi edge removed because it enters a keep-out region.
@@ -95,17 +103,26 @@ impl Roadmap {
                 }
             }
         }
-        b.add_obstacle_corners(scenario, &keep_out);
         let voronoi_nodes = b.nodes.len();
+        let mut rings = b.add_obstacle_corners(scenario, &keep_out);
+        let plain_nodes = b.nodes.len();
+        let hulls = std::mem::take(&mut rings);
+        rings = b.add_threat_rings(&keep_out, scenario.area(), voronoi_nodes, &hulls);
+        rings.extend(hulls);
+        let terminal = |b: &mut Builder, p: Point| {
+            let me = b.hook(p, plain_nodes, &keep_out);
+            b.join_tangents(me, &rings, &keep_out, EdgeKind::HookUp);
+            me
+        };
         let starts: Vec<usize> = scenario
             .vehicles()
             .iter()
-            .map(|v| b.hook(v.start_m, voronoi_nodes, &keep_out))
+            .map(|v| terminal(&mut b, v.start_m))
             .collect();
         let goals: Vec<usize> = scenario
             .targets()
             .iter()
-            .map(|t| b.hook(t.position_m, voronoi_nodes, &keep_out))
+            .map(|t| terminal(&mut b, t.position_m))
             .collect();
         // A start that sees a target directly gets that arc too: the only path in an open
         // field, and a short (if exposed) candidate elsewhere.
@@ -240,6 +257,33 @@ fn blocker(
     })
 }
 
+/// The nodes around one keep-out region (a critical circle's ring or an obstacle's pushed-out
+/// corners): every corner of the polygon in order, and its node if the corner is in the area
+/// and outside every keep-out.
+#[derive(Default)]
+struct Ring {
+    points: Vec<Point>,
+    nodes: Vec<Option<usize>>,
+}
+
+impl Ring {
+    /// The nodes of the usable corners.
+    fn node_ids(&self) -> impl Iterator<Item = usize> + '_ {
+        self.nodes.iter().flatten().copied()
+    }
+
+    /// The line from corner `i` to `q` leaves the ring's polygon on one side: both
+    /// neighbouring corners lie on the same side of it (or on it). Only such edges can be part
+    /// of a shortest path that turns around the ring at `i`.
+    fn tangent_at(&self, i: usize, q: Point) -> bool {
+        let n = self.points.len();
+        let a = self.points[i];
+        let (prev, next) = (self.points[(i + n - 1) % n], self.points[(i + 1) % n]);
+        let side = |c: Point| (q - a).cross(c - a);
+        side(prev) * side(next) >= 0.0
+    }
+}
+
 #[derive(Default)]
 struct Builder {
     nodes: Vec<Point>,
@@ -258,25 +302,29 @@ impl Builder {
     }
 
     /// Adds every obstacle corner, pushed outward by 1 % of the area's size, as a node joined
-    /// (both ways) to its nearest visible nodes. Pruning alone would leave the far side of a
-    /// ridge unreachable (obstacle.toml has no Voronoi path without this).
-    fn add_obstacle_corners(&mut self, scenario: &Scenario, keep_out: &KeepOut) {
+    /// (both ways) to its nearest visible nodes and to every corner it sees, and returns the
+    /// corners of each obstacle as a ring. Pruning alone would leave the far side of a ridge
+    /// unreachable (obstacle.toml has no Voronoi path without this).
+    fn add_obstacle_corners(&mut self, scenario: &Scenario, keep_out: &KeepOut) -> Vec<Ring> {
         let area = scenario.area();
         let margin = 0.01 * area.width().max(area.height());
-        let mut corners = Vec::new();
+        let voronoi_nodes = self.nodes.len();
+        let mut hulls = Vec::new();
         for o in scenario.obstacles() {
             let v = o.polygon.vertices();
+            let mut ring = Ring::default();
             for i in 0..v.len() {
                 let (prev, here, next) =
                     (v[(i + v.len() - 1) % v.len()], v[i], v[(i + 1) % v.len()]);
                 let out = unit(here - prev) + unit(here - next);
                 let q = here + unit(out) * margin;
-                if out.norm() > 1e-9 && area.contains(q) && !keep_out.contains(q) {
-                    corners.push(self.node(q));
-                }
+                let usable = out.norm() > 1e-9 && area.contains(q) && !keep_out.contains(q);
+                ring.points.push(q);
+                ring.nodes.push(usable.then(|| self.node(q)));
             }
+            hulls.push(ring);
         }
-        let voronoi_nodes = corners.iter().min().copied().unwrap_or(self.nodes.len());
+        let corners: Vec<usize> = hulls.iter().flat_map(Ring::node_ids).collect();
         for (k, &c) in corners.iter().enumerate() {
             let p = self.nodes[c];
             for j in self.visible_nearest(p, voronoi_nodes, keep_out, None) {
@@ -286,6 +334,104 @@ impl Builder {
             for &d in &corners[k + 1..] {
                 if d != c && !keep_out.segment_hits(p, self.nodes[d]) {
                     self.edges.push((c, d, EdgeKind::Corner));
+                }
+            }
+        }
+        hulls
+    }
+
+    /// Adds a ring of [`RING_NODES`] nodes around every critical circle (a regular polygon
+    /// whose chords keep [`RING_GAP`] of the radius outside it; corners outside the area or
+    /// in another keep-out are left out), joined along the ring, to every other ring and
+    /// obstacle (`hulls`) by the visible edges tangent at both ends, and to the nearest
+    /// visible Voronoi nodes by edges tangent at the ring. A shortest path around
+    /// discs runs along tangents and arcs; these edges are their polygonal version, so the
+    /// roadmap has a near-shortest path where the diagram has few edges.
+    fn add_threat_rings(
+        &mut self,
+        keep_out: &KeepOut,
+        area: &crate::scenario::Area,
+        voronoi_nodes: usize,
+        hulls: &[Ring],
+    ) -> Vec<Ring> {
+        let rings: Vec<Ring> = keep_out
+            .circles()
+            .iter()
+            .map(|c| self.ring(c.center, c.radius * (1.0 + RING_GAP), area, keep_out))
+            .collect();
+        for (r, ring) in rings.iter().enumerate() {
+            for i in 0..RING_NODES {
+                let (Some(a), Some(b)) = (ring.nodes[i], ring.nodes[(i + 1) % RING_NODES]) else {
+                    continue;
+                };
+                if !keep_out.segment_hits(self.nodes[a], self.nodes[b]) {
+                    self.edges.push((a, b, EdgeKind::Tangent));
+                }
+            }
+            for other in rings[r + 1..].iter().chain(hulls) {
+                self.join_rings(ring, other, keep_out);
+            }
+            let corners: Vec<usize> = hulls.iter().flat_map(Ring::node_ids).collect();
+            for (i, node) in ring.nodes.iter().enumerate() {
+                let Some(a) = *node else { continue };
+                let p = self.nodes[a];
+                let near = self.visible_nearest(p, voronoi_nodes, keep_out, None);
+                let seen: Vec<usize> = near
+                    .into_iter()
+                    .filter(|&q| !corners.contains(&q) && ring.tangent_at(i, self.nodes[q]))
+                    .collect();
+                self.edges
+                    .extend(seen.into_iter().map(|q| (a, q, EdgeKind::Tangent)));
+            }
+        }
+        rings
+    }
+
+    /// The ring of nodes around a circle of `radius` (the chords' distance from `centre`).
+    fn ring(
+        &mut self,
+        centre: Point,
+        radius: f64,
+        area: &crate::scenario::Area,
+        keep_out: &KeepOut,
+    ) -> Ring {
+        let half = std::f64::consts::PI / RING_NODES as f64;
+        let corner = radius / half.cos();
+        let points: Vec<Point> = (0..RING_NODES)
+            .map(|i| {
+                let t = 2.0 * half * i as f64;
+                centre + Point::new(corner * t.cos(), corner * t.sin())
+            })
+            .collect();
+        let nodes = points
+            .iter()
+            .map(|&p| (area.contains(p) && !keep_out.contains(p)).then(|| self.node(p)))
+            .collect();
+        Ring { points, nodes }
+    }
+
+    /// The visible edges between two rings that are tangent to both.
+    fn join_rings(&mut self, a: &Ring, b: &Ring, keep_out: &KeepOut) {
+        for (i, na) in a.nodes.iter().enumerate() {
+            let Some(na) = *na else { continue };
+            for (j, nb) in b.nodes.iter().enumerate() {
+                let Some(nb) = *nb else { continue };
+                let (p, q) = (self.nodes[na], self.nodes[nb]);
+                if a.tangent_at(i, q) && b.tangent_at(j, p) && !keep_out.segment_hits(p, q) {
+                    self.edges.push((na, nb, EdgeKind::Tangent));
+                }
+            }
+        }
+    }
+
+    /// Joins node `me` to every ring node it sees along a tangent of that ring.
+    fn join_tangents(&mut self, me: usize, rings: &[Ring], keep_out: &KeepOut, kind: EdgeKind) {
+        let p = self.nodes[me];
+        for ring in rings {
+            for (i, node) in ring.nodes.iter().enumerate() {
+                let Some(n) = *node else { continue };
+                if ring.tangent_at(i, p) && !keep_out.segment_hits(p, self.nodes[n]) {
+                    self.edges.push((me, n, kind));
                 }
             }
         }
@@ -374,7 +520,7 @@ impl Builder {
             let w = lambda * e.length_m / dl + (1.0 - lambda) * e.exposure / de;
             let (a, b) = (NodeIndex::new(e.a), NodeIndex::new(e.b));
             let arcs: &[(NodeIndex, NodeIndex)] = match e.kind {
-                EdgeKind::Voronoi | EdgeKind::Corner => &[(a, b), (b, a)],
+                EdgeKind::Voronoi | EdgeKind::Corner | EdgeKind::Tangent => &[(a, b), (b, a)],
                 // Hook-ups are stored (terminal, other node).
                 EdgeKind::HookUp if is_start(e.a) => &[(a, b)],
                 EdgeKind::HookUp if is_goal(e.a) => &[(b, a)],

@@ -523,17 +523,24 @@ fn mps_export_is_well_formed() {
 
 #[test]
 fn a_search_stopped_by_its_node_limit_says_so_and_repeats_exactly() {
-    // A min-max assignment that needs more than 5 nodes: stopped there, it is "feasible"
-    // with the limit named, never "ok" or "optimal", and the same input gives the same
-    // plan.json (the default has no wall-time limit).
+    // A min-max assignment stopped by a node limit after its first feasible assignment and
+    // before the proof: it is "feasible" with the limit named, never "ok" or "optimal", and
+    // the same input gives the same plan.json (the default has no wall-time limit).
     use coplan::plan::plan_with;
     use coplan::scenario::{Method, Objective};
     let s = coplan::Scenario::load(&crate::support::problem("two_targets.toml")).unwrap();
-    let opts = AssignOptions {
-        objective: Objective::MinmaxLength,
-        node_limit: 5,
+    let at_limit = |node_limit| AssignOptions {
+        objective: Objective::MinmaxArrival,
+        node_limit,
         ..s.planner().assign.clone()
     };
+    let opts = (1..200)
+        .map(at_limit)
+        .find(|o| {
+            let p = plan_with(&s, Method::Voronoi, o);
+            matches!(p.assignment.unwrap().status, AssignStatus::Feasible { .. })
+        })
+        .expect("some node limit stops the search between a feasible assignment and the proof");
     let p = plan_with(&s, Method::Voronoi, &opts);
     let a = p.assignment.as_ref().unwrap();
     assert!(

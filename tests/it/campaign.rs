@@ -229,11 +229,10 @@ fn voronoi_plans_the_campaign_scenarios_with_unflyable_candidates() {
 }
 
 #[test]
-#[ignore = "issue 16: Voronoi-only plans that fail where the field plans (seeds 7000..7040)"]
 fn voronoi_plans_the_campaign_scenarios_it_failed() {
-    // Found by the campaign on new seeds; the same on 2dd4c74, so not from this change. The
-    // field plans each one; the roadmap reaches no target for some vehicles and the
-    // assignment is infeasible.
+    // Found by the campaign on new seeds (7000..7040): the field planned each one, but the
+    // roadmap reached no target for some vehicles and the assignment was infeasible. The
+    // nodes around the critical areas give those vehicles a way.
     for (family, seed) in [(Family::Cluttered, 7015), (Family::Cluttered, 7022)] {
         let s = generate(family, seed);
         let field = plan(&s, Method::Field);

@@ -374,3 +374,90 @@ fn the_diversity_filter_drops_paths_that_share_most_of_their_length() {
         }
     }
 }
+
+/// The length of the shortest path from `a` to `b` that stays in `area` and clear of
+/// `keep_out`, by Dijkstra (the `pathfinding` crate) over the visibility graph of `a`, `b`,
+/// the obstacle corners and 256 points around each critical circle (on a circle just large
+/// enough that their chords stay outside it). An upper bound on the true shortest length,
+/// above it by at most 1/cos(π/256) − 1 = 0.008 %. `None` if `b` cannot be reached.
+fn shortest_clear_length(
+    keep_out: &coplan::geom::KeepOut,
+    area: &Area,
+    a: Point,
+    b: Point,
+) -> Option<f64> {
+    const AROUND: usize = 256;
+    let mut nodes = vec![a, b];
+    let grow = 1.0 / (std::f64::consts::PI / AROUND as f64).cos();
+    for c in keep_out.circles() {
+        let r = c.radius * grow + 0.01;
+        nodes.extend((0..AROUND).map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / AROUND as f64;
+            c.center + Point::new(r * t.cos(), r * t.sin())
+        }));
+    }
+    for poly in keep_out.polygons() {
+        let v = poly.vertices();
+        let centre = v.iter().fold(Point::new(0.0, 0.0), |s, p| s + *p) * (1.0 / v.len() as f64);
+        for p in v {
+            let out = *p - centre;
+            nodes.push(*p + out * (0.01 / out.norm()));
+        }
+    }
+    nodes.retain(|p| area.contains(*p) && !keep_out.contains(*p));
+    let mm = |p: Point, q: Point| (p.distance(q) * 1000.0).round() as u64;
+    let (_, cost) = pathfinding::directed::dijkstra::dijkstra(
+        &0usize,
+        |&i| {
+            let p = nodes[i];
+            (0..nodes.len())
+                .filter(|&j| j != i && !keep_out.segment_hits(p, nodes[j]))
+                .map(|j| (j, mm(p, nodes[j])))
+                .collect::<Vec<_>>()
+        },
+        |&i| i == 1,
+    )?;
+    Some(cost as f64 / 1000.0)
+}
+
+/// A generated scenario keeping only its first `threats` known threats (no pop-ups).
+fn with_few_threats(s: &Scenario, threats: usize) -> Scenario {
+    let mut file = s.file().clone();
+    let known: Vec<_> = file.threats.iter().filter(|t| t.known).take(threats).cloned().collect();
+    file.threats = known;
+    file.planner.lambda = 1.0;
+    Scenario::new(file, "sparse").unwrap()
+}
+
+#[test]
+fn with_sparse_threats_the_roadmap_finds_a_path_within_a_tenth_of_the_shortest() {
+    use coplan::generator::{Family, generate};
+    let mut worst = (1.0, String::new());
+    let (mut pairs, mut over) = (0, 0);
+    for seed in 0..40u64 {
+        for family in [Family::Open, Family::Obstacles] {
+            let s = with_few_threats(&generate(family, seed), (seed % 3) as usize);
+            let keep_out = s.known_keep_out();
+            for pair in Roadmap::build(&s).candidates(&s) {
+                let v = s.vehicles().iter().find(|v| v.id == pair.vehicle).unwrap();
+                let t = s.targets().iter().find(|t| t.id == pair.target).unwrap();
+                let Some(best) = shortest_clear_length(&keep_out, s.area(), v.start_m, t.position_m) else {
+                    assert!(pair.candidates.is_empty());
+                    continue;
+                };
+                pairs += 1;
+                let ours = pair.candidates.iter().map(|c| c.length_m).fold(f64::INFINITY, f64::min);
+                let ratio = ours / best;
+                if ratio > 1.10 {
+                    over += 1;
+                    eprintln!("{} {}→{} {ratio:.3} obstacles {} threats {} ours {ours:.0} best {best:.0}", s.name(), pair.vehicle, pair.target, s.obstacles().len(), s.known_threats().count());
+                }
+                if ratio > worst.0 {
+                    worst = (ratio, format!("{} {}→{}", s.name(), pair.vehicle, pair.target));
+                }
+            }
+        }
+    }
+    eprintln!("{pairs} pairs, {over} over 1.10, worst {:.4} at {}", worst.0, worst.1);
+    assert!(worst.0 <= 1.10, "worst {:.4} at {}", worst.0, worst.1);
+}

@@ -644,7 +644,11 @@ fn a_replanned_roadmap_path_too_sharp_to_fly_is_not_flown_through_an_obstacle() 
     // shortest path of the rebuilt roadmap, whose 150° corner 143 m from obstacle O2 needed
     // a 177 m turn radius (minimum 360 m); U2 cut the corner through O2. The roadmap's
     // paths are now eased like the plan's candidates and the first flyable one is flown.
-    let s = generate(Family::Obstacles, 1047);
+    // Since the roadmap has nodes around the critical areas, U1 takes the target by a path
+    // the pop-up does not touch; without U1, U2 flies the route of the finding again.
+    let mut file = generate(Family::Obstacles, 1047).file().clone();
+    file.vehicles.retain(|v| v.id.0 != "U1");
+    let s = Scenario::new(file, "obstacles-1047 without U1").unwrap();
     let sim = voronoi_flight(&s);
     assert!(
         sim.events
@@ -699,20 +703,25 @@ fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
 
 #[test]
 fn a_popup_that_appears_on_a_vehicle_is_a_named_unavoidable_breach() {
-    // Found by the campaign (cluttered-0, voronoi): P27 appears at 57 s 455 m from U1,
+    // Found by the campaign (cluttered-0, voronoi): P27 appeared at 57 s 455 m from U1,
     // inside its 532 m critical radius. The breach is real and reported, and says why no
-    // plan could have avoided it.
+    // plan could have avoided it. (Since the roadmap has nodes around the critical areas, U1
+    // flies another path; P27 is moved to 455 m from where U1 now is at 57 s.)
     let s = generate(Family::Cluttered, 0);
+    let flown = voronoi_flight(&s);
+    let u1 = &flown.flights[0];
+    let at = u1.t_s.iter().position(|&t| t >= 57.0).unwrap();
+    let mut file = s.file().clone();
+    let p27 = file.threats.iter_mut().find(|t| t.id.0 == "P27").unwrap();
+    assert_eq!((p27.critical_radius_m, p27.appears_s), (532.0, 57.0));
+    p27.center_m = u1.xy_m[at] + Point::new(0.0, 455.0);
+    let s = Scenario::new(file, "cluttered-0 with P27 on U1").unwrap();
     let sim = voronoi_flight(&s);
+    let status = sim.status.to_string();
     assert!(
-        sim.status
-            .to_string()
-            .contains("breach of the critical area of P27")
-            && sim
-                .status
-                .to_string()
-                .contains("P27 appeared 455 m from U1, inside its 532 m critical radius"),
-        "{}",
-        sim.status
+        status.contains("breach of the critical area of P27")
+            && status.contains("P27 appeared 45")
+            && status.contains("m from U1, inside its 532 m critical radius"),
+        "{status}"
     );
 }
