@@ -80,6 +80,16 @@ pub enum Violation {
         /// The first vertex of the offending segment, m.
         at: Point,
     },
+    /// A segment comes nearer than `[planner] clearance_m` to a critical area or an
+    /// obstacle (without entering it).
+    Clearance {
+        /// What it comes near, e.g. `critical area of R1` or `obstacle O1`.
+        of: String,
+        /// Its smallest distance, m.
+        clearance_m: f64,
+        /// The clearance asked for, m.
+        wanted_m: f64,
+    },
     /// The section up to the entry point cannot be flown at the minimum turn radius.
     TurnRadius {
         /// Largest radius it can be flown with, m.
@@ -123,6 +133,15 @@ impl fmt::Display for Violation {
             Self::Obstacle { obstacle, at } => {
                 write!(f, "the path crosses obstacle {obstacle} from {at}")
             }
+            Self::Clearance {
+                of,
+                clearance_m,
+                wanted_m,
+            } => write!(
+                f,
+                "the path passes {clearance_m:.1} m from the {of}, nearer than [planner] \
+                 clearance_m = {wanted_m}"
+            ),
             Self::TurnRadius { radius_m, min_m } => write!(
                 f,
                 "the path needs a turn radius of {radius_m:.0} m, below the minimum {min_m:.0} m"
@@ -151,15 +170,26 @@ pub struct Hazards<'a> {
 }
 
 impl<'a> Hazards<'a> {
-    /// The hazards of the initial plan: the known threats and the obstacles.
+    /// The hazards of the initial plan: the known threats and the obstacles, with the
+    /// clearance `[planner] clearance_m`.
     pub fn known(scenario: &'a Scenario) -> Self {
+        Self::of_known(scenario, scenario.known_keep_out())
+    }
+
+    /// The hazards a flown track is checked against: the known critical areas and obstacles
+    /// themselves (tracking may eat into the clearance, never into these).
+    pub fn flown(scenario: &'a Scenario) -> Self {
+        Self::of_known(scenario, scenario.known_keep_out_bare())
+    }
+
+    fn of_known(scenario: &'a Scenario, keep_out: KeepOut) -> Self {
         let threats = (0..scenario.threats().len())
             .filter(|&t| scenario.threats()[t].known)
             .collect();
         Self {
             scenario,
             threats,
-            keep_out: scenario.known_keep_out(),
+            keep_out,
         }
     }
 
@@ -206,18 +236,24 @@ pub fn check_route(hazards: &Hazards, path: &Polyline) -> Vec<Violation> {
     }
     // The broad phase names the shapes a segment may enter; the closed forms decide, in the
     // order of the scenario (threats, then obstacles).
+    let margin = hazards.keep_out.margin_m();
     for shape in hazards.near(path) {
-        match shape {
+        let (of, clearance) = match shape {
             Shape::Circle(i) => {
-                let circle = hazards.keep_out.circles()[i];
+                let threat = &hazards.scenario.threats()[hazards.threats[i]];
+                let circle = threat.critical_circle();
                 if let Some(v) = deepest_entry(path, &circle) {
-                    let threat = &hazards.scenario.threats()[hazards.threats[i]];
                     out.push(Violation::CriticalArea {
                         threat: threat.id.clone(),
                         depth_m: v.0,
                         at: v.1,
                     });
+                    continue;
                 }
+                (
+                    format!("critical area of {}", threat.id),
+                    path.clearance(&circle),
+                )
             }
             Shape::Polygon(o) => {
                 let o = &hazards.scenario.obstacles()[o];
@@ -226,8 +262,21 @@ pub fn check_route(hazards: &Hazards, path: &Polyline) -> Vec<Violation> {
                         obstacle: o.id.clone(),
                         at: a,
                     });
+                    continue;
                 }
+                let clearance = path
+                    .segments()
+                    .map(|(a, b)| o.polygon.segment_distance(a, b))
+                    .fold(f64::INFINITY, f64::min);
+                (format!("obstacle {}", o.id), clearance)
             }
+        };
+        if clearance < margin - TOUCH_M {
+            out.push(Violation::Clearance {
+                of,
+                clearance_m: clearance,
+                wanted_m: margin,
+            });
         }
     }
     out

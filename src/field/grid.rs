@@ -129,6 +129,8 @@ impl Grid {
             let r = c.radius + margin;
             self.fix_where(c.center, r, |p| p.distance(c.center) < r);
         }
+        // Discs come grown by the keep-out's clearance; polygons get it here.
+        let margin = margin + keep_out.margin_m();
         for o in keep_out.polygons() {
             let (lo, hi) = bounds(o.vertices());
             let centre = (lo + hi) * 0.5;

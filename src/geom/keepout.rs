@@ -15,10 +15,17 @@ const BOX_PAD_M: f64 = 1e-3;
 /// finds the shapes whose (padded) bounding boxes a segment or point meets, and the exact
 /// closed forms ([`Circle`]) and parry's polygon tests ([`Polygon`]) decide on those alone.
 /// The answer is the linear scan's ([`KeepOut::scan_segment_hits`]), in O(log n) per query.
+///
+/// A keep-out may carry a clearance margin ([`KeepOut::with_margin`]): every disc is grown by
+/// it and a polygon keeps out every point closer than it, so a path clear of the keep-out
+/// keeps at least the margin from every shape (exact distances, no offset polygons).
 #[derive(Debug, Clone, Default)]
 pub struct KeepOut {
+    /// The discs, grown by the margin.
     circles: Vec<Circle>,
     polygons: Vec<Polygon>,
+    /// Clearance every path keeps from the shapes, m (0: none).
+    margin_m: f64,
     /// Leaf `i` is circle `i` for `i < circles.len()`, else polygon `i − circles.len()`.
     index: Bvh,
 }
@@ -35,27 +42,43 @@ pub enum Shape {
 impl KeepOut {
     /// The keep-out of `circles` and `polygons`, indexed for queries.
     pub fn new(circles: Vec<Circle>, polygons: Vec<Polygon>) -> Self {
+        Self::with_margin(circles, polygons, 0.0)
+    }
+
+    /// The keep-out of `circles` and `polygons` and every point within `margin_m` of them.
+    pub fn with_margin(circles: Vec<Circle>, polygons: Vec<Polygon>, margin_m: f64) -> Self {
+        let circles = circles.into_iter().map(|c| grown(c, margin_m)).collect();
+        Self::indexed(circles, polygons, margin_m)
+    }
+
+    fn indexed(circles: Vec<Circle>, polygons: Vec<Polygon>, margin_m: f64) -> Self {
         let boxes: Vec<Aabb> = circles
             .iter()
             .map(circle_box)
-            .chain(polygons.iter().map(polygon_box))
+            .chain(polygons.iter().map(|p| polygon_box(p, margin_m)))
             .collect();
         let index = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
         Self {
             circles,
             polygons,
+            margin_m,
             index,
         }
     }
 
-    /// This keep-out with `extra` discs added after its own.
+    /// This keep-out with `extra` discs added after its own (grown by the same margin).
     pub fn with_circles(self, extra: impl IntoIterator<Item = Circle>) -> Self {
         let mut circles = self.circles;
-        circles.extend(extra);
-        Self::new(circles, self.polygons)
+        circles.extend(extra.into_iter().map(|c| grown(c, self.margin_m)));
+        Self::indexed(circles, self.polygons, self.margin_m)
     }
 
-    /// The critical discs, in the order they were given.
+    /// The clearance margin, m.
+    pub fn margin_m(&self) -> f64 {
+        self.margin_m
+    }
+
+    /// The critical discs grown by the margin, in the order they were given.
     pub fn circles(&self) -> &[Circle] {
         &self.circles
     }
@@ -90,15 +113,23 @@ impl KeepOut {
     fn shape_hits(&self, shape: Shape, a: Point, b: Point) -> bool {
         match shape {
             Shape::Circle(i) => self.circles[i].segment_hits(a, b),
-            Shape::Polygon(i) => self.polygons[i].segment_hits(a, b),
+            Shape::Polygon(i) => self.polygon_hits(&self.polygons[i], a, b),
         }
     }
 
-    /// `p` lies strictly inside some keep-out region.
+    fn polygon_hits(&self, polygon: &Polygon, a: Point, b: Point) -> bool {
+        polygon.segment_hits(a, b)
+            || (self.margin_m > 0.0 && polygon.segment_distance(a, b) < self.margin_m)
+    }
+
+    /// `p` lies strictly inside some keep-out region (or nearer than the margin).
     pub fn contains(&self, p: Point) -> bool {
         self.near_point(p).any(|s| match s {
             Shape::Circle(i) => self.circles[i].contains(p),
-            Shape::Polygon(i) => self.polygons[i].contains(p),
+            Shape::Polygon(i) => {
+                let o = &self.polygons[i];
+                o.contains(p) || (self.margin_m > 0.0 && o.boundary_distance(p) < self.margin_m)
+            }
         })
     }
 
@@ -119,7 +150,7 @@ impl KeepOut {
     /// reference for its tests and its benchmark.
     pub fn scan_segment_hits(&self, a: Point, b: Point) -> bool {
         self.circles.iter().any(|c| c.segment_hits(a, b))
-            || self.polygons.iter().any(|o| o.segment_hits(a, b))
+            || self.polygons.iter().any(|o| self.polygon_hits(o, a, b))
     }
 
     /// No segment of `path` enters any keep-out region.
@@ -127,13 +158,26 @@ impl KeepOut {
         path.segments().all(|(a, b)| !self.segment_hits(a, b))
     }
 
-    /// Smallest clearance of `path` from the critical circles, m (+∞ when there are none).
-    /// A minimum over every disc: no broad phase prunes it.
+    /// Smallest clearance of `path` from the (grown) critical circles, m (+∞ when there are
+    /// none). A minimum over every disc: no broad phase prunes it.
     pub fn circle_clearance(&self, path: &Polyline) -> f64 {
         self.circles
             .iter()
             .map(|c| path.clearance(c))
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Smallest distance of `path` from the shapes themselves (the margin not counted), m:
+    /// negative inside a disc, 0 when it enters a polygon, +∞ with no shapes. A minimum over
+    /// every shape.
+    pub fn clearance(&self, path: &Polyline) -> f64 {
+        let single = (path.points.len() == 1).then(|| (path.points[0], path.points[0]));
+        let from_polygons = path
+            .segments()
+            .chain(single)
+            .flat_map(|(a, b)| self.polygons.iter().map(move |o| o.segment_distance(a, b)))
+            .fold(f64::INFINITY, f64::min);
+        (self.circle_clearance(path) + self.margin_m).min(from_polygons)
     }
 }
 
@@ -151,15 +195,20 @@ fn circle_box(c: &Circle) -> Aabb {
     padded(c.center - r, c.center + r)
 }
 
-fn polygon_box(p: &Polygon) -> Aabb {
+fn grown(c: Circle, margin_m: f64) -> Circle {
+    Circle::new(c.center, c.radius + margin_m)
+}
+
+fn polygon_box(p: &Polygon, margin_m: f64) -> Aabb {
     let v = p.vertices();
+    let m = Point::new(margin_m, margin_m);
     let fold = |f: fn(f64, f64) -> f64, start: f64| {
         v.iter().fold(Point::new(start, start), |m, q| {
             Point::new(f(m.x, q.x), f(m.y, q.y))
         })
     };
     padded(
-        fold(f64::min, f64::INFINITY),
-        fold(f64::max, f64::NEG_INFINITY),
+        fold(f64::min, f64::INFINITY) - m,
+        fold(f64::max, f64::NEG_INFINITY) + m,
     )
 }

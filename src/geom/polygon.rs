@@ -91,6 +91,29 @@ impl Polygon {
             .distance_to_local_point(Vector::new(p.x, p.y), false)
     }
 
+    /// Distance from the segment `a`–`b` to the polygon, m: 0 when it enters, else the
+    /// smallest distance between it and an edge (closed form: for two disjoint segments the
+    /// nearest pair has an endpoint of one of them).
+    pub fn segment_distance(&self, a: Point, b: Point) -> f64 {
+        if self.segment_hits(a, b) {
+            return 0.0;
+        }
+        let point = |v: Vector| Point::new(v.x, v.y);
+        self.edges()
+            .map(|(c, d)| {
+                let (c, d) = (point(c), point(d));
+                [
+                    super::point_segment_distance(a, c, d),
+                    super::point_segment_distance(b, c, d),
+                    super::point_segment_distance(c, a, b),
+                    super::point_segment_distance(d, a, b),
+                ]
+                .into_iter()
+                .fold(f64::INFINITY, f64::min)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// The segment `a`–`b` enters the polygon: an endpoint inside, or a crossing of an edge.
     pub fn segment_hits(&self, a: Point, b: Point) -> bool {
         if self.contains(a) || self.contains(b) {

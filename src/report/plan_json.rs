@@ -49,6 +49,8 @@ struct MemberJson {
     stretch: &'static str,
     redirected: bool,
     flyable_radius_m: Option<f64>,
+    /// Smallest distance from a known critical area or obstacle, m (null when there are none).
+    clearance_m: Option<f64>,
 }
 
 #[derive(Debug, Serialize)]
@@ -96,6 +98,7 @@ struct StageJson<'a> {
 /// The serialisable view of `plan`.
 pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
     let vid = |v: VehicleIx| scenario.vehicles()[v].id.to_string();
+    let shapes = scenario.known_keep_out_bare();
     let teams = plan
         .teams
         .iter()
@@ -130,6 +133,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
                                 .flyable_radius_m
                                 .is_finite()
                                 .then_some(m.flyable_radius_m),
+                            clearance_m: finite(shapes.clearance(&m.path)),
                         }
                     })
                     .collect(),
@@ -291,4 +295,8 @@ fn csv_field(s: &str) -> String {
     } else {
         s.to_string()
     }
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
 }

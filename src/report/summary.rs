@@ -89,7 +89,7 @@ fn scenario_paragraph(s: &Scenario) -> String {
     format!(
         "A {:.1} × {:.1} km battlefield with {} ({}), {} ({}), {}{} and {}. Paths avoid every critical area and obstacle; each team \
          crosses its target's detection circle at one time over target (TOT*), through distinct \
-         entry points. λ = {} weighs length against exposure.\n\n",
+         entry points. λ = {} weighs length against exposure{}.\n\n",
         a.width() / 1000.0,
         a.height() / 1000.0,
         super::count(s.vehicles().len(), "vehicle"),
@@ -110,7 +110,15 @@ fn scenario_paragraph(s: &Scenario) -> String {
             String::new()
         },
         super::count(s.obstacles().len(), "obstacle"),
-        s.planner().lambda
+        s.planner().lambda,
+        if s.planner().clearance_m > 0.0 {
+            format!(
+                "; every path keeps {} m from critical areas and obstacles",
+                s.planner().clearance_m
+            )
+        } else {
+            String::new()
+        }
     )
 }
 
@@ -147,13 +155,20 @@ fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::Tim
     }
     let _ = writeln!(
         md,
-        "| vehicle | path source | length (km) | to entry (km) | exposure (s·km⁻⁴) | speed (m/s) | arrival (s) | entry (km) | stretch |\n|---|---|---:|---:|---:|---:|---:|---|---|"
+        "| vehicle | path source | length (km) | to entry (km) | exposure (s·km⁻⁴) | speed (m/s) | arrival (s) | entry (km) | stretch | clearance (m) |\n|---|---|---:|---:|---:|---:|---:|---|---|---:|"
     );
+    let shapes = s.known_keep_out_bare();
     for m in &t.members {
         let c = &plan.candidates[m.candidate];
+        let clearance = shapes.clearance(&m.path);
+        let clearance = if clearance.is_finite() {
+            format!("{clearance:.0}")
+        } else {
+            "–".into()
+        };
         let _ = writeln!(
             md,
-            "| {} | {}{} | {:.2} | {:.2} | {:.4} | {:.1} | {:.1} | ({:.2}, {:.2}) | {} |",
+            "| {} | {}{} | {:.2} | {:.2} | {:.4} | {:.1} | {:.1} | ({:.2}, {:.2}) | {} | {clearance} |",
             s.vehicles()[m.vehicle].id,
             c.source,
             if m.redirected { " (entry moved)" } else { "" },
@@ -171,7 +186,7 @@ fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::Tim
     let total_exp: f64 = t.members.iter().map(|m| m.exposure).sum();
     let _ = writeln!(
         md,
-        "| **total** | | {:.2} | | {:.4} | | | | |\n",
+        "| **total** | | {:.2} | | {:.4} | | | | | |\n",
         total_len / 1000.0,
         total_exp
     );

@@ -15,7 +15,9 @@ const HOOK_COUNT: usize = 4;
 const HOOK_SEARCH: usize = 24;
 /// Nodes on the ring around each known critical area (a regular polygon circumscribing it).
 const RING_NODES: usize = 12;
-/// Gap between a critical circle and the chords of its ring, as a fraction of its radius.
+/// Gap between a critical circle and the chords of its ring, as a fraction of its radius, on
+/// top of twice the tracking margin (a flight follows a path within tens of metres, and the
+/// corners of a ring are rounded inward).
 const RING_GAP: f64 = 0.01;
 
 /// What an edge of the roadmap is.
@@ -301,13 +303,14 @@ impl Builder {
         self.nodes.len() - 1
     }
 
-    /// Adds every obstacle corner, pushed outward by 1 % of the area's size, as a node joined
+    /// Adds every obstacle corner, pushed outward by 1 % of the area's size beyond the
+    /// keep-out's clearance margin, as a node joined
     /// (both ways) to its nearest visible nodes and to every corner it sees, and returns the
     /// corners of each obstacle as a ring. Pruning alone would leave the far side of a ridge
     /// unreachable (obstacle.toml has no Voronoi path without this).
     fn add_obstacle_corners(&mut self, scenario: &Scenario, keep_out: &KeepOut) -> Vec<Ring> {
         let area = scenario.area();
-        let margin = 0.01 * area.width().max(area.height());
+        let margin = 0.01 * area.width().max(area.height()) + keep_out.margin_m();
         let voronoi_nodes = self.nodes.len();
         let mut hulls = Vec::new();
         for o in scenario.obstacles() {
@@ -341,7 +344,8 @@ impl Builder {
     }
 
     /// Adds a ring of [`RING_NODES`] nodes around every critical circle (a regular polygon
-    /// whose chords keep [`RING_GAP`] of the radius outside it; corners outside the area or
+    /// whose chords keep [`RING_GAP`] of the radius and twice the tracking margin outside it;
+    /// corners outside the area or
     /// in another keep-out are left out), joined along the ring, to every other ring and
     /// obstacle (`hulls`) by the visible edges tangent at both ends, and to the nearest
     /// visible Voronoi nodes by edges tangent at the ring. A shortest path around
@@ -357,7 +361,10 @@ impl Builder {
         let rings: Vec<Ring> = keep_out
             .circles()
             .iter()
-            .map(|c| self.ring(c.center, c.radius * (1.0 + RING_GAP), area, keep_out))
+            .map(|c| {
+                let gap = RING_GAP * c.radius + 2.0 * crate::gate::TRACKING_MARGIN_M;
+                self.ring(c.center, c.radius + gap, area, keep_out)
+            })
             .collect();
         for (r, ring) in rings.iter().enumerate() {
             for i in 0..RING_NODES {

@@ -166,11 +166,23 @@ impl Scenario {
         &self.file.planner
     }
 
-    /// The hard keep-out of the initial plan: critical areas of the known threats, obstacles.
+    /// The hard keep-out of the initial plan: critical areas of the known threats, obstacles,
+    /// and every point within `[planner] clearance_m` of them.
     pub fn known_keep_out(&self) -> crate::geom::KeepOut {
-        crate::geom::KeepOut::new(
+        self.known_keep_out_with(self.file.planner.clearance_m)
+    }
+
+    /// What a flight must never enter: the known critical areas and obstacles themselves
+    /// (no clearance margin; tracking may eat into the margin, never into these).
+    pub fn known_keep_out_bare(&self) -> crate::geom::KeepOut {
+        self.known_keep_out_with(0.0)
+    }
+
+    fn known_keep_out_with(&self, margin_m: f64) -> crate::geom::KeepOut {
+        crate::geom::KeepOut::with_margin(
             self.known_threats().map(Threat::critical_circle).collect(),
             self.obstacles.iter().map(|o| o.polygon.clone()).collect(),
+            margin_m,
         )
     }
 

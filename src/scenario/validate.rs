@@ -573,7 +573,8 @@ impl Validator {
         }
     }
 
-    /// Starts and targets must lie outside critical areas and obstacles.
+    /// Starts and targets must lie outside critical areas and obstacles, by `[planner]
+    /// clearance_m` from the known ones.
     fn keep_out(&mut self, file: &ScenarioFile, obstacles: &[Obstacle]) {
         let points = file
             .vehicles
@@ -587,33 +588,55 @@ impl Validator {
                     false,
                 )
             }));
+        let clearance = file.planner.clearance_m;
         for (item, field, p, is_start) in points {
             // A start inside any critical area is impossible; a target only meets known ones.
             for t in file.threats.iter().filter(|t| is_start || t.known) {
-                if t.critical_circle().contains(p) {
-                    let problem = format!(
+                let gap = p.distance(t.center_m) - t.critical_radius_m;
+                let problem = if gap < 0.0 {
+                    format!(
                         "lies inside the critical area of threat {} (radius {} m)",
                         t.id, t.critical_radius_m
-                    );
-                    self.checks.push(
-                        Rule::InsideCritical,
-                        &item,
-                        field,
-                        p.to_string(),
-                        &problem,
-                        "move the point or shrink the radius",
-                    );
-                }
+                    )
+                } else if t.known && gap < clearance {
+                    format!(
+                        "lies {gap:.0} m from the critical area of threat {}, nearer than \
+                         [planner] clearance_m = {clearance}",
+                        t.id
+                    )
+                } else {
+                    continue;
+                };
+                self.checks.push(
+                    Rule::InsideCritical,
+                    &item,
+                    field,
+                    p.to_string(),
+                    &problem,
+                    "move the point, shrink the radius or lower [planner] clearance_m",
+                );
             }
-            for o in obstacles.iter().filter(|o| o.polygon.contains(p)) {
-                let problem = format!("lies inside obstacle {}", o.id);
+            for o in obstacles {
+                let problem = if o.polygon.contains(p) {
+                    format!("lies inside obstacle {}", o.id)
+                } else if o.polygon.boundary_distance(p) < clearance {
+                    format!(
+                        "lies {:.0} m from obstacle {}, nearer than [planner] clearance_m = \
+                         {clearance}",
+                        o.polygon.boundary_distance(p),
+                        o.id
+                    )
+                } else {
+                    continue;
+                };
                 self.checks.push(
                     Rule::InsideObstacle,
                     &item,
                     field,
                     p.to_string(),
                     &problem,
-                    "move the point out of the polygon or reshape the obstacle",
+                    "move the point out of the polygon, reshape the obstacle or lower [planner] \
+                     clearance_m",
                 );
             }
         }

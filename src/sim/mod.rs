@@ -1082,7 +1082,7 @@ impl<'a> Sim<'a> {
         // count from their appearance, through the clearances below). The area is the planned
         // paths' bound; a track may leave it by its tracking error where a path runs along the
         // edge.
-        let hazards = Hazards::known(self.scenario);
+        let hazards = Hazards::flown(self.scenario);
         for f in &self.flights {
             let track = Polyline::new(f.xy_m.clone());
             if let Some(v) = check_route(&hazards, &track).into_iter().find(|v| {

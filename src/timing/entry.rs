@@ -97,10 +97,15 @@ pub fn angle_on(circle: &Circle, p: Point) -> f64 {
     d.y.atan2(d.x)
 }
 
+/// Smallest angle at which a redirected leg may cross the detection circle, rad: a leg that
+/// grazes it is crossed early by a few metres of tracking error (teams-1067: a tangent leg,
+/// 1.05 s early).
+const MIN_CROSSING_RAD: f64 = 15.0 * std::f64::consts::PI / 180.0;
+
 /// `path` redirected to enter `circle` at angle `theta`: it is followed until it first comes
 /// within `approach_m` of the circle, then flies straight to the new entry point and on to the
-/// centre (the target). `None` when that leg would enter a keep-out region or cross the circle
-/// before the new entry point.
+/// centre (the target). `None` when that leg would enter a keep-out region, cross the circle
+/// before the new entry point or at less than [`MIN_CROSSING_RAD`].
 pub fn redirect(
     path: &Polyline,
     circle: &Circle,
@@ -127,5 +132,8 @@ pub fn redirect(
     let new = Polyline::new(pts);
     let (first, _) = new.first_entry(circle)?;
     let clear = keep_out.path_is_clear(&Polyline::new(vec![turn, entry]));
-    (first.distance(entry) <= 1e-6 * circle.radius.max(1.0) && clear).then_some(new)
+    let leg = entry - turn;
+    let inward = (circle.center - entry) * (1.0 / circle.radius.max(1e-9));
+    let steep = leg.dot(inward) >= MIN_CROSSING_RAD.sin() * leg.norm();
+    (first.distance(entry) <= 1e-6 * circle.radius.max(1.0) && clear && steep).then_some(new)
 }

@@ -414,6 +414,9 @@ fn subproblem(
         add_fixed_point_rows(&mut lin, i, zi, &coord);
     }
     add_keep_out_rows(&mut lin, &z, corridor, trust, frame, &coord);
+    if n - 2 > fixed {
+        add_entry_rows(&mut lin, &z, corridor, frame, &coord);
+    }
     add_box_rows(&mut lin, &z, corridor, trust, frame);
     let mut soc = Rows::default();
     for j in 0..segs {
@@ -503,6 +506,57 @@ fn add_fixed_point_rows(
                 ..Lin::default()
             };
             e.add(coord(i, axis), sign);
+            lin.le(e);
+        }
+    }
+}
+
+/// Smallest angle at which the section's last segment may cross an avoided circle it ends on,
+/// rad: a section reshaped against the detection circle would otherwise end along it, and a
+/// few metres of tracking error cross it early (teams-1067 arrived 1.05 s early).
+const MIN_ENTRY_CROSSING: f64 = 15.0 * std::f64::consts::PI / 180.0;
+
+/// The last free waypoint inside the wedge, around the outward normal at the section's end,
+/// of the directions that cross the avoided circle the section ends on at
+/// [`MIN_ENTRY_CROSSING`] or more (or no less steeply than now): two half-planes, so the
+/// program stays convex.
+fn add_entry_rows(
+    lin: &mut Rows,
+    z: &[Point],
+    corridor: &Corridor,
+    frame: &Frame,
+    coord: &dyn Fn(usize, usize) -> Coord,
+) {
+    let n = z.len();
+    let (end, last) = (z[n - 1], z[n - 2]);
+    for c in &corridor.avoid {
+        let (centre, r) = (frame.to(c.center), c.radius / frame.scale);
+        let out = end - centre;
+        if (out.norm() - r).abs() > 1e-6 * r.max(1e-12) {
+            continue;
+        }
+        let normal = out * (1.0 / out.norm());
+        let leg = last - end;
+        // Half-angle of the wedge from the normal: 90° − the crossing angle, or as wide as
+        // the current leg already is.
+        let now = leg.dot(normal).clamp(-leg.norm(), leg.norm()) / leg.norm().max(1e-15);
+        let half = (std::f64::consts::FRAC_PI_2 - MIN_ENTRY_CROSSING).max(now.acos());
+        if half >= std::f64::consts::FRAC_PI_2 {
+            continue; // the leg already runs along or into the circle: nothing to keep
+        }
+        for sign in [1.0, -1.0] {
+            // (p − end)·a ≥ 0 with a the normal turned by ±(90° − half).
+            let t = sign * (std::f64::consts::FRAC_PI_2 - half);
+            let a = Point::new(
+                normal.x * t.cos() - normal.y * t.sin(),
+                normal.x * t.sin() + normal.y * t.cos(),
+            );
+            let mut e = Lin {
+                constant: end.dot(a),
+                ..Lin::default()
+            };
+            e.add(coord(n - 2, 0), -a.x);
+            e.add(coord(n - 2, 1), -a.y);
             lin.le(e);
         }
     }

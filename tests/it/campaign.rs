@@ -4,9 +4,10 @@
 //! runs the long one (≥ 2000 scenarios × 3 methods).
 
 use crate::twin::{plan_violations, raster_reachable, track_breaches};
+use coplan::Scenario;
 use coplan::generator::{Family, generate};
 use coplan::plan::plan;
-use coplan::scenario::Method;
+use coplan::scenario::{Method, ScenarioFile};
 
 const METHODS: [Method; 3] = [Method::Field, Method::Voronoi, Method::Both];
 
@@ -43,10 +44,17 @@ struct Tally {
 }
 
 fn run(seeds: std::ops::Range<u64>) -> Tally {
+    run_with(seeds, |_| {})
+}
+
+/// A campaign over the scenarios of `seeds`, each changed by `adjust` before it is planned.
+fn run_with(seeds: std::ops::Range<u64>, adjust: impl Fn(&mut ScenarioFile)) -> Tally {
     let mut tally = Tally::default();
     for seed in seeds {
         for family in Family::ALL {
-            let s = generate(family, seed);
+            let mut file = generate(family, seed).file().clone();
+            adjust(&mut file);
+            let s = Scenario::new(file, "campaign").expect("an adjusted scenario stays valid");
             tally.scenarios += 1;
             let mut ok = [false; 3];
             let mut why = Vec::new();
@@ -189,6 +197,30 @@ fn assert_clean(t: &Tally) {
 fn campaign_random_scenarios_plan_ok_only_when_every_constraint_holds() {
     let t = run(0..20);
     assert_clean(&t);
+}
+
+#[test]
+fn campaign_with_a_clearance_and_wide_turns_every_plan_keeps_both() {
+    // Issue 16's acceptance: 200 random scenarios, clearance_m = 200 m, turn radii spread to
+    // 200–800 m. Every OK plan keeps the clearance by the twin's own distances and is flyable
+    // by its own fillet test; no plan fails on the turn radius.
+    let t = run_with(0..40, |f| {
+        f.planner.clearance_m = 200.0;
+        for v in &mut f.vehicles {
+            v.min_turn_radius_m = 200.0 + 2.0 * (v.min_turn_radius_m - 200.0);
+        }
+    });
+    assert_clean(&t);
+    let radius: Vec<&String> = t
+        .unplanned
+        .iter()
+        .chain(&t.one_method_failed)
+        .filter(|w| w.contains("turn radius"))
+        .collect();
+    assert!(
+        radius.is_empty(),
+        "plans failed on the turn radius: {radius:#?}"
+    );
 }
 
 #[test]

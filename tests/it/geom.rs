@@ -114,6 +114,27 @@ proptest! {
     }
 
     #[test]
+    fn segment_polygon_distance_matches_sampling(poly in star_polygon(), a in pt(), b in pt(), margin in 0.0..300.0f64) {
+        // The closed form (nearest pair at an endpoint) against parry's point-to-boundary
+        // distance sampled along the segment; then the keep-out's margin test against both.
+        let polygon = Polygon::new(poly).unwrap();
+        let n = 4_000;
+        let step = a.distance(b) / n as f64;
+        let samples = (0..=n).map(|i| a + (b - a) * (i as f64 / n as f64));
+        let sampled = samples
+            .map(|p| if polygon.contains(p) { 0.0 } else { polygon.boundary_distance(p) })
+            .fold(f64::INFINITY, f64::min);
+        let exact = polygon.segment_distance(a, b);
+        prop_assert!(exact <= sampled + 1e-9, "{exact} vs sampled {sampled}");
+        prop_assert!(sampled - exact <= step + 1e-9, "{exact} vs sampled {sampled}");
+        let keep_out = KeepOut::with_margin(Vec::new(), vec![polygon], margin);
+        if (sampled - margin).abs() > step + 1e-6 {
+            prop_assert_eq!(keep_out.segment_hits(a, b), sampled < margin);
+            prop_assert_eq!(keep_out.segment_hits(a, b), keep_out.scan_segment_hits(a, b));
+        }
+    }
+
+    #[test]
     fn circle_clearance_matches_sampling(c in pt(), r in 1.0..500.0f64, a in pt(), b in pt()) {
         let circle = Circle::new(c, r);
         let n = 20_000;

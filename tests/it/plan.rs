@@ -479,3 +479,59 @@ fn every_figure_of_a_failed_plan_says_so_in_words_and_an_ok_plan_has_no_notice()
         assert!(words.is_empty(), "{name} of an OK plan: {words}");
     }
 }
+
+#[test]
+fn a_clearance_keeps_every_path_that_far_from_threats_and_obstacles_and_is_reported() {
+    // Without it, the obstacle's paths pass 110 m from the ridge and the paper's Voronoi plan
+    // 42 m from a critical area; with 300 m every member keeps 300 m (the twin measures it
+    // with its own geometry) and plan.json reports each member's clearance.
+    for name in ["obstacle.toml", "paper.toml"] {
+        let s = Scenario::load(&problem(name)).unwrap();
+        let mut file = s.file().clone();
+        file.planner.clearance_m = 300.0;
+        let wide = Scenario::new(file, "clearance").unwrap();
+        for method in [Method::Field, Method::Voronoi] {
+            let clearances = |s: &Scenario| {
+                let p = plan(s, method);
+                assert!(p.ok(), "{name} {method:?}: {}", p.status());
+                let json: Value = serde_json::from_str(&coplan::report::plan_json(s, &p)).unwrap();
+                assert_eq!(plan_violations(s, &json), Vec::<String>::new());
+                json["teams"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .flat_map(|t| t["members"].as_array().unwrap().clone())
+                    .map(|m| m["clearance_m"].as_f64().unwrap())
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let (before, after) = (clearances(&s), clearances(&wide));
+            assert!(after >= 300.0 - 1e-6, "{name} {method:?}: {after}");
+            if name == "obstacle.toml" || method == Method::Voronoi {
+                assert!(before < 300.0, "{name} {method:?}: {before}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_start_nearer_than_the_clearance_is_refused_with_the_distance_and_the_fix() {
+    let s = Scenario::load(&problem("paper.toml")).unwrap();
+    let mut file = s.file().clone();
+    let threat = file.threats.iter().find(|t| t.known).unwrap().clone();
+    let start = threat.center_m + coplan::geom::Point::new(threat.critical_radius_m + 150.0, 0.0);
+    file.vehicles[0].start_m = start;
+    file.planner.clearance_m = 200.0;
+    let err = Scenario::new(file.clone(), "near").unwrap_err().to_string();
+    assert!(
+        err.contains("start_m")
+            && err.contains(&format!(
+                "150 m from the critical area of threat {}",
+                threat.id
+            ))
+            && err.contains("clearance_m = 200")
+            && err.contains("lower [planner] clearance_m"),
+        "{err}"
+    );
+    file.planner.clearance_m = 100.0;
+    assert!(Scenario::new(file, "near").is_ok());
+}

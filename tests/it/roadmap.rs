@@ -423,7 +423,13 @@ fn shortest_clear_length(
 /// A generated scenario keeping only its first `threats` known threats (no pop-ups).
 fn with_few_threats(s: &Scenario, threats: usize) -> Scenario {
     let mut file = s.file().clone();
-    let known: Vec<_> = file.threats.iter().filter(|t| t.known).take(threats).cloned().collect();
+    let known: Vec<_> = file
+        .threats
+        .iter()
+        .filter(|t| t.known)
+        .take(threats)
+        .cloned()
+        .collect();
     file.threats = known;
     file.planner.lambda = 1.0;
     Scenario::new(file, "sparse").unwrap()
@@ -441,23 +447,42 @@ fn with_sparse_threats_the_roadmap_finds_a_path_within_a_tenth_of_the_shortest()
             for pair in Roadmap::build(&s).candidates(&s) {
                 let v = s.vehicles().iter().find(|v| v.id == pair.vehicle).unwrap();
                 let t = s.targets().iter().find(|t| t.id == pair.target).unwrap();
-                let Some(best) = shortest_clear_length(&keep_out, s.area(), v.start_m, t.position_m) else {
+                let Some(best) =
+                    shortest_clear_length(&keep_out, s.area(), v.start_m, t.position_m)
+                else {
                     assert!(pair.candidates.is_empty());
                     continue;
                 };
                 pairs += 1;
-                let ours = pair.candidates.iter().map(|c| c.length_m).fold(f64::INFINITY, f64::min);
+                let ours = pair
+                    .candidates
+                    .iter()
+                    .map(|c| c.length_m)
+                    .fold(f64::INFINITY, f64::min);
                 let ratio = ours / best;
                 if ratio > 1.10 {
                     over += 1;
-                    eprintln!("{} {}→{} {ratio:.3} obstacles {} threats {} ours {ours:.0} best {best:.0}", s.name(), pair.vehicle, pair.target, s.obstacles().len(), s.known_threats().count());
+                    eprintln!(
+                        "{} {}→{} {ratio:.3} obstacles {} threats {} ours {ours:.0} best {best:.0}",
+                        s.name(),
+                        pair.vehicle,
+                        pair.target,
+                        s.obstacles().len(),
+                        s.known_threats().count()
+                    );
                 }
                 if ratio > worst.0 {
-                    worst = (ratio, format!("{} {}→{}", s.name(), pair.vehicle, pair.target));
+                    worst = (
+                        ratio,
+                        format!("{} {}→{}", s.name(), pair.vehicle, pair.target),
+                    );
                 }
             }
         }
     }
-    eprintln!("{pairs} pairs, {over} over 1.10, worst {:.4} at {}", worst.0, worst.1);
+    eprintln!(
+        "{pairs} pairs, {over} over 1.10, worst {:.4} at {}",
+        worst.0, worst.1
+    );
     assert!(worst.0 <= 1.10, "worst {:.4} at {}", worst.0, worst.1);
 }

@@ -705,23 +705,30 @@ fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
 fn a_popup_that_appears_on_a_vehicle_is_a_named_unavoidable_breach() {
     // Found by the campaign (cluttered-0, voronoi): P27 appeared at 57 s 455 m from U1,
     // inside its 532 m critical radius. The breach is real and reported, and says why no
-    // plan could have avoided it. (Since the roadmap has nodes around the critical areas, U1
-    // flies another path; P27 is moved to 455 m from where U1 now is at 57 s.)
+    // plan could have avoided it. (Since the roadmap has nodes around the critical areas, the
+    // plan differs; P27 is moved to 455 m from where the first vehicle still flying at 57 s
+    // then is.)
     let s = generate(Family::Cluttered, 0);
     let flown = voronoi_flight(&s);
-    let u1 = &flown.flights[0];
-    let at = u1.t_s.iter().position(|&t| t >= 57.0).unwrap();
+    let (who, at) = flown
+        .flights
+        .iter()
+        .find_map(|f| {
+            let k = f.t_s.iter().position(|&t| t >= 57.0)?;
+            Some((&s.vehicles()[f.vehicle].id, f.xy_m[k]))
+        })
+        .expect("a vehicle flies past 57 s");
     let mut file = s.file().clone();
     let p27 = file.threats.iter_mut().find(|t| t.id.0 == "P27").unwrap();
     assert_eq!((p27.critical_radius_m, p27.appears_s), (532.0, 57.0));
-    p27.center_m = u1.xy_m[at] + Point::new(0.0, 455.0);
-    let s = Scenario::new(file, "cluttered-0 with P27 on U1").unwrap();
+    p27.center_m = at + Point::new(0.0, 455.0);
+    let s = Scenario::new(file, "cluttered-0 with P27 on a vehicle").unwrap();
     let sim = voronoi_flight(&s);
     let status = sim.status.to_string();
     assert!(
         status.contains("breach of the critical area of P27")
             && status.contains("P27 appeared 45")
-            && status.contains("m from U1, inside its 532 m critical radius"),
+            && status.contains(&format!("m from {who}, inside its 532 m critical radius")),
         "{status}"
     );
 }

@@ -81,9 +81,9 @@ pub fn length_to_circle(path: &[P], c: P, r: f64) -> Option<f64> {
 }
 
 /// Every hard constraint an OK plan.json breaks: paths start at their vehicle and end at their
-/// target, stay in the area, out of every known critical area and obstacle, are flyable at the
-/// minimum turn radius to the entry point, at a speed in the envelope, and arrive at TOT*
-/// (from the path and the speed alone, within 0.5 s).
+/// target, stay in the area, out of every known critical area and obstacle by `[planner]
+/// clearance_m`, are flyable at the minimum turn radius to the entry point, at a speed in the
+/// envelope, and arrive at TOT* (from the path and the speed alone, within 0.5 s).
 pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
     let name = s.name();
     let mut out = Vec::new();
@@ -119,24 +119,40 @@ pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
                     bad(format!("leaves the area at {p:?}"));
                 }
             }
+            let clearance = s.planner().clearance_m;
             for w in path.windows(2) {
                 for t in s.known_threats() {
                     let c = (t.center_m.x, t.center_m.y);
-                    let depth = t.critical_radius_m - seg_dist(c, w[0], w[1]);
-                    if depth > 1e-6 {
+                    let gap = seg_dist(c, w[0], w[1]) - t.critical_radius_m;
+                    if gap < -1e-6 {
                         bad(format!(
-                            "enters the critical area of {} by {depth:.3} m",
+                            "enters the critical area of {} by {:.3} m",
+                            t.id, -gap
+                        ));
+                    } else if gap < clearance - 1e-6 {
+                        bad(format!(
+                            "passes {gap:.3} m from the critical area of {}",
                             t.id
                         ));
                     }
                 }
                 for o in s.obstacles() {
                     let poly: Vec<P> = o.polygon.vertices().iter().map(|p| (p.x, p.y)).collect();
-                    let cut = inside(w[0], &poly)
-                        || (0..poly.len())
-                            .any(|k| crosses(w[0], w[1], poly[k], poly[(k + 1) % poly.len()]));
+                    let edges = || (0..poly.len()).map(|k| (poly[k], poly[(k + 1) % poly.len()]));
+                    let cut =
+                        inside(w[0], &poly) || edges().any(|(c, d)| crosses(w[0], w[1], c, d));
+                    // Two disjoint segments are nearest at an endpoint of one of them.
+                    let gap = edges()
+                        .map(|(c, d)| {
+                            seg_dist(w[0], c, d)
+                                .min(seg_dist(w[1], c, d))
+                                .min(seg_dist(c, w[0], w[1]))
+                        })
+                        .fold(f64::INFINITY, f64::min);
                     if cut {
                         bad(format!("crosses obstacle {}", o.id));
+                    } else if gap < clearance - 1e-6 {
+                        bad(format!("passes {gap:.3} m from obstacle {}", o.id));
                     }
                 }
             }
@@ -239,7 +255,8 @@ pub fn track_breaches(s: &Scenario, sim: &coplan::sim::Simulation) -> Vec<String
 const RASTER_M: f64 = 50.0;
 
 /// An independent existence test for a plan, ignoring turn radius and timing: on a 50 m
-/// raster whose free cells lie wholly outside every known critical area and obstacle, every
+/// raster whose free cells lie wholly outside every known critical area and obstacle (grown by
+/// `[planner] clearance_m`), every
 /// target can be reached (4-connected, from the cell of the start) by at least `team_min`
 /// distinct vehicles. `true` means a path around the keep-out exists for every team; a
 /// planner that then gives up is not justified by geometry.
@@ -247,7 +264,8 @@ pub fn raster_reachable(s: &Scenario) -> bool {
     let (lo, hi) = (s.area().min_m, s.area().max_m);
     let nx = ((hi.x - lo.x) / RASTER_M).ceil() as usize;
     let ny = ((hi.y - lo.y) / RASTER_M).ceil() as usize;
-    let half_diag = RASTER_M * std::f64::consts::FRAC_1_SQRT_2;
+    // A free cell lies wholly outside the keep-out grown by the clearance.
+    let half_diag = RASTER_M * std::f64::consts::FRAC_1_SQRT_2 + s.planner().clearance_m;
     let centre = |i: usize, j: usize| {
         (
             lo.x + (i as f64 + 0.5) * RASTER_M,

@@ -59,6 +59,11 @@ pub struct PlannerOptions {
     pub lambda: f64,
     /// Number of k-shortest Voronoi paths per (vehicle, target). Default 5.
     pub k_paths: u32,
+    /// Smallest distance every planned path keeps from the known critical areas and the
+    /// obstacles, m: honoured by both generators, the smoothing, the stretch and the
+    /// replanners, and checked exactly by the final gate. Default 0 (the paper's rule: the
+    /// critical area's edge may be touched); starts and targets must keep it too.
+    pub clearance_m: f64,
     /// Options of the diffusion potential field (`[planner.field]`).
     pub field: FieldOptions,
     /// Options of the Voronoi roadmap (`[planner.roadmap]`).
@@ -76,6 +81,7 @@ impl Default for PlannerOptions {
             grid_cell_m: 100.0,
             lambda: 0.5,
             k_paths: 5,
+            clearance_m: 0.0,
             field: FieldOptions::default(),
             roadmap: RoadmapOptions::default(),
             assign: AssignOptions::default(),
@@ -100,6 +106,14 @@ impl PlannerOptions {
             self.lambda,
             "is outside [0, 1]",
             "λ weighs length against exposure: pick a value from 0 to 1",
+        );
+        c.range(
+            (0.0..=1e5).contains(&self.clearance_m),
+            "planner",
+            "clearance_m",
+            self.clearance_m,
+            "is outside [0, 100000]",
+            "give the distance in metres every path keeps from critical areas and obstacles (0 for none)",
         );
         if self.k_paths > 1000 {
             c.push(
