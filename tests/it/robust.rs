@@ -732,3 +732,24 @@ fn a_popup_that_appears_on_a_vehicle_is_a_named_unavoidable_breach() {
         "{status}"
     );
 }
+
+#[test]
+fn a_stretched_section_crosses_the_detection_circle_steeply_enough_to_arrive_on_time() {
+    // Found by the long campaign after the tangent roadmap (teams-1067): the convex stretch
+    // pressed U3's section against the detection circle, which it then met tangentially; a
+    // few metres of tracking error crossed it 1.05 s early. The last leg now keeps crossing
+    // at 15° or more.
+    let spreads = planned_and_flown(&generate(Family::Teams, 1067), Method::Voronoi);
+    assert!(spreads.iter().all(|&d| d <= 1.0), "{spreads:?}");
+}
+
+#[test]
+fn a_replanned_path_round_a_popup_keeps_room_for_the_tracking_error() {
+    // Found by the long campaign after the tangent roadmap (mixed-1395): the rebuilt roadmap's
+    // shortest path ran along P26's ring 1 % of the radius outside it, and U1 flew 9.3 m
+    // into the critical area. Ring chords now keep 1 % + 40 m.
+    let s = generate(Family::Mixed, 1395);
+    let sim = voronoi_flight(&s);
+    assert_eq!(crate::twin::track_breaches(&s, &sim), Vec::<String>::new());
+    assert!(sim.status.is_ok(), "{}", sim.status);
+}
