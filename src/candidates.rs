@@ -20,12 +20,14 @@ pub enum Source {
     FieldSink(u32),
     /// The k-th shortest Voronoi path (1-based).
     Voronoi(u32),
+    /// The k-th path offered to a member when the simulation replans in flight (1-based).
+    InFlight(u32),
 }
 
 impl Source {
     /// Whether the potential field generated it (steady, repulse, snapshot or sink).
     pub fn is_field(&self) -> bool {
-        !matches!(self, Self::Voronoi(_))
+        !matches!(self, Self::Voronoi(_) | Self::InFlight(_))
     }
 }
 
@@ -37,6 +39,7 @@ impl std::fmt::Display for Source {
             Self::FieldSnapshot(step) => write!(f, "field:t{step}"),
             Self::FieldSink(d) => write!(f, "field:sink:{d:02}"),
             Self::Voronoi(k) => write!(f, "voronoi:k{k}"),
+            Self::InFlight(k) => write!(f, "in_flight:{k}"),
         }
     }
 }

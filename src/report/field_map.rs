@@ -24,7 +24,7 @@ pub fn source_style(s: Source) -> Style {
         Source::FieldRepulse => REPULSE,
         Source::FieldSnapshot(_) => SNAPSHOT,
         Source::FieldSink(_) => SINK,
-        Source::Voronoi(_) => VOR,
+        Source::Voronoi(_) | Source::InFlight(_) => VOR,
     }
 }
 

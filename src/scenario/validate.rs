@@ -1,6 +1,7 @@
 //! Validation rules of the file contract. Every broken rule is collected (not just the first),
 //! each naming the item, the field, the value and the fix.
 
+use super::Method;
 use super::Obstacle;
 use super::checks::Checks;
 use super::model::{Area, ScenarioFile, Target, Threat, Vehicle};
@@ -520,6 +521,9 @@ impl Validator {
         if self.area_broken || h <= 0.0 {
             return;
         }
+        // The field's border cells are held at zero; the roadmap alone has no grid (the
+        // simulation's in-flight state, where a vehicle may fly along the edge, is one).
+        let gridless = file.planner.method == Method::Voronoi;
         let points = file
             .vehicles
             .iter()
@@ -528,7 +532,8 @@ impl Validator {
                 file.targets
                     .iter()
                     .map(|t| (format!("target {}", t.id), "position_m", t.position_m)),
-            );
+            )
+            .filter(|_| !gridless);
         for (item, field, p) in points {
             let edge = (p.x - a.min_m.x)
                 .min(a.max_m.x - p.x)

@@ -8,6 +8,7 @@
 //! still arrives at TOT*. Replanning is instantaneous in simulated time; its wall time is
 //! reported per event. Nothing here is random: the same scenario gives the same simulation.
 
+mod crew;
 pub mod replan;
 pub mod track;
 
@@ -16,8 +17,10 @@ use crate::gate::{Hazards, check_route, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
 use crate::plan::Plan;
 use crate::progress::{Meter, Task};
-use crate::scenario::{Method, ReplanStrategy, Scenario, TargetIx, Threat, ThreatIx, VehicleIx};
-use crate::timing::{Corridor, StretchSettings, insert_loiter, stretch};
+use crate::scenario::{
+    Method, ReplanScope, ReplanStrategy, Scenario, TargetIx, Threat, ThreatIx, VehicleIx,
+};
+use crew::Offer;
 use replan::{chain_of_masses, scanning_route};
 use std::time::Instant;
 use track::{Pose, Reference};
@@ -178,6 +181,14 @@ impl EventKind {
             Self::DroppedOut { .. } => "dropped_out",
         }
     }
+}
+
+/// Which of a vehicle's new paths are wanted (see `Sim::new_paths`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Wanted {
+    First,
+    All,
+    Global,
 }
 
 /// One way of giving vehicles new paths or times in flight.
@@ -574,7 +585,16 @@ impl<'a> Sim<'a> {
         let flying = self.flying_members(k);
         if flying.len() as u32 >= self.scenario.targets()[target].team_min {
             let t0 = Instant::now();
-            let tots = self.retime(&[k]);
+            let offers: Vec<Vec<Offer>> = flying.iter().map(|&v| vec![self.kept(v)]).collect();
+            // Timing matches TOT* again over the members' current paths; without a common
+            // time they keep flying to the old one.
+            if let Ok(r) = self.rematch_team(&flying, target, &offers) {
+                for (&v, (path, _)) in flying.iter().zip(r.paths) {
+                    self.set_path(v, path);
+                }
+                self.teams[k].tot_s = r.tot_s;
+            }
+            let tots = vec![(target, self.teams[k].tot_s)];
             self.push_replanned(flying, Strategies::new(vec![Replanner::Retime]), t0, tots);
             return;
         }
@@ -669,7 +689,8 @@ impl<'a> Sim<'a> {
             .map(|&v| {
                 let mut x = self.vehicle(v).clone();
                 x.start_m = self.flights[v].pose.at;
-                x.start_s = self.t;
+                // A vehicle still waiting for its departure time leaves then.
+                x.start_s = self.t.max(x.start_s);
                 x.heading_deg = Some(self.flights[v].pose.heading.to_degrees());
                 x
             })
@@ -679,7 +700,13 @@ impl<'a> Sim<'a> {
             .map(|&t| self.scenario.targets()[t].clone())
             .collect();
         file.sim = Default::default();
-        Scenario::new(file, "replanning").ok()
+        // Timing and the roadmap need no grid (a vehicle may fly along the area's edge).
+        file.planner.method = Method::Voronoi;
+        Scenario::new(file.clone(), "replanning").ok().or_else(|| {
+            // A vehicle tracking a path along the margin may be inside it now.
+            file.planner.clearance_m = 0.0;
+            Scenario::new(file, "replanning").ok()
+        })
     }
 
     fn send_home(&mut self, v: VehicleIx, reason: &str) {
@@ -731,7 +758,9 @@ impl<'a> Sim<'a> {
     }
 
     /// Danger check, then new paths for every vehicle whose remaining path enters the
-    /// pop-up's danger area, then re-timing of their teams.
+    /// pop-up's danger area, and TOT* matched again for their teams by the timing stage
+    /// (`[sim] replan_scope`: with `team` every flying member of those teams gets a new
+    /// candidate set, with `affected` only the affected vehicles get a new path).
     fn replan(&mut self, threat: ThreatIx) {
         let t0 = Instant::now();
         let popup = self.scenario.threats()[threat].clone();
@@ -754,27 +783,226 @@ impl<'a> Sim<'a> {
             });
             return;
         }
-        let keep_out = self.world.known_keep_out();
-        let threats: Vec<Threat> = self.world.known_threats().cloned().collect();
-        let mut strategies = Vec::new();
-        for &v in &affected {
-            match self.new_path(v, &popup, &threats, &keep_out) {
-                Some((path, how)) => {
-                    self.set_path(v, path);
-                    strategies.push(how);
-                }
-                None => self.send_home(v, "no path around the pop-up threat"),
+        let mut teams: Vec<usize> = affected.iter().filter_map(|&v| self.team_of(v)).collect();
+        teams.sort_unstable();
+        teams.dedup();
+        let scope = self.scenario.file().sim.replan_scope;
+        let (mut vehicles, mut strategies, mut tots) = (Vec::new(), Vec::new(), Vec::new());
+        for k in teams {
+            if let Some((members, used, tot)) = self.replan_team(k, &popup, &affected, scope) {
+                vehicles.extend(members);
+                strategies.extend(used);
+                tots.push((self.teams[k].target, tot));
             }
         }
         if strategies.is_empty() {
             return; // every affected vehicle was sent home (logged as `returned`)
         }
-        let teams: Vec<usize> = affected.iter().filter_map(|&v| self.team_of(v)).collect();
-        let mut teams_sorted = teams.clone();
-        teams_sorted.sort_unstable();
-        teams_sorted.dedup();
-        let tots = self.retime(&teams_sorted);
-        self.push_replanned(affected, Strategies::new(strategies), t0, tots);
+        vehicles.sort_unstable();
+        self.push_replanned(vehicles, Strategies::new(strategies), t0, tots);
+    }
+
+    /// New paths and TOT* for team `k` after `popup`: the offers of its flying members by
+    /// `scope`, matched by the timing stage. With `team`, when timing finds no common time
+    /// over the full sets, the `affected` offers are tried. When that fails too, the affected
+    /// members fly their first new path and TOT* stays (the arrival spread says so). An
+    /// affected member with no path around the pop-up is sent home. Returns the members
+    /// given paths, the replanners used and TOT*, or `None` when none is left flying.
+    fn replan_team(
+        &mut self,
+        k: usize,
+        popup: &Threat,
+        affected: &[VehicleIx],
+        scope: ReplanScope,
+    ) -> Option<(Vec<VehicleIx>, Vec<Replanner>, f64)> {
+        let keep_out = self.world.known_keep_out();
+        let offers_by = |sim: &Self, scope: ReplanScope, v: VehicleIx| -> Vec<Offer> {
+            let hit = affected.contains(&v);
+            let wanted = match (scope, hit) {
+                (ReplanScope::Team, true) => Wanted::All,
+                (ReplanScope::Team, false) => Wanted::Global,
+                (ReplanScope::Affected, true) => Wanted::First,
+                (ReplanScope::Affected, false) => return vec![sim.kept(v)],
+            };
+            let mut offers: Vec<Offer> = sim
+                .new_paths(v, popup, &keep_out, wanted)
+                .into_iter()
+                .map(|(path, how)| Offer { path, how })
+                .collect();
+            if !hit {
+                offers.insert(0, sim.kept(v));
+            }
+            // The danger check's own rule: a new path into the pop-up's danger area would be
+            // affected at once. Such offers count only when a member has no other.
+            let danger = popup.danger_circle();
+            if offers.iter().any(|o| !o.path.hits_circle(&danger)) {
+                offers.retain(|o| !o.path.hits_circle(&danger));
+            }
+            // Flyable offers only, where the member has one: the timing stage would spend
+            // its convex programs smoothing the others (as the plan's candidates are made
+            // flyable before they are costed).
+            if offers.iter().any(|o| sim.flyable_from_here(v, &o.path)) {
+                offers.retain(|o| sim.flyable_from_here(v, &o.path));
+            }
+            offers
+        };
+        let mut members = self.flying_members(k);
+        let mut offers: Vec<Vec<Offer>> =
+            members.iter().map(|&v| offers_by(self, scope, v)).collect();
+        for (&v, o) in members.iter().zip(&offers) {
+            if o.is_empty() {
+                self.send_home(v, "no path around the pop-up threat");
+            }
+        }
+        let keep: Vec<bool> = offers.iter().map(|o| !o.is_empty()).collect();
+        let mut flags = keep.iter();
+        members.retain(|_| *flags.next().unwrap_or(&false));
+        offers.retain(|o| !o.is_empty());
+        if members.is_empty() {
+            return None;
+        }
+        let target = self.teams[k].target;
+        let mut matched = self.rematch_team(&members, target, &offers);
+        if matched.is_err() && scope == ReplanScope::Team {
+            let narrow: Vec<Vec<Offer>> = members
+                .iter()
+                .map(|&v| offers_by(self, ReplanScope::Affected, v))
+                .collect();
+            if narrow.iter().all(|o| !o.is_empty()) {
+                matched = self.rematch_team(&members, target, &narrow);
+                offers = narrow;
+            }
+        }
+        let (used, tot) = match matched {
+            Ok(r) => {
+                // The replanners that made new paths (`retime` alone when every member keeps
+                // its path).
+                let mut used: Vec<Replanner> = r.paths.iter().map(|(_, how)| *how).collect();
+                if used.iter().any(|&h| h != Replanner::Retime) {
+                    used.retain(|&h| h != Replanner::Retime);
+                }
+                for (&v, (path, _)) in members.iter().zip(r.paths) {
+                    self.set_path(v, path);
+                }
+                self.teams[k].tot_s = r.tot_s;
+                (used, r.tot_s)
+            }
+            Err(_) => {
+                let mut used = Vec::new();
+                for (&v, o) in members.iter().zip(&offers) {
+                    if affected.contains(&v) {
+                        self.set_path(v, o[0].path.clone());
+                        used.push(o[0].how);
+                    }
+                }
+                (used, self.teams[k].tot_s)
+            }
+        };
+        Some((members, used, tot))
+    }
+
+    /// `path` can be flown at `v`'s minimum turn radius from its current heading up to the
+    /// entry point (a corner that cannot is cut short in flight, through whatever lies inside
+    /// it).
+    fn flyable_from_here(&self, v: VehicleIx, path: &Polyline) -> bool {
+        let heading = Some(Point::from_angle(self.flights[v].pose.heading));
+        self.target_circle(v).is_none_or(|c| {
+            turn_ok(
+                flyable_radius_leaving(&path.split_at_entry(&c).0, heading),
+                self.vehicle(v).min_turn_radius_m,
+            )
+        })
+    }
+
+    /// `state` (vehicles in the order of `members`) as the timing stage should see the
+    /// members in flight: v_max lowered by [`IN_FLIGHT_RESERVE`] (not below v_min), and a
+    /// member none of whose `offers` can be flown at its minimum turn radius from where it is
+    /// (an escape begun inside the pop-up's danger area, or a chain of masses whose junction
+    /// no easing rounds) timed at the radius its best offer needs, down to
+    /// [`ESCAPE_RADIUS_SHARE`] of the minimum. The flight itself still turns no tighter than
+    /// v/R_min allows; it rounds that corner wider and the time-to-go law absorbs it.
+    fn in_flight_vehicles(
+        &self,
+        state: &Scenario,
+        members: &[VehicleIx],
+        offers: &[Vec<Offer>],
+    ) -> Scenario {
+        let mut file = state.file().clone();
+        for ((x, &v), own) in file.vehicles.iter_mut().zip(members).zip(offers) {
+            x.speed_mps.max = (x.speed_mps.max * (1.0 - IN_FLIGHT_RESERVE)).max(x.speed_mps.min);
+            let heading = Some(Point::from_angle(self.flights[v].pose.heading));
+            let best = self.target_circle(v).map_or(f64::INFINITY, |c| {
+                own.iter()
+                    .map(|o| flyable_radius_leaving(&o.path.split_at_entry(&c).0, heading))
+                    .fold(0.0, f64::max)
+            });
+            if !turn_ok(best, x.min_turn_radius_m) {
+                x.min_turn_radius_m = (0.99 * best).max(ESCAPE_RADIUS_SHARE * x.min_turn_radius_m);
+            }
+        }
+        Scenario::new(file, "replanning").unwrap_or_else(|_| state.clone())
+    }
+
+    /// The member's current path from where it is, offered as it stands.
+    fn kept(&self, v: VehicleIx) -> Offer {
+        Offer {
+            path: self.remaining(v),
+            how: Replanner::Retime,
+        }
+    }
+
+    /// TOT* of `members` (flying to `target`) matched by the timing stage over `offers`,
+    /// from the current state. A vehicle inside the clearance margin (tracking may put it
+    /// there) cannot keep the margin: its state is then timed without it.
+    fn rematch_team(
+        &self,
+        members: &[VehicleIx],
+        target: TargetIx,
+        offers: &[Vec<Offer>],
+    ) -> Result<crew::Rematched, String> {
+        let state = self
+            .state_scenario(members, &[target])
+            .ok_or("the current state is not a valid scenario")?;
+        let state = self
+            .popups_as_danger(&state, members, offers)
+            .unwrap_or(state);
+        crew::rematch(&self.in_flight_vehicles(&state, members, offers), offers)
+    }
+
+    /// `state` with every detected pop-up's critical area grown towards its danger area, as
+    /// far as the members' positions and their `offers` allow (the tracking margin twice from
+    /// the nearest position, 1 m from the nearest offer): the timing stage's stretching,
+    /// rounding and orbits then keep as far out as the replanners did. `None` when the grown
+    /// state is not valid (a target inside it).
+    fn popups_as_danger(
+        &self,
+        state: &Scenario,
+        members: &[VehicleIx],
+        offers: &[Vec<Offer>],
+    ) -> Option<Scenario> {
+        let mut file = state.file().clone();
+        for (k, threat) in file.threats.iter_mut().enumerate() {
+            if self.scenario.threats()[k].known || !self.detected[k] {
+                continue;
+            }
+            let centre = threat.center_m;
+            let from_members = members
+                .iter()
+                .map(|&v| self.flights[v].pose.at.distance(centre))
+                .fold(f64::INFINITY, f64::min)
+                - 2.0 * crate::gate::TRACKING_MARGIN_M;
+            let from_offers = offers
+                .iter()
+                .flatten()
+                .map(|o| o.path.distance_to(centre))
+                .fold(f64::INFINITY, f64::min)
+                - 45.0;
+            threat.critical_radius_m = from_members
+                .min(from_offers)
+                .min(threat.danger_radius_m)
+                .max(threat.critical_radius_m);
+        }
+        Scenario::new(file, "replanning").ok()
     }
 
     fn push_replanned(
@@ -813,21 +1041,27 @@ impl<'a> Sim<'a> {
         Polyline::new(pts)
     }
 
-    /// A new path for `v` around `popup` by the configured strategy chain, with its name.
-    fn new_path(
+    /// New paths for `v` around `popup`, each with its replanner, gated (see below):
+    /// [`Wanted::First`] the first the configured strategy chain finds; [`Wanted::All`] every
+    /// one the chain's strategies find; [`Wanted::Global`] those of the plan's global method
+    /// alone (re-diffusion for a field plan, the rebuilt roadmap otherwise).
+    fn new_paths(
         &self,
         v: VehicleIx,
         popup: &Threat,
-        threats: &[Threat],
         keep_out: &KeepOut,
-    ) -> Option<(Polyline, Replanner)> {
+        wanted: Wanted,
+    ) -> Vec<(Polyline, Replanner)> {
         let o = &self.scenario.file().sim;
+        let threats: Vec<Threat> = self.world.known_threats().cloned().collect();
         let rest = self.remaining(v);
         let r_min = self.vehicle(v).min_turn_radius_m;
         let pose = self.flights[v].pose;
         let masses = o.chain_masses as usize;
-        let chain = || chain_of_masses(&rest, popup, threats, keep_out, masses, 2.0 * r_min);
-        let scan = || scanning_route(pose, &rest, popup, keep_out, r_min);
+        let chain = || chain_of_masses(&rest, popup, &threats, keep_out, masses, 2.0 * r_min);
+        // Its turns a little wider than the minimum: drawn as chords, an arc at exactly R_min
+        // fails the timing stage's turn check (392 m for 400 m on the paper pop-up).
+        let scan = || scanning_route(pose, &rest, popup, keep_out, SCAN_TURN_MARGIN * r_min);
         // Each strategy's path (a graph or grid path with its corners too sharp for the turn
         // radius eased, as the plan's candidates are) begins with the turn from the vehicle's
         // current heading, and counts only when that whole path passes the gate: clear of
@@ -837,7 +1071,6 @@ impl<'a> Sim<'a> {
         let circle = self.flights[v]
             .target
             .map(|t| self.world.targets()[t].detection_circle());
-        let heading = Some(Point::from_angle(pose.heading));
         // Easing keeps out of the pop-up's danger area too, which the replanners avoid.
         let ease_keep_out = keep_out.clone().with_circles([popup.danger_circle()]);
         let tag = |p: Option<Polyline>, how: Replanner| {
@@ -852,38 +1085,47 @@ impl<'a> Sim<'a> {
             let p = depart(&p, pose.heading, r_min, clear_as(&hazards, &p));
             check_route(&hazards, &p).is_empty().then_some((p, how))
         };
-        // Whether the section to the entry point can be flown at the turn radius (a corner
-        // that cannot is cut short in flight, through whatever lies inside it).
-        let flyable = |(p, _): &(Polyline, Replanner)| {
-            circle.is_none_or(|c| {
-                turn_ok(
-                    flyable_radius_leaving(&p.split_at_entry(&c).0, heading),
-                    r_min,
-                )
-            })
-        };
-        // Of the roadmap's paths, the first flyable one that passes the gate, else the first
-        // that passes.
+        let flyable = |(p, _): &(Polyline, Replanner)| self.flyable_from_here(v, p);
+        // The roadmap's paths that pass the gate, flyable ones first.
         let voronoi = || {
-            let gated: Vec<_> = self
+            let (mut good, rest): (Vec<_>, Vec<_>) = self
                 .voronoi(v)
                 .into_iter()
                 .filter_map(|p| tag(Some(p), Replanner::Voronoi))
-                .collect();
-            let first_flyable = gated.iter().position(&flyable).unwrap_or(0);
-            gated.into_iter().nth(first_flyable)
+                .partition(&flyable);
+            good.extend(rest);
+            good
         };
-        match o.replan {
-            ReplanStrategy::ChainOfMasses => tag(chain(), Replanner::ChainOfMasses),
-            ReplanStrategy::Scanning => tag(scan(), Replanner::Scanning),
-            ReplanStrategy::Rediffusion => tag(self.rediffusion(v), Replanner::Rediffusion),
-            ReplanStrategy::Voronoi => voronoi(),
-            ReplanStrategy::Auto => tag(chain(), Replanner::ChainOfMasses)
-                .or_else(|| tag(scan(), Replanner::Scanning))
-                .or_else(|| match self.plan.method {
-                    Method::Field => tag(self.rediffusion(v), Replanner::Rediffusion),
-                    _ => voronoi(),
-                }),
+        let global = || match self.plan.method {
+            Method::Field => tag(self.rediffusion(v), Replanner::Rediffusion)
+                .into_iter()
+                .collect(),
+            _ => voronoi(),
+        };
+        let local = || {
+            let chain = tag(chain(), Replanner::ChainOfMasses);
+            let scan = std::iter::once_with(|| tag(scan(), Replanner::Scanning)).flatten();
+            chain.into_iter().chain(scan)
+        };
+        let found: Vec<(Polyline, Replanner)> = match (o.replan, wanted) {
+            (_, Wanted::Global) => global(),
+            (ReplanStrategy::ChainOfMasses, _) => {
+                tag(chain(), Replanner::ChainOfMasses).into_iter().collect()
+            }
+            (ReplanStrategy::Scanning, _) => tag(scan(), Replanner::Scanning).into_iter().collect(),
+            (ReplanStrategy::Rediffusion, _) => tag(self.rediffusion(v), Replanner::Rediffusion)
+                .into_iter()
+                .collect(),
+            (ReplanStrategy::Voronoi, _) => voronoi(),
+            (ReplanStrategy::Auto, Wanted::First) => {
+                let first = local().next();
+                first.map_or_else(global, |p| vec![p])
+            }
+            (ReplanStrategy::Auto, Wanted::All) => local().chain(global()).collect(),
+        };
+        match wanted {
+            Wanted::First => found.into_iter().take(1).collect(),
+            _ => found,
         }
     }
 
@@ -928,91 +1170,6 @@ impl<'a> Sim<'a> {
             .collect();
         found.sort_by(|a, b| a.length_m.total_cmp(&b.length_m));
         found.into_iter().map(|c| c.path).collect()
-    }
-
-    /// Keeps each team's TOT* when every flying member can still make it; else the earliest
-    /// time they all can, lengthening (convex programs, then loiter) the paths of members
-    /// that would otherwise be too early. Returns (target, TOT*) per team.
-    fn retime(&mut self, teams: &[usize]) -> Vec<(TargetIx, f64)> {
-        let mut out = Vec::new();
-        for &k in teams {
-            let members = self.flying_members(k);
-            let t = self.t;
-            let left: Vec<f64> = members
-                .iter()
-                .map(|&v| {
-                    let f = &self.flights[v];
-                    (f.entry_s - f.reference.s[f.progress]).max(0.0)
-                })
-                .collect();
-            let fits = |tot: f64, v: VehicleIx, l: f64| {
-                let sp = self.vehicle(v).speed_mps;
-                let flight = tot - t.max(self.vehicle(v).start_s);
-                flight > 0.0 && l / flight >= sp.min && l / flight <= 0.98 * sp.max
-            };
-            let old = self.teams[k].tot_s;
-            if members.iter().zip(&left).all(|(&v, &l)| fits(old, v, l)) {
-                out.push((self.teams[k].target, old));
-                continue;
-            }
-            let earliest = members
-                .iter()
-                .zip(&left)
-                .map(|(&v, &l)| {
-                    // 2 % below v_max: slack for the tracking law and the fillets.
-                    t.max(self.vehicle(v).start_s) + l / (0.98 * self.vehicle(v).speed_mps.max)
-                })
-                .fold(old, f64::max);
-            for (&v, &l) in members.iter().zip(&left) {
-                let sp = self.vehicle(v).speed_mps;
-                let flight = earliest - t.max(self.vehicle(v).start_s);
-                if l / flight < sp.min {
-                    self.lengthen(v, (sp.min * 1.002).min(sp.max) * flight - l);
-                }
-            }
-            self.teams[k].tot_s = earliest;
-            out.push((self.teams[k].target, earliest));
-        }
-        out
-    }
-
-    /// Adds `extra_m` to `v`'s remaining path before its entry point.
-    fn lengthen(&mut self, v: VehicleIx, extra_m: f64) {
-        let Some(circle) = self.target_circle(v) else {
-            return;
-        };
-        let rest = self.remaining(v);
-        let (section, tail) = rest.split_at_entry(&circle);
-        let keep_out = self.world.known_keep_out();
-        let corridor = Corridor {
-            keep_out: &keep_out,
-            avoid: vec![circle],
-            area_min: self.scenario.area().min_m,
-            area_max: self.scenario.area().max_m,
-        };
-        let r_min = self.vehicle(v).min_turn_radius_m;
-        // From where the vehicle is, the way it points.
-        let heading = Some(Point::from_angle(self.flights[v].pose.heading));
-        let settings = StretchSettings {
-            min_turn_radius_m: r_min,
-            start_heading: heading,
-            useless_below_radius_m: r_min,
-            ..StretchSettings::default()
-        };
-        let target = section.length() + extra_m;
-        let longer = stretch(&section, target, &corridor, &settings)
-            .map(|s| s.path)
-            .ok()
-            .or_else(|| insert_loiter(&section, extra_m..=extra_m, r_min, heading, &corridor));
-        if let Some(mut p) = longer {
-            p.points
-                .extend_from_slice(tail.points.get(1..).unwrap_or(&[]));
-            // The gate, as for every replanned path: else the member keeps its path (and
-            // the team's arrival spread will say so).
-            if check_route(&Hazards::known(&self.world), &p).is_empty() {
-                self.set_path(v, p);
-            }
-        }
     }
 
     /// The vehicle that first detected pop-up `k` and its range, when that range lay inside
@@ -1133,6 +1290,17 @@ impl<'a> Sim<'a> {
         }
     }
 }
+
+/// Radius of the scanning route's turns, as a multiple of the minimum turn radius.
+const SCAN_TURN_MARGIN: f64 = 1.05;
+
+/// Share of v_max a re-timed member keeps in hand on top of the timing stage's reserve: a path
+/// replanned in flight begins with a turn at the minimum radius, on which the tracking law
+/// lags (the paper pop-up's scanning route arrived 1.05 s late with the plan's 1 % alone).
+const IN_FLIGHT_RESERVE: f64 = 0.01;
+
+/// Smallest turn radius a member escaping a pop-up is timed at, as a share of its minimum.
+const ESCAPE_RADIUS_SHARE: f64 = 0.5;
 
 fn idle_flight(v: VehicleIx, start: Point, heading: f64) -> Flight {
     Flight {

@@ -62,6 +62,9 @@ impl Corridor<'_> {
     }
 }
 
+/// Solves without a 1 % gain in the flyable radius after which smoothing stops.
+const STALL_SOLVES: usize = 8;
+
 /// Settings of the sequence of convex programs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StretchSettings {
@@ -171,6 +174,11 @@ pub fn stretch(
         within(x, target_m, settings.tolerance)
             && flyable_radius_leaving(x, settings.start_heading) >= settings.min_turn_radius_m
     };
+    // Smoothing at the length reached stops when the flyable radius has not grown by 1 %
+    // over STALL_SOLVES solves (the paper pop-up's in-flight candidates spent 60 solves,
+    // 0.6–0.8 s each, gaining nothing after the first few).
+    let (mut best_radius, mut stalled) = (0.0f64, 0);
+    let mut solves = 0;
     for solve in 1..=settings.max_solves {
         if solve > 1 && done(&x) {
             return Ok(Stretched {
@@ -178,6 +186,7 @@ pub fn stretch(
                 solves: solve - 1,
             });
         }
+        solves = solve;
         match subproblem(&x, corridor, settings, fixed, trust, &frame) {
             Some(next) if corridor.admits(&next) => {
                 x = next;
@@ -188,12 +197,20 @@ pub fn stretch(
         if trust < 1e-6 {
             break;
         }
+        if within(&x, target_m, settings.tolerance) {
+            let radius = flyable_radius_leaving(&x, settings.start_heading);
+            if radius > best_radius * 1.01 {
+                (best_radius, stalled) = (radius, 0);
+            } else {
+                stalled += 1;
+                if stalled >= STALL_SOLVES {
+                    break;
+                }
+            }
+        }
     }
     if within(&x, target_m, settings.tolerance) {
-        return Ok(Stretched {
-            path: x,
-            solves: settings.max_solves,
-        });
+        return Ok(Stretched { path: x, solves });
     }
     Err(StretchFailure::Stalled(x.length()))
 }

@@ -41,6 +41,10 @@ struct Tally {
     /// Flights that failed without a pop-up or drop-out, or without a named reason (must
     /// stay 0).
     sim_unexplained: Vec<String>,
+    /// Team members a team-scope replanning left out (must stay 0).
+    not_replanned: Vec<String>,
+    /// Replannings of teams with two members or more still flying.
+    team_replans: usize,
 }
 
 fn run(seeds: std::ops::Range<u64>) -> Tally {
@@ -102,6 +106,11 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
         tally.flown[k] += usize::from(hit);
     }
     tally.breaches.extend(track_breaches(s, &sim));
+    if s.file().sim.replan_scope == coplan::scenario::ReplanScope::Team {
+        let (gaps, replans) = crate::twin::team_replan_gaps(s, &sim);
+        tally.not_replanned.extend(gaps);
+        tally.team_replans += replans;
+    }
     if sim.status.to_string().contains("breach") {
         let line = format!("{}: {}", s.name(), sim.status);
         if seen_from_inside(s, &sim) {
@@ -159,7 +168,10 @@ fn assert_clean(t: &Tally) {
         eprintln!("  one method failed {u}");
     }
     let [flown, ok, calm, calm_ok] = t.flown;
-    eprintln!("simulated {flown} Voronoi plans: {ok} ok; without pop-ups {calm_ok} of {calm} ok");
+    eprintln!(
+        "simulated {flown} Voronoi plans: {ok} ok; without pop-ups {calm_ok} of {calm} ok; {} team replannings",
+        t.team_replans
+    );
     for f in &t.sim_failures {
         eprintln!("  sim {f}");
     }
@@ -178,6 +190,7 @@ fn assert_clean(t: &Tally) {
         ("flights that failed", &t.sim_unexplained),
         ("ok plans that break a constraint", &t.broken),
         ("`both` worse than one method", &t.both_worse),
+        ("team members left out of a replanning", &t.not_replanned),
     ];
     for (what, found) in must_be_empty {
         assert!(found.is_empty(), "{what}: {found:#?}");

@@ -546,7 +546,7 @@ fn the_simulate_console_names_vehicles_threats_and_targets() {
     for expected in [
         "U1 detects pop-up threat P1 at 1499 m",
         "danger check for P1: U1",
-        "replanned U1 by chain_of_masses",
+        "replanned U1, U2, U3 by ",
         "U2 reaches the detection circle of T1",
     ] {
         assert!(text.contains(expected), "{expected:?} missing:\n{text}");

@@ -176,12 +176,29 @@ fn the_paper_popup_is_detected_and_replanned_around_with_both_methods() {
             })
             .expect("the pop-up is detected");
         assert!(detected <= 1500.0 && detected > 1400.0, "{detected}");
+        // §IV.B: only U1's path enters the danger area, yet every member gets a new
+        // candidate set and TOT* is matched again (the team's final TOT* is the event's).
+        let (vehicles, tot_s) = sim
+            .events
+            .iter()
+            .find_map(|e| match &e.kind {
+                EventKind::Replanned {
+                    vehicles, tot_s, ..
+                } => Some((vehicles, tot_s)),
+                _ => None,
+            })
+            .expect("replanning runs");
+        assert_eq!(vehicles.len(), 3, "{}: {vehicles:?}", method.as_str());
+        assert_eq!(tot_s[0].1, sim.teams[0].tot_s);
+        let planned = p.teams[0].tot_s.unwrap();
         assert!(
-            sim.events
-                .iter()
-                .any(|e| matches!(e.kind, EventKind::Replanned { .. })),
-            "{}: replanning runs",
+            tot_s[0].1 != planned,
+            "{}: TOT* stayed {planned}",
             method.as_str()
+        );
+        assert_eq!(
+            crate::twin::team_replan_gaps(&s, &sim).0,
+            Vec::<String>::new()
         );
         assert_no_breach(&s, &sim);
         assert_simultaneous(&s, &sim);
@@ -622,8 +639,10 @@ fn every_replanning_strategy_clears_the_paper_popup_with_both_methods() {
             (ReplanStrategy::Rediffusion, "rediffusion"),
             (ReplanStrategy::Voronoi, "voronoi"),
         ] {
+            // Only the affected vehicle replans, so the strategy alone shows.
             let mut file = base.file().clone();
             file.sim.replan = strategy;
+            file.sim.replan_scope = coplan::scenario::ReplanScope::Affected;
             let s = Scenario::new(file, "strategy").unwrap();
             let sim = simulate(&s, &p);
             let used: Vec<String> = sim
@@ -675,4 +694,83 @@ fn every_problem_flies_with_both_methods_without_a_breach() {
             }
         }
     }
+}
+
+#[test]
+fn team_replanning_on_random_popups_replans_every_member_and_keeps_them_together() {
+    // Issue 16: generated team scenarios with a pop-up near a path of a team of two or more;
+    // every replanning gives every flying member of the affected teams a path (from the
+    // event log alone); at least 50 team replannings are flown clean (no track breach, each
+    // team within 1 s of TOT* or the status naming the member sent home), and the failures
+    // are the two known ones at most.
+    use coplan::generator::{Family, generate};
+    let mut next = xorshift(0x7ea3_0001);
+    let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let (mut clean, mut failed) = (0, Vec::new());
+    for seed in 0..120u64 {
+        let base = generate(Family::Teams, 5000 + seed);
+        let method = if seed % 4 == 0 {
+            Method::Field
+        } else {
+            Method::Voronoi
+        };
+        let p = plan(&base, method);
+        let Some(team) = p.teams.iter().find(|t| t.members.len() >= 2) else {
+            continue;
+        };
+        let member =
+            &team.members[(unit() * team.members.len() as f64) as usize % team.members.len()];
+        let at = member
+            .path
+            .point_at(member.length_to_entry_m * (0.3 + 0.3 * unit()));
+        let centre = at + Point::from_angle(unit() * std::f64::consts::TAU) * (600.0 * unit());
+        let mut file = base.file().clone();
+        file.threats.push(coplan::scenario::Threat {
+            id: coplan::scenario::ThreatId("P".into()),
+            center_m: centre,
+            critical_radius_m: (400.0 + 300.0 * unit()).round(),
+            danger_radius_m: (1000.0 + 200.0 * unit()).round(),
+            power: 1.0,
+            known: false,
+            appears_s: 0.0,
+        });
+        let Ok(s) = Scenario::new(file, "team pop-up") else {
+            continue; // on a start, a target or another threat
+        };
+        let sim = simulate(&s, &p);
+        let (gaps, n) = crate::twin::team_replan_gaps(&s, &sim);
+        assert_eq!(gaps, Vec::<String>::new());
+        if n == 0 {
+            continue;
+        }
+        let breach = !crate::twin::track_breaches(&s, &sim).is_empty();
+        let together = sim.status.is_ok() && simultaneous(&sim);
+        let named = sim.status.to_string().contains("returned:");
+        if !breach && (together || named) {
+            clean += n;
+        } else {
+            failed.push(format!("{}: {}", s.name(), sim.status));
+        }
+    }
+    eprintln!("{clean} team replannings flown clean; failed: {failed:#?}");
+    assert!(clean >= 50, "only {clean} clean team replannings");
+    // Open: teams-5063 (U6's chain of masses, begun 2.1 km from the pop-up, is flown 588 m
+    // into the known R9; the same with `replan_scope = "affected"` and on 0333549, before
+    // team replanning) and teams-5112 (arrivals spread over 9.6 s: no common time over
+    // the offers, and the fallback keeps TOT*).
+    assert!(failed.len() <= 2, "{failed:#?}");
+}
+
+/// Every team's members all arrived, within 1 s of each other and of TOT*.
+fn simultaneous(sim: &Simulation) -> bool {
+    sim.teams.iter().all(|t| {
+        let arrivals: Vec<f64> = t
+            .members
+            .iter()
+            .filter_map(|&m| sim.flights[m].arrival_s)
+            .collect();
+        let lo = arrivals.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = arrivals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        arrivals.len() == t.members.len() && hi - lo <= 1.0 && (lo - t.tot_s).abs() <= 1.0
+    })
 }

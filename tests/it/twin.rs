@@ -334,3 +334,56 @@ pub fn raster_reachable(s: &Scenario) -> bool {
         vehicles as u32 >= t.team_min
     })
 }
+
+/// Every team member that a team-scope replanning left out, from the event log alone: after
+/// a danger check naming some vehicles, the replanning at the same time must give a path to
+/// every member of their teams still flying then (not arrived, not sent home or dropped out
+/// before or at that time). Also counts the replannings of teams with two members or more
+/// still flying.
+pub fn team_replan_gaps(s: &Scenario, sim: &coplan::sim::Simulation) -> (Vec<String>, usize) {
+    use coplan::sim::EventKind;
+    let (mut gaps, mut teams_replanned) = (Vec::new(), 0);
+    for (i, e) in sim.events.iter().enumerate() {
+        let EventKind::DangerCheck { vehicles: hit, .. } = &e.kind else {
+            continue;
+        };
+        let replanned = sim.events[i + 1..]
+            .iter()
+            .take_while(|r| r.t_s == e.t_s)
+            .find_map(|r| match &r.kind {
+                EventKind::Replanned { vehicles, .. } => Some(vehicles),
+                _ => None,
+            });
+        let Some(replanned) = replanned else {
+            continue;
+        };
+        let gone = |v| {
+            sim.events[..i].iter().chain(sim.events[i + 1..].iter().take_while(|r| r.t_s == e.t_s)).any(|r| {
+                matches!(&r.kind, EventKind::Returned { vehicle, .. } | EventKind::DroppedOut { vehicle } if *vehicle == v)
+            })
+        };
+        for team in sim
+            .teams
+            .iter()
+            .filter(|t| t.members.iter().any(|m| hit.contains(m)))
+        {
+            let flying: Vec<_> = team
+                .members
+                .iter()
+                .copied()
+                .filter(|&m| sim.flights[m.0].arrival_s.is_none_or(|a| a > e.t_s) && !gone(m))
+                .collect();
+            teams_replanned += usize::from(flying.len() >= 2);
+            for m in flying.into_iter().filter(|m| !replanned.contains(m)) {
+                gaps.push(format!(
+                    "{}: {} (team {}) not replanned at {:.1} s",
+                    s.name(),
+                    s.vehicles()[m.0].id,
+                    s.targets()[team.target.0].id,
+                    e.t_s
+                ));
+            }
+        }
+    }
+    (gaps, teams_replanned)
+}

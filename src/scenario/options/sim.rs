@@ -24,6 +24,31 @@ pub enum ReplanStrategy {
     Voronoi,
 }
 
+/// Who replans after a pop-up threat enters a path's danger area (`[sim] replan_scope`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReplanScope {
+    /// Paper §IV.B: every flying member of each team with an affected vehicle gets a new
+    /// candidate set from where it is (the affected: every replanner's path; the others:
+    /// their current path and the plan's global method from where they are), and the timing
+    /// stage matches TOT* again over those sets. Default.
+    #[default]
+    Team,
+    /// Only the affected vehicles get a new path (the first the strategy chain finds); the
+    /// timing stage re-times their teams with every other member on its current path.
+    Affected,
+}
+
+impl ReplanScope {
+    /// The name used in files: `team`, `affected`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Team => "team",
+            Self::Affected => "affected",
+        }
+    }
+}
+
 /// A vehicle that leaves the mission at a given time (`[[sim.dropout]]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Dropout {
@@ -46,6 +71,8 @@ pub struct SimOptions {
     pub tracking_length_m: f64,
     /// Replanning strategy. Default `auto`.
     pub replan: ReplanStrategy,
+    /// Who replans. Default `team`.
+    pub replan_scope: ReplanScope,
     /// Masses of the chain (≥ 4). Default 24.
     pub chain_masses: u32,
     /// Explicit steps of the warm-started re-diffusion (≥ 1). Default 400.
@@ -61,6 +88,7 @@ impl Default for SimOptions {
             substeps: 10,
             tracking_length_m: 150.0,
             replan: ReplanStrategy::Auto,
+            replan_scope: ReplanScope::Team,
             chain_masses: 24,
             rediffusion_steps: 400,
             dropout: Vec::new(),
