@@ -420,7 +420,9 @@ fn shortest_clear_length(
     Some(cost as f64 / 1000.0)
 }
 
-/// A generated scenario keeping only its first `threats` known threats (no pop-ups).
+/// A generated scenario keeping only its first `threats` known threats (no pop-ups), with
+/// λ = 1: the costs are lengths alone, so the best path is the roadmap's shortest (at lower λ
+/// the exposure term may rightly choose a longer way round a threat).
 fn with_few_threats(s: &Scenario, threats: usize) -> Scenario {
     let mut file = s.file().clone();
     let known: Vec<_> = file
@@ -437,6 +439,9 @@ fn with_few_threats(s: &Scenario, threats: usize) -> Scenario {
 
 #[test]
 fn with_sparse_threats_the_roadmap_finds_a_path_within_a_tenth_of_the_shortest() {
+    // Issue 16: with 0–2 threats the diagram has no or one edge; before the rings of tangent
+    // nodes 33 of these 295 pairs were more than 10 % longer than the shortest path, some had
+    // none at all.
     use coplan::generator::{Family, generate};
     let mut worst = (1.0, String::new());
     let (mut pairs, mut over) = (0, 0);
