@@ -160,11 +160,7 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
     }
     md.push_str("\n## Smoothness\n\nOver the members' paths up to their entry points (paper §IV.C-2): the total turning, the largest discrete curvature (the turn at a vertex over the mean of its two segments) and the smallest of the largest fillet radii each path can be flown with.\n\n| method | total turning (°) | max curvature (1/km) | smallest flyable radius (m) |\n|---|---:|---:|---:|\n");
     for r in &rows {
-        let radius = if r.smooth.flyable_radius_m.is_finite() {
-            format!("{:.0}", r.smooth.flyable_radius_m)
-        } else {
-            "∞".into()
-        };
+        let radius = super::whole_metres_or(r.smooth.flyable_radius_m, "∞");
         let _ = writeln!(
             md,
             "| {} | {:.1} | {:.2} | {radius} |",

@@ -31,6 +31,15 @@ pub use summary::summary_md;
 pub use svg::{Canvas, Style};
 pub use tot::tot_svg;
 
+/// `m` in whole metres, or `absent` when it is not finite (no shape, a straight path).
+pub fn whole_metres_or(m: f64, absent: &str) -> String {
+    if m.is_finite() {
+        format!("{m:.0}")
+    } else {
+        absent.to_string()
+    }
+}
+
 /// `n` and the noun, in the plural unless `n` is 1: "1 vehicle", "3 targets", "0 obstacles".
 ///
 /// ```

@@ -263,11 +263,7 @@ fn tracking_table(md: &mut String, s: &Scenario, sim: &Simulation) {
         let planned = smoothness(&to_entry(s, f, &f.initial_path));
         let flown = smoothness(&Polyline::new(f.xy_m.clone()));
         let ct = f.cross_track();
-        let radius = if planned.flyable_radius_m.is_finite() {
-            format!("{:.0}", planned.flyable_radius_m)
-        } else {
-            "∞".into()
-        };
+        let radius = super::whole_metres_or(planned.flyable_radius_m, "∞");
         let _ = writeln!(
             md,
             "| {} | {:.1} | {:.2} | {radius} | {:.2} | {:.2} | {:.1} | {:.1} |",

@@ -160,12 +160,7 @@ fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::Tim
     let shapes = s.known_keep_out_bare();
     for m in &t.members {
         let c = &plan.candidates[m.candidate];
-        let clearance = shapes.clearance(&m.path);
-        let clearance = if clearance.is_finite() {
-            format!("{clearance:.0}")
-        } else {
-            "–".into()
-        };
+        let clearance = super::whole_metres_or(shapes.clearance(&m.path), "–");
         let _ = writeln!(
             md,
             "| {} | {}{} | {:.2} | {:.2} | {:.4} | {:.1} | {:.1} | ({:.2}, {:.2}) | {} | {clearance} |",
