@@ -4,11 +4,12 @@
 //! simulation keeps no timing rules of its own: stretching, loiter orbits, entry spreading,
 //! the speed reserve and the final gate are the timing stage's.
 
-use super::Replanner;
+use super::{Phase, Replanner, Sim, SimTeam, Strategies};
 use crate::candidates::{Candidate, Source, normalise_costs};
 use crate::geom::Polyline;
-use crate::scenario::{Scenario, TargetIx};
+use crate::scenario::{Method, Scenario, TargetIx, VehicleIx};
 use crate::timing::{TeamStatus, coordinate};
+use std::time::Instant;
 
 /// One path offered to a team member in flight, and the replanner that made it.
 #[derive(Debug, Clone)]
@@ -71,4 +72,128 @@ pub fn rematch(state: &Scenario, offers: &[Vec<Offer>]) -> Result<Rematched, Str
         .collect::<Option<Vec<_>>>()
         .ok_or("a member was left without a timed path")?;
     Ok(Rematched { tot_s, paths })
+}
+
+impl Sim<'_> {
+    /// The member's current path from where it is, offered as it stands.
+    pub(super) fn kept(&self, v: VehicleIx) -> Offer {
+        Offer {
+            path: self.flights[v].remaining(),
+            how: Replanner::Retime,
+        }
+    }
+
+    /// The rest of the dropped vehicle's team carries on if it is still large enough, else
+    /// every vehicle still flying is reassigned from where it is (Voronoi roadmap: fast).
+    pub(super) fn after_dropout(&mut self, v: VehicleIx) {
+        let Some(k) = self.team_of(v) else {
+            return;
+        };
+        let target = self.teams[k].target;
+        let flying = self.flying_members(k);
+        if flying.len() as u32 >= self.scenario.targets()[target].team_min {
+            let t0 = Instant::now();
+            let offers: Vec<Vec<Offer>> = flying.iter().map(|&v| vec![self.kept(v)]).collect();
+            // Timing matches TOT* again over the members' current paths; without a common
+            // time they keep flying to the old one.
+            if let Ok(r) = self.rematch_team(&flying, target, &offers) {
+                for (&v, (path, _)) in flying.iter().zip(r.paths) {
+                    self.set_path(v, path);
+                }
+                self.teams[k].tot_s = r.tot_s;
+            }
+            let tots = vec![(target, self.teams[k].tot_s)];
+            self.push_replanned(flying, Strategies::new(vec![Replanner::Retime]), t0, tots);
+            return;
+        }
+        self.reassign();
+    }
+
+    /// Every vehicle still available (flying, or idle at its start) replanned from its
+    /// current state by the whole planner.
+    fn reassign(&mut self) {
+        let t0 = Instant::now();
+        let flying: Vec<VehicleIx> = VehicleIx::all(self.flights.len())
+            .filter(|&v| matches!(self.flights[v].phase, Phase::Flying | Phase::Idle))
+            .collect();
+        let unreached: Vec<TargetIx> = self
+            .teams
+            .iter()
+            .filter(|t| {
+                t.members
+                    .iter()
+                    .all(|&m| self.flights[m].arrival_s.is_none())
+            })
+            .map(|t| t.target)
+            .collect();
+        let replanned = self
+            .state_scenario(&flying, &unreached)
+            .map(|s| crate::plan::plan(&s, Method::Voronoi));
+        let Some(p) = replanned.filter(|p| p.ok()) else {
+            for v in flying {
+                if self.flights[v].phase == Phase::Flying {
+                    self.send_home(
+                        v,
+                        "its team fell below its minimum size and no reassignment exists",
+                    );
+                }
+            }
+            return;
+        };
+        // Map the sub-scenario's positions back (its vehicles are `flying`, its targets
+        // `unreached`, in order).
+        self.teams.retain(|t| !unreached.contains(&t.target));
+        let mut tots = Vec::new();
+        for team in &p.teams {
+            let target = unreached[team.target.0];
+            let tot = team.tot_s.unwrap_or(self.t);
+            let members: Vec<VehicleIx> =
+                team.members.iter().map(|m| flying[m.vehicle.0]).collect();
+            for (m, &v) in team.members.iter().zip(&members) {
+                self.flights[v].target = Some(target);
+                self.flights[v].phase = Phase::Flying;
+                self.set_path(v, m.path.clone());
+            }
+            self.teams.push(SimTeam {
+                target,
+                tot_s: tot,
+                members,
+            });
+            tots.push((target, tot));
+        }
+        let sent: Vec<VehicleIx> = p
+            .teams
+            .iter()
+            .flat_map(|t| t.members.iter().map(|m| flying[m.vehicle.0]))
+            .collect();
+        for &v in flying.iter().filter(|v| !sent.contains(v)) {
+            if self.flights[v].phase == Phase::Flying {
+                self.send_home(v, "not needed by the reassignment");
+            }
+        }
+        self.push_replanned(
+            sent,
+            Strategies::new(vec![Replanner::Reassignment]),
+            t0,
+            tots,
+        );
+    }
+
+    /// TOT* of `members` (flying to `target`) matched by the timing stage over `offers`,
+    /// from the current state. A vehicle inside the clearance margin (tracking may put it
+    /// there) cannot keep the margin: its state is then timed without it.
+    pub(super) fn rematch_team(
+        &self,
+        members: &[VehicleIx],
+        target: TargetIx,
+        offers: &[Vec<Offer>],
+    ) -> Result<Rematched, String> {
+        let state = self
+            .state_scenario(members, &[target])
+            .ok_or("the current state is not a valid scenario")?;
+        let state = self
+            .popups_as_danger(&state, members, offers)
+            .unwrap_or(state);
+        rematch(&self.in_flight_vehicles(&state, members, offers), offers)
+    }
 }

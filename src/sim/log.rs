@@ -1,8 +1,11 @@
 //! What a simulated flight leaves behind: the event log, the replanners named in it, the
 //! teams with their final TOT*, and the verdict.
 
-use super::Flight;
+use super::{Flight, Phase, Sim};
+use crate::gate::{Hazards, check_route};
+use crate::geom::Polyline;
 use crate::scenario::{Method, TargetIx, ThreatIx, VehicleIx};
+use std::time::Instant;
 
 /// One line of the event log.
 #[derive(Debug, Clone, PartialEq)]
@@ -202,4 +205,142 @@ pub struct Simulation {
     pub min_clearance_m: Vec<f64>,
     /// Wall time of the whole simulation, ms.
     pub wall_ms: f64,
+}
+
+impl Sim<'_> {
+    pub(super) fn push_replanned(
+        &mut self,
+        vehicles: Vec<VehicleIx>,
+        strategy: Strategies,
+        t0: Instant,
+        tot_s: Vec<(TargetIx, f64)>,
+    ) {
+        self.events.push(Event {
+            t_s: self.t,
+            kind: EventKind::Replanned {
+                vehicles,
+                strategy,
+                wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+                tot_s,
+            },
+        });
+    }
+
+    /// The vehicle that first detected pop-up `k` and its range, when that range lay inside
+    /// the pop-up's critical radius (it appeared on the vehicle, or its critical radius
+    /// exceeds the sensor range).
+    fn seen_from_inside(&self, k: ThreatIx) -> Option<(VehicleIx, f64)> {
+        let first = self.events.iter().find_map(|e| match e.kind {
+            EventKind::PopupDetected {
+                vehicle,
+                threat,
+                range_m,
+            } if threat == k => Some((vehicle, range_m)),
+            _ => None,
+        })?;
+        (first.1 < self.scenario.threats()[k].critical_radius_m).then_some(first)
+    }
+
+    /// Why vehicle `v` has not arrived, in words: the reason it was sent home, else that it
+    /// was still flying when the simulation stopped.
+    fn missing_reason(&self, v: VehicleIx) -> String {
+        let id = &self.vehicle(v).id;
+        let reason = self.events.iter().rev().find_map(|e| match &e.kind {
+            EventKind::Returned { vehicle, reason } if *vehicle == v => Some(reason.clone()),
+            _ => None,
+        });
+        match (self.flights[v].phase, reason) {
+            (Phase::DroppedOut, _) => format!("{id} dropped out"),
+            (_, Some(r)) => format!("{id} returned: {r}"),
+            _ => format!("{id} still flying at {:.1} s", self.t),
+        }
+    }
+
+    pub(super) fn finish(self) -> Simulation {
+        let mut problems = Vec::new();
+        for t in &self.teams {
+            let arrivals: Vec<f64> = t
+                .members
+                .iter()
+                .filter_map(|&m| self.flights[m].arrival_s)
+                .collect();
+            let id = &self.scenario.targets()[t.target].id;
+            let flying = t
+                .members
+                .iter()
+                .filter(|&&m| self.flights[m].phase != Phase::DroppedOut)
+                .count();
+            if arrivals.len() < flying || arrivals.is_empty() {
+                let why: Vec<String> = t
+                    .members
+                    .iter()
+                    .filter(|&&m| self.flights[m].arrival_s.is_none())
+                    .map(|&m| self.missing_reason(m))
+                    .collect();
+                problems.push(format!(
+                    "{id}: not every member arrived ({})",
+                    why.join(", ")
+                ));
+            } else {
+                let spread = arrivals.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+                    - arrivals.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+                if spread > 1.0 {
+                    problems.push(format!("{id}: arrivals spread over {spread:.2} s"));
+                }
+            }
+        }
+        // The gate on every flown track: out of every known critical area and obstacle (pop-ups
+        // count from their appearance, through the clearances below). The area is the planned
+        // paths' bound; a track may leave it by its tracking error where a path runs along the
+        // edge.
+        let hazards = Hazards::flown(self.scenario);
+        for f in &self.flights {
+            let track = Polyline::new(f.xy_m.clone());
+            if let Some(v) = check_route(&hazards, &track).into_iter().find(|v| {
+                matches!(
+                    v,
+                    crate::gate::Violation::CriticalArea { .. }
+                        | crate::gate::Violation::Obstacle { .. }
+                )
+            }) {
+                problems.push(format!("track of {}: {v}", self.vehicle(f.vehicle).id));
+            }
+        }
+        if let Some((k, c)) = self
+            .min_clearance
+            .iter()
+            .enumerate()
+            .find(|(_, c)| **c < 0.0)
+        {
+            let threat = &self.scenario.threats()[k];
+            problems.push(format!(
+                "breach of the critical area of {} by {:.1} m{}",
+                threat.id,
+                -c,
+                self.seen_from_inside(ThreatIx(k))
+                    .map(|(v, range_m)| format!(
+                        " ({} appeared {range_m:.0} m from {}, inside its {:.0} m critical \
+                         radius: no path could have avoided it)",
+                        threat.id,
+                        self.vehicle(v).id,
+                        threat.critical_radius_m
+                    ))
+                    .unwrap_or_default()
+            ));
+        }
+        Simulation {
+            method: self.plan.method,
+            status: if problems.is_empty() {
+                SimStatus::Ok
+            } else {
+                SimStatus::Problems(problems)
+            },
+            dt_s: self.scenario.file().sim.dt_s,
+            flights: self.flights,
+            events: self.events,
+            teams: self.teams,
+            min_clearance_m: self.min_clearance,
+            wall_ms: 0.0,
+        }
+    }
 }

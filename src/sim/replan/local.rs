@@ -1,13 +1,14 @@
-//! Local replanning around a pop-up threat (paper §III.C, Bortoff 2000; algorithms.md §7):
-//! the danger check, the chain of masses (equilibrium as the minimiser of its energy, by
-//! argmin's L-BFGS) and the scanning route. Every path here is a vehicle's remaining path:
-//! its first point is where the vehicle is now.
+//! The local replanners around a pop-up threat (paper §III.C, Bortoff 2000; algorithms.md §7):
+//! the chain of masses (equilibrium as the minimiser of its energy, by argmin's L-BFGS) and
+//! the scanning route. Every path here is a vehicle's remaining path: its first point is where
+//! the vehicle is now.
 
-use super::track::Pose;
+use super::Input;
 use crate::candidates::resample;
 use crate::gate::TRACKING_MARGIN_M;
 use crate::geom::{Circle, KeepOut, Point, Polyline};
 use crate::scenario::Threat;
+use crate::sim::track::Pose;
 use argmin::core::{CostFunction, Error, Executor, Gradient, State};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
@@ -108,6 +109,33 @@ impl Gradient for Chain {
         Ok(g)
     }
 }
+
+/// The chain of masses for `input`: its remaining path bent round the pop-up, the chain's
+/// ends no nearer the vehicle than two minimum turn radii.
+pub(super) fn chain(input: &Input) -> Option<Polyline> {
+    let threats: Vec<Threat> = input.world.known_threats().cloned().collect();
+    let masses = input.world.file().sim.chain_masses as usize;
+    let lead_m = 2.0 * input.r_min_m();
+    chain_of_masses(
+        &input.rest,
+        input.popup,
+        &threats,
+        input.keep_out,
+        masses,
+        lead_m,
+    )
+}
+
+/// The scanning route for `input`, its turns a little wider than the minimum: drawn as
+/// chords, an arc at exactly R_min fails the timing stage's turn check (392 m for 400 m on the
+/// paper pop-up).
+pub(super) fn scan(input: &Input) -> Option<Polyline> {
+    let r = SCAN_TURN_MARGIN * input.r_min_m();
+    scanning_route(input.pose, &input.rest, input.popup, input.keep_out, r)
+}
+
+/// Radius of the scanning route's turns, as a multiple of the minimum turn radius.
+const SCAN_TURN_MARGIN: f64 = 1.05;
 
 /// Chain of masses: the section of `path` from three danger radii before it enters the
 /// pop-up's danger area (but no nearer the vehicle than `lead_m`, so the vehicle is not asked

@@ -1,0 +1,351 @@
+//! Replanning after a pop-up (paper §IV.B): the danger check, each member's new candidate
+//! paths from its current state, and the team's TOT* matched again by the timing stage.
+//!
+//! Every replanner is one function from one [`Input`] (`local`: the chain of masses and the
+//! scanning route; `global`: re-diffusion and the rebuilt roadmap), dispatched in [`run`];
+//! [`new_paths`] chains them as `[sim] replan` asks and passes each path through the gate.
+//! Adding a replanner is one [`Replanner`] variant, one function and one arm of [`run`].
+
+mod global;
+mod local;
+
+pub use local::{chain_of_masses, scanning_route, span_inside};
+
+use super::crew::Offer;
+use super::track::Pose;
+use super::{Event, EventKind};
+use super::{Phase, Replanner, Sim, Strategies};
+use crate::flyable::ease_corners;
+use crate::gate::{Hazards, check_route, clear_as, turn_ok};
+use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
+use crate::plan::Plan;
+use crate::scenario::{Method, ReplanScope, ReplanStrategy, Scenario, TargetIx, Threat};
+use crate::scenario::{ThreatIx, VehicleIx};
+use std::time::Instant;
+
+/// What every replanner is given: one vehicle's state, what is known now, and the pop-up.
+pub struct Input<'a> {
+    /// The scenario with every detected pop-up known.
+    pub world: &'a Scenario,
+    /// The scenario the plan was made for (its grid, for re-diffusion without a plan field).
+    pub initial: &'a Scenario,
+    /// The plan being flown.
+    pub plan: &'a Plan,
+    /// The vehicle replanned.
+    pub vehicle: VehicleIx,
+    /// Its target.
+    pub target: TargetIx,
+    /// Now, s.
+    pub t_s: f64,
+    /// Where the vehicle is and where it points.
+    pub pose: Pose,
+    /// Its remaining path, from `pose.at`.
+    pub rest: Polyline,
+    /// The pop-up that triggered the replanning.
+    pub popup: &'a Threat,
+    /// Every known critical area and obstacle (with the clearance margin).
+    pub keep_out: &'a KeepOut,
+}
+
+impl Input<'_> {
+    /// The vehicle's minimum turn radius, m.
+    pub fn r_min_m(&self) -> f64 {
+        self.world.vehicles()[self.vehicle].min_turn_radius_m
+    }
+
+    /// The vehicle and its pose, as [`super::state::state_scenario`] takes them.
+    pub fn state(&self) -> (VehicleIx, Pose) {
+        (self.vehicle, self.pose)
+    }
+
+    fn circle(&self) -> Circle {
+        self.world.targets()[self.target].detection_circle()
+    }
+
+    /// `path` can be flown at the minimum turn radius from the current heading up to the
+    /// entry point.
+    fn flyable(&self, path: &Polyline) -> bool {
+        flyable_leaving(self.pose.heading, Some(self.circle()), self.r_min_m(), path)
+    }
+}
+
+/// The raw paths of one replanner for `input`, best first (not yet gated).
+pub fn run(how: Replanner, input: &Input) -> Vec<Polyline> {
+    match how {
+        Replanner::ChainOfMasses => local::chain(input).into_iter().collect(),
+        Replanner::Scanning => local::scan(input).into_iter().collect(),
+        Replanner::Rediffusion => global::rediffusion(input).into_iter().collect(),
+        Replanner::Voronoi => global::voronoi(input),
+        // Not path finders: they re-time or reassign whole teams.
+        Replanner::Reassignment | Replanner::Retime => Vec::new(),
+    }
+}
+
+/// Which of a vehicle's new paths are wanted (see [`new_paths`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wanted {
+    /// The first path the configured chain of replanners finds.
+    First,
+    /// Every path of every replanner in the chain.
+    All,
+    /// The paths of the plan's global method alone (re-diffusion for a field plan, the
+    /// rebuilt roadmap otherwise).
+    Global,
+}
+
+/// The replanners to try, in order: `[sim] replan` (`auto`: chain of masses, scanning route,
+/// then the plan's global method), or the global method alone for [`Wanted::Global`].
+fn chain(strategy: ReplanStrategy, method: Method, wanted: Wanted) -> Vec<Replanner> {
+    let global = match method {
+        Method::Field => Replanner::Rediffusion,
+        _ => Replanner::Voronoi,
+    };
+    match (strategy, wanted) {
+        (_, Wanted::Global) => vec![global],
+        (ReplanStrategy::Auto, _) => vec![Replanner::ChainOfMasses, Replanner::Scanning, global],
+        (ReplanStrategy::ChainOfMasses, _) => vec![Replanner::ChainOfMasses],
+        (ReplanStrategy::Scanning, _) => vec![Replanner::Scanning],
+        (ReplanStrategy::Rediffusion, _) => vec![Replanner::Rediffusion],
+        (ReplanStrategy::Voronoi, _) => vec![Replanner::Voronoi],
+    }
+}
+
+/// New paths for `input`'s vehicle around its pop-up, each with its replanner. Each path (a
+/// graph or grid path with its corners too sharp for the turn radius eased, as the plan's
+/// candidates are) begins with the turn from the vehicle's current heading, and counts only
+/// when that whole path passes the gate: clear of everything known now (the detected pop-ups
+/// included) and in the area. Within one replanner's paths the flyable ones come first.
+pub fn new_paths(input: &Input, wanted: Wanted) -> Vec<(Polyline, Replanner)> {
+    let strategy = input.initial.file().sim.replan;
+    let hazards = Hazards::known(input.world);
+    let r_min = input.r_min_m();
+    // Easing keeps out of the pop-up's danger area too, which the replanners avoid.
+    let ease_keep_out = input
+        .keep_out
+        .clone()
+        .with_circles([input.popup.danger_circle()]);
+    let gated = |p: Polyline, how: Replanner| {
+        // The chain of masses and the scanning route are smooth where they bend round the
+        // pop-up; easing would replace their arcs by chords the vehicle cuts inside.
+        let graph = matches!(how, Replanner::Voronoi | Replanner::Rediffusion);
+        let p = if graph {
+            ease_corners(&p, r_min, &input.circle(), &ease_keep_out)
+        } else {
+            p
+        };
+        let p = depart(&p, input.pose.heading, r_min, clear_as(&hazards, &p));
+        check_route(&hazards, &p).is_empty().then_some((p, how))
+    };
+    let mut found = Vec::new();
+    for how in chain(strategy, input.plan.method, wanted) {
+        let (mut good, rest): (Vec<_>, Vec<_>) = run(how, input)
+            .into_iter()
+            .filter_map(|p| gated(p, how))
+            .partition(|(p, _)| input.flyable(p));
+        good.extend(rest);
+        found.extend(good);
+        if wanted == Wanted::First && !found.is_empty() {
+            found.truncate(1);
+            break;
+        }
+    }
+    found
+}
+
+/// `path` can be flown at `r_min_m` leaving at `heading` (rad) up to its entry into
+/// `circle` (a corner that cannot is cut short in flight, through whatever lies inside it).
+pub(super) fn flyable_leaving(
+    heading: f64,
+    circle: Option<Circle>,
+    r_min_m: f64,
+    path: &Polyline,
+) -> bool {
+    let heading = Some(Point::from_angle(heading));
+    circle.is_none_or(|c| {
+        turn_ok(
+            flyable_radius_leaving(&path.split_at_entry(&c).0, heading),
+            r_min_m,
+        )
+    })
+}
+
+impl Sim<'_> {
+    /// Danger check, then new paths for every vehicle whose remaining path enters the
+    /// pop-up's danger area, and TOT* matched again for their teams by the timing stage
+    /// (`[sim] replan_scope`: with `team` every flying member of those teams gets a new
+    /// candidate set, with `affected` only the affected vehicles get a new path).
+    pub(super) fn replan(&mut self, threat: ThreatIx) {
+        let t0 = Instant::now();
+        let popup = self.world.threats()[threat].clone();
+        let danger = popup.danger_circle();
+        let affected: Vec<VehicleIx> = VehicleIx::all(self.flights.len())
+            .filter(|&v| self.flights[v].phase == Phase::Flying)
+            .filter(|&v| self.flights[v].remaining().hits_circle(&danger))
+            .collect();
+        self.events.push(Event {
+            t_s: self.t,
+            kind: EventKind::DangerCheck {
+                threat,
+                vehicles: affected.clone(),
+            },
+        });
+        if affected.is_empty() {
+            self.events.push(Event {
+                t_s: self.t,
+                kind: EventKind::NoReplanNeeded { threat },
+            });
+            return;
+        }
+        let mut teams: Vec<usize> = affected.iter().filter_map(|&v| self.team_of(v)).collect();
+        teams.sort_unstable();
+        teams.dedup();
+        let scope = self.scenario.file().sim.replan_scope;
+        let (mut vehicles, mut strategies, mut tots) = (Vec::new(), Vec::new(), Vec::new());
+        for k in teams {
+            if let Some((members, used, tot)) = self.replan_team(k, &popup, &affected, scope) {
+                vehicles.extend(members);
+                strategies.extend(used);
+                tots.push((self.teams[k].target, tot));
+            }
+        }
+        if strategies.is_empty() {
+            return; // every affected vehicle was sent home (logged as `returned`)
+        }
+        vehicles.sort_unstable();
+        self.push_replanned(vehicles, Strategies::new(strategies), t0, tots);
+    }
+
+    /// The paths offered to flying member `v` after `popup`, by `scope`: with `team` the
+    /// affected get every replanner's path and the others their current path and the global
+    /// method's; with `affected` the affected get the first path found and the others keep
+    /// theirs. Offers into the pop-up's danger area (the danger check's own rule: they would be
+    /// affected at once) and offers not flyable from here (the timing stage would spend its
+    /// convex programs smoothing them) count only when the member has no other.
+    fn offers(
+        &self,
+        v: VehicleIx,
+        popup: &Threat,
+        affected: &[VehicleIx],
+        scope: ReplanScope,
+    ) -> Vec<Offer> {
+        let hit = affected.contains(&v);
+        let wanted = match (scope, hit) {
+            (ReplanScope::Team, true) => Wanted::All,
+            (ReplanScope::Team, false) => Wanted::Global,
+            (ReplanScope::Affected, true) => Wanted::First,
+            (ReplanScope::Affected, false) => return vec![self.kept(v)],
+        };
+        let Some(target) = self.flights[v].target else {
+            return Vec::new();
+        };
+        let keep_out = self.world.known_keep_out();
+        let input = Input {
+            world: &self.world,
+            initial: self.scenario,
+            plan: self.plan,
+            vehicle: v,
+            target,
+            t_s: self.t,
+            pose: self.flights[v].pose,
+            rest: self.flights[v].remaining(),
+            popup,
+            keep_out: &keep_out,
+        };
+        let mut offers: Vec<Offer> = new_paths(&input, wanted)
+            .into_iter()
+            .map(|(path, how)| Offer { path, how })
+            .collect();
+        if !hit {
+            offers.insert(0, self.kept(v));
+        }
+        let danger = popup.danger_circle();
+        if offers.iter().any(|o| !o.path.hits_circle(&danger)) {
+            offers.retain(|o| !o.path.hits_circle(&danger));
+        }
+        if offers.iter().any(|o| self.flyable_from_here(v, &o.path)) {
+            offers.retain(|o| self.flyable_from_here(v, &o.path));
+        }
+        offers
+    }
+
+    /// New paths and TOT* for team `k` after `popup`: the offers of its flying members by
+    /// `scope`, matched by the timing stage. With `team`, when timing finds no common time
+    /// over the full sets, the `affected` offers are tried. When that fails too, the affected
+    /// members fly their first new path and TOT* stays (the arrival spread says so). An
+    /// affected member with no path around the pop-up is sent home. Returns the members
+    /// given paths, the replanners used and TOT*, or `None` when none is left flying.
+    fn replan_team(
+        &mut self,
+        k: usize,
+        popup: &Threat,
+        affected: &[VehicleIx],
+        scope: ReplanScope,
+    ) -> Option<(Vec<VehicleIx>, Vec<Replanner>, f64)> {
+        let mut members = self.flying_members(k);
+        let mut offers: Vec<Vec<Offer>> = members
+            .iter()
+            .map(|&v| self.offers(v, popup, affected, scope))
+            .collect();
+        for (&v, o) in members.iter().zip(&offers) {
+            if o.is_empty() {
+                self.send_home(v, "no path around the pop-up threat");
+            }
+        }
+        let keep: Vec<bool> = offers.iter().map(|o| !o.is_empty()).collect();
+        let mut flags = keep.iter();
+        members.retain(|_| *flags.next().unwrap_or(&false));
+        offers.retain(|o| !o.is_empty());
+        if members.is_empty() {
+            return None;
+        }
+        let target = self.teams[k].target;
+        let mut matched = self.rematch_team(&members, target, &offers);
+        if matched.is_err() && scope == ReplanScope::Team {
+            let narrow: Vec<Vec<Offer>> = members
+                .iter()
+                .map(|&v| self.offers(v, popup, affected, ReplanScope::Affected))
+                .collect();
+            if narrow.iter().all(|o| !o.is_empty()) {
+                matched = self.rematch_team(&members, target, &narrow);
+                offers = narrow;
+            }
+        }
+        let (used, tot) = match matched {
+            Ok(r) => {
+                // The replanners that made new paths (`retime` alone when every member keeps
+                // its path).
+                let mut used: Vec<Replanner> = r.paths.iter().map(|(_, how)| *how).collect();
+                if used.iter().any(|&h| h != Replanner::Retime) {
+                    used.retain(|&h| h != Replanner::Retime);
+                }
+                for (&v, (path, _)) in members.iter().zip(r.paths) {
+                    self.set_path(v, path);
+                }
+                self.teams[k].tot_s = r.tot_s;
+                (used, r.tot_s)
+            }
+            Err(_) => {
+                let mut used = Vec::new();
+                for (&v, o) in members.iter().zip(&offers) {
+                    if affected.contains(&v) {
+                        self.set_path(v, o[0].path.clone());
+                        used.push(o[0].how);
+                    }
+                }
+                (used, self.teams[k].tot_s)
+            }
+        };
+        Some((members, used, tot))
+    }
+
+    /// [`flyable_leaving`] for flying vehicle `v` from its current heading to its target.
+    pub(super) fn flyable_from_here(&self, v: VehicleIx, path: &Polyline) -> bool {
+        let r_min = self.vehicle(v).min_turn_radius_m;
+        flyable_leaving(
+            self.flights[v].pose.heading,
+            self.target_circle(v),
+            r_min,
+            path,
+        )
+    }
+}
