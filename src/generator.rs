@@ -9,6 +9,7 @@
 //! Entry points: [`generate`], [`Family`].
 
 use crate::geom::Point;
+use crate::rng::{SplitMix64, unit};
 use crate::scenario::{
     Area, Limits, ObstacleId, ObstacleSpec, PlannerOptions, Scenario, ScenarioFile, SimOptions,
     SpeedRange, Target, TargetId, Threat, ThreatId, Vehicle, VehicleId,
@@ -64,26 +65,24 @@ impl fmt::Display for Family {
     }
 }
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a fixed, portable stream.
-struct Rng(u64);
+/// The family's own stream of the seed ([`crate::rng`]: fixed and portable).
+struct Rng(SplitMix64);
 
 impl Rng {
     fn new(family: Family, seed: u64) -> Self {
         let salt = Family::ALL.iter().position(|f| *f == family).unwrap_or(0) as u64;
-        Self(seed ^ salt.wrapping_mul(0xA076_1D64_78BD_642F))
+        Self(SplitMix64::new(
+            seed ^ salt.wrapping_mul(0xA076_1D64_78BD_642F),
+        ))
     }
 
     fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// Uniform in [lo, hi).
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        lo + (hi - lo) * unit(self.next_u64())
     }
 
     /// Uniform integer in lo..=hi.

@@ -17,6 +17,7 @@ pub mod geom;
 pub mod plan;
 pub mod progress;
 pub mod report;
+pub mod rng;
 pub mod roadmap;
 pub mod scenario;
 pub mod sim;

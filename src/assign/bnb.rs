@@ -43,12 +43,8 @@ pub struct FailureInjection {
 
 impl FailureInjection {
     fn fails(&self, node: usize) -> bool {
-        // splitmix64 of (seed, node): well mixed, the same on every machine.
-        let mut z = self.seed ^ (node as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        node > 1 && ((z >> 11) as f64 / (1u64 << 53) as f64) < self.rate
+        // A hash of (seed, node): well mixed, the same on every machine.
+        node > 1 && crate::rng::unit(crate::rng::mix2(self.seed, node as u64)) < self.rate
     }
 }
 

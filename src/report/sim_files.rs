@@ -99,6 +99,17 @@ fn event_json(s: &Scenario, t_s: f64, e: &EventKind) -> Value {
             o.insert("threat".into(), json!(tid(threat)));
             o.insert("range_m".into(), json!(range_m));
         }
+        EventKind::PopupEstimated {
+            threat,
+            samples,
+            critical_radius_m,
+            danger_radius_m,
+        } => {
+            o.insert("threat".into(), json!(tid(threat)));
+            o.insert("samples".into(), json!(samples));
+            o.insert("critical_radius_m".into(), json!(critical_radius_m));
+            o.insert("danger_radius_m".into(), json!(danger_radius_m));
+        }
         EventKind::DangerCheck { threat, vehicles } => {
             o.insert("threat".into(), json!(tid(threat)));
             o.insert(
@@ -157,6 +168,15 @@ pub fn event_text(s: &Scenario, kind: &EventKind) -> String {
             vid(*vehicle),
             s.threats()[*threat].id,
             range_m
+        ),
+        EventKind::PopupEstimated {
+            threat,
+            samples,
+            critical_radius_m,
+            danger_radius_m,
+        } => format!(
+            "estimate for {} from {samples} power samples: critical radius {critical_radius_m:.0} m, danger radius {danger_radius_m:.0} m",
+            s.threats()[*threat].id
         ),
         EventKind::DangerCheck { threat, vehicles } => format!(
             "danger check for {}: {}",

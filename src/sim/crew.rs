@@ -194,6 +194,23 @@ impl Sim<'_> {
         let state = self
             .popups_as_danger(&state, members, offers)
             .unwrap_or(state);
-        rematch(&self.in_flight_vehicles(&state, members, offers), offers)
+        let timed = rematch(
+            &self.in_flight_vehicles(&state, members, offers, 1.0),
+            offers,
+        );
+        match timed {
+            // The timing stage's own changes (stretching, a spread entry point) may sharpen a
+            // corner of an offer flyable as it stands: timed once more at a radius the flight
+            // rounds wider, the time-to-go law absorbing the difference.
+            Err(why) if why.starts_with("turn_radius") => rematch(
+                &self.in_flight_vehicles(&state, members, offers, RETRY_RADIUS_SHARE),
+                offers,
+            ),
+            timed => timed,
+        }
     }
 }
+
+/// Share of the minimum turn radius a team is timed at once more when the timing stage's own
+/// changes to the offers broke the turn radius.
+const RETRY_RADIUS_SHARE: f64 = 0.9;

@@ -28,6 +28,18 @@ pub enum EventKind {
         /// Distance to the threat's centre, m.
         range_m: f64,
     },
+    /// The `paper` pop-up model's estimate, after `[sim] estimate_s` of observation: the radii
+    /// the team plans with from now on.
+    PopupEstimated {
+        /// Threat index.
+        threat: ThreatIx,
+        /// Received-power samples the estimate used.
+        samples: usize,
+        /// Estimated critical radius, m.
+        critical_radius_m: f64,
+        /// Danger radius: the distance at detection, m (at least the critical radius).
+        danger_radius_m: f64,
+    },
     /// The danger check after a detection: the vehicles whose remaining path enters the new
     /// threat's danger area (empty: none, followed by `no_replan_needed`).
     DangerCheck {
@@ -78,6 +90,7 @@ impl EventKind {
     pub fn name(&self) -> &'static str {
         match self {
             Self::PopupDetected { .. } => "popup_detected",
+            Self::PopupEstimated { .. } => "popup_estimated",
             Self::DangerCheck { .. } => "danger_check",
             Self::NoReplanNeeded { .. } => "no_replan_needed",
             Self::Replanned { .. } => "replanned",
@@ -284,8 +297,21 @@ impl Sim<'_> {
             } else {
                 let spread = arrivals.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
                     - arrivals.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+                // The arrival farthest from TOT*: a team of one, or a team re-timed without
+                // success, may arrive together but not when it was timed to.
+                let off = arrivals
+                    .iter()
+                    .map(|a| a - t.tot_s)
+                    .fold(0.0_f64, |m, d| if d.abs() > m.abs() { d } else { m });
                 if spread > 1.0 {
                     problems.push(format!("{id}: arrivals spread over {spread:.2} s"));
+                } else if off.abs() > 1.0 {
+                    problems.push(format!(
+                        "{id}: arrived {:.2} s {} TOT* {:.1} s",
+                        off.abs(),
+                        if off > 0.0 { "after" } else { "before" },
+                        t.tot_s
+                    ));
                 }
             }
         }

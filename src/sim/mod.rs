@@ -11,6 +11,7 @@
 mod crew;
 mod log;
 pub mod replan;
+pub mod sensing;
 mod state;
 pub mod track;
 
@@ -163,6 +164,8 @@ struct Sim<'a> {
     teams: Vec<SimTeam>,
     events: Vec<Event>,
     detected: Vec<bool>,
+    /// Pop-ups detected whose critical radius is still being estimated (`paper` model).
+    observing: Vec<sensing::Observation>,
     dropped: Vec<bool>,
     min_clearance: Vec<f64>,
     t: f64,
@@ -200,6 +203,7 @@ impl<'a> Sim<'a> {
             teams,
             events: Vec::new(),
             detected: vec![false; scenario.threats().len()],
+            observing: Vec::new(),
             dropped: vec![false; scenario.sim_dropouts().len()],
             min_clearance: vec![f64::INFINITY; scenario.threats().len()],
             t: 0.0,
@@ -262,6 +266,9 @@ impl<'a> Sim<'a> {
                 self.sense();
             }
             self.record();
+            if !self.observing.is_empty() {
+                self.observe();
+            }
             meter.set(self.t as u64, || {
                 let flying = self.flights.iter().filter(|f| f.phase == Phase::Flying);
                 format!("t = {:.0} s, {} flying", self.t, flying.count())
@@ -406,18 +413,8 @@ impl<'a> Sim<'a> {
                         range_m,
                     },
                 });
-                self.learn(k);
-                self.replan(k);
+                self.detected_popup(k, range_m);
             }
-        }
-    }
-
-    /// The pop-up becomes known to everyone.
-    fn learn(&mut self, threat: ThreatIx) {
-        let mut file = self.world.file().clone();
-        file.threats[threat.0].known = true;
-        if let Ok(s) = Scenario::new(file, "world") {
-            self.world = s;
         }
     }
 }

@@ -82,16 +82,19 @@ impl Sim<'_> {
     /// (an escape begun inside the pop-up's danger area, or a chain of masses whose junction
     /// no easing rounds) timed at the radius its best offer needs, down to
     /// [`ESCAPE_RADIUS_SHARE`] of the minimum. The flight itself still turns no tighter than
-    /// v/R_min allows; it rounds that corner wider and the time-to-go law absorbs it.
+    /// v/R_min allows; it rounds that corner wider and the time-to-go law absorbs it. Every
+    /// minimum radius is first scaled by `radius_share` (≤ 1).
     pub(super) fn in_flight_vehicles(
         &self,
         state: &Scenario,
         members: &[VehicleIx],
         offers: &[Vec<Offer>],
+        radius_share: f64,
     ) -> Scenario {
         let mut file = state.file().clone();
         for ((x, &v), own) in file.vehicles.iter_mut().zip(members).zip(offers) {
             x.speed_mps.max = (x.speed_mps.max * (1.0 - IN_FLIGHT_RESERVE)).max(x.speed_mps.min);
+            x.min_turn_radius_m *= radius_share;
             let heading = Some(Point::from_angle(self.flights[v].pose.heading));
             let best = self.target_circle(v).map_or(f64::INFINITY, |c| {
                 own.iter()
@@ -118,7 +121,7 @@ impl Sim<'_> {
     ) -> Option<Scenario> {
         let mut file = state.file().clone();
         for (k, threat) in file.threats.iter_mut().enumerate() {
-            if self.scenario.threats()[k].known || !self.detected[k] {
+            if self.scenario.threats()[k].known || !self.world.threats()[k].known {
                 continue;
             }
             let centre = threat.center_m;

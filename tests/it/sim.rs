@@ -7,7 +7,7 @@ use crate::support::{report_of, xorshift};
 use coplan::Scenario;
 use coplan::geom::{Circle, KeepOut, Point, Polyline, point_segment_distance};
 use coplan::plan::plan;
-use coplan::scenario::{Format, Method, ScenarioFile, VehicleIx};
+use coplan::scenario::{Format, Method, PopupModel, ScenarioFile, VehicleIx};
 use coplan::sim::replan::{chain_of_masses, scanning_route};
 use coplan::sim::track::{Pose, Reference, errors, step, turn_rate};
 use coplan::sim::{EventKind, Simulation, simulate};
@@ -703,6 +703,31 @@ fn team_replanning_on_random_popups_replans_every_member_and_keeps_them_together
     // event log alone); at least 50 team replannings are flown clean (no track breach, each
     // team within 1 s of TOT* or the status naming the member sent home), and the failures
     // are the two known ones at most.
+    let (clean, failed) = random_team_popups(PopupModel::Known);
+    assert!(clean >= 50, "only {clean} clean team replannings");
+    // Open: teams-5063 (U6's chain of masses, begun 2.1 km from the pop-up, is flown 588 m
+    // into the known R9; the same with `replan_scope = "affected"` and on 0333549, before
+    // team replanning) and teams-5112 (arrivals spread over 9.6 s: no common time over
+    // the offers, and the fallback keeps TOT*).
+    assert!(failed.len() <= 2, "{failed:#?}");
+}
+
+#[test]
+fn with_the_paper_popup_model_random_popups_are_estimated_and_flown_around() {
+    // The same scenarios with `popup_model = "paper"`: the team keeps flying for estimate_s
+    // while it samples the radar, then plans with the estimated radii. Every replanning
+    // still reaches every member; at least 50 are flown clean.
+    let (clean, failed) = random_team_popups(PopupModel::Paper);
+    assert!(clean >= 50, "only {clean} clean team replannings");
+    // Open: teams-5103 (U3, alone for T2, arrives 5.2 s after TOT*: its only offer, a chain
+    // of masses, needs a 40 m turn once timed, and the fallback keeps TOT*).
+    assert!(failed.len() <= 1, "{failed:#?}");
+}
+
+/// The random team pop-ups of the two tests above flown with `model`: the team replannings
+/// flown clean, and the scenarios that were not (with their status). Every replanning must
+/// reach every flying member of the affected teams.
+fn random_team_popups(model: PopupModel) -> (usize, Vec<String>) {
     use coplan::generator::{Family, generate};
     let mut next = xorshift(0x7ea3_0001);
     let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
@@ -734,31 +759,103 @@ fn team_replanning_on_random_popups_replans_every_member_and_keeps_them_together
             known: false,
             appears_s: 0.0,
         });
+        file.sim.popup_model = model;
         let Ok(s) = Scenario::new(file, "team pop-up") else {
             continue; // on a start, a target or another threat
         };
         let sim = simulate(&s, &p);
+        if model == PopupModel::Paper {
+            assert_estimates_follow_detections(&s, &sim);
+        }
         let (gaps, n) = crate::twin::team_replan_gaps(&s, &sim);
         assert_eq!(gaps, Vec::<String>::new());
         if n == 0 {
             continue;
         }
-        let breach = !crate::twin::track_breaches(&s, &sim).is_empty();
+        let breaches = crate::twin::track_breaches(&s, &sim);
         let together = sim.status.is_ok() && simultaneous(&sim);
         let named = sim.status.to_string().contains("returned:");
-        if !breach && (together || named) {
+        if breaches.is_empty() && (together || named) {
             clean += n;
         } else {
-            failed.push(format!("{}: {}", s.name(), sim.status));
+            failed.push(format!(
+                "{}: {}; twin: {breaches:?}; arrivals {:?}, TOT* {:?}",
+                s.name(),
+                sim.status,
+                sim.flights.iter().map(|f| f.arrival_s).collect::<Vec<_>>(),
+                sim.teams.iter().map(|t| t.tot_s).collect::<Vec<_>>()
+            ));
         }
     }
-    eprintln!("{clean} team replannings flown clean; failed: {failed:#?}");
-    assert!(clean >= 50, "only {clean} clean team replannings");
-    // Open: teams-5063 (U6's chain of masses, begun 2.1 km from the pop-up, is flown 588 m
-    // into the known R9; the same with `replan_scope = "affected"` and on 0333549, before
-    // team replanning) and teams-5112 (arrivals spread over 9.6 s: no common time over
-    // the offers, and the fallback keeps TOT*).
-    assert!(failed.len() <= 2, "{failed:#?}");
+    eprintln!(
+        "{}: {clean} team replannings flown clean; failed: {failed:#?}",
+        model.as_str()
+    );
+    (clean, failed)
+}
+
+/// Under the `paper` model every detection is followed, `estimate_s` later, by one estimate
+/// whose danger radius is the detection range and whose critical radius lies within the
+/// estimator's reach of the truth; no danger check comes before it.
+fn assert_estimates_follow_detections(s: &Scenario, sim: &Simulation) {
+    let o = &s.file().sim;
+    for (i, e) in sim.events.iter().enumerate() {
+        let EventKind::PopupDetected {
+            threat, range_m, ..
+        } = e.kind
+        else {
+            continue;
+        };
+        let estimate = sim.events[i + 1..].iter().find_map(|x| match x.kind {
+            EventKind::PopupEstimated {
+                threat: k,
+                samples,
+                critical_radius_m,
+                danger_radius_m,
+            } if k == threat => Some((x.t_s, samples, critical_radius_m, danger_radius_m)),
+            _ => None,
+        });
+        let Some((t_s, samples, critical, danger)) = estimate else {
+            // The simulation may end (every vehicle arrived) before the estimate is due.
+            assert!(
+                sim.events
+                    .last()
+                    .is_none_or(|l| l.t_s < e.t_s + o.estimate_s + o.dt_s)
+            );
+            continue;
+        };
+        assert!(t_s >= e.t_s + o.estimate_s - 1e-9 && t_s <= e.t_s + o.estimate_s + o.dt_s);
+        let early_check = sim.events[i + 1..]
+            .iter()
+            .take_while(|x| x.t_s < t_s)
+            .any(|x| matches!(x.kind, EventKind::DangerCheck { threat: k, .. } if k == threat));
+        assert!(
+            !early_check,
+            "{}: a danger check before the estimate",
+            s.name()
+        );
+        let truth = &s.threats()[threat];
+        // The estimate's raise, give or take six standard errors of a mean of samples in dB.
+        let se_db = o.power_noise_db / (samples.max(1) as f64).sqrt();
+        let raise = coplan::sim::sensing::ESTIMATE_Z * se_db;
+        let off_db = 20.0 * (critical / truth.critical_radius_m).log10();
+        // The estimate is cut short of a target or start it would swallow.
+        let nearest = s.targets().iter().map(|t| t.position_m);
+        let nearest = nearest
+            .chain(s.vehicles().iter().map(|v| v.start_m))
+            .map(|p| p.distance(truth.center_m))
+            .fold(f64::INFINITY, f64::min);
+        let cut = (nearest - s.file().planner.clearance_m - 1.0).max(1.0);
+        assert!(
+            samples == 0
+                || (off_db - raise).abs() <= 6.0 * se_db + 1e-9
+                || (critical - cut).abs() < 1e-6,
+            "{}: estimate {critical:.0} m for {:.0} m from {samples} samples",
+            s.name(),
+            truth.critical_radius_m
+        );
+        assert!((danger - range_m.max(critical)).abs() < 1e-9);
+    }
 }
 
 /// Every team's members all arrived, within 1 s of each other and of TOT*.
@@ -773,4 +870,100 @@ fn simultaneous(sim: &Simulation) -> bool {
         let hi = arrivals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         arrivals.len() == t.members.len() && hi - lo <= 1.0 && (lo - t.tot_s).abs() <= 1.0
     })
+}
+
+#[test]
+fn the_power_estimate_is_exact_without_noise_and_covers_the_truth_as_often_as_claimed() {
+    use coplan::sim::sensing::{ESTIMATE_Z, estimate_critical_radius, sample};
+    let mut next = xorshift(0x5e_0005);
+    let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+    // Without noise: the radar equation inverted exactly, from any distances.
+    for _ in 0..200 {
+        let truth = 100.0 + 3000.0 * unit();
+        let samples: Vec<_> = (0..1 + (unit() * 10.0) as usize)
+            .map(|_| sample(truth, 50.0 + 20_000.0 * unit(), 0.0))
+            .collect();
+        let r = estimate_critical_radius(&samples, 0.0).unwrap();
+        assert!((r / truth - 1.0).abs() < 1e-12, "{r} for {truth}");
+    }
+    assert_eq!(estimate_critical_radius(&[], 1.0), None);
+    // With Gaussian noise (drawn here by Box–Muller on the test's own generator): raised by
+    // Z standard errors, the estimate covers the truth with probability Φ(Z) = 0.977.
+    let (sigma, n, trials) = (1.5, 8, 4000);
+    let mut covered = 0;
+    for _ in 0..trials {
+        let truth = 700.0;
+        let samples: Vec<_> = (0..n)
+            .map(|_| {
+                let g =
+                    (-2.0 * (1.0 - unit()).ln()).sqrt() * (std::f64::consts::TAU * unit()).cos();
+                sample(truth, 1000.0 + 500.0 * unit(), sigma * g)
+            })
+            .collect();
+        covered += usize::from(estimate_critical_radius(&samples, sigma).unwrap() >= truth);
+    }
+    let share = covered as f64 / trials as f64;
+    assert_eq!(ESTIMATE_Z, 2.0);
+    // 0.977 ± 4.5 binomial standard deviations (0.0024).
+    assert!((share - 0.977).abs() < 0.011, "covered {share}");
+}
+
+#[test]
+fn the_simulated_radar_noise_is_standard_normal() {
+    // The hash-driven normal numbers the simulation draws its noise from.
+    let draws: Vec<f64> = (0..20_000u64)
+        .map(|k| coplan::rng::normal(coplan::rng::mix2(7, k)))
+        .collect();
+    let n = draws.len() as f64;
+    let mean = draws.iter().sum::<f64>() / n;
+    let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+    let within_1 = draws.iter().filter(|x| x.abs() <= 1.0).count() as f64 / n;
+    assert!(
+        mean.abs() < 0.03 && (var - 1.0).abs() < 0.04,
+        "{mean} {var}"
+    );
+    assert!((within_1 - 0.6827).abs() < 0.015, "{within_1}");
+}
+
+#[test]
+fn with_the_paper_popup_model_the_paper_popup_is_estimated_then_flown_around() {
+    // §III.C: the danger radius is the range at detection, the critical radius is estimated
+    // from the power received over estimate_s; the team replans only then, every member, and
+    // still arrives together without a breach of the true critical area.
+    for (method, noise) in [
+        (Method::Field, 1.0),
+        (Method::Voronoi, 1.0),
+        (Method::Field, 0.0),
+    ] {
+        let mut file = paper().file().clone();
+        file.sim.popup_model = PopupModel::Paper;
+        file.sim.power_noise_db = noise;
+        let s = Scenario::new(file, "paper").unwrap();
+        let sim = simulate(&s, &plan(&s, method));
+        assert!(sim.status.is_ok(), "{}: {}", method.as_str(), sim.status);
+        assert_estimates_follow_detections(&s, &sim);
+        let (critical, danger) = sim
+            .events
+            .iter()
+            .find_map(|e| match e.kind {
+                EventKind::PopupEstimated {
+                    critical_radius_m,
+                    danger_radius_m,
+                    ..
+                } => Some((critical_radius_m, danger_radius_m)),
+                _ => None,
+            })
+            .expect("the pop-up is estimated");
+        if noise == 0.0 {
+            assert!((critical - 700.0).abs() < 1e-9, "{critical}");
+        }
+        assert!(danger > 1400.0 && danger <= 1500.0, "{danger}");
+        let replanned = sim.events.iter().find_map(|e| match &e.kind {
+            EventKind::Replanned { vehicles, .. } => Some(vehicles.len()),
+            _ => None,
+        });
+        assert_eq!(replanned, Some(3), "{}", method.as_str());
+        assert_no_breach(&s, &sim);
+        assert_simultaneous(&s, &sim);
+    }
 }

@@ -368,6 +368,18 @@ fn sim_options_out_of_range() {
         at_s: -1.0,
     }];
     assert_single(f, Rule::OutOfRange, "at_s");
+    let mut f = base_file();
+    f.sim.estimate_s = -3.0;
+    let i = assert_single(f, Rule::OutOfRange, "estimate_s");
+    assert!(i.fix.contains("seconds"), "{}", i.fix);
+    let mut f = base_file();
+    f.sim.power_noise_db = 25.0;
+    assert_single(f, Rule::OutOfRange, "power_noise_db");
+    let msg = parse_err(&format!("{BASE}\n[sim]\npopup_model = \"psychic\"\n"));
+    assert!(
+        msg.contains("popup_model") || msg.contains("psychic"),
+        "{msg}"
+    );
     let msg = parse_err(&format!("{BASE}\n[sim]\nreplan = \"teleport\"\n"));
     assert!(msg.contains("replan") || msg.contains("teleport"), "{msg}");
 }

@@ -14,7 +14,7 @@ pub use assign::{AssignOptions, AssignWeights, MilpSolver, Objective};
 pub use field::FieldOptions;
 pub use limits::Limits;
 pub use roadmap::RoadmapOptions;
-pub use sim::{Dropout, ReplanScope, ReplanStrategy, SimOptions};
+pub use sim::{Dropout, PopupModel, ReplanScope, ReplanStrategy, SimOptions};
 pub use timing::{StretchMethod, TimingOptions, TotCriterion};
 
 use crate::error::{Issue, Rule};

@@ -49,6 +49,30 @@ impl ReplanScope {
     }
 }
 
+/// What the team learns of a pop-up threat when it detects it (`[sim] popup_model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PopupModel {
+    /// Its critical and danger radii as the file gives them, at once. Default.
+    #[default]
+    Known,
+    /// Paper §III.C: the danger radius is the distance at detection; the critical radius is
+    /// estimated from the radar power received over the first `estimate_s` seconds of
+    /// observation (every flying vehicle within sensor range samples it every `dt_s`, with
+    /// `power_noise_db` of noise); replanning waits for the estimate.
+    Paper,
+}
+
+impl PopupModel {
+    /// The name used in files: `known`, `paper`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Known => "known",
+            Self::Paper => "paper",
+        }
+    }
+}
+
 /// A vehicle that leaves the mission at a given time (`[[sim.dropout]]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Dropout {
@@ -73,6 +97,14 @@ pub struct SimOptions {
     pub replan: ReplanStrategy,
     /// Who replans. Default `team`.
     pub replan_scope: ReplanScope,
+    /// What a detection reveals of a pop-up. Default `known`.
+    pub popup_model: PopupModel,
+    /// Seconds of observation before a pop-up's critical radius is estimated (`paper` model;
+    /// 0 to 600). Default 3.
+    pub estimate_s: f64,
+    /// Standard deviation of each received-power sample, dB (`paper` model; 0 to 20).
+    /// Default 1.
+    pub power_noise_db: f64,
     /// Masses of the chain (≥ 4). Default 24.
     pub chain_masses: u32,
     /// Explicit steps of the warm-started re-diffusion (≥ 1). Default 400.
@@ -89,6 +121,9 @@ impl Default for SimOptions {
             tracking_length_m: 150.0,
             replan: ReplanStrategy::Auto,
             replan_scope: ReplanScope::Team,
+            popup_model: PopupModel::Known,
+            estimate_s: 3.0,
+            power_noise_db: 1.0,
             chain_masses: 24,
             rediffusion_steps: 400,
             dropout: Vec::new(),
@@ -132,6 +167,20 @@ impl SimOptions {
                 );
             }
         }
+        for (field, v, fix) in [
+            (
+                "estimate_s",
+                self.estimate_s,
+                "give the observation time in seconds, e.g. 3",
+            ),
+            (
+                "power_noise_db",
+                self.power_noise_db,
+                "give the noise's standard deviation in dB, e.g. 1 (0: exact samples)",
+            ),
+        ] {
+            c.range(v >= 0.0, item, field, v, "is negative", fix);
+        }
         for d in &self.dropout {
             c.range(
                 d.at_s >= 0.0,
@@ -148,6 +197,8 @@ impl SimOptions {
             &[
                 ("dt_s", self.dt_s, 0.01, 10.0),
                 ("tracking_length_m", self.tracking_length_m, 0.0, 1e5),
+                ("estimate_s", self.estimate_s, 0.0, 600.0),
+                ("power_noise_db", self.power_noise_db, 0.0, 20.0),
             ],
         );
         let step = self.dt_s / f64::from(self.substeps.max(1));
