@@ -223,20 +223,45 @@ impl<'a> Sim<'a> {
 
     /// Gives `v` a new path from where it is (the reference restarts at its first point).
     fn set_path(&mut self, v: VehicleIx, path: Polyline) {
-        let r_min = self.vehicle(v).min_turn_radius_m;
-        let circle = self.target_circle(v);
-        // The corner at the entry point stays sharp: its fillet would cross the detection
-        // circle before the entry point, and the vehicle would arrive early.
-        let keep_out = self.world.known_keep_out().with_circles(circle);
-        let reference = Reference::clear_of(&path, r_min, &keep_out);
-        let entry_s = circle
-            .and_then(|c| reference.polyline().first_entry(&c))
-            .map_or(reference.length(), |(_, s)| s);
+        let (reference, entry_s) = self.reference_for(v, &path);
         let f = &mut self.flights[v];
         f.reference = reference;
         f.progress = 0;
         f.entry_s = entry_s;
         f.path = path;
+    }
+
+    /// The reference `v` would follow along `path` (fillets at its minimum turn radius, kept
+    /// clear of the keep-out), and the arc length of its entry into the detection circle, m.
+    fn reference_for(&self, v: VehicleIx, path: &Polyline) -> (Reference, f64) {
+        let r_min = self.vehicle(v).min_turn_radius_m;
+        let circle = self.target_circle(v);
+        // The corner at the entry point stays sharp: its fillet would cross the detection
+        // circle before the entry point, and the vehicle would arrive early.
+        let keep_out = self.world.known_keep_out().with_circles(circle);
+        let reference = Reference::clear_of(path, r_min, &keep_out);
+        let entry_s = circle
+            .and_then(|c| reference.polyline().first_entry(&c))
+            .map_or(reference.length(), |(_, s)| s);
+        (reference, entry_s)
+    }
+
+    /// Flown from where `v` is now, `path` keeps out of every known critical area and obstacle:
+    /// the path-following law's own track ([`track::dry_run`], 5 m steps) up to the detection
+    /// circle. A path with a corner the vehicle cannot turn (an escape begun inside a pop-up's
+    /// danger area, a chain of masses doubling back) is rounded wider in flight, possibly
+    /// through what its corner avoided.
+    fn flies_clear(&self, v: VehicleIx, path: &Polyline) -> bool {
+        let (reference, entry_s) = self.reference_for(v, path);
+        let r_min = self.vehicle(v).min_turn_radius_m;
+        let l = self.scenario.file().sim.tracking_length_m;
+        let circle = self.target_circle(v);
+        let arrived = |p: Point| circle.is_some_and(|c| c.contains(p));
+        let flight_m = 1.5 * entry_s + 10.0 * r_min;
+        let pose = self.flights[v].pose;
+        let track = track::dry_run(pose, &reference, l, r_min, flight_m, 5.0, arrived);
+        let bare = self.world.known_keep_out_bare();
+        track.windows(2).all(|w| !bare.segment_hits(w[0], w[1]))
     }
 
     fn target_circle(&self, v: VehicleIx) -> Option<Circle> {

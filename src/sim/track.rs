@@ -215,6 +215,33 @@ pub fn errors(pose: Pose, reference: &Reference, k: usize) -> (f64, f64, f64) {
     (local.y, theta_e, reference.curvature[i])
 }
 
+/// The track a vehicle leaving `pose` flies along `reference` under the path-following law
+/// (length scale `l_m`, turns no tighter than `r_min_m`): its positions every `step_m` of
+/// flight, until `done` holds for one or after `flight_m` of flight. The law's geometry does
+/// not depend on the speed (the turn rate and its bound both scale with v), so this is the
+/// simulated track at any speed profile, up to the step.
+pub fn dry_run(
+    pose: Pose,
+    reference: &Reference,
+    l_m: f64,
+    r_min_m: f64,
+    flight_m: f64,
+    step_m: f64,
+    done: impl Fn(Point) -> bool,
+) -> Vec<Point> {
+    let (mut pose, mut k) = (pose, 0);
+    let mut track = vec![pose.at];
+    let mut flown = 0.0;
+    while flown < flight_m && !done(pose.at) {
+        k = reference.progress(pose.at, k, 40);
+        let omega = turn_rate(pose, 1.0, reference, k, l_m, r_min_m);
+        pose = step(pose, 1.0, omega, step_m);
+        flown += step_m;
+        track.push(pose.at);
+    }
+    track
+}
+
 /// One exact unicycle step of `h` seconds at speed `v` and turn rate `omega`.
 pub fn step(pose: Pose, v: f64, omega: f64, h: f64) -> Pose {
     let psi = pose.heading;

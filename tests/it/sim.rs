@@ -705,11 +705,11 @@ fn team_replanning_on_random_popups_replans_every_member_and_keeps_them_together
     // are the two known ones at most.
     let (clean, failed) = random_team_popups(PopupModel::Known);
     assert!(clean >= 50, "only {clean} clean team replannings");
-    // Open: teams-5063 (U6's chain of masses, begun 2.1 km from the pop-up, is flown 588 m
-    // into the known R9; the same with `replan_scope = "affected"` and on 0333549, before
-    // team replanning) and teams-5112 (arrivals spread over 9.6 s: no common time over
-    // the offers, and the fallback keeps TOT*).
-    assert!(failed.len() <= 2, "{failed:#?}");
+    // Once failed, now regressions: teams-5063 (U6's only offer out of the danger area, a
+    // chain of masses doubling back, was flown 588 m into the known R9: offers are now
+    // filtered by the tracking law's own track first) and teams-5112 (no common time over
+    // the offers out of the danger area; the flyable ones are now tried too).
+    assert!(failed.is_empty(), "{failed:#?}");
 }
 
 #[test]
@@ -719,9 +719,10 @@ fn with_the_paper_popup_model_random_popups_are_estimated_and_flown_around() {
     // still reaches every member; at least 50 are flown clean.
     let (clean, failed) = random_team_popups(PopupModel::Paper);
     assert!(clean >= 50, "only {clean} clean team replannings");
-    // Open: teams-5103 (U3, alone for T2, arrives 5.2 s after TOT*: its only offer, a chain
-    // of masses, needs a 40 m turn once timed, and the fallback keeps TOT*).
-    assert!(failed.len() <= 1, "{failed:#?}");
+    // Once failed, now a regression: teams-5103 (U3, alone for T2, arrived 5.2 s after
+    // TOT*: its only offer out of the danger area, a chain of masses, needed a 40 m turn once
+    // timed).
+    assert!(failed.is_empty(), "{failed:#?}");
 }
 
 /// The random team pop-ups of the two tests above flown with `model`: the team replannings
@@ -965,5 +966,26 @@ fn with_the_paper_popup_model_the_paper_popup_is_estimated_then_flown_around() {
         assert_eq!(replanned, Some(3), "{}", method.as_str());
         assert_no_breach(&s, &sim);
         assert_simultaneous(&s, &sim);
+    }
+}
+
+#[test]
+fn campaign_flights_that_arrived_off_their_tot_now_arrive_on_it() {
+    // The long campaign's flights that the verdict's TOT* rule first caught (a lone member
+    // re-timed without success, 6–109 s late, reported `ok` before): its offers are now
+    // filtered by their flown track first, so the vehicle is not left with a path it can only
+    // fly through a critical area or at a turn it cannot make.
+    use coplan::generator::{Family, generate};
+    for (family, seed) in [
+        (Family::Obstacles, 1090),
+        (Family::Cluttered, 1179),
+        (Family::Mixed, 1202),
+        (Family::Cluttered, 1380),
+    ] {
+        let s = generate(family, seed);
+        let sim = simulate(&s, &plan(&s, Method::Voronoi));
+        assert!(sim.status.is_ok(), "{}: {}", s.name(), sim.status);
+        assert!(simultaneous(&sim), "{}", s.name());
+        assert_no_breach(&s, &sim);
     }
 }

@@ -218,8 +218,9 @@ impl Sim<'_> {
     /// The paths offered to flying member `v` after `popup`, by `scope`: with `team` the
     /// affected get every replanner's path and the others their current path and the global
     /// method's; with `affected` the affected get the first path found and the others keep
-    /// theirs. Offers into the pop-up's danger area (the danger check's own rule: they would be
-    /// affected at once) and offers not flyable from here (the timing stage would spend its
+    /// theirs. Offers whose flight from here would enter a known critical area or obstacle,
+    /// then offers into the pop-up's danger area (the danger check's own rule: they would be
+    /// affected at once), then offers not flyable from here (the timing stage would spend its
     /// convex programs smoothing them) count only when the member has no other.
     fn offers(
         &self,
@@ -227,6 +228,7 @@ impl Sim<'_> {
         popup: &Threat,
         affected: &[VehicleIx],
         scope: ReplanScope,
+        flyable_first: bool,
     ) -> Vec<Offer> {
         let hit = affected.contains(&v);
         let wanted = match (scope, hit) {
@@ -258,19 +260,32 @@ impl Sim<'_> {
         if !hit {
             offers.insert(0, self.kept(v));
         }
+        // The filters in order of what matters most: flown from here (the tracking law's own
+        // track), the offer keeps out of every known critical area and obstacle; it keeps out
+        // of the pop-up's danger area; it can be flown at R_min (else timing relaxes the
+        // radius, see `in_flight_vehicles`, and the flight rounds the corner wider).
+        // With `flyable_first`, the last two swap (a team whose offers out of the danger area
+        // cannot be timed at R_min tries again).
         let danger = popup.danger_circle();
-        if offers.iter().any(|o| !o.path.hits_circle(&danger)) {
-            offers.retain(|o| !o.path.hits_circle(&danger));
+        let out_of_danger = |o: &Offer| !o.path.hits_circle(&danger);
+        let flyable = |o: &Offer| self.flyable_from_here(v, &o.path);
+        let mut rules: [&dyn Fn(&Offer) -> bool; 3] =
+            [&|o| self.flies_clear(v, &o.path), &out_of_danger, &flyable];
+        if flyable_first {
+            rules.swap(1, 2);
         }
-        if offers.iter().any(|o| self.flyable_from_here(v, &o.path)) {
-            offers.retain(|o| self.flyable_from_here(v, &o.path));
+        for rule in rules {
+            if offers.iter().any(rule) {
+                offers.retain(rule);
+            }
         }
         offers
     }
 
     /// New paths and TOT* for team `k` after `popup`: the offers of its flying members by
     /// `scope`, matched by the timing stage. With `team`, when timing finds no common time
-    /// over the full sets, the `affected` offers are tried. When that fails too, the affected
+    /// over the full sets, the `affected` offers are tried; then (either scope) the offers
+    /// that put flyability before the danger area. When that fails too, the affected
     /// members fly their first new path and TOT* stays (the arrival spread says so). An
     /// affected member with no path around the pop-up is sent home. Returns the members
     /// given paths, the replanners used and TOT*, or `None` when none is left flying.
@@ -284,7 +299,7 @@ impl Sim<'_> {
         let mut members = self.flying_members(k);
         let mut offers: Vec<Vec<Offer>> = members
             .iter()
-            .map(|&v| self.offers(v, popup, affected, scope))
+            .map(|&v| self.offers(v, popup, affected, scope, false))
             .collect();
         for (&v, o) in members.iter().zip(&offers) {
             if o.is_empty() {
@@ -300,14 +315,25 @@ impl Sim<'_> {
         }
         let target = self.teams[k].target;
         let mut matched = self.rematch_team(&members, target, &offers);
-        if matched.is_err() && scope == ReplanScope::Team {
-            let narrow: Vec<Vec<Offer>> = members
+        // When timing finds no common time, the narrower sets (`team` scope) and then the sets
+        // that put flyability before the danger area are tried.
+        let mut retries = vec![(ReplanScope::Affected, false), (scope, true)];
+        if scope == ReplanScope::Affected {
+            retries.remove(0);
+        }
+        for (narrower, flyable_first) in retries {
+            if matched.is_ok() {
+                break;
+            }
+            let other: Vec<Vec<Offer>> = members
                 .iter()
-                .map(|&v| self.offers(v, popup, affected, ReplanScope::Affected))
+                .map(|&v| self.offers(v, popup, affected, narrower, flyable_first))
                 .collect();
-            if narrow.iter().all(|o| !o.is_empty()) {
-                matched = self.rematch_team(&members, target, &narrow);
-                offers = narrow;
+            if other.iter().all(|o| !o.is_empty()) {
+                let timed = self.rematch_team(&members, target, &other);
+                if timed.is_ok() {
+                    (matched, offers) = (timed, other);
+                }
             }
         }
         let (used, tot) = match matched {
