@@ -110,7 +110,8 @@ impl Sim<'_> {
 
     /// `state` with every detected pop-up's critical area grown towards its danger area, as
     /// far as the members' positions and their `offers` allow (the tracking margin twice from
-    /// the nearest position, 45 m from the nearest offer): the timing stage's stretching,
+    /// the nearest position, 45 m from the nearest offer, and the clearance margin on top of
+    /// both): the timing stage's stretching,
     /// rounding and orbits then keep as far out as the replanners did. `None` when the grown
     /// state is not valid (a target inside it).
     pub(super) fn popups_as_danger(
@@ -120,6 +121,8 @@ impl Sim<'_> {
         offers: &[Vec<Offer>],
     ) -> Option<Scenario> {
         let mut file = state.file().clone();
+        // The state's clearance margin comes on top of the grown radius.
+        let clearance = file.planner.clearance_m;
         for (k, threat) in file.threats.iter_mut().enumerate() {
             if self.scenario.threats()[k].known || !self.world.threats()[k].known {
                 continue;
@@ -129,13 +132,15 @@ impl Sim<'_> {
                 .iter()
                 .map(|&v| self.flights[v].pose.at.distance(centre))
                 .fold(f64::INFINITY, f64::min)
-                - 2.0 * crate::gate::TRACKING_MARGIN_M;
+                - 2.0 * crate::gate::TRACKING_MARGIN_M
+                - clearance;
             let from_offers = offers
                 .iter()
                 .flatten()
                 .map(|o| o.path.distance_to(centre))
                 .fold(f64::INFINITY, f64::min)
-                - 45.0;
+                - 45.0
+                - clearance;
             threat.critical_radius_m = from_members
                 .min(from_offers)
                 .min(threat.danger_radius_m)

@@ -88,27 +88,8 @@ fn assert_no_breach(s: &Scenario, sim: &Simulation) {
 /// here from the samples alone) has a radius ≥ R_min, within 1 % for the sampling. And the
 /// cross-track distance the simulation reports is that of the samples from the plan.
 fn assert_flown_within_turn_radius(s: &Scenario, sim: &Simulation) {
+    assert_eq!(crate::twin::sharp_flown_turns(s, sim), Vec::<String>::new());
     for f in &sim.flights {
-        let r_min = s.vehicles()[f.vehicle].min_turn_radius_m;
-        for w in f.xy_m.windows(3) {
-            let (a, b, c) = (
-                w[0].distance(w[1]),
-                w[1].distance(w[2]),
-                w[0].distance(w[2]),
-            );
-            if a < 1e-6 || b < 1e-6 {
-                continue; // a vehicle waiting at its start
-            }
-            let area2 = (w[1] - w[0]).cross(w[2] - w[0]).abs();
-            let curvature = 2.0 * area2 / (a * b * c);
-            assert!(
-                curvature <= 1.01 / r_min,
-                "{}: {} turns at radius {:.1} m < R_min {r_min} m",
-                s.name(),
-                s.vehicles()[f.vehicle].id,
-                1.0 / curvature
-            );
-        }
         let ct = f.cross_track();
         assert!(ct.rms_m() <= ct.max_m && ct.max_m.is_finite());
         if f.initial_path == f.path && ct.samples > 0 {

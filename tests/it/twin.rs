@@ -387,3 +387,36 @@ pub fn team_replan_gaps(s: &Scenario, sim: &coplan::sim::Simulation) -> (Vec<Str
     }
     (gaps, teams_replanned)
 }
+
+/// Every turn of every flown track tighter than its vehicle's minimum radius (1 % for the
+/// sampling): the radius of the circle through each three consecutive samples, from the
+/// samples alone.
+pub fn sharp_flown_turns(s: &Scenario, sim: &coplan::sim::Simulation) -> Vec<String> {
+    let mut found = Vec::new();
+    for f in &sim.flights {
+        let r_min = s.vehicles()[f.vehicle.0].min_turn_radius_m;
+        for w in f.xy_m.windows(3) {
+            let (a, b, c) = (
+                w[0].distance(w[1]),
+                w[1].distance(w[2]),
+                w[0].distance(w[2]),
+            );
+            if a < 1e-6 || b < 1e-6 {
+                continue; // a vehicle waiting at its start
+            }
+            // Twice the triangle's area; the circumscribed circle's curvature is 4·area/(abc).
+            let area2 = (w[1] - w[0]).cross(w[2] - w[0]).abs();
+            let curvature = 2.0 * area2 / (a * b * c);
+            if curvature > 1.01 / r_min {
+                found.push(format!(
+                    "{}: {} turns at radius {:.1} m < R_min {r_min} m",
+                    s.name(),
+                    s.vehicles()[f.vehicle.0].id,
+                    1.0 / curvature
+                ));
+                break;
+            }
+        }
+    }
+    found
+}
