@@ -83,7 +83,7 @@ impl Sim<'_> {
     /// no easing rounds) timed at the radius its best offer needs, down to
     /// [`ESCAPE_RADIUS_SHARE`] of the minimum. The flight itself still turns no tighter than
     /// v/R_min allows; it rounds that corner wider and the time-to-go law absorbs it. Every
-    /// minimum radius is first scaled by `radius_share` (≤ 1).
+    /// radius so found is then scaled by `radius_share` (≤ 1).
     pub(super) fn in_flight_vehicles(
         &self,
         state: &Scenario,
@@ -94,7 +94,6 @@ impl Sim<'_> {
         let mut file = state.file().clone();
         for ((x, &v), own) in file.vehicles.iter_mut().zip(members).zip(offers) {
             x.speed_mps.max = (x.speed_mps.max * (1.0 - IN_FLIGHT_RESERVE)).max(x.speed_mps.min);
-            x.min_turn_radius_m *= radius_share;
             let heading = Some(Point::from_angle(self.flights[v].pose.heading));
             let best = self.target_circle(v).map_or(f64::INFINITY, |c| {
                 own.iter()
@@ -104,6 +103,7 @@ impl Sim<'_> {
             if !turn_ok(best, x.min_turn_radius_m) {
                 x.min_turn_radius_m = (0.99 * best).max(ESCAPE_RADIUS_SHARE * x.min_turn_radius_m);
             }
+            x.min_turn_radius_m *= radius_share;
         }
         Scenario::new(file, "replanning").unwrap_or_else(|_| state.clone())
     }

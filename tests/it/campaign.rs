@@ -131,9 +131,11 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
     }
     if !ok {
         let line = format!("{}: {}", s.name(), sim.status);
-        // With no pop-up and no drop-out every team arrives within 1 s; otherwise a team
-        // that does not names the member and the reason it was sent home.
-        if calm || !sim.status.to_string().contains("returned:") {
+        // With no pop-up and no drop-out every team arrives within 1 s; otherwise each
+        // problem of the status names a member sent home and why, or is a breach of a pop-up
+        // first seen from inside its critical area (one team's returned member excuses no
+        // other team's late arrival).
+        if calm || !crate::twin::every_problem_explained(&sim) {
             tally.sim_unexplained.push(line.clone());
         }
         tally.sim_failures.push(line);
@@ -239,10 +241,16 @@ fn campaign_with_a_clearance_and_wide_turns_every_plan_keeps_both() {
     // (no pop-up; U2 starts 213 m outside its detection circle on a loiter orbit at R_min,
     // drifts 64 m outwards, the tracking law having no turn rate left, and arrives 19 s
     // early; a wider orbit does not fit) and cluttered-28 (U4's only offer around P31, a
-    // chain of masses, needs a 36 m turn once timed; TOT* stays and it arrives 6 s late).
+    // chain of masses, needs a 36 m turn once timed; TOT* stays and it arrives 6 s late); and
+    // one Voronoi flight, cluttered-29 (U2, alone for T3 after P33, is offered only roadmap
+    // paths it cannot turn onto from where it is; timing finds no common time at any relaxed
+    // radius, TOT* stays and it arrives 162 s late; found when one team's returned member
+    // stopped excusing another team's late arrival).
     for known in [
         "mixed-25: T1: arrivals spread",
         "cluttered-28: T3: arrived 6.08 s after",
+        "cluttered-29: T2: not every member arrived (U3 returned: no path around the pop-up \
+         threat); T3: arrived 162.46 s after",
     ] {
         let before = t.sim_unexplained.len();
         t.sim_unexplained.retain(|f| !f.starts_with(known));

@@ -756,7 +756,7 @@ fn random_team_popups(model: PopupModel) -> (usize, Vec<String>) {
         }
         let breaches = crate::twin::track_breaches(&s, &sim);
         let together = sim.status.is_ok() && simultaneous(&sim);
-        let named = sim.status.to_string().contains("returned:");
+        let named = crate::twin::every_problem_explained(&sim);
         if breaches.is_empty() && (together || named) {
             clean += n;
         } else {

@@ -420,3 +420,15 @@ pub fn sharp_flown_turns(s: &Scenario, sim: &coplan::sim::Simulation) -> Vec<Str
     }
     found
 }
+
+/// Every problem in `sim`'s status names a member sent home and why ("returned: …"), or is a
+/// breach the simulation itself found unavoidable (the pop-up appeared inside the vehicle's
+/// reach: "no path could have avoided it"). The problems are the status's "; "-separated
+/// parts.
+pub fn every_problem_explained(sim: &coplan::sim::Simulation) -> bool {
+    let status = sim.status.to_string();
+    !sim.status.is_ok()
+        && status
+            .split("; ")
+            .all(|p| p.contains("returned:") || p.contains("no path could have avoided it"))
+}
