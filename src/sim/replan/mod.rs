@@ -218,17 +218,16 @@ impl Sim<'_> {
     /// The paths offered to flying member `v` after `popup`, by `scope`: with `team` the
     /// affected get every replanner's path and the others their current path and the global
     /// method's; with `affected` the affected get the first path found and the others keep
-    /// theirs. Offers whose flight from here would enter a known critical area or obstacle,
-    /// then offers into the pop-up's danger area (the danger check's own rule: they would be
-    /// affected at once), then offers not flyable from here (the timing stage would spend its
-    /// convex programs smoothing them) count only when the member has no other.
+    /// theirs. Unfiltered: see [`Sim::filtered`] (offers whose flight from here would enter a
+    /// known critical area or obstacle, then offers into the pop-up's danger area, the danger
+    /// check's own rule, then offers not flyable from here count only when the member has no
+    /// other).
     fn offers(
         &self,
         v: VehicleIx,
         popup: &Threat,
         affected: &[VehicleIx],
         scope: ReplanScope,
-        flyable_first: bool,
     ) -> Vec<Offer> {
         let hit = affected.contains(&v);
         let wanted = match (scope, hit) {
@@ -260,6 +259,17 @@ impl Sim<'_> {
         if !hit {
             offers.insert(0, self.kept(v));
         }
+        offers
+    }
+
+    /// `offers` of member `v` filtered, each filter applying only when some offer passes it.
+    fn filtered(
+        &self,
+        v: VehicleIx,
+        popup: &Threat,
+        mut offers: Vec<Offer>,
+        flyable_first: bool,
+    ) -> Vec<Offer> {
         // The filters in order of what matters most: flown from here (the tracking law's own
         // track), the offer keeps out of every known critical area and obstacle; it keeps out
         // of the pop-up's danger area; it can be flown at R_min (else timing relaxes the
@@ -286,7 +296,7 @@ impl Sim<'_> {
     /// `scope`, matched by the timing stage. With `team`, when timing finds no common time
     /// over the full sets, the `affected` offers are tried; then (either scope) the offers
     /// that put flyability before the danger area. When that fails too, the affected
-    /// members fly their first new path and TOT* stays (the arrival spread says so). An
+    /// members fly their first new path and TOT* stays (the status says so). An
     /// affected member with no path around the pop-up is sent home. Returns the members
     /// given paths, the replanners used and TOT*, or `None` when none is left flying.
     fn replan_team(
@@ -297,38 +307,49 @@ impl Sim<'_> {
         scope: ReplanScope,
     ) -> Option<(Vec<VehicleIx>, Vec<Replanner>, f64)> {
         let mut members = self.flying_members(k);
-        let mut offers: Vec<Vec<Offer>> = members
+        let mut raw: Vec<Vec<Offer>> = members
             .iter()
-            .map(|&v| self.offers(v, popup, affected, scope, false))
+            .map(|&v| self.offers(v, popup, affected, scope))
             .collect();
-        for (&v, o) in members.iter().zip(&offers) {
+        for (&v, o) in members.iter().zip(&raw) {
             if o.is_empty() {
                 self.send_home(v, "no path around the pop-up threat");
             }
         }
-        let keep: Vec<bool> = offers.iter().map(|o| !o.is_empty()).collect();
+        let keep: Vec<bool> = raw.iter().map(|o| !o.is_empty()).collect();
         let mut flags = keep.iter();
         members.retain(|_| *flags.next().unwrap_or(&false));
-        offers.retain(|o| !o.is_empty());
+        raw.retain(|o| !o.is_empty());
         if members.is_empty() {
             return None;
         }
+        let filter_all = |sim: &Self, sets: &[Vec<Offer>], flyable_first: bool| {
+            members
+                .iter()
+                .zip(sets)
+                .map(|(&v, o)| sim.filtered(v, popup, o.clone(), flyable_first))
+                .collect::<Vec<_>>()
+        };
+        let mut offers = filter_all(self, &raw, false);
         let target = self.teams[k].target;
         let mut matched = self.rematch_team(&members, target, &offers);
-        // When timing finds no common time, the narrower sets (`team` scope) and then the sets
-        // that put flyability before the danger area are tried.
-        let mut retries = vec![(ReplanScope::Affected, false), (scope, true)];
-        if scope == ReplanScope::Affected {
-            retries.remove(0);
-        }
-        for (narrower, flyable_first) in retries {
+        // When timing finds no common time, the narrower sets (`team` scope) and then the same
+        // sets filtered with flyability before the danger area are tried.
+        for attempt in 0..2 {
             if matched.is_ok() {
                 break;
             }
-            let other: Vec<Vec<Offer>> = members
-                .iter()
-                .map(|&v| self.offers(v, popup, affected, narrower, flyable_first))
-                .collect();
+            let other = match attempt {
+                0 if scope == ReplanScope::Team => {
+                    let narrow: Vec<Vec<Offer>> = members
+                        .iter()
+                        .map(|&v| self.offers(v, popup, affected, ReplanScope::Affected))
+                        .collect();
+                    filter_all(self, &narrow, false)
+                }
+                0 => continue,
+                _ => filter_all(self, &raw, true),
+            };
             if other.iter().all(|o| !o.is_empty()) {
                 let timed = self.rematch_team(&members, target, &other);
                 if timed.is_ok() {
