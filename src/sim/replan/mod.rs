@@ -267,7 +267,7 @@ impl Sim<'_> {
         &self,
         v: VehicleIx,
         popup: &Threat,
-        mut offers: Vec<Offer>,
+        offers: Vec<Offer>,
         flyable_first: bool,
     ) -> Vec<Offer> {
         // The filters in order of what matters most: flown from here (the tracking law's own
@@ -276,20 +276,26 @@ impl Sim<'_> {
         // radius, see `in_flight_vehicles`, and the flight rounds the corner wider).
         // With `flyable_first`, the last two swap (a team whose offers out of the danger area
         // cannot be timed at R_min tries again).
+        // Each test runs once per offer (the first is a dry run of the flight).
         let danger = popup.danger_circle();
-        let out_of_danger = |o: &Offer| !o.path.hits_circle(&danger);
-        let flyable = |o: &Offer| self.flyable_from_here(v, &o.path);
-        let mut rules: [&dyn Fn(&Offer) -> bool; 3] =
-            [&|o| self.flies_clear(v, &o.path), &out_of_danger, &flyable];
-        if flyable_first {
-            rules.swap(1, 2);
-        }
-        for rule in rules {
-            if offers.iter().any(rule) {
-                offers.retain(rule);
+        let mut judged: Vec<(Offer, [bool; 3])> = offers
+            .into_iter()
+            .map(|o| {
+                let passes = [
+                    self.flies_clear(v, &o.path),
+                    !o.path.hits_circle(&danger),
+                    self.flyable_from_here(v, &o.path),
+                ];
+                (o, passes)
+            })
+            .collect();
+        let order = if flyable_first { [0, 2, 1] } else { [0, 1, 2] };
+        for rule in order {
+            if judged.iter().any(|(_, passes)| passes[rule]) {
+                judged.retain(|(_, passes)| passes[rule]);
             }
         }
-        offers
+        judged.into_iter().map(|(o, _)| o).collect()
     }
 
     /// New paths and TOT* for team `k` after `popup`: the offers of its flying members by
