@@ -8,6 +8,7 @@
 //! [`replan_paths`].
 
 mod candidates;
+mod compact;
 mod explicit;
 mod grid;
 mod multigrid;

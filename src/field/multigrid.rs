@@ -14,6 +14,9 @@
 //! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
 //! masked stencil.
 
+use super::compact::{
+    Compact, prolong_compact, prolong_to_natural, restrict_compact, restrict_from_natural,
+};
 use super::wide::{stencil_slices, wide_kernel};
 use num_traits::Float;
 
@@ -27,7 +30,7 @@ pub type Real = f32;
 /// Scaled residual entries below this are 0 to the cycle: 2⁻¹⁰⁰ ≈ 8·10⁻³¹ keeps the cycle's
 /// values some 10⁷ above f32's subnormal range. CG still sees them, and the next correction
 /// round, scaled anew, reaches them.
-const FLUSH: f64 = 7.888609052210118e-31;
+pub const FLUSH: f64 = 7.888609052210118e-31;
 
 /// One level: a symmetric 5-point operator. Matrix row k is
 /// diag(k)·x[k] − west(k)·x[k−1] − west(k+1)·x[k+1] − south(k)·x[k−nx] − south(k+nx)·x[k+nx].
@@ -73,6 +76,33 @@ impl Level {
             inv_diag,
             uniform_diag: Some(d),
         }
+    }
+
+    /// This uniform level with only the cells `keep` active (a subset of its own): the
+    /// operator's principal submatrix on them. `None` on a coarse level.
+    pub fn restricted(&self, keep: &[bool]) -> Option<Self> {
+        self.uniform_diag?;
+        let inv_diag = self
+            .inv_diag
+            .iter()
+            .zip(keep)
+            .map(|(&inv, &k)| if k { inv } else { 0.0 })
+            .collect();
+        Some(Self {
+            nx: self.nx,
+            ny: self.ny,
+            diag: Vec::new(),
+            west: Vec::new(),
+            south: Vec::new(),
+            inv_diag,
+            uniform_diag: self.uniform_diag,
+        })
+    }
+
+    /// The diagonal of a uniform level (every active cell's), and 1/diag per cell (0 on the
+    /// inactive ones): all that its kernels read.
+    pub fn uniform(&self) -> Option<(f64, &[Real])> {
+        Some((self.uniform_diag?, &self.inv_diag))
     }
 
     /// Whether cell k is active (not held).
@@ -144,40 +174,19 @@ impl Level {
         }
     }
 
-    /// One Gauss–Seidel sweep, the cells of colour `first` ((i + j) % 2 == first) and then
-    /// the others, in one pass over the rows: row j's first colour, then row j − 1's second
-    /// (whose neighbours, all of the first colour, are then final). The same arithmetic as two
-    /// half-sweeps, with the arrays streamed once instead of twice.
+    /// `count` Gauss–Seidel sweeps, each the cells of colour `first` ((i + j) % 2 == first)
+    /// and then the others, in one pass over the rows (see [`wavefront`]): the same
+    /// arithmetic as `count` sweeps one after the other, with the arrays streamed once.
     ///
-    /// Rows shorter than [`SHORT_ROW`] run the whole sweep in one vector-width dispatch (on
+    /// Rows shorter than [`SHORT_ROW`] run the whole pass in one vector-width dispatch (on
     /// the coarse levels the per-row call costs as much as the row); longer rows dispatch per
     /// row, which measured faster on the finest levels.
-    fn sweep(&self, b: &[Real], x: &mut [Real], first: usize) {
+    fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize) {
         if self.nx < SHORT_ROW {
-            return sweep_whole(self, b, x, first);
+            return sweep_whole(self, b, x, first, count);
         }
-        self.sweep_rows(b, x, first, |level, b, x, j, colour| {
-            level.relax_row(b, x, j, colour, true)
-        });
-    }
-
-    /// The row order of a sweep, each row relaxed by `relax`.
-    #[inline(always)]
-    fn sweep_rows(
-        &self,
-        b: &[Real],
-        x: &mut [Real],
-        first: usize,
-        relax: impl Fn(&Self, &[Real], &mut [Real], usize, usize),
-    ) {
-        let last = self.ny - 2;
-        for j in 1..=last {
-            relax(self, b, x, j, first);
-            if j > 1 {
-                relax(self, b, x, j - 1, 1 - first);
-            }
-        }
-        relax(self, b, x, last, 1 - first);
+        wavefront!(self.ny, first, count, |j, colour| self
+            .relax_row(b, x, j, colour, true));
     }
 
     /// Gauss–Seidel on the cells of one colour in row j. Branch-free: inactive cells have
@@ -214,8 +223,14 @@ impl Level {
 
     /// Red, black, black, red: a symmetric smoothing step.
     fn symmetric_sweep(&self, b: &[Real], x: &mut [Real]) {
-        self.sweep(b, x, 0);
-        self.sweep(b, x, 1);
+        self.sweeps(b, x, 0, 1);
+        self.sweeps(b, x, 1, 1);
+    }
+
+    /// The next coarser level, unless this one is the coarsest (interior at most
+    /// [`COARSEST_SIDE`] cells on its longer side).
+    fn coarsen_if_large(&self) -> Option<Self> {
+        (self.nx.max(self.ny) - 2 > COARSEST_SIDE).then(|| self.coarsen())
     }
 
     /// The Galerkin coarse level PᵀAP for 2 × 2 aggregation of interior cells.
@@ -318,11 +333,9 @@ wide_kernel! {
 const SHORT_ROW: usize = 64;
 
 wide_kernel! {
-    /// A whole sweep of `level` (see [`Level::sweep`]) in one dispatch.
-    fn sweep_whole(level: &Level, b: &[Real], x: &mut [Real], first: usize) {
-        level.sweep_rows(b, x, first, |level, b, x, j, colour| {
-            level.relax_row(b, x, j, colour, false)
-        });
+    /// `count` sweeps of `level` (see [`Level::sweeps`]) in one dispatch.
+    fn sweep_whole(level: &Level, b: &[Real], x: &mut [Real], first: usize, count: usize) {
+        wavefront!(level.ny, first, count, |j, colour| level.relax_row(b, x, j, colour, false));
     }
 }
 
@@ -401,6 +414,42 @@ fn relax_general_row(
     }
 }
 
+/// The row order of `count` red–black sweeps of a level with `ny` rows (ring included) run
+/// as one wavefront: `relax` for every interior row `j` and `colour`. A macro rather than a
+/// function taking a closure: a closure is compiled apart from the vector-width kernel that
+/// calls it, for the baseline CPU (the coarse levels' sweeps ran in SSE2).
+///
+/// One sweep is the steps k = 1..=last + 1 over the interior rows 1..=last: step k
+/// relaxes row k's first colour (k ≤ last), then row k − 1's second (k ≥ 2), whose
+/// neighbours, all of the first colour, are final by then. Sweep q runs two steps behind
+/// sweep q − 1: its step k needs sweep q − 1's values of rows k − 1..=k + 1, final after
+/// that sweep's step k + 2, and overwrites nothing that sweep still reads (it reads row
+/// k's first colour up to its step k + 2, which comes first in the same wavefront step).
+/// So the result is bit for bit that of the sweeps one after the other, while the rows
+/// they share are still in cache.
+macro_rules! wavefront {
+    ($ny:expr, $first:expr, $count:expr, |$j:ident, $colour:ident| $relax:expr) => {{
+        let (last, first, count): (usize, usize, usize) = ($ny - 2, $first, $count);
+        for t in 1..=last + 1 + 2 * count.saturating_sub(1) {
+            for q in 0..count {
+                if t <= 2 * q || t - 2 * q > last + 1 {
+                    continue;
+                }
+                let k = t - 2 * q;
+                if k <= last {
+                    let ($j, $colour) = (k, first);
+                    $relax;
+                }
+                if k >= 2 {
+                    let ($j, $colour) = (k - 1, 1 - first);
+                    $relax;
+                }
+            }
+        }
+    }};
+}
+pub(crate) use wavefront;
+
 /// Interior cell indices (everything but the outer ring), row by row.
 pub fn interior(nx: usize, ny: usize) -> impl Iterator<Item = usize> {
     (1..ny.saturating_sub(1)).flat_map(move |j| (1..nx.saturating_sub(1)).map(move |i| j * nx + i))
@@ -415,63 +464,42 @@ fn coarse_index(k: usize, nx: usize, cnx: usize) -> usize {
     ((j - 1) / 2 + 1) * cnx + (i - 1) / 2 + 1
 }
 
-wide_kernel! {
-    /// coarse_b = Pᵀ·res: each interior coarse cell the sum of its 2 × 2 fine cells (one
-    /// column or row of them on the far side of an odd interior, where the other lies on the
-    /// fine ring, whose residual is 0).
-    fn restrict(nx: usize, cnx: usize, cny: usize, res: &[Real], coarse_b: &mut [Real]) {
-        for cj in 1..cny - 1 {
-            let (lower, upper) = ((2 * cj - 1) * nx, 2 * cj * nx);
-            let (lo, up) = (&res[lower..lower + nx], &res[upper..upper + nx]);
-            let out = &mut coarse_b[cj * cnx..(cj + 1) * cnx];
-            for (ci, o) in out.iter_mut().enumerate().take(cnx - 1).skip(1) {
-                let (i, e) = (2 * ci - 1, 2 * ci);
-                *o = ((lo[i] + lo[e]) + up[i]) + up[e];
-            }
+/// One fine row of x += α·P·coarse_x on the active cells (`inv` > 0), from the coarse row
+/// `c` in natural order: fine cells 2c − 1 and 2c take coarse cell c (one cell on the far
+/// side of an odd interior).
+#[inline(always)]
+pub fn prolong_row(alpha: Real, c: &[Real], inv: &[Real], x: &mut [Real]) {
+    let n = x.len();
+    let (c, d, x) = (&c[1..], &inv[1..n - 1], &mut x[1..n - 1]);
+    for ((xp, dp), &cv) in x.chunks_exact_mut(2).zip(d.chunks_exact(2)).zip(c) {
+        let v = alpha * cv;
+        for l in 0..2 {
+            xp[l] += if dp[l] > 0.0 { v } else { 0.0 };
         }
     }
-}
-
-wide_kernel! {
-    /// x += α·P·coarse_x on the active cells (inv_diag > 0).
-    fn prolong(
-        nx: usize,
-        ny: usize,
-        cnx: usize,
-        alpha: Real,
-        inv_diag: &[Real],
-        coarse_x: &[Real],
-        x: &mut [Real],
-    ) {
-        for j in 1..ny - 1 {
-            let row = j * nx;
-            let crow = ((j - 1) / 2 + 1) * cnx;
-            let (c, d) = (&coarse_x[crow..crow + cnx], &inv_diag[row..row + nx]);
-            let x = &mut x[row..row + nx];
-            for i in 1..nx - 1 {
-                let v = alpha * c[(i - 1) / 2 + 1];
-                if d[i] > 0.0 {
-                    x[i] += v;
-                }
-            }
-        }
+    if x.len() % 2 == 1 {
+        let (last, k) = (x.len() - 1, x.len() / 2);
+        x[last] += if d[last] > 0.0 { alpha * c[k] } else { 0.0 };
     }
 }
 
 /// The hierarchy: every level's operator, built once and shared (read-only) by every solve
-/// on the grid and every thread; `precondition` applies one W-cycle with the caller's
-/// [`Scratch`].
+/// on the grid and every thread; [`Multigrid::fine_cycle`] applies one W-cycle with the
+/// caller's [`Scratch`]. The finest level is in natural order (CG's vectors are), the coarse
+/// ones in red–black order ([`Compact`]).
 #[derive(Debug, Clone)]
 pub struct Multigrid {
-    levels: Vec<Level>,
+    fine: Level,
+    /// Levels 1, 2, …: coarser and coarser.
+    coarse: Vec<Compact>,
     /// Red–black sweeps before and after each coarse correction.
     sweeps: usize,
     /// Scale of the coarse correction: piecewise-constant aggregation under-corrects smooth
     /// errors, and scaling keeps the cycle symmetric.
-    over_correction: f64,
+    over_correction: Real,
 }
 
-/// Per-solve vectors of every level (one `Scratch` per concurrent solve).
+/// Per-solve vectors of every level (one `Scratch` per concurrent solve): the finest first.
 #[derive(Debug, Clone)]
 pub struct Scratch {
     levels: Vec<LevelScratch>,
@@ -508,147 +536,115 @@ const COARSEST_SWEEPS: usize = 4;
 impl Multigrid {
     /// Builds the hierarchy above `fine`.
     pub fn new(fine: Level, sweeps: usize) -> Self {
-        let mut levels = vec![fine];
-        while let Some(last) = levels.last() {
-            if last.nx.max(last.ny) - 2 <= COARSEST_SIDE {
-                break;
-            }
-            let next = last.coarsen();
-            levels.push(next);
+        let mut coarse = Vec::new();
+        let mut last = fine.coarsen_if_large();
+        while let Some(level) = last {
+            last = level.coarsen_if_large();
+            coarse.push(Compact::new(&level));
         }
         Self {
-            levels,
+            fine,
+            coarse,
             sweeps,
-            over_correction: OVER_CORRECTION,
+            over_correction: OVER_CORRECTION as Real,
         }
     }
 
     /// Scratch vectors for one solve.
     pub fn scratch(&self) -> Scratch {
-        let levels = self
-            .levels
-            .iter()
-            .enumerate()
-            .map(|(i, l)| {
-                let n = l.nx * l.ny;
-                let second = if i == 0 { 0 } else { n };
-                LevelScratch {
-                    b: vec![0.0; n],
-                    x: vec![0.0; n],
-                    res: vec![0.0; n],
-                    b2: vec![0.0; second],
-                    x2: vec![0.0; second],
-                }
-            })
+        let vectors = |n: usize, second: usize| LevelScratch {
+            b: vec![0.0; n],
+            x: vec![0.0; n],
+            res: vec![0.0; n],
+            b2: vec![0.0; second],
+            x2: vec![0.0; second],
+        };
+        let n = self.fine.nx * self.fine.ny;
+        let levels = std::iter::once(vectors(n, 0))
+            .chain(self.coarse.iter().map(|c| vectors(c.len(), c.len())))
             .collect();
         Scratch { levels }
     }
 
     /// The finest level's operator.
     pub fn fine(&self) -> &Level {
-        &self.levels[0]
+        &self.fine
     }
 
     /// Number of levels.
     pub fn depth(&self) -> usize {
-        self.levels.len()
+        1 + self.coarse.len()
     }
 
-    /// z ≈ A⁻¹·r by one symmetric W-cycle in [`Real`] on r scaled by a power of two (exact,
-    /// so the preconditioner stays linear in r up to the cycle's rounding).
-    pub fn precondition(&self, scratch: &mut Scratch, r: &[f64], z: &mut [f64]) {
-        let top = max_abs(r);
-        if top == 0.0 || !top.is_finite() {
-            z.fill(0.0);
-            return;
-        }
-        let scale = 2f64.powi(top.log2().ceil() as i32);
-        let fine = &mut scratch.levels[0];
-        let (mut b, mut x) = (std::mem::take(&mut fine.b), std::mem::take(&mut fine.x));
-        to_real(1.0 / scale, r, &mut b);
-        self.cycle(&mut scratch.levels, 0, &b, &mut x);
-        from_real(scale, &x, z);
-        let fine = &mut scratch.levels[0];
-        (fine.b, fine.x) = (b, x);
+    /// The finest level's right-hand side of the next [`Multigrid::fine_cycle`], for the caller
+    /// to fill (CG writes its residual there, scaled, while it updates it).
+    pub fn fine_rhs(scratch: &mut Scratch) -> &mut [Real] {
+        &mut scratch.levels[0].b
     }
 
-    /// Solves coarse level `l` approximately for its scratch right-hand side, into its
-    /// scratch solution: `COARSE_CYCLES` cycles, each on the residual the last one left.
-    /// k such cycles make the operator A⁻¹(I − (I − BA)ᵏ): symmetric, as B is.
+    /// One symmetric W-cycle on the scratch's finest right-hand side, from 0; returns the
+    /// approximate solution. `fine` stands in for the hierarchy's finest level: the same
+    /// grid with more cells inactive (a solve's held cells, see [`Level::restricted`]), so
+    /// that the cycle works on the principal submatrix of the operator that the solve has.
+    pub fn fine_cycle<'s>(&self, fine: &Level, scratch: &'s mut Scratch) -> &'s [Real] {
+        debug_assert!(fine.nx == self.fine.nx && fine.ny == self.fine.ny);
+        let (top, below) = scratch.levels.split_at_mut(1);
+        let own = &mut top[0];
+        let x = &mut own.x;
+        x.fill(0.0);
+        let Some(next) = self.coarse.first() else {
+            for _ in 0..COARSEST_SWEEPS {
+                fine.symmetric_sweep(&own.b, x);
+            }
+            return &own.x;
+        };
+        fine.sweeps(&own.b, x, 0, self.sweeps);
+        fine.cycle_residual(&own.b, x, &mut own.res);
+        restrict_from_natural(fine.nx, &own.res, next, &mut below[0].b);
+        self.coarse_solve(below, 0);
+        let (nx, ny) = (fine.nx, fine.ny);
+        let inv = fine.uniform().map_or(&[][..], |(_, inv)| inv);
+        let alpha = self.over_correction;
+        prolong_to_natural(nx, ny, alpha, inv, next, &below[0].x, x);
+        fine.sweeps(&own.b, x, 1, self.sweeps);
+        &own.x
+    }
+
+    /// Solves coarse level `l` (`scratch[0]` its vectors, `scratch[1..]` those below it)
+    /// approximately for its scratch right-hand side, into its scratch solution:
+    /// `COARSE_CYCLES` cycles, each on the residual the last one left. k such cycles make
+    /// the operator A⁻¹(I − (I − BA)ᵏ): symmetric, as B is.
     fn coarse_solve(&self, scratch: &mut [LevelScratch], l: usize) {
-        let own = &mut scratch[l];
+        let own = &mut scratch[0];
         let (b, mut x) = (std::mem::take(&mut own.b), std::mem::take(&mut own.x));
         let (mut b2, mut x2) = (std::mem::take(&mut own.b2), std::mem::take(&mut own.x2));
         self.cycle(scratch, l, &b, &mut x);
         for _ in 1..COARSE_CYCLES {
-            self.levels[l].cycle_residual(&b, &x, &mut b2);
+            self.coarse[l].residual(&b, &x, &mut b2);
             self.cycle(scratch, l, &b2, &mut x2);
             x.iter_mut().zip(&x2).for_each(|(x, d)| *x += d);
         }
-        let own = &mut scratch[l];
+        let own = &mut scratch[0];
         (own.b, own.x, own.b2, own.x2) = (b, x, b2, x2);
     }
 
-    /// One cycle on level `l`: x ≈ A_l⁻¹·b from x = 0. The finest level works on the
-    /// caller's vectors, so CG needs no copies.
+    /// One cycle on coarse level `l`: x ≈ A_l⁻¹·b from x = 0 (`scratch[0]` the level's
+    /// vectors, `scratch[1..]` those below it).
     fn cycle(&self, scratch: &mut [LevelScratch], l: usize, b: &[Real], x: &mut [Real]) {
-        let level = &self.levels[l];
+        let level = &self.coarse[l];
         x.fill(0.0);
-        if l + 1 == self.levels.len() {
+        let Some(next) = self.coarse.get(l + 1) else {
             for _ in 0..COARSEST_SWEEPS {
                 level.symmetric_sweep(b, x);
             }
             return;
-        }
-        for _ in 0..self.sweeps {
-            level.sweep(b, x, 0);
-        }
-        let (nx, ny, cnx) = (level.nx, level.ny, self.levels[l + 1].nx);
-        {
-            let (fine, coarse) = scratch.split_at_mut(l + 1);
-            let res = &mut fine[l].res;
-            level.cycle_residual(b, x, res);
-            restrict(nx, cnx, coarse[0].b.len() / cnx, res, &mut coarse[0].b);
-        }
-        self.coarse_solve(scratch, l + 1);
-        let coarse_x = &scratch[l + 1].x;
-        prolong(
-            nx,
-            ny,
-            cnx,
-            self.over_correction as Real,
-            &level.inv_diag,
-            coarse_x,
-            x,
-        );
-        for _ in 0..self.sweeps {
-            level.sweep(b, x, 1);
-        }
-    }
-}
-
-wide_kernel! {
-    /// max_k |v_k|.
-    fn max_abs(v: &[f64]) -> f64 {
-        v.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
-    }
-}
-
-wide_kernel! {
-    /// out = v·factor in [`Real`], entries below [`FLUSH`] in magnitude as 0.
-    fn to_real(factor: f64, v: &[f64], out: &mut [Real]) {
-        for (o, &x) in out.iter_mut().zip(v) {
-            let y = x * factor;
-            *o = if y.abs() < FLUSH { 0.0 } else { y as Real };
-        }
-    }
-}
-
-wide_kernel! {
-    /// out = v·factor in f64.
-    fn from_real(factor: f64, v: &[Real], out: &mut [f64]) {
-        for (o, &x) in out.iter_mut().zip(v) {
-            *o = f64::from(x) * factor;
-        }
+        };
+        level.sweeps(b, x, 0, self.sweeps);
+        let (top, below) = scratch.split_at_mut(1);
+        level.residual(b, x, &mut top[0].res);
+        restrict_compact(level, &top[0].res, next, &mut below[0].b);
+        self.coarse_solve(below, l + 1);
+        prolong_compact(level, self.over_correction, next, &below[0].x, x);
+        level.sweeps(b, x, 1, self.sweeps);
     }
 }

@@ -4,7 +4,8 @@
 //! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
 
 use super::grid::Grid;
-use super::multigrid::{Level, Multigrid, Scratch, interior};
+use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, interior};
+use super::wide::stencil_slices;
 use super::wide::wide_kernel;
 
 /// How the steady solve went.
@@ -138,7 +139,11 @@ impl SteadySolver {
     ) -> Option<(Vec<f64>, SolveStats)> {
         let n = grid.len();
         let live = reachable_from_sources(grid.nx, free, &b);
-        let held: Vec<usize> = (0..n).filter(|&k| self.free[k] && !live[k]).collect();
+        let fine = self
+            .mg
+            .fine()
+            .restricted(&live)
+            .expect("the finest level is uniform");
         let b_norm = b.iter().map(|&(_, v)| v * v).sum::<f64>().sqrt();
         let mut stats = SolveStats {
             iterations: 0,
@@ -158,15 +163,15 @@ impl SteadySolver {
             None => vec![0.0; n],
         };
         let mut r = vec![0.0; n];
-        self.residual(&b, &x, &held, &mut r);
-        let mut work = CgWork::new(n, self.mg.scratch());
+        Self::residual(&fine, &b, &x, &mut r);
+        let mut work = CgWork::new(n, grid.nx, self.mg.scratch());
         loop {
             if b_norm == 0.0 {
                 x.fill(0.0);
                 break; // nothing drives the field: it is 0 everywhere
             }
             stats.relative_residual = norm(&r) / b_norm;
-            stats.componentwise_residual = settle(self.mg.fine(), &mut r, &x, &b, tol);
+            stats.componentwise_residual = settle(&fine, &mut r, &x, &b, tol);
             if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
                 break;
             }
@@ -175,9 +180,9 @@ impl SteadySolver {
             // `tol`; it updates x and consumes r.
             let before = norm(&r);
             let reduction = round_reduction(stats.componentwise_residual, tol);
-            stats.iterations += self.pcg(&held, &mut r, &mut x, &mut work, reduction, max_iter);
+            stats.iterations += self.pcg(&fine, &mut r, &mut x, &mut work, reduction, max_iter);
             log_reduction += (norm(&r) / before).ln();
-            self.residual(&b, &x, &held, &mut r);
+            Self::residual(&fine, &b, &x, &mut r);
         }
         if stats.iterations > 0 && log_reduction.is_finite() {
             stats.convergence_factor = (log_reduction / stats.iterations as f64).exp();
@@ -193,74 +198,82 @@ impl SteadySolver {
         Some((x, stats))
     }
 
-    /// r = b − A·x, 0 on the held cells.
-    fn residual(&self, b: &[(usize, f64)], x: &[f64], held: &[usize], r: &mut [f64]) {
-        self.mg.fine().apply(x, r);
+    /// r = b − A·x on `fine`'s active cells, 0 elsewhere.
+    fn residual(fine: &Level, b: &[(usize, f64)], x: &[f64], r: &mut [f64]) {
+        fine.apply(x, r);
         r.iter_mut().for_each(|v| *v = -*v);
         for &(k, v) in b {
             r[k] += v;
         }
-        zero(r, held);
     }
 
-    /// Multigrid-preconditioned CG on A·x = b over the free cells less `held`, started from
-    /// `x` with its residual `r` = b − A·x, until ‖r‖ drops by the factor `reduction`; updates
-    /// both in place and returns the iterations.
+    /// Multigrid-preconditioned CG on A·x = b over `fine`'s active cells (the hierarchy's
+    /// finest level less the solve's held cells), started from `x` with its residual
+    /// `r` = b − A·x, until ‖r‖ drops by the factor `reduction`; updates both in place and
+    /// returns the iterations.
+    ///
+    /// Each iteration streams the long vectors four times: p·Ap; the step x += αp, r −= αAp,
+    /// which also gives ‖r‖, max |r| and the cycle's scaled input; r·z; and p = z + βp. The
+    /// products A·p are recomputed in both stencil passes rather than stored, and z is read
+    /// from the cycle's own single-precision result (z = scale·x_cycle) rather than copied
+    /// out: at 1000² CG's f64 traffic fell from ~150 to ~90 MB an iteration.
     fn pcg(
         &self,
-        held: &[usize],
+        fine: &Level,
         r: &mut [f64],
         x: &mut [f64],
         w: &mut CgWork,
         reduction: f64,
         max_iter: usize,
     ) -> usize {
-        let target = reduction * norm(r);
-        // w.zq holds z = M·r, then q = A·p (z is spent once p is formed), then z again.
-        self.mg.precondition(&mut w.scratch, r, &mut w.zq);
-        zero(&mut w.zq, held);
-        w.p.copy_from_slice(&w.zq);
-        let mut rz = dot(r, &w.zq);
+        let (d, inv) = fine.uniform().expect("CG runs on the uniform finest level");
+        let (nx, ny) = (fine.nx, fine.ny);
+        let (rr, top) = norm2_and_max(r);
+        if top == 0.0 || !top.is_finite() {
+            return 0;
+        }
+        let target = reduction * rr.sqrt();
+        // The cycle sees r / scale, a power of two (exact); each iteration takes the scale of
+        // the residual the step before left, which is within a digit or two of the current one.
+        let mut scale = power_of_two_above(top);
+        to_real(1.0 / scale, r, Multigrid::fine_rhs(&mut w.scratch));
+        let z = self.mg.fine_cycle(fine, &mut w.scratch);
+        let mut rz = dot_scaled(scale, r, z);
+        w.p.fill(0.0);
+        new_direction(0.0, scale, z, &mut w.p);
         for it in 1..=max_iter {
-            self.mg.fine().apply(&w.p, &mut w.zq);
-            zero(&mut w.zq, held);
-            let alpha = rz / dot(&w.p, &w.zq);
-            let r_norm = step_and_norm(alpha, &w.p, &w.zq, x, r).sqrt();
-            if r_norm <= target || !alpha.is_finite() {
+            let alpha = rz / p_dot_ap(nx, ny, d, &w.p, &mut w.row);
+            let b = Multigrid::fine_rhs(&mut w.scratch);
+            let (rr, top) = cg_step(nx, ny, d, inv, alpha, 1.0 / scale, &w.p, x, r, b);
+            if rr.sqrt() <= target || !alpha.is_finite() || top == 0.0 {
                 return it;
             }
-            self.mg.precondition(&mut w.scratch, r, &mut w.zq);
-            zero(&mut w.zq, held);
-            let rz_next = dot(r, &w.zq);
+            let z = self.mg.fine_cycle(fine, &mut w.scratch);
+            let rz_next = dot_scaled(scale, r, z);
             let beta = rz_next / rz;
             rz = rz_next;
-            new_direction(beta, &w.zq, &mut w.p);
+            new_direction(beta, scale, z, &mut w.p);
+            scale = power_of_two_above(top);
         }
         max_iter
     }
 }
 
-/// `v` with the entries `at` set to 0.
-fn zero(v: &mut [f64], at: &[usize]) {
-    for &k in at {
-        v[k] = 0.0;
-    }
-}
-
 /// Scratch vectors of one CG solve.
 struct CgWork {
-    /// The preconditioned residual z and the product q = A·p, which are never needed at once.
-    zq: Vec<f64>,
     /// The search direction.
     p: Vec<f64>,
+    /// One row of A·p.
+    row: Vec<f64>,
+    /// The cycle's vectors.
     scratch: Scratch,
 }
 
 impl CgWork {
-    fn new(n: usize, scratch: Scratch) -> Self {
+    fn new(n: usize, nx: usize, scratch: Scratch) -> Self {
         Self {
-            zq: vec![0.0; n],
             p: vec![0.0; n],
+            row: vec![0.0; nx],
             scratch,
         }
     }
@@ -276,30 +289,51 @@ impl CgWork {
 /// field is 10⁻²⁶ (a 60 km layout with 100 threats stalled at 2·10⁻⁶ after 16 rounds). The
 /// next round's exact residual checks every cell again, the dropped ones included.
 fn settle(a: &Level, r: &mut [f64], x: &[f64], b: &[(usize, f64)], tol: f64) -> f64 {
-    let nx = a.nx;
-    let mut worst: f64 = 0.0;
-    let mut rhs = b.iter().peekable();
-    for k in interior(a.nx, a.ny) {
-        let b_k = match rhs.next_if(|&&(at, _)| at == k) {
-            Some(&(_, v)) => v,
-            None => 0.0,
-        };
-        if r[k] == 0.0 || a.diag(k) == 0.0 {
+    let (d, _) = a
+        .uniform()
+        .expect("the backward error is taken on the finest level");
+    let (nx, limit) = (a.nx, tol * SETTLED);
+    // The rows are swept without b (zero but at a few cells beside the held values): those
+    // cells are left out of the sweep and judged here, exactly.
+    let sources: Vec<(usize, f64, f64)> = b
+        .iter()
+        .map(|&(k, b_k)| (k, std::mem::take(&mut r[k]), b_k))
+        .collect();
+    let mut worst = settle_rows(a.nx, a.ny, d, limit, r, x);
+    for (k, r_k, b_k) in sources {
+        if r_k == 0.0 {
             continue;
         }
-        let scale = a.diag(k) * x[k].abs()
-            + a.west(k) * x[k - 1].abs()
-            + a.west(k + 1) * x[k + 1].abs()
-            + a.south(k) * x[k - nx].abs()
-            + a.south(k + nx) * x[k + nx].abs()
-            + b_k.abs();
-        let ratio = r[k].abs() / scale;
+        let [c, w, e, s, n] = stencil_slices(x, nx, k, k + 1);
+        let scale = d * c[0].abs() + w[0].abs() + e[0].abs() + s[0].abs() + n[0].abs() + b_k.abs();
+        let ratio = r_k.abs() / scale;
         worst = worst.max(ratio);
-        if ratio <= tol * SETTLED {
-            r[k] = 0.0;
-        }
+        r[k] = if ratio <= limit { 0.0 } else { r_k };
     }
     worst
+}
+
+wide_kernel! {
+    /// [`settle`] on every row of a uniform level of diagonal `d` with b = 0: the largest
+    /// |r_k| / (|A|·|x|)_k, and r_k zeroed where that is at most `limit`. x is 0 on inactive
+    /// cells, so the unit couplings need no mask; r is 0 there, which counts as ratio 0.
+    fn settle_rows(nx: usize, ny: usize, d: f64, limit: f64, r: &mut [f64], x: &[f64]) -> f64 {
+        let mut top = [0.0f64; LANES];
+        for j in 1..ny - 1 {
+            let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
+            let [c, w, e, s, n] = stencil_slices(x, nx, k0, k1);
+            let r = &mut r[k0..k1];
+            for i in 0..k1 - k0 {
+                let scale = d * c[i].abs() + w[i].abs() + e[i].abs() + s[i].abs() + n[i].abs();
+                let ratio = if r[i] == 0.0 { 0.0 } else { r[i].abs() / scale };
+                top[i % LANES] = top[i % LANES].max(ratio);
+                if ratio <= limit {
+                    r[i] = 0.0;
+                }
+            }
+        }
+        top.iter().fold(0.0, |m: f64, &t| m.max(t))
+    }
 }
 
 /// ‖b − A·u‖ / ‖b‖ of a whole field `u` against the discrete equation (an independent check
@@ -405,23 +439,28 @@ fn norm(a: &[f64]) -> f64 {
 }
 
 /// Lanes of the vector reductions: the sums are split into this many partial sums in a fixed
-/// order, so that they vectorise and give the same bits on every machine.
+/// order (lane i % `LANES` of each chunk, the remainder from lane 0), so that they vectorise
+/// and give the same bits on every machine.
 const LANES: usize = 8;
 
-/// Σ a_k·b_k in `LANES` partial sums, added pairwise.
+/// Σ a_k·f(b_k) in `LANES` partial sums, accumulated into `acc`.
 #[inline(always)]
-fn lane_dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; LANES];
+fn lane_dot<T: Copy>(acc: &mut [f64; LANES], a: &[f64], b: &[T], f: impl Fn(T) -> f64) {
     let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
     let (ra, rb) = (ca.remainder(), cb.remainder());
     for (x, y) in ca.zip(cb) {
         for l in 0..LANES {
-            acc[l] += x[l] * y[l];
+            acc[l] += x[l] * f(y[l]);
         }
     }
-    for (l, (x, y)) in ra.iter().zip(rb).enumerate() {
-        acc[l] += x * y;
+    for (l, (x, &y)) in ra.iter().zip(rb).enumerate() {
+        acc[l] += x * f(y);
     }
+}
+
+/// The lanes added pairwise.
+#[inline(always)]
+fn lane_sum(acc: [f64; LANES]) -> f64 {
     let [a0, a1, a2, a3, a4, a5, a6, a7] = acc;
     ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7))
 }
@@ -429,22 +468,132 @@ fn lane_dot(a: &[f64], b: &[f64]) -> f64 {
 wide_kernel! {
     /// Σ a_k·b_k.
     fn dot(a: &[f64], b: &[f64]) -> f64 {
-        lane_dot(a, b)
+        let mut acc = [0.0; LANES];
+        lane_dot(&mut acc, a, b, |y| y);
+        lane_sum(acc)
     }
 }
 
 wide_kernel! {
-    /// The CG update x += α·p, r −= α·q; returns ‖r‖².
-    fn step_and_norm(alpha: f64, p: &[f64], q: &[f64], x: &mut [f64], r: &mut [f64]) -> f64 {
-        x.iter_mut().zip(p).for_each(|(x, p)| *x += alpha * p);
-        r.iter_mut().zip(q).for_each(|(r, q)| *r -= alpha * q);
-        lane_dot(r, r)
+    /// Σ_k r_k·(scale·z_k): r·M·r from the cycle's result z.
+    fn dot_scaled(scale: f64, r: &[f64], z: &[Real]) -> f64 {
+        let mut acc = [0.0; LANES];
+        lane_dot(&mut acc, r, z, |y| f64::from(y) * scale);
+        lane_sum(acc)
     }
 }
 
 wide_kernel! {
-    /// p = z + β·p.
-    fn new_direction(beta: f64, z: &[f64], p: &mut [f64]) {
-        p.iter_mut().zip(z).for_each(|(p, z)| *p = z + beta * *p);
+    /// p = scale·z + β·p.
+    fn new_direction(beta: f64, scale: f64, z: &[Real], p: &mut [f64]) {
+        p.iter_mut().zip(z).for_each(|(p, &z)| *p = f64::from(z) * scale + beta * *p);
+    }
+}
+
+/// The smallest power of two at or above `v` (> 0): scaling by it is exact.
+fn power_of_two_above(v: f64) -> f64 {
+    2f64.powi(v.log2().ceil() as i32)
+}
+
+/// y in [`Real`], 0 below [`FLUSH`] in magnitude (no subnormal arithmetic in the cycle).
+#[inline(always)]
+fn scaled_real(y: f64) -> Real {
+    if y.abs() < FLUSH { 0.0 } else { y as Real }
+}
+
+/// Adds ‖v‖² to `acc` and max |v| to `top` lane by lane, and writes out = v·`factor` in
+/// [`Real`] when `out` is given.
+#[inline(always)]
+fn norm_max_real(
+    acc: &mut [f64; LANES],
+    top: &mut [f64; LANES],
+    v: &[f64],
+    factor: f64,
+    out: &mut [Real],
+) {
+    let (cv, co) = (v.chunks_exact(LANES), out.chunks_exact_mut(LANES));
+    let rv = cv.remainder();
+    for (x, o) in cv.zip(co) {
+        for l in 0..LANES {
+            acc[l] += x[l] * x[l];
+            top[l] = top[l].max(x[l].abs());
+            o[l] = scaled_real(x[l] * factor);
+        }
+    }
+    let done = v.len() - rv.len();
+    for (l, (x, o)) in rv.iter().zip(&mut out[done..]).enumerate() {
+        acc[l] += x * x;
+        top[l] = top[l].max(x.abs());
+        *o = scaled_real(x * factor);
+    }
+}
+
+wide_kernel! {
+    /// (‖v‖², max_k |v_k|).
+    fn norm2_and_max(v: &[f64]) -> (f64, f64) {
+        let mut acc = [0.0; LANES];
+        lane_dot(&mut acc, v, v, |y| y);
+        (lane_sum(acc), v.iter().fold(0.0, |m: f64, x| m.max(x.abs())))
+    }
+}
+
+wide_kernel! {
+    /// out = v·factor in [`Real`], entries below [`FLUSH`] in magnitude as 0.
+    fn to_real(factor: f64, v: &[f64], out: &mut [Real]) {
+        for (o, &x) in out.iter_mut().zip(v) {
+            *o = scaled_real(x * factor);
+        }
+    }
+}
+
+wide_kernel! {
+    /// Σ_k p_k·(A·p)_k on a uniform level of diagonal `d` (p is 0 on inactive cells, so
+    /// their rows add 0 and need no mask). `row` is scratch of at least one row.
+    fn p_dot_ap(nx: usize, ny: usize, d: f64, p: &[f64], row: &mut [f64]) -> f64 {
+        let mut acc = [0.0; LANES];
+        for j in 1..ny - 1 {
+            let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
+            let [c, w, e, s, n] = stencil_slices(p, nx, k0, k1);
+            let ap = &mut row[..k1 - k0];
+            for i in 0..k1 - k0 {
+                ap[i] = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
+            }
+            lane_dot(&mut acc, c, ap, |y| y);
+        }
+        lane_sum(acc)
+    }
+}
+
+wide_kernel! {
+    /// The CG step on a uniform level: x += α·p and r −= α·A·p (A·p 0 on inactive cells),
+    /// writing the cycle's next input b = r·`inv_scale` on the way; returns (‖r‖², max |r|).
+    #[allow(clippy::too_many_arguments)]
+    fn cg_step(
+        nx: usize,
+        ny: usize,
+        d: f64,
+        inv: &[Real],
+        alpha: f64,
+        inv_scale: f64,
+        p: &[f64],
+        x: &mut [f64],
+        r: &mut [f64],
+        b: &mut [Real],
+    ) -> (f64, f64) {
+        let (mut acc, mut top) = ([0.0; LANES], [0.0; LANES]);
+        for j in 1..ny - 1 {
+            let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
+            let [c, w, e, s, n] = stencil_slices(p, nx, k0, k1);
+            let m = &inv[k0..k1];
+            let (x, r) = (&mut x[k0..k1], &mut r[k0..k1]);
+            for i in 0..k1 - k0 {
+                let ap = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
+                x[i] += alpha * c[i];
+                r[i] -= alpha * if m[i] > 0.0 { ap } else { 0.0 };
+            }
+            // The row is in L1 now: its norm, maximum and scaled copy cost no memory traffic.
+            norm_max_real(&mut acc, &mut top, r, inv_scale, &mut b[k0..k1]);
+        }
+        (lane_sum(acc), top.iter().fold(0.0, |m: f64, &t| m.max(t)))
     }
 }
