@@ -5,7 +5,7 @@
 //! the W-cycle relax as many rows per iteration as the finest one.
 //!
 //! Cell (i, j) of an nx × ny level has colour c = (i + j) mod 2 and lives at slot
-//! c·ny·h + j·h + ⌊i/2⌋ (h = ⌈nx/2⌉ slots a row and colour). Its north and south neighbours
+//! c·ny·h + j·h + ⌊i/2⌋ (h = ⌈nx/2⌉ rounded up to a multiple of 8 slots a row and colour). Its north and south neighbours
 //! (the other colour, same i) are at the other colour's slot ± h; west and east at slots
 //! s − 1, s when i is even and s, s + 1 when i is odd. Slots outside the interior have zero
 //! coefficients and stay 0. Every kernel does the arithmetic of the natural-order one in the
@@ -21,7 +21,7 @@ pub struct Compact {
     pub nx: usize,
     /// Cells along y (ring included).
     pub ny: usize,
-    /// Slots per row and colour, ⌈nx/2⌉.
+    /// Slots per row and colour: ⌈nx/2⌉ rounded up to a multiple of 8.
     h: usize,
     /// Diagonal.
     diag: Vec<Real>,
@@ -55,7 +55,8 @@ impl Compact {
     /// The operator of a natural-order level, reordered.
     pub fn new(level: &Level) -> Self {
         let (nx, ny) = (level.nx, level.ny);
-        let h = nx.div_ceil(2);
+        // Whole vectors of 8: no scalar remainder loops on the short rows of coarse levels.
+        let h = nx.div_ceil(2).next_multiple_of(8);
         let mut out = Self {
             nx,
             ny,
@@ -89,15 +90,17 @@ impl Compact {
         start..start + self.h
     }
 
-    /// `count` Gauss–Seidel sweeps from colour `first` (see `Level::sweeps`: the same row
-    /// order as one wavefront), in one vector-width dispatch.
-    pub fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize) {
-        compact_sweeps(self, b, x, first, count);
+    /// `count` Gauss–Seidel sweeps from colour `first` (the same row order as the finest
+    /// level's, one wavefront), in one vector-width dispatch. `from_zero`: x is taken as 0
+    /// whatever it holds (its first colour is inv·b, and every cell of the other colour is
+    /// written before it is read).
+    pub fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize, from_zero: bool) {
+        compact_sweeps(self, b, x, first, count, from_zero);
     }
 
-    /// Gauss–Seidel on row j's cells of `colour`.
+    /// Gauss–Seidel on row j's cells of `colour`; `zero`: with the neighbours taken as 0.
     #[inline(always)]
-    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize) {
+    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize, zero: bool) {
         let (h, half) = (self.h, self.ny * self.h);
         let mine = self.row(colour, j);
         let (lo, hi) = x.split_at_mut(half);
@@ -109,6 +112,12 @@ impl Compact {
         let (rhs, inv) = (&b[mine.clone()], &self.inv[mine.clone()]);
         let (cw, ce) = (&self.west[mine.clone()], &self.east[mine.clone()]);
         let (cs, cn) = (&self.south[mine.clone()], &self.north[mine]);
+        if zero {
+            for s in 0..h {
+                cur[s] = inv[s] * rhs[s];
+            }
+            return;
+        }
         for s in 0..h {
             let sum = rhs[s] + cw[s] * xw[s] + ce[s] * xe[s] + cs[s] * xs[s] + cn[s] * xn[s];
             cur[s] = inv[s] * sum;
@@ -117,8 +126,8 @@ impl Compact {
 
     /// Red, black, black, red: a symmetric smoothing step.
     pub fn symmetric_sweep(&self, b: &[Real], x: &mut [Real]) {
-        self.sweeps(b, x, 0, 1);
-        self.sweeps(b, x, 1, 1);
+        self.sweeps(b, x, 0, 1, false);
+        self.sweeps(b, x, 1, 1, false);
     }
 
     /// res = b − A·x on the interior rows.
@@ -129,8 +138,18 @@ impl Compact {
 
 wide_kernel! {
     /// [`Compact::sweeps`].
-    fn compact_sweeps(level: &Compact, b: &[Real], x: &mut [Real], first: usize, count: usize) {
-        wavefront!(level.ny, first, count, |j, colour| level.relax_row(b, x, j, colour));
+    fn compact_sweeps(
+        level: &Compact,
+        b: &[Real],
+        x: &mut [Real],
+        first: usize,
+        count: usize,
+        from_zero: bool,
+    ) {
+        wavefront!(level.ny, first, count, |j, colour, sweep| {
+            let zero = from_zero && sweep == 0 && colour == first;
+            level.relax_row(b, x, j, colour, zero)
+        });
     }
 }
 
@@ -260,8 +279,8 @@ wide_kernel! {
         coarse_x: &[Real],
         x: &mut [Real],
     ) {
-        let mut c = vec![0.0; coarse.nx + 1];
         let h = fine.h;
+        let mut c = vec![0.0; coarse.nx.max(h + 1)];
         for j in 1..fine.ny - 1 {
             let cj = (j - 1) / 2 + 1;
             if j % 2 == 1 {

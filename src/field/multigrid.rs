@@ -165,36 +165,45 @@ impl Level {
         uniform_product(self.nx, self.ny, d, &self.inv_diag, None, x, y);
     }
 
-    /// res = b − A·x in the cycle's precision, on the interior rows.
+    /// res = b − A·x in the cycle's precision, on the interior rows (the finest level: the
+    /// coarse ones cycle in red–black order, see [`Compact`]).
     fn cycle_residual(&self, b: &[Real], x: &[Real], res: &mut [Real]) {
-        let (nx, ny, b) = (self.nx, self.ny, Some(b));
-        match self.uniform_diag {
-            Some(d) => uniform_product(nx, ny, d as Real, &self.inv_diag, b, x, res),
-            None => general_product(nx, ny, &self.diag, &self.west, &self.south, b, x, res),
-        }
+        let d = self.uniform_diag.expect("the finest level is uniform") as Real;
+        uniform_product(self.nx, self.ny, d, &self.inv_diag, Some(b), x, res);
     }
 
-    /// `count` Gauss–Seidel sweeps, each the cells of colour `first` ((i + j) % 2 == first)
-    /// and then the others, in one pass over the rows (see [`wavefront`]): the same
-    /// arithmetic as `count` sweeps one after the other, with the arrays streamed once.
+    /// `count` Gauss–Seidel sweeps of the finest level, each the cells of colour `first`
+    /// ((i + j) % 2 == first) and then the others, in one pass over the rows (see
+    /// [`wavefront`]): the same arithmetic as `count` sweeps one after the other, with the
+    /// arrays streamed once. `from_zero`: x is taken as 0 whatever it holds (see
+    /// [`relax_uniform_row`]), so the cycle need not clear it first.
     ///
-    /// Rows shorter than [`SHORT_ROW`] run the whole pass in one vector-width dispatch (on
-    /// the coarse levels the per-row call costs as much as the row); longer rows dispatch per
-    /// row, which measured faster on the finest levels.
-    fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize) {
+    /// Rows shorter than [`SHORT_ROW`] run the whole pass in one vector-width dispatch (the
+    /// per-row call would cost as much as the row); longer rows dispatch per row.
+    fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize, from_zero: bool) {
         if self.nx < SHORT_ROW {
-            return sweep_whole(self, b, x, first, count);
+            return sweep_whole(self, b, x, first, count, from_zero);
         }
-        wavefront!(self.ny, first, count, |j, colour| self
-            .relax_row(b, x, j, colour, true));
+        wavefront!(self.ny, first, count, |j, colour, sweep| {
+            let zero = from_zero && sweep == 0 && colour == first;
+            self.relax_row(b, x, j, colour, zero, true)
+        });
     }
 
     /// Gauss–Seidel on the cells of one colour in row j. Branch-free: inactive cells have
-    /// `inv_diag` 0 and stay 0.
-    /// `dispatch`: call the row kernels through their vector-width dispatch (else inline, for
+    /// `inv_diag` 0 and stay 0. `zero`: the neighbours are taken as 0.
+    /// `dispatch`: call the row kernel through its vector-width dispatch (else inline, for
     /// a caller that dispatched already).
     #[inline(always)]
-    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize, dispatch: bool) {
+    fn relax_row(
+        &self,
+        b: &[Real],
+        x: &mut [Real],
+        j: usize,
+        colour: usize,
+        zero: bool,
+        dispatch: bool,
+    ) {
         let n = self.nx;
         let row = j * n;
         let (below, rest) = x.split_at_mut(row);
@@ -202,29 +211,17 @@ impl Level {
         let (below, above) = (&below[row - n..], &above[..n]);
         let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
         let start = 1 + (j + 1 + colour) % 2;
-        if self.uniform_diag.is_some() {
-            return if dispatch {
-                relax_uniform(start, rhs, inv, below, above, cur)
-            } else {
-                relax_uniform_row(start, rhs, inv, below, above, cur)
-            };
-        }
-        let (w, s, s_up) = (
-            &self.west[row..row + n + 1],
-            &self.south[row..row + n],
-            &self.south[row + n..row + 2 * n],
-        );
         if dispatch {
-            relax_general(start, rhs, inv, w, s, s_up, below, above, cur);
+            relax_uniform(start, zero, rhs, inv, below, above, cur)
         } else {
-            relax_general_row(start, rhs, inv, w, s, s_up, below, above, cur);
+            relax_uniform_row(start, zero, rhs, inv, below, above, cur)
         }
     }
 
     /// Red, black, black, red: a symmetric smoothing step.
     fn symmetric_sweep(&self, b: &[Real], x: &mut [Real]) {
-        self.sweeps(b, x, 0, 1);
-        self.sweeps(b, x, 1, 1);
+        self.sweeps(b, x, 0, 1, false);
+        self.sweeps(b, x, 1, 1, false);
     }
 
     /// The next coarser level, unless this one is the coarsest (interior at most
@@ -301,41 +298,23 @@ wide_kernel! {
     }
 }
 
-wide_kernel! {
-    /// `out` = b − A·x (or A·x) for a coarse level's 5-point operator.
-    #[allow(clippy::too_many_arguments)]
-    fn general_product(
-        nx: usize,
-        ny: usize,
-        diag: &[Real],
-        west: &[Real],
-        south: &[Real],
-        b: Option<&[Real]>,
-        x: &[Real],
-        out: &mut [Real],
-    ) {
-        for j in 1..ny - 1 {
-            let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
-            let [c, w, e, s, n] = stencil_slices(x, nx, k0, k1);
-            let (dg, cw, ce) = (&diag[k0..k1], &west[k0..k1], &west[k0 + 1..k1 + 1]);
-            let (cs, cn) = (&south[k0..k1], &south[k0 + nx..k1 + nx]);
-            let o = &mut out[k0..k1];
-            let b = b.map(|b| &b[k0..k1]);
-            for i in 0..k1 - k0 {
-                let ax = dg[i] * c[i] - cw[i] * w[i] - ce[i] * e[i] - cs[i] * s[i] - cn[i] * n[i];
-                o[i] = b_minus(b, i, ax);
-            }
-        }
-    }
-}
-
 /// Rows shorter than this (cells, ring included) relax a whole sweep per dispatch.
 const SHORT_ROW: usize = 64;
 
 wide_kernel! {
     /// `count` sweeps of `level` (see [`Level::sweeps`]) in one dispatch.
-    fn sweep_whole(level: &Level, b: &[Real], x: &mut [Real], first: usize, count: usize) {
-        wavefront!(level.ny, first, count, |j, colour| level.relax_row(b, x, j, colour, false));
+    fn sweep_whole(
+        level: &Level,
+        b: &[Real],
+        x: &mut [Real],
+        first: usize,
+        count: usize,
+        from_zero: bool,
+    ) {
+        wavefront!(level.ny, first, count, |j, colour, sweep| {
+            let zero = from_zero && sweep == 0 && colour == first;
+            level.relax_row(b, x, j, colour, zero, false)
+        });
     }
 }
 
@@ -343,20 +322,25 @@ wide_kernel! {
     /// Gauss–Seidel on every second cell of a row from `start`, finest level's shape.
     fn relax_uniform(
         start: usize,
+        zero: bool,
         rhs: &[Real],
         inv: &[Real],
         below: &[Real],
         above: &[Real],
         cur: &mut [Real],
     ) {
-        relax_uniform_row(start, rhs, inv, below, above, cur)
+        relax_uniform_row(start, zero, rhs, inv, below, above, cur)
     }
 }
 
-/// The loop of [`relax_uniform`].
+/// The loop of [`relax_uniform`]. `zero`: the first colour of a sweep from x = 0, whose
+/// neighbours (the other colour) are 0: x = inv·rhs, the same value as with the sum of zero
+/// neighbours, without reading them (so x need not be cleared before the cycle: every cell
+/// of the other colour is written before it is read).
 #[inline(always)]
 fn relax_uniform_row(
     start: usize,
+    zero: bool,
     rhs: &[Real],
     inv: &[Real],
     below: &[Real],
@@ -364,58 +348,20 @@ fn relax_uniform_row(
     cur: &mut [Real],
 ) {
     let n = cur.len();
+    if zero {
+        for i in (start..n - 1).step_by(2) {
+            cur[i] = inv[i] * rhs[i];
+        }
+        return;
+    }
     for i in (start..n - 1).step_by(2) {
         let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
         cur[i] = inv[i] * sum;
     }
 }
 
-wide_kernel! {
-    /// Gauss–Seidel on every second cell of a row from `start`, coarse level's couplings
-    /// (`w` west of each cell and of its east neighbour, `s` south, `s_up` of the row above).
-    #[allow(clippy::too_many_arguments)]
-    fn relax_general(
-        start: usize,
-        rhs: &[Real],
-        inv: &[Real],
-        w: &[Real],
-        s: &[Real],
-        s_up: &[Real],
-        below: &[Real],
-        above: &[Real],
-        cur: &mut [Real],
-    ) {
-        relax_general_row(start, rhs, inv, w, s, s_up, below, above, cur)
-    }
-}
-
-/// The loop of [`relax_general`].
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn relax_general_row(
-    start: usize,
-    rhs: &[Real],
-    inv: &[Real],
-    w: &[Real],
-    s: &[Real],
-    s_up: &[Real],
-    below: &[Real],
-    above: &[Real],
-    cur: &mut [Real],
-) {
-    let n = cur.len();
-    for i in (start..n - 1).step_by(2) {
-        let sum = rhs[i]
-            + w[i] * cur[i - 1]
-            + w[i + 1] * cur[i + 1]
-            + s[i] * below[i]
-            + s_up[i] * above[i];
-        cur[i] = inv[i] * sum;
-    }
-}
-
 /// The row order of `count` red–black sweeps of a level with `ny` rows (ring included) run
-/// as one wavefront: `relax` for every interior row `j` and `colour`. A macro rather than a
+/// as one wavefront: `relax` for every interior row `j`, `colour` and `sweep` (0..count). A macro rather than a
 /// function taking a closure: a closure is compiled apart from the vector-width kernel that
 /// calls it, for the baseline CPU (the coarse levels' sweeps ran in SSE2).
 ///
@@ -428,7 +374,7 @@ fn relax_general_row(
 /// So the result is bit for bit that of the sweeps one after the other, while the rows
 /// they share are still in cache.
 macro_rules! wavefront {
-    ($ny:expr, $first:expr, $count:expr, |$j:ident, $colour:ident| $relax:expr) => {{
+    ($ny:expr, $first:expr, $count:expr, |$j:ident, $colour:ident, $sweep:ident| $relax:expr) => {{
         let (last, first, count): (usize, usize, usize) = ($ny - 2, $first, $count);
         for t in 1..=last + 1 + 2 * count.saturating_sub(1) {
             for q in 0..count {
@@ -437,11 +383,11 @@ macro_rules! wavefront {
                 }
                 let k = t - 2 * q;
                 if k <= last {
-                    let ($j, $colour) = (k, first);
+                    let ($j, $colour, $sweep) = (k, first, q);
                     $relax;
                 }
                 if k >= 2 {
-                    let ($j, $colour) = (k - 1, 1 - first);
+                    let ($j, $colour, $sweep) = (k - 1, 1 - first, q);
                     $relax;
                 }
             }
@@ -591,14 +537,14 @@ impl Multigrid {
         let (top, below) = scratch.levels.split_at_mut(1);
         let own = &mut top[0];
         let x = &mut own.x;
-        x.fill(0.0);
         let Some(next) = self.coarse.first() else {
+            x.fill(0.0);
             for _ in 0..COARSEST_SWEEPS {
                 fine.symmetric_sweep(&own.b, x);
             }
             return &own.x;
         };
-        fine.sweeps(&own.b, x, 0, self.sweeps);
+        fine.sweeps(&own.b, x, 0, self.sweeps, true);
         fine.cycle_residual(&own.b, x, &mut own.res);
         restrict_from_natural(fine.nx, &own.res, next, &mut below[0].b);
         self.coarse_solve(below, 0);
@@ -606,7 +552,7 @@ impl Multigrid {
         let inv = fine.uniform().map_or(&[][..], |(_, inv)| inv);
         let alpha = self.over_correction;
         prolong_to_natural(nx, ny, alpha, inv, next, &below[0].x, x);
-        fine.sweeps(&own.b, x, 1, self.sweeps);
+        fine.sweeps(&own.b, x, 1, self.sweeps, false);
         &own.x
     }
 
@@ -632,19 +578,19 @@ impl Multigrid {
     /// vectors, `scratch[1..]` those below it).
     fn cycle(&self, scratch: &mut [LevelScratch], l: usize, b: &[Real], x: &mut [Real]) {
         let level = &self.coarse[l];
-        x.fill(0.0);
         let Some(next) = self.coarse.get(l + 1) else {
+            x.fill(0.0);
             for _ in 0..COARSEST_SWEEPS {
                 level.symmetric_sweep(b, x);
             }
             return;
         };
-        level.sweeps(b, x, 0, self.sweeps);
+        level.sweeps(b, x, 0, self.sweeps, true);
         let (top, below) = scratch.split_at_mut(1);
         level.residual(b, x, &mut top[0].res);
         restrict_compact(level, &top[0].res, next, &mut below[0].b);
         self.coarse_solve(below, l + 1);
         prolong_compact(level, self.over_correction, next, &below[0].x, x);
-        level.sweeps(b, x, 1, self.sweeps);
+        level.sweeps(b, x, 1, self.sweeps, false);
     }
 }
