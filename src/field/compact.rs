@@ -1,13 +1,16 @@
 //! The coarse levels of the multigrid in red–black order: each colour's cells stored apart,
-//! row by row, so that a half-sweep, a residual or a transfer reads and writes unit-stride
-//! rows the compiler vectorises. [measured] In natural order the relaxation of every second
-//! cell ran scalar (12 instructions a cell on the coarse levels), and the coarse levels of
-//! the W-cycle relax as many rows per iteration as the finest one.
+//! so that a half-sweep, a residual or a transfer reads and writes unit-stride runs the
+//! compiler vectorises. [measured] In natural order the relaxation of every second cell ran
+//! scalar (12 instructions a cell on the coarse levels), and the coarse levels of the W-cycle
+//! relax as many rows per iteration as the finest one.
 //!
-//! Cell (i, j) of an nx × ny level has colour c = (i + j) mod 2 and lives at slot
-//! c·ny·h + j·h + ⌊i/2⌋ (h = ⌈nx/2⌉ rounded up to a multiple of 8 slots a row and colour). Its north and south neighbours
-//! (the other colour, same i) are at the other colour's slot ± h; west and east at slots
-//! s − 1, s when i is even and s, s + 1 when i is odd. Slots outside the interior have zero
+//! The rows are skewed: cell (i, j) of an nx × ny level has the index L = j·(w + 1) + i
+//! (w = nx rounded up to even), so its colour (i + j) mod 2 is the parity of L, and it lives
+//! at slot ⌊L/2⌋ of its colour's array. Then every cell of colour c has its neighbours in the
+//! other colour's array at the same offsets from its own slot m: west m − 1 + c, east m + c,
+//! south m − w/2 − 1 + c, north m + w/2 + c. A half-sweep or a residual is one loop over a
+//! run of slots (a row in a wavefront, or the whole level), with no per-row index
+//! arithmetic. Slots outside the interior (the ring, the padding, one gap a row) have zero
 //! coefficients and stay 0. Every kernel does the arithmetic of the natural-order one in the
 //! same order, so the cycle's result is unchanged bit for bit.
 
@@ -21,8 +24,10 @@ pub struct Compact {
     pub nx: usize,
     /// Cells along y (ring included).
     pub ny: usize,
-    /// Slots per row and colour: ⌈nx/2⌉ rounded up to a multiple of 8.
-    h: usize,
+    /// The skew: nx rounded up to even.
+    w: usize,
+    /// Slots of each colour: colour 1's array starts here.
+    half: usize,
     /// Diagonal.
     diag: Vec<Real>,
     /// 1 / diagonal on active cells, 0 elsewhere.
@@ -34,39 +39,46 @@ pub struct Compact {
     north: Vec<Real>,
 }
 
-/// Where the west and east neighbours of a row's cells of one colour start in the other
-/// colour's row: one slot before when the cells have even i.
-#[inline(always)]
-fn west_offset(colour: usize, j: usize) -> usize {
-    usize::from((colour + j) % 2 == 0)
+/// Levels with at most this many slots a colour relax a colour at a time over the whole
+/// level (it is in cache anyway); larger ones row by row in a wavefront, as the finest.
+const FLAT_SLOTS: usize = 8192;
+
+/// The neighbours of a run of slots of one colour in the other colour's array.
+struct Neighbours<'a> {
+    west: &'a [Real],
+    east: &'a [Real],
+    south: &'a [Real],
+    north: &'a [Real],
 }
 
 impl Compact {
-    /// Vector length of this level (both colours, ring included).
+    /// Vector length of this level (both colours).
     pub fn len(&self) -> usize {
-        2 * self.ny * self.h
+        2 * self.half
     }
 
-    /// The slot of cell (i, j).
+    /// Colour and slot of cell (i, j).
     fn slot(&self, i: usize, j: usize) -> usize {
-        ((i + j) % 2) * self.ny * self.h + j * self.h + i / 2
+        let skewed = j * (self.w + 1) + i;
+        (skewed % 2) * self.half + skewed / 2
     }
 
     /// The operator of a natural-order level, reordered.
     pub fn new(level: &Level) -> Self {
         let (nx, ny) = (level.nx, level.ny);
-        // Whole vectors of 8: no scalar remainder loops on the short rows of coarse levels.
-        let h = nx.div_ceil(2).next_multiple_of(8);
+        let w = nx.next_multiple_of(2);
+        let half = (ny * (w + 1)).div_ceil(2) + 2;
         let mut out = Self {
             nx,
             ny,
-            h,
-            diag: vec![0.0; 2 * ny * h],
-            inv: vec![0.0; 2 * ny * h],
-            west: vec![0.0; 2 * ny * h],
-            east: vec![0.0; 2 * ny * h],
-            south: vec![0.0; 2 * ny * h],
-            north: vec![0.0; 2 * ny * h],
+            w,
+            half,
+            diag: vec![0.0; 2 * half],
+            inv: vec![0.0; 2 * half],
+            west: vec![0.0; 2 * half],
+            east: vec![0.0; 2 * half],
+            south: vec![0.0; 2 * half],
+            north: vec![0.0; 2 * half],
         };
         for j in 1..ny - 1 {
             for i in 1..nx - 1 {
@@ -83,43 +95,64 @@ impl Compact {
         out
     }
 
-    /// The slots of row j of `colour`.
+    /// The first slot of row j in `colour`'s array (row j's slots run to the next row's).
     #[inline(always)]
-    fn row(&self, colour: usize, j: usize) -> std::ops::Range<usize> {
-        let start = colour * self.ny * self.h + j * self.h;
-        start..start + self.h
+    fn row_start(&self, colour: usize, j: usize) -> usize {
+        (j * (self.w + 1) + 1 - colour) / 2
     }
 
-    /// `count` Gauss–Seidel sweeps from colour `first` (the same row order as the finest
-    /// level's, one wavefront), in one vector-width dispatch. `from_zero`: x is taken as 0
-    /// whatever it holds (its first colour is inv·b, and every cell of the other colour is
-    /// written before it is read).
+    /// The slots m0..m1 of `colour` (indices into its own array) and their neighbours.
+    #[inline(always)]
+    fn neighbours<'a>(
+        &self,
+        other: &'a [Real],
+        colour: usize,
+        m0: usize,
+        m1: usize,
+    ) -> Neighbours<'a> {
+        let (n, c, up) = (m1 - m0, colour, self.w / 2);
+        let at = |start: usize| &other[start..start + n];
+        Neighbours {
+            west: at(m0 + c - 1),
+            east: at(m0 + c),
+            south: at(m0 + c - up - 1),
+            north: at(m0 + c + up),
+        }
+    }
+
+    /// `count` Gauss–Seidel sweeps from colour `first`, in one vector-width dispatch: row by
+    /// row as one wavefront (the order of the finest level's sweeps), or on small levels a
+    /// colour at a time over the whole level; the same values either way. `from_zero`: x is
+    /// taken as 0 whatever it holds (its first colour is inv·b, and every cell of the other
+    /// colour is written before it is read).
     pub fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize, from_zero: bool) {
         compact_sweeps(self, b, x, first, count, from_zero);
     }
 
-    /// Gauss–Seidel on row j's cells of `colour`; `zero`: with the neighbours taken as 0.
+    /// Gauss–Seidel on the slots m0..m1 of `colour`; `zero`: with the neighbours taken as 0.
     #[inline(always)]
-    fn relax_row(&self, b: &[Real], x: &mut [Real], j: usize, colour: usize, zero: bool) {
-        let (h, half) = (self.h, self.ny * self.h);
-        let mine = self.row(colour, j);
-        let (lo, hi) = x.split_at_mut(half);
+    fn relax(&self, b: &[Real], x: &mut [Real], colour: usize, m0: usize, m1: usize, zero: bool) {
+        let (lo, hi) = x.split_at_mut(self.half);
         let (cur, other) = if colour == 0 { (lo, &*hi) } else { (hi, &*lo) };
-        let o = j * h - west_offset(colour, j);
-        let (xw, xe) = (&other[o..o + h], &other[o + 1..o + 1 + h]);
-        let (xs, xn) = (&other[j * h - h..j * h], &other[j * h + h..j * h + 2 * h]);
-        let cur = &mut cur[j * h..j * h + h];
+        let own = colour * self.half;
+        let mine = own + m0..own + m1;
+        let cur = &mut cur[m0..m1];
         let (rhs, inv) = (&b[mine.clone()], &self.inv[mine.clone()]);
-        let (cw, ce) = (&self.west[mine.clone()], &self.east[mine.clone()]);
-        let (cs, cn) = (&self.south[mine.clone()], &self.north[mine]);
         if zero {
-            for s in 0..h {
-                cur[s] = inv[s] * rhs[s];
+            for (c, (&r, &d)) in cur.iter_mut().zip(rhs.iter().zip(inv)) {
+                *c = d * r;
             }
             return;
         }
-        for s in 0..h {
-            let sum = rhs[s] + cw[s] * xw[s] + ce[s] * xe[s] + cs[s] * xs[s] + cn[s] * xn[s];
+        let x = self.neighbours(other, colour, m0, m1);
+        let (cw, ce) = (&self.west[mine.clone()], &self.east[mine.clone()]);
+        let (cs, cn) = (&self.south[mine.clone()], &self.north[mine]);
+        for s in 0..cur.len() {
+            let sum = rhs[s]
+                + cw[s] * x.west[s]
+                + ce[s] * x.east[s]
+                + cs[s] * x.south[s]
+                + cn[s] * x.north[s];
             cur[s] = inv[s] * sum;
         }
     }
@@ -146,75 +179,120 @@ wide_kernel! {
         count: usize,
         from_zero: bool,
     ) {
+        let rows = |colour: usize, j: usize| (level.row_start(colour, j), level.row_start(colour, j + 1));
+        if level.half <= FLAT_SLOTS {
+            let ny = level.ny;
+            for sweep in 0..count {
+                for colour in [first, 1 - first] {
+                    let (m0, m1) = (level.row_start(colour, 1), level.row_start(colour, ny - 1));
+                    let zero = from_zero && sweep == 0 && colour == first;
+                    level.relax(b, x, colour, m0, m1, zero);
+                }
+            }
+            return;
+        }
         wavefront!(level.ny, first, count, |j, colour, sweep| {
             let zero = from_zero && sweep == 0 && colour == first;
-            level.relax_row(b, x, j, colour, zero)
+            let (m0, m1) = rows(colour, j);
+            level.relax(b, x, colour, m0, m1, zero)
         });
     }
 }
 
 wide_kernel! {
-    /// [`Compact::residual`].
+    /// [`Compact::residual`]: one run over each colour's interior rows.
     fn compact_residual(level: &Compact, b: &[Real], x: &[Real], res: &mut [Real]) {
-        let (h, half) = (level.h, level.ny * level.h);
+        let half = level.half;
         for colour in 0..2 {
+            let (m0, m1) = (level.row_start(colour, 1), level.row_start(colour, level.ny - 1));
             let (own, other) = if colour == 0 { (0, half) } else { (half, 0) };
-            for j in 1..level.ny - 1 {
-                let mine = level.row(colour, j);
-                let o = other + j * h - west_offset(colour, j);
-                let (xw, xe) = (&x[o..o + h], &x[o + 1..o + 1 + h]);
-                let at = other + j * h;
-                let (xs, xn) = (&x[at - h..at], &x[at + h..at + 2 * h]);
-                let xc = &x[own + j * h..own + j * h + h];
-                let (dg, rhs) = (&level.diag[mine.clone()], &b[mine.clone()]);
-                let (cw, ce) = (&level.west[mine.clone()], &level.east[mine.clone()]);
-                let (cs, cn) = (&level.south[mine.clone()], &level.north[mine.clone()]);
-                let out = &mut res[mine];
-                for s in 0..h {
-                    let ax = dg[s] * xc[s] - cw[s] * xw[s] - ce[s] * xe[s] - cs[s] * xs[s]
-                        - cn[s] * xn[s];
-                    out[s] = rhs[s] - ax;
-                }
+            let nb = level.neighbours(&x[other..other + half], colour, m0, m1);
+            let mine = own + m0..own + m1;
+            let xc = &x[mine.clone()];
+            let (dg, rhs) = (&level.diag[mine.clone()], &b[mine.clone()]);
+            let (cw, ce) = (&level.west[mine.clone()], &level.east[mine.clone()]);
+            let (cs, cn) = (&level.south[mine.clone()], &level.north[mine.clone()]);
+            let out = &mut res[mine];
+            for s in 0..out.len() {
+                let ax = dg[s] * xc[s] - cw[s] * nb.west[s] - ce[s] * nb.east[s] - cs[s] * nb.south[s]
+                    - cn[s] * nb.north[s];
+                out[s] = rhs[s] - ax;
             }
         }
     }
 }
 
-/// Writes a natural-order row of `level` (nx cells) into its compact row j.
+impl Compact {
+    /// Where the cells i = p, p + 2, p + 4, … of row j start (they take consecutive slots of
+    /// one colour): the index of that slot in the whole vector.
+    #[inline(always)]
+    fn run_start(&self, j: usize, p: usize) -> usize {
+        let skewed = j * (self.w + 1) + p;
+        (skewed % 2) * self.half + skewed / 2
+    }
+
+    /// The cells of row j with i ≡ p (mod 2), in order, as a slice of `v`.
+    #[inline(always)]
+    fn run<'a>(&self, v: &'a [Real], j: usize, p: usize) -> &'a [Real] {
+        let start = self.run_start(j, p);
+        &v[start..start + (self.nx - p).div_ceil(2)]
+    }
+}
+
+/// Writes a natural-order row of `level` (nx cells) into its slots: the even and the odd
+/// cells each to one run.
 #[inline(always)]
 fn pack_row(level: &Compact, j: usize, natural: &[Real], v: &mut [Real]) {
-    for colour in 0..2 {
-        let p = (colour + j) % 2; // i of the row's first cell of this colour
-        let row = &mut v[level.row(colour, j)];
-        for (s, slot) in row.iter_mut().enumerate() {
-            *slot = natural.get(2 * s + p).copied().unwrap_or(0.0);
+    for p in 0..2 {
+        let start = level.run_start(j, p);
+        let cells = natural[p..level.nx].iter().step_by(2);
+        for (slot, &value) in v[start..].iter_mut().zip(cells) {
+            *slot = value;
         }
     }
 }
 
-/// Reads compact row j of `level` into natural order (nx cells).
+/// Reads row j of `level` into natural order (nx cells).
 #[inline(always)]
 fn unpack_row(level: &Compact, j: usize, v: &[Real], natural: &mut [Real]) {
-    for colour in 0..2 {
-        let p = (colour + j) % 2;
-        let row = &v[level.row(colour, j)];
-        for (s, &value) in row.iter().enumerate() {
-            if let Some(cell) = natural.get_mut(2 * s + p) {
-                *cell = value;
-            }
+    for p in 0..2 {
+        let cells = natural[p..level.nx].iter_mut().step_by(2);
+        for (cell, &value) in cells.zip(level.run(v, j, p)) {
+            *cell = value;
         }
     }
+}
+
+/// coarse row cj = the sums of the 2 × 2 fine cells 2ci − 1, 2ci of two fine rows (`lo_*`
+/// and `up_*`: the cells 2ci − 1 and 2ci of each, ci = 1, 2, …), in the order of the
+/// natural-order kernel (one cell of each pair on the fine ring on the far side of an odd
+/// interior, whose residual is 0); then packed into `coarse_b`.
+#[inline(always)]
+fn restrict_rows(
+    lo: (&[Real], &[Real]),
+    up: (&[Real], &[Real]),
+    coarse: &Compact,
+    cj: usize,
+    row: &mut [Real],
+    coarse_b: &mut [Real],
+) {
+    let out = &mut row[1..coarse.nx - 1];
+    let n = out.len();
+    let (la, le, ua, ue) = (&lo.0[..n], &lo.1[..n], &up.0[..n], &up.1[..n]);
+    for s in 0..n {
+        out[s] = ((la[s] + le[s]) + ua[s]) + ue[s];
+    }
+    pack_row(coarse, cj, row, coarse_b);
 }
 
 wide_kernel! {
     /// coarse_b = Pᵀ·res from the finest level (natural order, nx wide): each interior
-    /// coarse cell the sum of its 2 × 2 fine cells, in the order of the natural-order kernel.
+    /// coarse cell the sum of its 2 × 2 fine cells.
     pub fn restrict_from_natural(nx: usize, res: &[Real], coarse: &Compact, coarse_b: &mut [Real]) {
         let mut row = vec![0.0; coarse.nx];
         for cj in 1..coarse.ny - 1 {
             let (lower, upper) = ((2 * cj - 1) * nx, 2 * cj * nx);
-            let (lo, up) = (&res[lower..lower + nx], &res[upper..upper + nx]);
-            let (lo, up) = (lo[1..].chunks_exact(2), up[1..].chunks_exact(2));
+            let (lo, up) = (res[lower + 1..].chunks_exact(2), res[upper + 1..].chunks_exact(2));
             for ((out, l), u) in row[1..coarse.nx - 1].iter_mut().zip(lo).zip(up) {
                 *out = ((l[0] + l[1]) + u[0]) + u[1];
             }
@@ -224,22 +302,13 @@ wide_kernel! {
 }
 
 wide_kernel! {
-    /// coarse_b = Pᵀ·res from a compact level: in fine row 2cj − 1 (odd) cells 2ci − 1 and
-    /// 2ci are colour 0 at slot ci − 1 and colour 1 at slot ci; in row 2cj (even) colour 1 at
-    /// ci − 1 and colour 0 at ci.
+    /// coarse_b = Pᵀ·res from a compact level: the cells 2ci − 1 (odd) and 2ci (even) of a
+    /// fine row are each one run of slots.
     pub fn restrict_compact(fine: &Compact, res: &[Real], coarse: &Compact, coarse_b: &mut [Real]) {
         let mut row = vec![0.0; coarse.nx];
-        let n = coarse.nx - 2; // interior coarse cells: slots 0..n − 1 and 1..n
         for cj in 1..coarse.ny - 1 {
-            let (y1, y2) = (2 * cj - 1, 2 * cj);
-            let (a, b) = (&res[fine.row(0, y1)], &res[fine.row(1, y1)]);
-            let (c, d) = (&res[fine.row(1, y2)], &res[fine.row(0, y2)]);
-            let (a, b, c, d) = (&a[..n], &b[1..=n], &c[..n], &d[1..=n]);
-            let out = &mut row[1..=n];
-            for s in 0..n {
-                out[s] = ((a[s] + b[s]) + c[s]) + d[s];
-            }
-            pack_row(coarse, cj, &row, coarse_b);
+            let pairs = |j: usize| (fine.run(res, j, 1), &fine.run(res, j, 0)[1..]);
+            restrict_rows(pairs(2 * cj - 1), pairs(2 * cj), coarse, cj, &mut row, coarse_b);
         }
     }
 }
@@ -269,9 +338,10 @@ wide_kernel! {
 }
 
 wide_kernel! {
-    /// x += α·P·coarse_x on a compact level's active cells: the cells of colour c in row j
-    /// start at i = p = (c + j) mod 2, and slot s (i = 2s + p) takes coarse cell s + p of the
-    /// coarse row in natural order.
+    /// x += α·P·coarse_x on a compact level's active cells. The slots of colour c in row j
+    /// hold the cells i = i0, i0 + 2, … (i0 = 0 or 1), and cell i takes coarse cell
+    /// (i − 1)/2 + 1 of the coarse row in natural order: slot m0 + s takes cell s + i0 (at
+    /// i = 0, the ring, inv is 0).
     pub fn prolong_compact(
         fine: &Compact,
         alpha: Real,
@@ -279,19 +349,19 @@ wide_kernel! {
         coarse_x: &[Real],
         x: &mut [Real],
     ) {
-        let h = fine.h;
-        let mut c = vec![0.0; coarse.nx.max(h + 1)];
+        let mut c = vec![0.0; coarse.nx.max(fine.w / 2 + 3)];
         for j in 1..fine.ny - 1 {
             let cj = (j - 1) / 2 + 1;
             if j % 2 == 1 {
                 unpack_row(coarse, cj, coarse_x, &mut c[..coarse.nx]);
             }
             for colour in 0..2 {
-                let p = (colour + j) % 2;
-                let mine = fine.row(colour, j);
-                let (inv, cv) = (&fine.inv[mine.clone()], &c[p..p + h]);
-                let x = &mut x[mine];
-                for s in 0..h {
+                let (m0, m1) = (fine.row_start(colour, j), fine.row_start(colour, j + 1));
+                let i0 = 2 * m0 + colour - j * (fine.w + 1);
+                let own = colour * fine.half;
+                let (inv, cv) = (&fine.inv[own + m0..own + m1], &c[i0..i0 + m1 - m0]);
+                let x = &mut x[own + m0..own + m1];
+                for s in 0..x.len() {
                     x[s] += if inv[s] > 0.0 { alpha * cv[s] } else { 0.0 };
                 }
             }
