@@ -235,25 +235,29 @@ impl Level {
         let (cnx, cny) = (coarse_dim(self.nx), coarse_dim(self.ny));
         let n = cnx * cny;
         let (mut diag, mut west, mut south) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        let parent = |k: usize| coarse_index(k, self.nx, cnx);
-        for k in interior(self.nx, self.ny) {
-            if !self.active(k) {
-                continue;
-            }
-            let pk = parent(k);
-            diag[pk] += self.diag(k);
-            for (nb, w, into) in [
-                (k - 1, self.west(k), &mut west),
-                (k - self.nx, self.south(k), &mut south),
-            ] {
-                if w == 0.0 {
+        // Cell (i, j) has parent ((i − 1)/2 + 1, (j − 1)/2 + 1): its west neighbour shares
+        // it when i is even, its south neighbour when j is even.
+        for j in 1..self.ny - 1 {
+            let crow = ((j - 1) / 2 + 1) * cnx;
+            for i in 1..self.nx - 1 {
+                let k = j * self.nx + i;
+                if !self.active(k) {
                     continue;
                 }
-                let pn = parent(nb);
-                if pn == pk {
-                    diag[pk] -= 2.0 * w;
-                } else {
-                    into[pk] += w;
+                let pk = crow + (i - 1) / 2 + 1;
+                diag[pk] += self.diag(k);
+                for (w, shared, into) in [
+                    (self.west(k), i % 2 == 0, &mut west),
+                    (self.south(k), j % 2 == 0, &mut south),
+                ] {
+                    if w == 0.0 {
+                        continue;
+                    }
+                    if shared {
+                        diag[pk] -= 2.0 * w;
+                    } else {
+                        into[pk] += w;
+                    }
                 }
             }
         }
@@ -405,10 +409,6 @@ fn coarse_dim(n: usize) -> usize {
     (n - 2).div_ceil(2) + 2
 }
 
-fn coarse_index(k: usize, nx: usize, cnx: usize) -> usize {
-    let (i, j) = (k % nx, k / nx);
-    ((j - 1) / 2 + 1) * cnx + (i - 1) / 2 + 1
-}
 
 /// One fine row of x += α·P·coarse_x on the active cells (`inv` > 0), from the coarse row
 /// `c` in natural order: fine cells 2c − 1 and 2c take coarse cell c (one cell on the far
