@@ -71,11 +71,15 @@ pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<
 /// vector (A′p = A·p off the held cells when p is 0 on them) and the base cycle restricted
 /// the same way is still symmetric positive definite there. Exact, and `solve` takes `&self`:
 /// one solver serves every thread.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct SteadySolver {
     mg: Multigrid,
     /// Free cells of the base grid.
     free: Vec<bool>,
+    /// Vectors of finished solves, for the next ones to reuse: a sink or Green's-function
+    /// solve then touches no fresh memory. [measured] A fresh 1000² solve page-faults some
+    /// 22 000 times, 0.03–0.2 s on this VM.
+    spare: std::sync::Mutex<Vec<CgWork>>,
 }
 
 impl SteadySolver {
@@ -83,7 +87,11 @@ impl SteadySolver {
     pub fn new(grid: &Grid, gamma: f64) -> Self {
         let free: Vec<bool> = grid.fixed.iter().map(|f| !f).collect();
         let mg = Multigrid::new(Level::fine(grid.nx, grid.ny, &free, gamma), 2);
-        Self { mg, free }
+        Self {
+            mg,
+            free,
+            spare: std::sync::Mutex::default(),
+        }
     }
 
     /// Solves `grid` — the solver's grid, or it with more cells held — to componentwise
@@ -162,9 +170,9 @@ impl SteadySolver {
                 .collect(),
             None => vec![0.0; n],
         };
-        let mut r = vec![0.0; n];
+        let mut work = self.work(n, grid.nx);
+        let mut r = std::mem::take(&mut work.r);
         Self::residual(&fine, &b, &x, &mut r);
-        let mut work = CgWork::new(n, grid.nx, self.mg.scratch());
         loop {
             if b_norm == 0.0 {
                 x.fill(0.0);
@@ -184,6 +192,8 @@ impl SteadySolver {
             log_reduction += (norm(&r) / before).ln();
             Self::residual(&fine, &b, &x, &mut r);
         }
+        work.r = r;
+        self.spare.lock().map(|mut s| s.push(work)).ok();
         if stats.iterations > 0 && log_reduction.is_finite() {
             stats.convergence_factor = (log_reduction / stats.iterations as f64).exp();
         }
@@ -196,6 +206,14 @@ impl SteadySolver {
             x[k] = v;
         }
         Some((x, stats))
+    }
+
+    /// The vectors of a solve: a finished solve's, or new ones. Every kernel writes the
+    /// entries it reads before reading them, but for the outer ring, which none writes (so
+    /// it stays 0).
+    fn work(&self, n: usize, nx: usize) -> CgWork {
+        let reused = self.spare.lock().ok().and_then(|mut s| s.pop());
+        reused.unwrap_or_else(|| CgWork::new(n, nx, self.mg.scratch()))
     }
 
     /// r = b − A·x on `fine`'s active cells, 0 elsewhere.
@@ -260,7 +278,10 @@ impl SteadySolver {
 }
 
 /// Scratch vectors of one CG solve.
+#[derive(Debug)]
 struct CgWork {
+    /// The residual.
+    r: Vec<f64>,
     /// The search direction.
     p: Vec<f64>,
     /// One row of A·p.
@@ -272,6 +293,7 @@ struct CgWork {
 impl CgWork {
     fn new(n: usize, nx: usize, scratch: Scratch) -> Self {
         Self {
+            r: vec![0.0; n],
             p: vec![0.0; n],
             row: vec![0.0; nx],
             scratch,
