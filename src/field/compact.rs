@@ -28,11 +28,15 @@ pub struct Compact {
     w: usize,
     /// Slots of each colour: colour 1's array starts here.
     half: usize,
-    /// Diagonal.
+    /// `Some(d)` on the finest level: diagonal d and coupling 1 with every active
+    /// neighbour (x is 0 on the inactive ones), so only `inv` is stored.
+    uniform: Option<Real>,
+    /// Diagonal (empty on a uniform level).
     diag: Vec<Real>,
     /// 1 / diagonal on active cells, 0 elsewhere.
     inv: Vec<Real>,
-    /// Couplings with the west, east, south and north neighbours (≥ 0).
+    /// Couplings with the west, east, south and north neighbours (≥ 0; empty on a uniform
+    /// level).
     west: Vec<Real>,
     east: Vec<Real>,
     south: Vec<Real>,
@@ -63,29 +67,43 @@ impl Compact {
         (skewed % 2) * self.half + skewed / 2
     }
 
+    /// Vector length of an nx × ny level.
+    pub fn len_for(nx: usize, ny: usize) -> usize {
+        2 * Self::half_for(nx, ny)
+    }
+
+    fn half_for(nx: usize, ny: usize) -> usize {
+        (ny * (nx.next_multiple_of(2) + 1)).div_ceil(2) + 2
+    }
+
     /// The operator of a natural-order level, reordered.
     pub fn new(level: &Level) -> Self {
         let (nx, ny) = (level.nx, level.ny);
-        let w = nx.next_multiple_of(2);
-        let half = (ny * (w + 1)).div_ceil(2) + 2;
+        let (w, half) = (nx.next_multiple_of(2), Self::half_for(nx, ny));
+        let uniform = level.uniform().map(|(d, _)| d as Real);
+        let coefficients = if uniform.is_some() { 0 } else { 2 * half };
         let mut out = Self {
             nx,
             ny,
             w,
             half,
-            diag: vec![0.0; 2 * half],
+            uniform,
+            diag: vec![0.0; coefficients],
             inv: vec![0.0; 2 * half],
-            west: vec![0.0; 2 * half],
-            east: vec![0.0; 2 * half],
-            south: vec![0.0; 2 * half],
-            north: vec![0.0; 2 * half],
+            west: vec![0.0; coefficients],
+            east: vec![0.0; coefficients],
+            south: vec![0.0; coefficients],
+            north: vec![0.0; coefficients],
         };
         for j in 1..ny - 1 {
             for i in 1..nx - 1 {
                 let (k, s) = (j * nx + i, out.slot(i, j));
                 let d = level.diag(k);
-                out.diag[s] = d as Real;
                 out.inv[s] = if d > 0.0 { (1.0 / d) as Real } else { 0.0 };
+                if uniform.is_some() {
+                    continue;
+                }
+                out.diag[s] = d as Real;
                 out.west[s] = level.west(k) as Real;
                 out.east[s] = level.west(k + 1) as Real;
                 out.south[s] = level.south(k) as Real;
@@ -93,6 +111,21 @@ impl Compact {
             }
         }
         out
+    }
+
+    /// Writes a natural-order field of this level into its slots (the outer ring, 0, is
+    /// left out: those slots stay 0).
+    pub fn pack(&self, natural: &[Real], v: &mut [Real]) {
+        for j in 1..self.ny - 1 {
+            pack_row(self, j, &natural[j * self.nx..(j + 1) * self.nx], v);
+        }
+    }
+
+    /// Reads this level's slots into a natural-order field (the outer ring is not written).
+    pub fn unpack(&self, v: &[Real], natural: &mut [Real]) {
+        for j in 1..self.ny - 1 {
+            unpack_row(self, j, v, &mut natural[j * self.nx..(j + 1) * self.nx]);
+        }
     }
 
     /// The first slot of row j in `colour`'s array (row j's slots run to the next row's).
@@ -145,6 +178,14 @@ impl Compact {
             return;
         }
         let x = self.neighbours(other, colour, m0, m1);
+        if self.uniform.is_some() {
+            // The finest level's arithmetic: rhs + west + east + south + north.
+            for s in 0..cur.len() {
+                let sum = rhs[s] + x.west[s] + x.east[s] + x.south[s] + x.north[s];
+                cur[s] = inv[s] * sum;
+            }
+            return;
+        }
         let (cw, ce) = (&self.west[mine.clone()], &self.east[mine.clone()]);
         let (cs, cn) = (&self.south[mine.clone()], &self.north[mine]);
         for s in 0..cur.len() {
@@ -209,6 +250,14 @@ wide_kernel! {
             let nb = level.neighbours(&x[other..other + half], colour, m0, m1);
             let mine = own + m0..own + m1;
             let xc = &x[mine.clone()];
+            if let Some(d) = level.uniform {
+                let (inv, rhs, out) = (&level.inv[mine.clone()], &b[mine.clone()], &mut res[mine]);
+                for s in 0..out.len() {
+                    let v = d * xc[s] - (nb.west[s] + nb.east[s] + nb.south[s] + nb.north[s]);
+                    out[s] = rhs[s] - if inv[s] > 0.0 { v } else { 0.0 };
+                }
+                continue;
+            }
             let (dg, rhs) = (&level.diag[mine.clone()], &b[mine.clone()]);
             let (cw, ce) = (&level.west[mine.clone()], &level.east[mine.clone()]);
             let (cs, cn) = (&level.south[mine.clone()], &level.north[mine.clone()]);
@@ -240,26 +289,47 @@ impl Compact {
 }
 
 /// Writes a natural-order row of `level` (nx cells) into its slots: the even and the odd
-/// cells each to one run.
+/// cells each to one run (a deinterleave of pairs, which vectorises).
 #[inline(always)]
 fn pack_row(level: &Compact, j: usize, natural: &[Real], v: &mut [Real]) {
-    for p in 0..2 {
-        let start = level.run_start(j, p);
-        let cells = natural[p..level.nx].iter().step_by(2);
-        for (slot, &value) in v[start..].iter_mut().zip(cells) {
-            *slot = value;
-        }
+    let natural = &natural[..level.nx];
+    let (even, odd) = (level.run_start(j, 0), level.run_start(j, 1));
+    let pairs = natural.len() / 2;
+    let (e, o) = two_runs_mut(v, even, odd, pairs);
+    for ((pair, e), o) in natural.chunks_exact(2).zip(e.iter_mut()).zip(o.iter_mut()) {
+        *e = pair[0];
+        *o = pair[1];
+    }
+    if natural.len() % 2 == 1 {
+        v[even + pairs] = natural[natural.len() - 1];
     }
 }
 
-/// Reads row j of `level` into natural order (nx cells).
+/// Reads row j of `level` into natural order (nx cells): the two runs interleaved.
 #[inline(always)]
 fn unpack_row(level: &Compact, j: usize, v: &[Real], natural: &mut [Real]) {
-    for p in 0..2 {
-        let cells = natural[p..level.nx].iter_mut().step_by(2);
-        for (cell, &value) in cells.zip(level.run(v, j, p)) {
-            *cell = value;
-        }
+    let natural = &mut natural[..level.nx];
+    let (even, odd) = (level.run_start(j, 0), level.run_start(j, 1));
+    let pairs = natural.len() / 2;
+    let (e, o) = (&v[even..even + pairs], &v[odd..odd + pairs]);
+    for ((pair, &e), &o) in natural.chunks_exact_mut(2).zip(e).zip(o) {
+        pair[0] = e;
+        pair[1] = o;
+    }
+    if natural.len() % 2 == 1 {
+        let last = natural.len() - 1;
+        natural[last] = v[even + pairs];
+    }
+}
+
+/// The runs v[a..a + n] and v[b..b + n], which do not overlap, both mutable.
+fn two_runs_mut(v: &mut [Real], a: usize, b: usize, n: usize) -> (&mut [Real], &mut [Real]) {
+    if a < b {
+        let (lo, hi) = v.split_at_mut(b);
+        (&mut lo[a..a + n], &mut hi[..n])
+    } else {
+        let (lo, hi) = v.split_at_mut(a);
+        (&mut hi[..n], &mut lo[b..b + n])
     }
 }
 
@@ -286,22 +356,6 @@ fn restrict_rows(
 }
 
 wide_kernel! {
-    /// coarse_b = Pᵀ·res from the finest level (natural order, nx wide): each interior
-    /// coarse cell the sum of its 2 × 2 fine cells.
-    pub fn restrict_from_natural(nx: usize, res: &[Real], coarse: &Compact, coarse_b: &mut [Real]) {
-        let mut row = vec![0.0; coarse.nx];
-        for cj in 1..coarse.ny - 1 {
-            let (lower, upper) = ((2 * cj - 1) * nx, 2 * cj * nx);
-            let (lo, up) = (res[lower + 1..].chunks_exact(2), res[upper + 1..].chunks_exact(2));
-            for ((out, l), u) in row[1..coarse.nx - 1].iter_mut().zip(lo).zip(up) {
-                *out = ((l[0] + l[1]) + u[0]) + u[1];
-            }
-            pack_row(coarse, cj, &row, coarse_b);
-        }
-    }
-}
-
-wide_kernel! {
     /// coarse_b = Pᵀ·res from a compact level: the cells 2ci − 1 (odd) and 2ci (even) of a
     /// fine row are each one run of slots.
     pub fn restrict_compact(fine: &Compact, res: &[Real], coarse: &Compact, coarse_b: &mut [Real]) {
@@ -309,30 +363,6 @@ wide_kernel! {
         for cj in 1..coarse.ny - 1 {
             let pairs = |j: usize| (fine.run(res, j, 1), &fine.run(res, j, 0)[1..]);
             restrict_rows(pairs(2 * cj - 1), pairs(2 * cj), coarse, cj, &mut row, coarse_b);
-        }
-    }
-}
-
-wide_kernel! {
-    /// x += α·P·coarse_x on the finest level's active cells (natural order, `inv` its 1/diag).
-    #[allow(clippy::too_many_arguments)]
-    pub fn prolong_to_natural(
-        nx: usize,
-        ny: usize,
-        alpha: Real,
-        inv: &[Real],
-        coarse: &Compact,
-        coarse_x: &[Real],
-        x: &mut [Real],
-    ) {
-        let mut c = vec![0.0; coarse.nx];
-        for j in 1..ny - 1 {
-            let cj = (j - 1) / 2 + 1;
-            if j % 2 == 1 {
-                unpack_row(coarse, cj, coarse_x, &mut c);
-            }
-            let row = j * nx;
-            super::multigrid::prolong_row(alpha, &c, &inv[row..row + nx], &mut x[row..row + nx]);
         }
     }
 }

@@ -14,9 +14,7 @@
 //! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
 //! masked stencil.
 
-use super::compact::{
-    Compact, prolong_compact, prolong_to_natural, restrict_compact, restrict_from_natural,
-};
+use super::compact::{Compact, prolong_compact, restrict_compact};
 use super::wide::{stencil_slices, wide_kernel};
 use num_traits::Float;
 
@@ -165,65 +163,6 @@ impl Level {
         uniform_product(self.nx, self.ny, d, &self.inv_diag, None, x, y);
     }
 
-    /// res = b − A·x in the cycle's precision, on the interior rows (the finest level: the
-    /// coarse ones cycle in red–black order, see [`Compact`]).
-    fn cycle_residual(&self, b: &[Real], x: &[Real], res: &mut [Real]) {
-        let d = self.uniform_diag.expect("the finest level is uniform") as Real;
-        uniform_product(self.nx, self.ny, d, &self.inv_diag, Some(b), x, res);
-    }
-
-    /// `count` Gauss–Seidel sweeps of the finest level, each the cells of colour `first`
-    /// ((i + j) % 2 == first) and then the others, in one pass over the rows (see
-    /// [`wavefront`]): the same arithmetic as `count` sweeps one after the other, with the
-    /// arrays streamed once. `from_zero`: x is taken as 0 whatever it holds (see
-    /// [`relax_uniform_row`]), so the cycle need not clear it first.
-    ///
-    /// Rows shorter than [`SHORT_ROW`] run the whole pass in one vector-width dispatch (the
-    /// per-row call would cost as much as the row); longer rows dispatch per row.
-    fn sweeps(&self, b: &[Real], x: &mut [Real], first: usize, count: usize, from_zero: bool) {
-        if self.nx < SHORT_ROW {
-            return sweep_whole(self, b, x, first, count, from_zero);
-        }
-        wavefront!(self.ny, first, count, |j, colour, sweep| {
-            let zero = from_zero && sweep == 0 && colour == first;
-            self.relax_row(b, x, j, colour, zero, true)
-        });
-    }
-
-    /// Gauss–Seidel on the cells of one colour in row j. Branch-free: inactive cells have
-    /// `inv_diag` 0 and stay 0. `zero`: the neighbours are taken as 0.
-    /// `dispatch`: call the row kernel through its vector-width dispatch (else inline, for
-    /// a caller that dispatched already).
-    #[inline(always)]
-    fn relax_row(
-        &self,
-        b: &[Real],
-        x: &mut [Real],
-        j: usize,
-        colour: usize,
-        zero: bool,
-        dispatch: bool,
-    ) {
-        let n = self.nx;
-        let row = j * n;
-        let (below, rest) = x.split_at_mut(row);
-        let (cur, above) = rest.split_at_mut(n);
-        let (below, above) = (&below[row - n..], &above[..n]);
-        let (inv, rhs) = (&self.inv_diag[row..row + n], &b[row..row + n]);
-        let start = 1 + (j + 1 + colour) % 2;
-        if dispatch {
-            relax_uniform(start, zero, rhs, inv, below, above, cur)
-        } else {
-            relax_uniform_row(start, zero, rhs, inv, below, above, cur)
-        }
-    }
-
-    /// Red, black, black, red: a symmetric smoothing step.
-    fn symmetric_sweep(&self, b: &[Real], x: &mut [Real]) {
-        self.sweeps(b, x, 0, 1, false);
-        self.sweeps(b, x, 1, 1, false);
-    }
-
     /// The next coarser level, unless this one is the coarsest (interior at most
     /// [`COARSEST_SIDE`] cells on its longer side).
     fn coarsen_if_large(&self) -> Option<Self> {
@@ -302,68 +241,6 @@ wide_kernel! {
     }
 }
 
-/// Rows shorter than this (cells, ring included) relax a whole sweep per dispatch.
-const SHORT_ROW: usize = 64;
-
-wide_kernel! {
-    /// `count` sweeps of `level` (see [`Level::sweeps`]) in one dispatch.
-    fn sweep_whole(
-        level: &Level,
-        b: &[Real],
-        x: &mut [Real],
-        first: usize,
-        count: usize,
-        from_zero: bool,
-    ) {
-        wavefront!(level.ny, first, count, |j, colour, sweep| {
-            let zero = from_zero && sweep == 0 && colour == first;
-            level.relax_row(b, x, j, colour, zero, false)
-        });
-    }
-}
-
-wide_kernel! {
-    /// Gauss–Seidel on every second cell of a row from `start`, finest level's shape.
-    fn relax_uniform(
-        start: usize,
-        zero: bool,
-        rhs: &[Real],
-        inv: &[Real],
-        below: &[Real],
-        above: &[Real],
-        cur: &mut [Real],
-    ) {
-        relax_uniform_row(start, zero, rhs, inv, below, above, cur)
-    }
-}
-
-/// The loop of [`relax_uniform`]. `zero`: the first colour of a sweep from x = 0, whose
-/// neighbours (the other colour) are 0: x = inv·rhs, the same value as with the sum of zero
-/// neighbours, without reading them (so x need not be cleared before the cycle: every cell
-/// of the other colour is written before it is read).
-#[inline(always)]
-fn relax_uniform_row(
-    start: usize,
-    zero: bool,
-    rhs: &[Real],
-    inv: &[Real],
-    below: &[Real],
-    above: &[Real],
-    cur: &mut [Real],
-) {
-    let n = cur.len();
-    if zero {
-        for i in (start..n - 1).step_by(2) {
-            cur[i] = inv[i] * rhs[i];
-        }
-        return;
-    }
-    for i in (start..n - 1).step_by(2) {
-        let sum = rhs[i] + cur[i - 1] + cur[i + 1] + below[i] + above[i];
-        cur[i] = inv[i] * sum;
-    }
-}
-
 /// The row order of `count` red–black sweeps of a level with `ny` rows (ring included) run
 /// as one wavefront: `relax` for every interior row `j`, `colour` and `sweep` (0..count). A macro rather than a
 /// function taking a closure: a closure is compiled apart from the vector-width kernel that
@@ -409,30 +286,10 @@ fn coarse_dim(n: usize) -> usize {
     (n - 2).div_ceil(2) + 2
 }
 
-
-/// One fine row of x += α·P·coarse_x on the active cells (`inv` > 0), from the coarse row
-/// `c` in natural order: fine cells 2c − 1 and 2c take coarse cell c (one cell on the far
-/// side of an odd interior).
-#[inline(always)]
-pub fn prolong_row(alpha: Real, c: &[Real], inv: &[Real], x: &mut [Real]) {
-    let n = x.len();
-    let (c, d, x) = (&c[1..], &inv[1..n - 1], &mut x[1..n - 1]);
-    for ((xp, dp), &cv) in x.chunks_exact_mut(2).zip(d.chunks_exact(2)).zip(c) {
-        let v = alpha * cv;
-        for l in 0..2 {
-            xp[l] += if dp[l] > 0.0 { v } else { 0.0 };
-        }
-    }
-    if x.len() % 2 == 1 {
-        let (last, k) = (x.len() - 1, x.len() / 2);
-        x[last] += if d[last] > 0.0 { alpha * c[k] } else { 0.0 };
-    }
-}
-
 /// The hierarchy: every level's operator, built once and shared (read-only) by every solve
 /// on the grid and every thread; [`Multigrid::fine_cycle`] applies one W-cycle with the
-/// caller's [`Scratch`]. The finest level is in natural order (CG's vectors are), the coarse
-/// ones in red–black order ([`Compact`]).
+/// caller's [`Scratch`]. Every level of the cycle is in red–black order ([`Compact`]); the
+/// finest one is also kept in natural order, for CG.
 #[derive(Debug, Clone)]
 pub struct Multigrid {
     fine: Level,
@@ -448,6 +305,9 @@ pub struct Multigrid {
 /// Per-solve vectors of every level (one `Scratch` per concurrent solve): the finest first.
 #[derive(Debug, Clone)]
 pub struct Scratch {
+    /// The finest level's right-hand side and solution in natural order, as CG has them.
+    natural_b: Vec<Real>,
+    natural_x: Vec<Real>,
     levels: Vec<LevelScratch>,
 }
 
@@ -479,6 +339,15 @@ const COARSE_CYCLES: usize = 2;
 /// instead of 16 leaves every layout's CG iterations unchanged.
 const COARSEST_SWEEPS: usize = 4;
 
+/// The finest level of one solve: the hierarchy's with the solve's held cells inactive (its
+/// principal submatrix), in natural order for CG and in red–black order for the cycle.
+#[derive(Debug)]
+pub struct SolveLevel {
+    /// For CG: products, residuals and the backward error.
+    pub natural: Level,
+    compact: Compact,
+}
+
 impl Multigrid {
     /// Builds the hierarchy above `fine`.
     pub fn new(fine: Level, sweeps: usize) -> Self {
@@ -496,25 +365,40 @@ impl Multigrid {
         }
     }
 
+    /// The finest level of a solve that holds every cell but `keep` (a subset of the
+    /// hierarchy's free cells).
+    pub fn solve_level(&self, keep: &[bool]) -> SolveLevel {
+        let natural = self
+            .fine
+            .restricted(keep)
+            .expect("the finest level is uniform");
+        let compact = Compact::new(&natural);
+        SolveLevel { natural, compact }
+    }
+
     /// Scratch vectors for one solve.
     pub fn scratch(&self) -> Scratch {
-        let vectors = |n: usize, second: usize| LevelScratch {
+        let vectors = |n: usize| LevelScratch {
             b: vec![0.0; n],
             x: vec![0.0; n],
             res: vec![0.0; n],
-            b2: vec![0.0; second],
-            x2: vec![0.0; second],
+            b2: vec![0.0; n],
+            x2: vec![0.0; n],
         };
         let n = self.fine.nx * self.fine.ny;
-        let levels = std::iter::once(vectors(n, 0))
-            .chain(self.coarse.iter().map(|c| vectors(c.len(), c.len())))
-            .collect();
-        Scratch { levels }
-    }
-
-    /// The finest level's operator.
-    pub fn fine(&self) -> &Level {
-        &self.fine
+        let top = Compact::len_for(self.fine.nx, self.fine.ny);
+        let levels = std::iter::once(LevelScratch {
+            b2: Vec::new(),
+            x2: Vec::new(),
+            ..vectors(top)
+        })
+        .chain(self.coarse.iter().map(|c| vectors(c.len())))
+        .collect();
+        Scratch {
+            natural_b: vec![0.0; n],
+            natural_x: vec![0.0; n],
+            levels,
+        }
     }
 
     /// Number of levels.
@@ -522,63 +406,69 @@ impl Multigrid {
         1 + self.coarse.len()
     }
 
-    /// The finest level's right-hand side of the next [`Multigrid::fine_cycle`], for the caller
-    /// to fill (CG writes its residual there, scaled, while it updates it).
+    /// The finest level's right-hand side of the next [`Multigrid::fine_cycle`] in natural
+    /// order, for the caller to fill (CG writes its residual there, scaled, while it
+    /// updates it).
     pub fn fine_rhs(scratch: &mut Scratch) -> &mut [Real] {
-        &mut scratch.levels[0].b
+        &mut scratch.natural_b
     }
 
     /// One symmetric W-cycle on the scratch's finest right-hand side, from 0; returns the
-    /// approximate solution. `fine` stands in for the hierarchy's finest level: the same
-    /// grid with more cells inactive (a solve's held cells, see [`Level::restricted`]), so
-    /// that the cycle works on the principal submatrix of the operator that the solve has.
-    pub fn fine_cycle<'s>(&self, fine: &Level, scratch: &'s mut Scratch) -> &'s [Real] {
-        debug_assert!(fine.nx == self.fine.nx && fine.ny == self.fine.ny);
-        let (top, below) = scratch.levels.split_at_mut(1);
-        let own = &mut top[0];
-        let x = &mut own.x;
-        let Some(next) = self.coarse.first() else {
-            x.fill(0.0);
-            for _ in 0..COARSEST_SWEEPS {
-                fine.symmetric_sweep(&own.b, x);
-            }
-            return &own.x;
-        };
-        fine.sweeps(&own.b, x, 0, self.sweeps, true);
-        fine.cycle_residual(&own.b, x, &mut own.res);
-        restrict_from_natural(fine.nx, &own.res, next, &mut below[0].b);
-        self.coarse_solve(below, 0);
-        let (nx, ny) = (fine.nx, fine.ny);
-        let inv = fine.uniform().map_or(&[][..], |(_, inv)| inv);
-        let alpha = self.over_correction;
-        prolong_to_natural(nx, ny, alpha, inv, next, &below[0].x, x);
-        fine.sweeps(&own.b, x, 1, self.sweeps, false);
-        &own.x
+    /// approximate solution in natural order. `fine` stands in for the hierarchy's finest
+    /// level (see [`Multigrid::solve_level`]), so that the cycle works on the principal
+    /// submatrix of the operator that the solve has.
+    pub fn fine_cycle<'s>(&self, fine: &SolveLevel, scratch: &'s mut Scratch) -> &'s [Real] {
+        let top = &fine.compact;
+        let own = &mut scratch.levels[0];
+        let (mut b, mut x) = (std::mem::take(&mut own.b), std::mem::take(&mut own.x));
+        top.pack(&scratch.natural_b, &mut b);
+        self.cycle(top, &mut scratch.levels, 0, &b, &mut x);
+        top.unpack(&x, &mut scratch.natural_x);
+        let own = &mut scratch.levels[0];
+        (own.b, own.x) = (b, x);
+        &scratch.natural_x
     }
 
-    /// Solves coarse level `l` (`scratch[0]` its vectors, `scratch[1..]` those below it)
+    /// Level `l` of a cycle whose finest level is `top`.
+    fn level<'a>(&'a self, top: &'a Compact, l: usize) -> Option<&'a Compact> {
+        if l == 0 {
+            Some(top)
+        } else {
+            self.coarse.get(l - 1)
+        }
+    }
+
+    /// Solves level `l` (`scratch[0]` its vectors, `scratch[1..]` those below it)
     /// approximately for its scratch right-hand side, into its scratch solution:
     /// `COARSE_CYCLES` cycles, each on the residual the last one left. k such cycles make
     /// the operator A⁻¹(I − (I − BA)ᵏ): symmetric, as B is.
-    fn coarse_solve(&self, scratch: &mut [LevelScratch], l: usize) {
+    fn coarse_solve(&self, top: &Compact, scratch: &mut [LevelScratch], l: usize) {
         let own = &mut scratch[0];
         let (b, mut x) = (std::mem::take(&mut own.b), std::mem::take(&mut own.x));
         let (mut b2, mut x2) = (std::mem::take(&mut own.b2), std::mem::take(&mut own.x2));
-        self.cycle(scratch, l, &b, &mut x);
+        self.cycle(top, scratch, l, &b, &mut x);
+        let level = self.level(top, l).expect("a level of the hierarchy");
         for _ in 1..COARSE_CYCLES {
-            self.coarse[l].residual(&b, &x, &mut b2);
-            self.cycle(scratch, l, &b2, &mut x2);
+            level.residual(&b, &x, &mut b2);
+            self.cycle(top, scratch, l, &b2, &mut x2);
             x.iter_mut().zip(&x2).for_each(|(x, d)| *x += d);
         }
         let own = &mut scratch[0];
         (own.b, own.x, own.b2, own.x2) = (b, x, b2, x2);
     }
 
-    /// One cycle on coarse level `l`: x ≈ A_l⁻¹·b from x = 0 (`scratch[0]` the level's
-    /// vectors, `scratch[1..]` those below it).
-    fn cycle(&self, scratch: &mut [LevelScratch], l: usize, b: &[Real], x: &mut [Real]) {
-        let level = &self.coarse[l];
-        let Some(next) = self.coarse.get(l + 1) else {
+    /// One cycle on level `l`: x ≈ A_l⁻¹·b from x = 0 (`scratch[0]` the level's vectors,
+    /// `scratch[1..]` those below it).
+    fn cycle(
+        &self,
+        top: &Compact,
+        scratch: &mut [LevelScratch],
+        l: usize,
+        b: &[Real],
+        x: &mut [Real],
+    ) {
+        let level = self.level(top, l).expect("a level of the hierarchy");
+        let Some(next) = self.level(top, l + 1) else {
             x.fill(0.0);
             for _ in 0..COARSEST_SWEEPS {
                 level.symmetric_sweep(b, x);
@@ -586,10 +476,10 @@ impl Multigrid {
             return;
         };
         level.sweeps(b, x, 0, self.sweeps, true);
-        let (top, below) = scratch.split_at_mut(1);
-        level.residual(b, x, &mut top[0].res);
-        restrict_compact(level, &top[0].res, next, &mut below[0].b);
-        self.coarse_solve(below, l + 1);
+        let (own, below) = scratch.split_at_mut(1);
+        level.residual(b, x, &mut own[0].res);
+        restrict_compact(level, &own[0].res, next, &mut below[0].b);
+        self.coarse_solve(top, below, l + 1);
         prolong_compact(level, self.over_correction, next, &below[0].x, x);
         level.sweeps(b, x, 1, self.sweeps, false);
     }

@@ -4,7 +4,7 @@
 //! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
 
 use super::grid::Grid;
-use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, interior};
+use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, SolveLevel, interior};
 use super::wide::stencil_slices;
 use super::wide::wide_kernel;
 
@@ -147,11 +147,7 @@ impl SteadySolver {
     ) -> Option<(Vec<f64>, SolveStats)> {
         let n = grid.len();
         let live = reachable_from_sources(grid.nx, free, &b);
-        let fine = self
-            .mg
-            .fine()
-            .restricted(&live)
-            .expect("the finest level is uniform");
+        let fine = self.mg.solve_level(&live);
         let b_norm = b.iter().map(|&(_, v)| v * v).sum::<f64>().sqrt();
         let mut stats = SolveStats {
             iterations: 0,
@@ -172,14 +168,14 @@ impl SteadySolver {
         };
         let mut work = self.work(n, grid.nx);
         let mut r = std::mem::take(&mut work.r);
-        Self::residual(&fine, &b, &x, &mut r);
+        Self::residual(&fine.natural, &b, &x, &mut r);
         loop {
             if b_norm == 0.0 {
                 x.fill(0.0);
                 break; // nothing drives the field: it is 0 everywhere
             }
             stats.relative_residual = norm(&r) / b_norm;
-            stats.componentwise_residual = settle(&fine, &mut r, &x, &b, tol);
+            stats.componentwise_residual = settle(&fine.natural, &mut r, &x, &b, tol);
             if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
                 break;
             }
@@ -190,7 +186,7 @@ impl SteadySolver {
             let reduction = round_reduction(stats.componentwise_residual, tol);
             stats.iterations += self.pcg(&fine, &mut r, &mut x, &mut work, reduction, max_iter);
             log_reduction += (norm(&r) / before).ln();
-            Self::residual(&fine, &b, &x, &mut r);
+            Self::residual(&fine.natural, &b, &x, &mut r);
         }
         work.r = r;
         self.spare.lock().map(|mut s| s.push(work)).ok();
@@ -237,15 +233,18 @@ impl SteadySolver {
     /// out: at 1000² CG's f64 traffic fell from ~150 to ~90 MB an iteration.
     fn pcg(
         &self,
-        fine: &Level,
+        fine: &SolveLevel,
         r: &mut [f64],
         x: &mut [f64],
         w: &mut CgWork,
         reduction: f64,
         max_iter: usize,
     ) -> usize {
-        let (d, inv) = fine.uniform().expect("CG runs on the uniform finest level");
-        let (nx, ny) = (fine.nx, fine.ny);
+        let (d, inv) = fine
+            .natural
+            .uniform()
+            .expect("CG runs on the uniform finest level");
+        let (nx, ny) = (fine.natural.nx, fine.natural.ny);
         let (rr, top) = norm2_and_max(r);
         if top == 0.0 || !top.is_finite() {
             return 0;
