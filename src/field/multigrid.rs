@@ -13,6 +13,10 @@
 //! 39 → 16 CG iterations at 250² and 49 → 14 at 1000², at ~15 % more work per iteration).
 //! Written by hand: no maintained Rust crate offers geometric or aggregation multigrid for a
 //! masked stencil.
+//!
+//! [`Level`] is an operator in natural order: the finest one serves CG (products, the
+//! backward error) and every level is built in it (the Galerkin product); the cycle runs on
+//! the same operators reordered red–black ([`Compact`]), where its kernels vectorise.
 
 use super::compact::{Compact, prolong_compact, restrict_compact};
 use super::wide::{stencil_slices, wide_kernel};
