@@ -116,16 +116,12 @@ impl Compact {
     /// Writes a natural-order field of this level into its slots (the outer ring, 0, is
     /// left out: those slots stay 0).
     pub fn pack(&self, natural: &[Real], v: &mut [Real]) {
-        for j in 1..self.ny - 1 {
-            pack_row(self, j, &natural[j * self.nx..(j + 1) * self.nx], v);
-        }
+        pack_level(self, natural, v);
     }
 
     /// Reads this level's slots into a natural-order field (the outer ring is not written).
     pub fn unpack(&self, v: &[Real], natural: &mut [Real]) {
-        for j in 1..self.ny - 1 {
-            unpack_row(self, j, v, &mut natural[j * self.nx..(j + 1) * self.nx]);
-        }
+        unpack_level(self, v, natural);
     }
 
     /// The first slot of row j in `colour`'s array (row j's slots run to the next row's).
@@ -330,6 +326,26 @@ fn two_runs_mut(v: &mut [Real], a: usize, b: usize, n: usize) -> (&mut [Real], &
     } else {
         let (lo, hi) = v.split_at_mut(a);
         (&mut hi[..n], &mut lo[b..b + n])
+    }
+}
+
+wide_kernel! {
+    /// [`Compact::pack`].
+    fn pack_level(level: &Compact, natural: &[Real], v: &mut [Real]) {
+        let nx = level.nx;
+        for j in 1..level.ny - 1 {
+            pack_row(level, j, &natural[j * nx..(j + 1) * nx], v);
+        }
+    }
+}
+
+wide_kernel! {
+    /// [`Compact::unpack`].
+    fn unpack_level(level: &Compact, v: &[Real], natural: &mut [Real]) {
+        let nx = level.nx;
+        for j in 1..level.ny - 1 {
+            unpack_row(level, j, v, &mut natural[j * nx..(j + 1) * nx]);
+        }
     }
 }
 
