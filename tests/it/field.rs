@@ -790,3 +790,67 @@ fn explicit_steps_fused_in_one_pass_equal_single_steps_bit_for_bit() {
         assert!(fused.field().iter().any(|&v| v < 0.0), "the sink is held");
     }
 }
+
+#[test]
+fn the_steady_solve_matches_a_dense_direct_solve_on_grids_of_every_shape() {
+    // The cycle stores each level in skewed red-black order, rows padded to even widths:
+    // odd and even sides, thin strips and grids too small for a coarse level all exercise
+    // other index arithmetic. Each is checked against nalgebra's LU of the same equations
+    // assembled here from the grid alone, and by the independent backward error.
+    use nalgebra::{DMatrix, DVector};
+    let shapes = [
+        (5, 5),
+        (6, 7),
+        (7, 12),
+        (12, 7),
+        (13, 13),
+        (16, 9),
+        (25, 22),
+        (9, 40),
+    ];
+    let mut next = crate::support::xorshift(14);
+    for (nx, ny) in shapes {
+        let mut g = Grid::with_border(nx, ny, 1.0, Point::new(0.0, 0.0));
+        let mut pick = |n: usize| 1 + (next() % (n as u64 - 2)) as usize;
+        for _ in 0..(nx * ny) / 12 {
+            let (i, j) = (pick(nx), pick(ny));
+            g.set(i, j, 0.0);
+        }
+        let (gi, gj) = (pick(nx), pick(ny));
+        g.set(gi, gj, 1000.0);
+        let gamma = 0.01;
+        let (u, stats) = solve_steady(&g, gamma, 1e-8, 400);
+        let what = format!("{nx} × {ny}: {stats:?}");
+        assert!(
+            field::componentwise_residual(&g, &u, gamma) <= 1e-8,
+            "{what}"
+        );
+        assert!(stats.iterations <= 25, "{what}");
+        // The same equations, dense: (4 + γ)·u_k − Σ free u_m = Σ held u_m.
+        let free: Vec<usize> = (0..g.len()).filter(|&k| !g.fixed[k]).collect();
+        let index = |k: usize| free.binary_search(&k).ok();
+        let (mut a, mut b) = (
+            DMatrix::zeros(free.len(), free.len()),
+            DVector::zeros(free.len()),
+        );
+        for (row, &k) in free.iter().enumerate() {
+            a[(row, row)] = 4.0 + gamma;
+            for m in g.neighbours(k) {
+                match index(m) {
+                    Some(col) => a[(row, col)] = -1.0,
+                    None => b[row] += g.value(m),
+                }
+            }
+        }
+        let exact = a.lu().solve(&b).expect("the operator is SPD");
+        let top = exact.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (row, &k) in free.iter().enumerate() {
+            assert!(
+                (u[k] - exact[row]).abs() <= 1e-7 * top,
+                "{what}: cell {k}: {} against {}",
+                u[k],
+                exact[row]
+            );
+        }
+    }
+}
