@@ -692,7 +692,7 @@ fn steady_solves_take_a_grid_independent_number_of_iterations_on_every_layout() 
                 backward <= opts.tolerance,
                 "{what}: backward error {backward:e}"
             );
-            assert!(stats.rounds <= 3 && stats.iterations <= 21, "{what}");
+            assert!(stats.rounds <= 3 && stats.iterations <= 20, "{what}");
             assert!(stats.convergence_factor <= 0.15, "{what}");
             factors.push(stats.convergence_factor);
         }
