@@ -20,7 +20,6 @@
 
 use super::compact::{Compact, prolong_compact, restrict_compact};
 use super::wide::{stencil_slices, wide_kernel};
-use num_traits::Float;
 
 /// The precision of the cycle: every level's coefficients and vectors. CG itself runs in
 /// f64 and hands the cycle its residual scaled by a power of two, so that single precision
@@ -164,7 +163,7 @@ impl Level {
         let d = self
             .uniform_diag
             .expect("CG runs on the finest level, which is uniform");
-        uniform_product(self.nx, self.ny, d, &self.inv_diag, None, x, y);
+        uniform_product(self.nx, self.ny, d, &self.inv_diag, x, y);
     }
 
     /// The next coarser level, unless this one is the coarsest (interior at most
@@ -208,46 +207,26 @@ impl Level {
     }
 }
 
-/// b_i − ax, or ax without b: one kernel serves both the residual and the product.
-#[inline(always)]
-fn b_minus<T: Float>(b: Option<&[T]>, i: usize, ax: T) -> T {
-    match b {
-        Some(b) => b[i] - ax,
-        None => ax,
-    }
-}
-
 wide_kernel! {
-    /// `out` = b − A·x (or A·x) for the finest level's shape: diagonal d, unit couplings, rows
-    /// of inactive cells (inv_diag 0) zero.
-    /// In f64 for CG, in [`Real`] in the cycle.
-    #[allow(clippy::too_many_arguments)]
-    fn uniform_product<T: Float>(
-        nx: usize,
-        ny: usize,
-        d: T,
-        inv_diag: &[Real],
-        b: Option<&[T]>,
-        x: &[T],
-        out: &mut [T],
-    ) {
+    /// `out` = A·x in f64 for the finest level's shape: diagonal d, unit couplings, rows of
+    /// inactive cells (inv_diag 0) zero.
+    fn uniform_product(nx: usize, ny: usize, d: f64, inv_diag: &[Real], x: &[f64], out: &mut [f64]) {
         for j in 1..ny - 1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
             let [c, w, e, s, n] = stencil_slices(x, nx, k0, k1);
             let inv = &inv_diag[k0..k1];
             let o = &mut out[k0..k1];
-            let b = b.map(|b| &b[k0..k1]);
             for i in 0..k1 - k0 {
                 let v = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
-                o[i] = b_minus(b, i, if inv[i] > 0.0 { v } else { T::zero() });
+                o[i] = if inv[i] > 0.0 { v } else { 0.0 };
             }
         }
     }
 }
 
 /// The row order of `count` red–black sweeps of a level with `ny` rows (ring included) run
-/// as one wavefront: `relax` for every interior row `j`, `colour` and `sweep` (0..count). A macro rather than a
-/// function taking a closure: a closure is compiled apart from the vector-width kernel that
+/// as one wavefront: `relax` for every interior row `j`, `colour` and `sweep` (0..count).
+/// A macro rather than a function taking a closure: a closure is compiled apart from the vector-width kernel that
 /// calls it, for the baseline CPU (the coarse levels' sweeps ran in SSE2).
 ///
 /// One sweep is the steps k = 1..=last + 1 over the interior rows 1..=last: step k
