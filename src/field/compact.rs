@@ -1,8 +1,9 @@
-//! The coarse levels of the multigrid in red–black order: each colour's cells stored apart,
+//! The levels of the multigrid's cycle in red–black order: each colour's cells stored apart,
 //! so that a half-sweep, a residual or a transfer reads and writes unit-stride runs the
 //! compiler vectorises. [measured] In natural order the relaxation of every second cell ran
 //! scalar (12 instructions a cell on the coarse levels), and the coarse levels of the W-cycle
-//! relax as many rows per iteration as the finest one.
+//! relax as many rows per iteration as the finest one. CG's vectors stay in natural order;
+//! [`Compact::pack`] and [`Compact::unpack`] convert the finest level's.
 //!
 //! The rows are skewed: cell (i, j) of an nx × ny level has the index L = j·(w + 1) + i
 //! (w = nx rounded up to even), so its colour (i + j) mod 2 is the parity of L, and it lives
@@ -17,7 +18,7 @@
 use super::multigrid::{Level, Real, wavefront};
 use super::wide::wide_kernel;
 
-/// A coarse level's 5-point operator in red–black order (see the module docs).
+/// A level's 5-point operator in red–black order (see the module docs).
 #[derive(Debug, Clone)]
 pub struct Compact {
     /// Cells along x (ring included).
@@ -61,7 +62,8 @@ impl Compact {
         2 * self.half
     }
 
-    /// Colour and slot of cell (i, j).
+    /// The index of cell (i, j) in the whole vector: its colour's array, then its slot.
+    #[inline(always)]
     fn slot(&self, i: usize, j: usize) -> usize {
         let skewed = j * (self.w + 1) + i;
         (skewed % 2) * self.half + skewed / 2
@@ -95,14 +97,18 @@ impl Compact {
             south: vec![0.0; coefficients],
             north: vec![0.0; coefficients],
         };
+        if let Some((_, inv)) = level.uniform() {
+            // A solve builds one of these for its finest level: 1/diag is all it needs.
+            let mut slots = std::mem::take(&mut out.inv);
+            out.pack(inv, &mut slots);
+            out.inv = slots;
+            return out;
+        }
         for j in 1..ny - 1 {
             for i in 1..nx - 1 {
                 let (k, s) = (j * nx + i, out.slot(i, j));
                 let d = level.diag(k);
                 out.inv[s] = if d > 0.0 { (1.0 / d) as Real } else { 0.0 };
-                if uniform.is_some() {
-                    continue;
-                }
                 out.diag[s] = d as Real;
                 out.west[s] = level.west(k) as Real;
                 out.east[s] = level.west(k + 1) as Real;
@@ -128,6 +134,15 @@ impl Compact {
     #[inline(always)]
     fn row_start(&self, colour: usize, j: usize) -> usize {
         (j * (self.w + 1) + 1 - colour) / 2
+    }
+
+    /// The slots of `colour`'s interior rows 1..ny − 1 (indices into its own array).
+    #[inline(always)]
+    fn interior_rows(&self, colour: usize) -> (usize, usize) {
+        (
+            self.row_start(colour, 1),
+            self.row_start(colour, self.ny - 1),
+        )
     }
 
     /// The slots m0..m1 of `colour` (indices into its own array) and their neighbours.
@@ -216,12 +231,10 @@ wide_kernel! {
         count: usize,
         from_zero: bool,
     ) {
-        let rows = |colour: usize, j: usize| (level.row_start(colour, j), level.row_start(colour, j + 1));
         if level.half <= FLAT_SLOTS {
-            let ny = level.ny;
             for sweep in 0..count {
                 for colour in [first, 1 - first] {
-                    let (m0, m1) = (level.row_start(colour, 1), level.row_start(colour, ny - 1));
+                    let (m0, m1) = level.interior_rows(colour);
                     let zero = from_zero && sweep == 0 && colour == first;
                     level.relax(b, x, colour, m0, m1, zero);
                 }
@@ -230,7 +243,7 @@ wide_kernel! {
         }
         wavefront!(level.ny, first, count, |j, colour, sweep| {
             let zero = from_zero && sweep == 0 && colour == first;
-            let (m0, m1) = rows(colour, j);
+            let (m0, m1) = (level.row_start(colour, j), level.row_start(colour, j + 1));
             level.relax(b, x, colour, m0, m1, zero)
         });
     }
@@ -241,7 +254,7 @@ wide_kernel! {
     fn compact_residual(level: &Compact, b: &[Real], x: &[Real], res: &mut [Real]) {
         let half = level.half;
         for colour in 0..2 {
-            let (m0, m1) = (level.row_start(colour, 1), level.row_start(colour, level.ny - 1));
+            let (m0, m1) = level.interior_rows(colour);
             let (own, other) = if colour == 0 { (0, half) } else { (half, 0) };
             let nb = level.neighbours(&x[other..other + half], colour, m0, m1);
             let mine = own + m0..own + m1;
@@ -268,18 +281,11 @@ wide_kernel! {
 }
 
 impl Compact {
-    /// Where the cells i = p, p + 2, p + 4, … of row j start (they take consecutive slots of
-    /// one colour): the index of that slot in the whole vector.
-    #[inline(always)]
-    fn run_start(&self, j: usize, p: usize) -> usize {
-        let skewed = j * (self.w + 1) + p;
-        (skewed % 2) * self.half + skewed / 2
-    }
-
-    /// The cells of row j with i ≡ p (mod 2), in order, as a slice of `v`.
+    /// The cells of row j with i ≡ p (mod 2), in order, as a slice of `v`: cells
+    /// i = p, p + 2, p + 4, … take consecutive slots of one colour from [`Compact::slot`]`(p, j)`.
     #[inline(always)]
     fn run<'a>(&self, v: &'a [Real], j: usize, p: usize) -> &'a [Real] {
-        let start = self.run_start(j, p);
+        let start = self.slot(p, j);
         &v[start..start + (self.nx - p).div_ceil(2)]
     }
 }
@@ -289,7 +295,7 @@ impl Compact {
 #[inline(always)]
 fn pack_row(level: &Compact, j: usize, natural: &[Real], v: &mut [Real]) {
     let natural = &natural[..level.nx];
-    let (even, odd) = (level.run_start(j, 0), level.run_start(j, 1));
+    let (even, odd) = (level.slot(0, j), level.slot(1, j));
     let pairs = natural.len() / 2;
     let (e, o) = two_runs_mut(v, even, odd, pairs);
     for ((pair, e), o) in natural.chunks_exact(2).zip(e.iter_mut()).zip(o.iter_mut()) {
@@ -305,7 +311,7 @@ fn pack_row(level: &Compact, j: usize, natural: &[Real], v: &mut [Real]) {
 #[inline(always)]
 fn unpack_row(level: &Compact, j: usize, v: &[Real], natural: &mut [Real]) {
     let natural = &mut natural[..level.nx];
-    let (even, odd) = (level.run_start(j, 0), level.run_start(j, 1));
+    let (even, odd) = (level.slot(0, j), level.slot(1, j));
     let pairs = natural.len() / 2;
     let (e, o) = (&v[even..even + pairs], &v[odd..odd + pairs]);
     for ((pair, &e), &o) in natural.chunks_exact_mut(2).zip(e).zip(o) {
@@ -349,8 +355,8 @@ wide_kernel! {
     }
 }
 
-/// coarse row cj = the sums of the 2 × 2 fine cells 2ci − 1, 2ci of two fine rows (`lo_*`
-/// and `up_*`: the cells 2ci − 1 and 2ci of each, ci = 1, 2, …), in the order of the
+/// coarse row cj = the sums of the 2 × 2 fine cells 2ci − 1, 2ci of two fine rows (`lo` and
+/// `up`: each row's cells 2ci − 1 and 2ci, ci = 1, 2, …), in the order of the
 /// natural-order kernel (one cell of each pair on the fine ring on the far side of an odd
 /// interior, whose residual is 0); then packed into `coarse_b`.
 #[inline(always)]

@@ -67,10 +67,10 @@ pub fn solve_steady(grid: &Grid, gamma: f64, tol: f64, max_iter: usize) -> (Vec<
 /// The steady solver of one grid's operator. Its multigrid hierarchy is built once and serves
 /// the grid itself and every grid that holds more cells (the sink-at-start fields hold one
 /// more): for such a grid the operator is the base one with the extra held cells' rows and
-/// columns removed, so CG runs on the base operator with those entries zeroed in every
-/// vector (A′p = A·p off the held cells when p is 0 on them) and the base cycle restricted
-/// the same way is still symmetric positive definite there. Exact, and `solve` takes `&self`:
-/// one solver serves every thread.
+/// columns removed, a principal submatrix, still symmetric positive definite. A solve makes
+/// those cells (and the ones its sources cannot reach) inactive on its finest level
+/// ([`Multigrid::solve_level`]) and keeps the base hierarchy's coarse levels below it.
+/// Exact, and `solve` takes `&self`: one solver serves every thread.
 #[derive(Debug)]
 pub struct SteadySolver {
     mg: Multigrid,
@@ -523,7 +523,7 @@ fn scaled_real(y: f64) -> Real {
 }
 
 /// Adds ‖v‖² to `acc` and max |v| to `top` lane by lane, and writes out = v·`factor` in
-/// [`Real`] when `out` is given.
+/// [`Real`] (below [`FLUSH`] as 0).
 #[inline(always)]
 fn norm_max_real(
     acc: &mut [f64; LANES],
