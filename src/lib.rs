@@ -21,6 +21,7 @@ pub mod rng;
 pub mod roadmap;
 pub mod scenario;
 pub mod sim;
+pub mod suite;
 pub mod timing;
 
 pub use error::{Error, Issue, Result, Rule};

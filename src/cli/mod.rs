@@ -42,6 +42,7 @@ mod progress;
 mod roadmap;
 mod show;
 mod simulate;
+mod suite;
 mod timing;
 
 use anyhow::{Context, Result};
@@ -87,6 +88,8 @@ enum Command {
     Timing(timing::TimingArgs),
     /// Write a random valid scenario of a family from a seed (the campaigns' and suites' instances).
     Generate(generate::GenerateArgs),
+    /// Benchmark suites: list, write and run a manifest's instances under its configurations.
+    Suite(suite::SuiteArgs),
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
     Roadmap {
         /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
@@ -164,6 +167,7 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
         }
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
         Command::Generate(args) => generate::run(&args),
+        Command::Suite(args) => suite::run(&args),
     }
 }
 

@@ -6,7 +6,12 @@
 //! Every draw is rejection-sampled against the validation rules and then validated by
 //! [`Scenario::new`], so what [`generate`] returns is always a scenario `check` accepts.
 //!
-//! Entry points: [`generate`], [`Family`].
+//! Two kinds of family: the campaign families ([`Family::CAMPAIGN`]: sizes drawn at random,
+//! for property tests) and the suite families ([`Family::SIZED`]: one size knob that a
+//! benchmark suite sweeps, such as the number of threats or the width of a wall's gaps; see
+//! `sized.rs`). Entry points: [`generate`], [`generate_sized`], [`Family`].
+
+mod sized;
 
 use crate::geom::Point;
 use crate::rng::{SplitMix64, unit};
@@ -17,7 +22,10 @@ use crate::scenario::{
 use std::fmt;
 
 /// A family of scenarios: what kind of battlefield is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "kebab-case")]
 pub enum Family {
     /// Few threats, no obstacles, one or two targets.
     Open,
@@ -25,22 +33,76 @@ pub enum Family {
     Cluttered,
     /// Threats and rectangular or convex polygon obstacles.
     Obstacles,
-    /// Several targets with team bounds, vehicles departing at different times and with
-    /// given headings.
+    /// Several targets with team bounds, priorities, vehicles departing at different times
+    /// and with given headings; size (optional): the number of vehicles, 3–50, with 1–10
+    /// targets.
     Teams,
     /// Anything of the above, with pop-up threats.
     Mixed,
+    /// The paper's 25 km square, 3 vehicles, 1 target; size: the number of threats.
+    PaperLike,
+    /// The paper's square crowded with threats of mixed sizes; size: the number of threats
+    /// (from ~150 targets start to be walled in).
+    DenseThreats,
+    /// Polygon walls across the field with gaps; size: the gaps' width, m (below ~2 turn
+    /// radii a gap is narrower than a turn).
+    Walls,
+    /// Large battlefields at a fixed threat density; size: the square's side, km.
+    Scale,
+    /// A paper-like field with pop-up threats on or near the straight start–target lines,
+    /// where the plans pass; size: the number of pop-ups.
+    Popups,
 }
 
 impl Family {
-    /// Every family, in a fixed order.
-    pub const ALL: [Family; 5] = [
+    /// Every family, in a fixed order (a family's place salts its random stream: new
+    /// families go at the end).
+    pub const ALL: [Family; 10] = [
+        Family::Open,
+        Family::Cluttered,
+        Family::Obstacles,
+        Family::Teams,
+        Family::Mixed,
+        Family::PaperLike,
+        Family::DenseThreats,
+        Family::Walls,
+        Family::Scale,
+        Family::Popups,
+    ];
+
+    /// The families drawn without a size: the random-scenario campaigns' (their streams are
+    /// fixed; the regression tests name their seeds).
+    pub const CAMPAIGN: [Family; 5] = [
         Family::Open,
         Family::Cluttered,
         Family::Obstacles,
         Family::Teams,
         Family::Mixed,
     ];
+
+    /// The families with a size knob, for benchmark suites.
+    pub const SIZED: [Family; 6] = [
+        Family::PaperLike,
+        Family::DenseThreats,
+        Family::Walls,
+        Family::Teams,
+        Family::Scale,
+        Family::Popups,
+    ];
+
+    /// The sizes the family takes: (smallest, default, largest), in the unit its docs name;
+    /// `None` for a family drawn without a size.
+    pub fn size_range(self) -> Option<(u32, u32, u32)> {
+        match self {
+            Self::PaperLike => Some((0, 20, 100)),
+            Self::DenseThreats => Some((10, 60, 300)),
+            Self::Walls => Some((100, 1000, 5000)),
+            Self::Teams => Some((3, 10, 50)),
+            Self::Scale => Some((25, 50, 100)),
+            Self::Popups => Some((0, 1, 3)),
+            Self::Open | Self::Cluttered | Self::Obstacles | Self::Mixed => None,
+        }
+    }
 
     /// The name used in files and on the command line.
     pub fn as_str(self) -> &'static str {
@@ -50,6 +112,11 @@ impl Family {
             Self::Obstacles => "obstacles",
             Self::Teams => "teams",
             Self::Mixed => "mixed",
+            Self::PaperLike => "paper-like",
+            Self::DenseThreats => "dense-threats",
+            Self::Walls => "walls",
+            Self::Scale => "scale",
+            Self::Popups => "popups",
         }
     }
 
@@ -66,7 +133,7 @@ impl fmt::Display for Family {
 }
 
 /// The family's own stream of the seed ([`crate::rng`]: fixed and portable).
-struct Rng(SplitMix64);
+pub(crate) struct Rng(SplitMix64);
 
 impl Rng {
     fn new(family: Family, seed: u64) -> Self {
@@ -81,21 +148,21 @@ impl Rng {
     }
 
     /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+    pub(crate) fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * unit(self.next_u64())
     }
 
     /// Uniform integer in lo..=hi.
-    fn int(&mut self, lo: u32, hi: u32) -> u32 {
+    pub(crate) fn int(&mut self, lo: u32, hi: u32) -> u32 {
         lo + (self.next_u64() % u64::from(hi - lo + 1)) as u32
     }
 
-    fn chance(&mut self, p: f64) -> bool {
+    pub(crate) fn chance(&mut self, p: f64) -> bool {
         self.range(0.0, 1.0) < p
     }
 
     /// Rounded to 1 m, so the scenario prints as the numbers it holds.
-    fn point(&mut self, lo: Point, hi: Point) -> Point {
+    pub(crate) fn point(&mut self, lo: Point, hi: Point) -> Point {
         Point::new(
             self.range(lo.x, hi.x).round(),
             self.range(lo.y, hi.y).round(),
@@ -112,8 +179,9 @@ struct Sizes {
     obstacles: (u32, u32),
 }
 
-fn sizes(family: Family) -> Sizes {
-    match family {
+/// The item counts of a campaign family (`None` for a sized family).
+fn campaign_sizes(family: Family) -> Option<Sizes> {
+    Some(match family {
         Family::Open => Sizes {
             vehicles: (1, 4),
             targets: (1, 2),
@@ -149,28 +217,57 @@ fn sizes(family: Family) -> Sizes {
             popups: (1, 3),
             obstacles: (0, 4),
         },
-    }
+        Family::PaperLike
+        | Family::DenseThreats
+        | Family::Walls
+        | Family::Scale
+        | Family::Popups => return None,
+    })
 }
 
-/// A random valid scenario of `family` from `seed`, named `<family>-<seed>`.
+/// A random valid scenario of `family` from `seed`, named `<family>-<seed>` (a sized family
+/// at its default size: [`generate_sized`]).
 ///
-/// Battlefields are 15–30 km squares on a 200 m grid (fast to plan). Vehicles start in the
-/// lower third and targets lie in the upper third, so every scenario asks for a crossing;
-/// the `Mixed` family places both anywhere, edges included.
+/// Campaign battlefields are 15–30 km squares on a 200 m grid (fast to plan). Vehicles start
+/// in the lower third and targets lie in the upper third, so every scenario asks for a
+/// crossing; the `Mixed` family places both anywhere, edges included.
 pub fn generate(family: Family, seed: u64) -> Scenario {
+    let Some(n) = campaign_sizes(family) else {
+        let default = family.size_range().map_or(0, |(_, d, _)| d);
+        return sized::generate(family, default, seed);
+    };
     let mut rng = Rng::new(family, seed);
     // Rejection sampling at the scenario level as the last resort: a draw that validation
     // refuses (rare: the item draws below already avoid every rule) is drawn again.
     loop {
-        let file = draw(&mut rng, family, seed);
+        let file = draw(&mut rng, family, &n, seed);
         if let Ok(s) = Scenario::new(file, "generator") {
             return s;
         }
     }
 }
 
-fn draw(rng: &mut Rng, family: Family, seed: u64) -> ScenarioFile {
-    let n = sizes(family);
+/// A random valid scenario of `family` at `size` from `seed`, named
+/// `<family>-<size>-<seed>`; `size` `None` is [`generate`]. The same triple gives the same
+/// scenario on every machine. An error names a size outside the family's range, or a size
+/// given to a family drawn without one.
+pub fn generate_sized(family: Family, size: Option<u32>, seed: u64) -> Result<Scenario, String> {
+    let Some(size) = size else {
+        return Ok(generate(family, seed));
+    };
+    match family.size_range() {
+        None => Err(format!(
+            "family `{family}` takes no size (sized families: {})",
+            Family::SIZED.map(|f| f.as_str()).join(", ")
+        )),
+        Some((lo, _, hi)) if !(lo..=hi).contains(&size) => Err(format!(
+            "family `{family}`: size {size} is outside {lo}..={hi}; pick a size in that range"
+        )),
+        Some(_) => Ok(sized::generate(family, size, seed)),
+    }
+}
+
+fn draw(rng: &mut Rng, family: Family, n: &Sizes, seed: u64) -> ScenarioFile {
     let side = rng.range(15_000.0, 30_000.0).round();
     let area = Area {
         min_m: Point::new(0.0, 0.0),
@@ -235,7 +332,7 @@ fn draw(rng: &mut Rng, family: Family, seed: u64) -> ScenarioFile {
     file
 }
 
-fn draw_target(rng: &mut Rng, family: Family, i: u32, box_: (Point, Point)) -> Target {
+pub(crate) fn draw_target(rng: &mut Rng, family: Family, i: u32, box_: (Point, Point)) -> Target {
     let teams = family == Family::Teams;
     Target {
         id: TargetId(format!("T{}", i + 1)),
@@ -247,7 +344,7 @@ fn draw_target(rng: &mut Rng, family: Family, i: u32, box_: (Point, Point)) -> T
     }
 }
 
-fn draw_vehicle(rng: &mut Rng, family: Family, i: u32, box_: (Point, Point)) -> Vehicle {
+pub(crate) fn draw_vehicle(rng: &mut Rng, family: Family, i: u32, box_: (Point, Point)) -> Vehicle {
     let v_min = rng.range(40.0, 70.0).round();
     let teams = family == Family::Teams;
     Vehicle {
@@ -277,12 +374,40 @@ fn draw_threat(
     i: u32,
     popup: bool,
 ) -> Option<Threat> {
-    let a = &file.area;
+    let shape = ThreatShape {
+        critical_m: (400.0, 1_500.0),
+        danger_factor: (1.3, 2.2),
+        clearance_m: clearance_m(family),
+    };
+    let area = file.area;
+    draw_threat_shaped(rng, &shape, file, i, popup, |rng| {
+        rng.point(area.min_m, area.max_m)
+    })
+}
+
+/// The threats a family draws: critical radius, danger radius over critical (uniform
+/// ranges), and how far the critical area keeps from every start and target, m.
+pub(crate) struct ThreatShape {
+    pub critical_m: (f64, f64),
+    pub danger_factor: (f64, f64),
+    pub clearance_m: f64,
+}
+
+/// A threat of `shape` centred where `centre` draws, clear of every start and target, or
+/// `None` after a few failed draws. Pop-ups (`popup`) appear at 0–120 s.
+pub(crate) fn draw_threat_shaped(
+    rng: &mut Rng,
+    shape: &ThreatShape,
+    file: &ScenarioFile,
+    i: u32,
+    popup: bool,
+    mut centre: impl FnMut(&mut Rng) -> Point,
+) -> Option<Threat> {
     for _ in 0..20 {
-        let centre = rng.point(a.min_m, a.max_m);
-        let critical = rng.range(400.0, 1_500.0).round();
-        let danger = (critical * rng.range(1.3, 2.2)).round();
-        let margin = critical + clearance_m(family);
+        let centre = centre(rng);
+        let critical = rng.range(shape.critical_m.0, shape.critical_m.1).round();
+        let danger = (critical * rng.range(shape.danger_factor.0, shape.danger_factor.1)).round();
+        let margin = critical + shape.clearance_m;
         let near_start = file
             .vehicles
             .iter()
@@ -291,7 +416,7 @@ fn draw_threat(
             .targets
             .iter()
             .any(|t| t.position_m.distance(centre) < margin);
-        if near_start || near_goal {
+        if near_start || near_goal || !file.area.contains(centre) {
             continue;
         }
         return Some(Threat {
@@ -321,7 +446,7 @@ fn clearance_m(family: Family) -> f64 {
 
 /// A rectangle (or a convex pentagon) 0.5–3 km across that keeps 1.5 km from every start
 /// and target, or `None` after a few failed draws.
-fn draw_obstacle(
+pub(crate) fn draw_obstacle(
     rng: &mut Rng,
     family: Family,
     file: &ScenarioFile,
@@ -367,7 +492,7 @@ fn draw_obstacle(
 }
 
 /// Team minimums that the fleet can meet together (attack-all is the default).
-fn balance_teams(file: &mut ScenarioFile) {
+pub(crate) fn balance_teams(file: &mut ScenarioFile) {
     let fleet = file.vehicles.len() as u32;
     while file.targets.iter().map(|t| t.team_min).sum::<u32>() > fleet {
         match file.targets.iter_mut().find(|t| t.team_min > 1) {
