@@ -3,10 +3,10 @@
 use anyhow::{Context, Result};
 use coplan::suite::exec::{self, Job};
 use coplan::suite::runner::{Ended, RunOptions, run_suite};
-use coplan::suite::{Shard, Suite};
+use coplan::suite::{Shard, Suite, db as suite_db, report as suite_report};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::{IsTerminal, Read as _};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
@@ -50,6 +50,30 @@ pub enum SuiteCommand {
         #[arg(short, long, default_value_t = 1)]
         jobs: usize,
     },
+    /// Load results files (JSON lines) into a SQLite database; with a manifest, report which
+    /// of its runs each build of coplan in the database lacks.
+    Merge {
+        /// Results files.
+        #[arg(required = true)]
+        results: Vec<PathBuf>,
+        /// The database (created when missing; merges accumulate).
+        #[arg(long)]
+        db: PathBuf,
+        /// Check the database against this manifest's runs.
+        #[arg(long)]
+        manifest: Option<PathBuf>,
+    },
+    /// Write report.md, CSV tables and performance profiles (SVG) from a results database.
+    Report {
+        /// The database `suite merge` wrote.
+        db: PathBuf,
+        /// Output folder.
+        #[arg(short, long, default_value = "report")]
+        output: PathBuf,
+        /// Shift of the geometric mean of times, ms.
+        #[arg(long, default_value_t = 10.0)]
+        shift_ms: f64,
+    },
     /// One run, for `suite run`'s child processes: the job as JSON on standard input.
     #[command(hide = true)]
     Exec,
@@ -79,6 +103,16 @@ pub fn run(args: &SuiteArgs) -> Result<ExitCode> {
             };
             sweep(&load(manifest)?, &opts)
         }
+        SuiteCommand::Merge {
+            results,
+            db,
+            manifest,
+        } => merge(results, db, manifest.as_deref()),
+        SuiteCommand::Report {
+            db,
+            output,
+            shift_ms,
+        } => report(db, output, *shift_ms),
         SuiteCommand::Exec => exec_job(),
     }
 }
@@ -149,6 +183,81 @@ fn sweep(suite: &Suite, opts: &RunOptions) -> Result<ExitCode> {
         },
         opts.output.display()
     );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn merge(results: &[PathBuf], db: &Path, manifest: Option<&Path>) -> Result<ExitCode> {
+    let mut conn = suite_db::open(db).map_err(anyhow::Error::msg)?;
+    let files: Vec<&Path> = results.iter().map(PathBuf::as_path).collect();
+    let tally = suite_db::merge(&mut conn, &files).map_err(anyhow::Error::msg)?;
+    outln!(
+        "merged {} records into {} ({} new)",
+        tally.records,
+        db.display(),
+        tally.added
+    );
+    if !tally.bad_lines.is_empty() {
+        eprintln!(
+            "coplan: warning: {} lines are not run records (cut short?): {}",
+            tally.bad_lines.len(),
+            tally.bad_lines.join(", ")
+        );
+    }
+    let Some(path) = manifest else {
+        return Ok(ExitCode::SUCCESS);
+    };
+    let suite = load(path)?;
+    let total = suite.runs().len();
+    let mut complete = true;
+    let builds = suite_db::runs_by_build(&conn).map_err(anyhow::Error::msg)?;
+    for ((version, commit), ids) in &builds {
+        let missing = suite_db::missing(&suite, ids);
+        complete &= missing.is_empty();
+        outln!(
+            "build {version} ({}): {} of {total} runs of {}{}",
+            &commit[..commit.len().min(12)],
+            total - missing.len(),
+            suite.manifest.name,
+            if missing.is_empty() {
+                " (complete)"
+            } else {
+                "; missing:"
+            }
+        );
+        for r in missing.iter().take(20) {
+            let (inst, conf) = (
+                &suite.instances[r.instance],
+                &suite.manifest.configurations[r.configuration],
+            );
+            outln!("  {} {} {} repeat {}", r.id, inst.id, conf.name, r.repeat);
+        }
+        if missing.len() > 20 {
+            outln!("  … and {} more", missing.len() - 20);
+        }
+    }
+    Ok(if complete && !builds.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        super::nothing_usable(format!("the database lacks runs of {}", path.display()))
+    })
+}
+
+fn report(db: &Path, dir: &Path, shift_ms: f64) -> Result<ExitCode> {
+    if !(shift_ms.is_finite() && shift_ms >= 0.0) {
+        anyhow::bail!("--shift-ms {shift_ms}: must be a number of milliseconds ≥ 0, e.g. 10");
+    }
+    if !db.is_file() {
+        anyhow::bail!(
+            "{}: no such database; make one with `coplan suite merge RESULTS.jsonl --db {}`",
+            db.display(),
+            db.display()
+        );
+    }
+    let conn = suite_db::open(db).map_err(anyhow::Error::msg)?;
+    let files = suite_report::report(&conn, shift_ms).map_err(anyhow::Error::msg)?;
+    let names: Vec<&str> = files.iter().map(|(n, _)| *n).collect();
+    coplan::report::write_folder(dir, &files, &names)?;
+    outln!("wrote {} ({})", dir.display(), names.join(", "));
     Ok(ExitCode::SUCCESS)
 }
 

@@ -5,8 +5,10 @@
 //!
 //! Entry points: [`Suite::load`], [`Suite::instances`], [`Suite::runs`], [`Shard`].
 
+pub mod db;
 pub mod exec;
 pub mod record;
+pub mod report;
 pub mod runner;
 
 use crate::Scenario;

@@ -56,6 +56,9 @@ pub struct RunRecord {
     pub simulate: bool,
     /// 0-based.
     pub repeat: u32,
+    /// The manifest's limits of the run: wall time, s, and memory, MiB.
+    pub timeout_s: f64,
+    pub memory_mb: u64,
     pub status: RunStatus,
     /// Why, for every status but `ok` (the error, the signal, the plan's status).
     pub message: Option<String>,

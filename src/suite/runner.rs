@@ -188,6 +188,8 @@ pub fn execute(suite: &Suite, run: &Run, program: &Path) -> RunRecord {
         overrides: serde_json::to_value(&conf.set).expect("a TOML table is JSON"),
         simulate: conf.simulate,
         repeat: run.repeat,
+        timeout_s: m.timeout_s,
+        memory_mb: m.memory_mb,
         status,
         message,
         wall_ms: start.elapsed().as_secs_f64() * 1e3,

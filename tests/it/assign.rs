@@ -118,7 +118,7 @@ fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> O
 }
 
 /// The best objective over every choice, by enumeration.
-fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
+pub fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
     let per_vehicle: Vec<Vec<Option<usize>>> = (0..p.vehicles)
         .map(|v| {
             std::iter::once(None)

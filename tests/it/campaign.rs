@@ -53,6 +53,11 @@ fn run(seeds: std::ops::Range<u64>) -> Tally {
     run_with(seeds, &[Method::Voronoi], |_| {})
 }
 
+/// The campaign of `run` over other families.
+fn run_families(seeds: std::ops::Range<u64>, families: &[Family]) -> Tally {
+    run_over(seeds, families, &[Method::Voronoi], |_| {})
+}
+
 /// A campaign over the scenarios of `seeds`, each changed by `adjust` before it is planned;
 /// the OK plans of the methods `flown` are simulated.
 fn run_with(
@@ -60,9 +65,19 @@ fn run_with(
     flown: &[Method],
     adjust: impl Fn(&mut ScenarioFile),
 ) -> Tally {
+    run_over(seeds, &Family::CAMPAIGN, flown, adjust)
+}
+
+/// A campaign over `families` (each at its default size).
+fn run_over(
+    seeds: std::ops::Range<u64>,
+    families: &[Family],
+    flown: &[Method],
+    adjust: impl Fn(&mut ScenarioFile),
+) -> Tally {
     let mut tally = Tally::default();
     for seed in seeds {
-        for family in Family::ALL {
+        for &family in families {
             let mut file = generate(family, seed).file().clone();
             adjust(&mut file);
             let s = Scenario::new(file, "campaign").expect("an adjusted scenario stays valid");
@@ -167,6 +182,19 @@ fn seen_from_inside(s: &coplan::Scenario, sim: &coplan::sim::Simulation) -> bool
 }
 
 fn assert_clean(t: &Tally) {
+    assert_hard_constraints(t);
+    // An exit 2 where another method planned and the independent raster finds every team
+    // reachable is unjustified: at most 1 % of the scenarios.
+    assert!(
+        t.unjustified.len() * 100 <= t.scenarios,
+        "unjustified failures in more than 1 % of the scenarios: {:#?}",
+        t.unjustified
+    );
+}
+
+/// Everything but the rate of unjustified failures: no OK plan or flight breaks a constraint,
+/// `both` never does worse than one method, and enough plans succeed to prove something.
+fn assert_hard_constraints(t: &Tally) {
     eprintln!(
         "campaign: {} scenarios, {} ok plans, {} unplanned by every method",
         t.scenarios,
@@ -208,13 +236,6 @@ fn assert_clean(t: &Tally) {
     for (what, found) in must_be_empty {
         assert!(found.is_empty(), "{what}: {found:#?}");
     }
-    // An exit 2 where another method planned and the independent raster finds every team
-    // reachable is unjustified: at most 1 % of the scenarios.
-    assert!(
-        t.unjustified.len() * 100 <= t.scenarios,
-        "unjustified failures in more than 1 % of the scenarios: {:#?}",
-        t.unjustified
-    );
     // A campaign whose plans all fail would prove nothing.
     assert!(t.plans_ok * 2 > t.scenarios * METHODS.len(), "{t:#?}");
 }
@@ -223,6 +244,36 @@ fn assert_clean(t: &Tally) {
 fn campaign_random_scenarios_plan_ok_only_when_every_constraint_holds() {
     let t = run(0..20);
     assert_clean(&t);
+}
+
+#[test]
+fn campaign_over_the_suite_families_keeps_every_hard_constraint() {
+    // The benchmark suite's families (walls with narrow gaps, dense threats, 50-vehicle fleets,
+    // 100 km fields, pop-ups on the way), each at its default size. Every hard rule holds.
+    // The Voronoi roadmap still gives up on a few scenarios that the field and the raster
+    // plan: those are listed here, so that a new one fails the test and a fixed one is
+    // noticed (remove it from the list).
+    const KNOWN_UNJUSTIFIED: [&str; 3] = ["walls-1000-0", "paper-like-20-1", "paper-like-20-9"];
+    let t = run_families(0..10, &Family::SIZED);
+    assert_hard_constraints(&t);
+    let names: Vec<&str> = t
+        .unjustified
+        .iter()
+        .map(|u| u.split(':').next().unwrap_or(u))
+        .collect();
+    for n in &names {
+        assert!(
+            KNOWN_UNJUSTIFIED.contains(n),
+            "a new unjustified failure: {:#?}",
+            t.unjustified
+        );
+    }
+    for k in KNOWN_UNJUSTIFIED {
+        assert!(
+            names.contains(&k),
+            "{k} plans now: remove it from KNOWN_UNJUSTIFIED"
+        );
+    }
 }
 
 #[test]

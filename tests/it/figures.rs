@@ -176,7 +176,7 @@ fn legends_never_cover_plotted_data() {
         scenarios.push(Scenario::load(&problem(name)).unwrap());
     }
     // Random layouts put threats on the area's edge and teams of every size.
-    for (k, family) in Family::ALL.into_iter().enumerate() {
+    for (k, family) in Family::CAMPAIGN.into_iter().enumerate() {
         scenarios.push(generate(family, 9100 + k as u64));
     }
     for s in &scenarios {

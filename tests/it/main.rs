@@ -14,6 +14,7 @@ mod progress;
 mod roadmap;
 mod robust;
 mod sim;
+mod suite;
 mod support;
 mod timing;
 mod twin;
