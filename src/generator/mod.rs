@@ -278,18 +278,7 @@ fn draw(rng: &mut Rng, family: Family, n: &Sizes, seed: u64) -> ScenarioFile {
         ..PlannerOptions::default()
     };
     planner.field.snapshot_steps = vec![400];
-    let mut file = ScenarioFile {
-        name: format!("{family}-{seed}"),
-        seed,
-        area,
-        vehicles: Vec::new(),
-        targets: Vec::new(),
-        threats: Vec::new(),
-        obstacles: Vec::new(),
-        planner,
-        sim: SimOptions::default(),
-        limits: Limits::default(),
-    };
+    let mut file = bare_file(format!("{family}-{seed}"), seed, area, planner);
     // Mixed scenarios put starts and targets anywhere, edges and corners included.
     let anywhere = (Point::new(0.0, 0.0), Point::new(side, side));
     let (starts, goals) = if family == Family::Mixed {
@@ -330,6 +319,27 @@ fn draw(rng: &mut Rng, family: Family, n: &Sizes, seed: u64) -> ScenarioFile {
     }
     balance_teams(&mut file);
     file
+}
+
+/// A scenario file with nothing on its battlefield yet: default simulation options and limits.
+pub(crate) fn bare_file(
+    name: String,
+    seed: u64,
+    area: Area,
+    planner: PlannerOptions,
+) -> ScenarioFile {
+    ScenarioFile {
+        name,
+        seed,
+        area,
+        vehicles: Vec::new(),
+        targets: Vec::new(),
+        threats: Vec::new(),
+        obstacles: Vec::new(),
+        planner,
+        sim: SimOptions::default(),
+        limits: Limits::default(),
+    }
 }
 
 pub(crate) fn draw_target(rng: &mut Rng, family: Family, i: u32, box_: (Point, Point)) -> Target {

@@ -6,13 +6,14 @@
 //! vehicles and targets alone are valid by construction.
 
 use super::{
-    Family, Rng, ThreatShape, balance_teams, draw_target, draw_threat_shaped, draw_vehicle,
+    Family, Rng, ThreatShape, balance_teams, bare_file, draw_target, draw_threat_shaped,
+    draw_vehicle,
 };
 use crate::geom::Point;
 use crate::rng::mix2;
 use crate::scenario::{
-    Area, Limits, ObstacleId, ObstacleSpec, PlannerOptions, Scenario, ScenarioFile, SimOptions,
-    SpeedRange, Target, TargetId, Vehicle, VehicleId,
+    Area, ObstacleId, ObstacleSpec, PlannerOptions, Scenario, ScenarioFile, SpeedRange, Target,
+    TargetId, Vehicle, VehicleId,
 };
 
 /// Whole draws tried before the hazards are thinned.
@@ -76,27 +77,17 @@ fn draw(rng: &mut Rng, family: Family, size: u32, seed: u64) -> ScenarioFile {
 }
 
 /// A square of `side` m with nothing in it, the planner at a grid of at most
-/// [`GRID_SIDE`] cells a side (and no coarser than 100 m where the square allows).
+/// [`GRID_SIDE`] cells a side (cells of 100 m where the square allows, coarser on larger ones).
 fn empty_file(family: Family, size: u32, seed: u64, side: f64) -> ScenarioFile {
     let planner = PlannerOptions {
         grid_cell_m: (side / GRID_SIDE).max(100.0).ceil(),
         ..PlannerOptions::default()
     };
-    ScenarioFile {
-        name: format!("{family}-{size}-{seed}"),
-        seed,
-        area: Area {
-            min_m: Point::new(0.0, 0.0),
-            max_m: Point::new(side, side),
-        },
-        vehicles: Vec::new(),
-        targets: Vec::new(),
-        threats: Vec::new(),
-        obstacles: Vec::new(),
-        planner,
-        sim: SimOptions::default(),
-        limits: Limits::default(),
-    }
+    let area = Area {
+        min_m: Point::new(0.0, 0.0),
+        max_m: Point::new(side, side),
+    };
+    bare_file(format!("{family}-{size}-{seed}"), seed, area, planner)
 }
 
 /// A vehicle as the paper's: 50–80 m/s, 400 m turns, 1.5 km sensor.
