@@ -197,16 +197,9 @@ fn error_at_starts(s: &Scenario, grid: &Grid, steady_s: f64) {
     );
 }
 
-/// Peak resident memory of this process, MB (Linux; 0 elsewhere).
+/// Peak resident memory of this process so far, MiB (0 where the system does not say).
 fn peak_rss_mb() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
-        })
-        .map_or(0.0, |kb| kb / 1024.0)
+    coplan::suite::exec::peak_rss_mb().unwrap_or(0.0)
 }
 
 criterion_group!(
