@@ -12,8 +12,15 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::io::BufRead as _;
 use std::path::Path;
 
+/// The version of [`SCHEMA`]: a database of another version is refused, not mixed.
+pub const SCHEMA_VERSION: i64 = 1;
+
 /// The tables (created when missing).
 pub const SCHEMA: &str = "
+CREATE TABLE IF NOT EXISTS meta (
+    key   TEXT PRIMARY KEY,
+    value TEXT NOT NULL
+);
 CREATE TABLE IF NOT EXISTS instances (
     instance_hash TEXT PRIMARY KEY,
     instance      TEXT NOT NULL,
@@ -52,6 +59,7 @@ CREATE TABLE IF NOT EXISTS runs (
     lp_iterations   INTEGER,
     field_iterations     INTEGER,
     field_iterations_max INTEGER,
+    field_rounds_max     INTEGER,
     field_residual  REAL,
     teams           INTEGER,
     max_tot_s       REAL,
@@ -104,8 +112,41 @@ pub struct MergeTally {
 /// Opens (creating when missing) the database at `path` with its tables.
 pub fn open(path: &Path) -> Result<Connection, String> {
     let db = Connection::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let table = |name: &str| -> Result<bool, String> {
+        db.query_row(
+            "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?1",
+            [name],
+            |row| row.get::<_, i64>(0),
+        )
+        .map(|n| n > 0)
+        .map_err(sql)
+    };
+    if table("runs")? && !table("meta")? {
+        return Err(format!(
+            "{}: a results database from before schema versions; merge into a new database",
+            path.display()
+        ));
+    }
     db.execute_batch(SCHEMA)
         .map_err(|e| format!("cannot create the tables in {}: {e}", path.display()))?;
+    db.execute(
+        "INSERT OR IGNORE INTO meta VALUES ('schema_version', ?1)",
+        [SCHEMA_VERSION.to_string()],
+    )
+    .map_err(sql)?;
+    let version: String = db
+        .query_row(
+            "SELECT value FROM meta WHERE key = 'schema_version'",
+            [],
+            |row| row.get(0),
+        )
+        .map_err(sql)?;
+    if version != SCHEMA_VERSION.to_string() {
+        return Err(format!(
+            "{}: a results database of schema version {version}; this coplan writes version {SCHEMA_VERSION}: merge into a new database",
+            path.display()
+        ));
+    }
     Ok(db)
 }
 
@@ -174,7 +215,7 @@ fn insert(tx: &rusqlite::Transaction<'_>, r: &RunRecord, line: &str) -> Result<b
     tx.execute(
         "INSERT OR REPLACE INTO runs VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12,
          ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29,
-         ?30, ?31, ?32, ?33, ?34, ?35, ?36)",
+         ?30, ?31, ?32, ?33, ?34, ?35, ?36, ?37)",
         rusqlite::params_from_iter::<Vec<rusqlite::types::Value>>(vec![
             r.run_id.clone().into(),
             r.coplan_version.clone().into(),
@@ -200,6 +241,7 @@ fn insert(tx: &rusqlite::Transaction<'_>, r: &RunRecord, line: &str) -> Result<b
             a.map(|a| a.lp_iterations as i64).into(),
             f.map(|f| f.iterations as i64).into(),
             f.map(|f| f.iterations_max as i64).into(),
+            f.map(|f| f.rounds_max as i64).into(),
             f.map(|f| f.componentwise_residual_max).into(),
             m.map(|m| m.teams.len() as i64).into(),
             max_tot.into(),

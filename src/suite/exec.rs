@@ -130,6 +130,7 @@ fn plan_metrics(s: &Scenario, p: &Plan) -> Metrics {
             solves: stats.len(),
             iterations: stats.iter().map(|st| st.iterations).sum(),
             iterations_max: stats.iter().map(|st| st.iterations).max().unwrap_or(0),
+            rounds_max: stats.iter().map(|st| st.rounds).max().unwrap_or(0),
             componentwise_residual_max: stats
                 .iter()
                 .map(|st| st.componentwise_residual)

@@ -127,6 +127,9 @@ pub struct FieldRecord {
     /// PCG iterations, summed and the most in one solve.
     pub iterations: usize,
     pub iterations_max: usize,
+    /// The most correction rounds of one solve (each reaches ~8 more orders of magnitude of
+    /// a field that spans many).
+    pub rounds_max: usize,
     /// The largest componentwise backward error left, and the worst convergence factor.
     pub componentwise_residual_max: f64,
     pub convergence_factor_max: f64,

@@ -74,6 +74,14 @@ pub fn report(db: &Connection, shift_ms: f64) -> Result<Files, String> {
         md,
         "## Performance profiles\n\nρ(τ): the fraction of instances on which a configuration is within τ times the best one (Dolan & Moré); an instance it did not solve (any status but `ok`) counts against it at every τ. Time is the planning time of `ok` runs (the median over repeats); quality is the mission time, the latest TOT* of the plan. Times in the tables: planning time of the runs that finished (`ok` or `failed`), the time limit for the others.\n\n![time profile](profile-time.svg)\n\n![quality profile](profile-quality.svg)\n"
     );
+    let field_table = field_table(db)?;
+    if !field_table.rows.is_empty() {
+        let _ = writeln!(
+            md,
+            "## Field solves\n\nPCG iterations and correction rounds of the steady solves (the most in one solve of a run), by family: each round reaches about eight more orders of magnitude of the field, so fields that fall through many absorbing threats need more.\n\n{}",
+            markdown(&field_table)
+        );
+    }
     failures(&mut md, &rows);
     let _ = writeln!(
         md,
@@ -103,6 +111,60 @@ pub fn report(db: &Connection, shift_ms: f64) -> Result<Files, String> {
         ),
         ("runs.csv", runs_csv(&rows)),
     ])
+}
+
+/// Per family: the field solves' iterations and rounds (median and worst over runs).
+fn field_table(db: &Connection) -> Result<Table, String> {
+    let mut stmt = db
+        .prepare(
+            "SELECT i.family, r.field_iterations_max, r.field_rounds_max FROM runs r
+             JOIN instances i ON i.instance_hash = r.instance_hash
+             WHERE r.field_iterations_max IS NOT NULL ORDER BY i.family",
+        )
+        .map_err(|e| format!("database: {e}"))?;
+    let rows = stmt
+        .query_map([], |row| {
+            Ok((
+                row.get::<_, String>(0)?,
+                row.get::<_, i64>(1)? as f64,
+                row.get::<_, Option<i64>>(2)?.unwrap_or(0) as f64,
+            ))
+        })
+        .map_err(|e| format!("database: {e}"))?
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| format!("database: {e}"))?;
+    let mut by_family: BTreeMap<&str, (Vec<f64>, Vec<f64>)> = BTreeMap::new();
+    for (family, iterations, rounds) in &rows {
+        let e = by_family.entry(family.as_str()).or_default();
+        e.0.push(*iterations);
+        e.1.push(*rounds);
+    }
+    let worst = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+    Ok(Table {
+        columns: [
+            "family",
+            "field runs",
+            "median iterations",
+            "worst iterations",
+            "median rounds",
+            "worst rounds",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: by_family
+            .iter()
+            .map(|(f, (it, rd))| {
+                vec![
+                    (*f).to_owned(),
+                    it.len().to_string(),
+                    format!("{}", median(it)),
+                    format!("{}", worst(it)),
+                    format!("{}", median(rd)),
+                    format!("{}", worst(rd)),
+                ]
+            })
+            .collect(),
+    })
 }
 
 fn read_rows(db: &Connection) -> Result<Vec<Row>, String> {
