@@ -3,7 +3,9 @@
 use anyhow::{Context, Result};
 use coplan::suite::exec::{self, Job};
 use coplan::suite::runner::{Ended, RunOptions, run_suite};
-use coplan::suite::{Shard, Suite, db as suite_db, report as suite_report};
+use coplan::suite::{Shard, Suite};
+#[cfg(feature = "suite-db")]
+use coplan::suite::{db as suite_db, report as suite_report};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::{IsTerminal, Read as _};
 use std::path::{Path, PathBuf};
@@ -186,6 +188,25 @@ fn sweep(suite: &Suite, opts: &RunOptions) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// Without the `suite-db` feature there is no SQLite: `merge` and `report` say how to get it.
+#[cfg(not(feature = "suite-db"))]
+fn merge(_: &[PathBuf], _: &Path, _: Option<&Path>) -> Result<ExitCode> {
+    no_database()
+}
+
+#[cfg(not(feature = "suite-db"))]
+fn report(_: &Path, _: &Path, _: f64) -> Result<ExitCode> {
+    no_database()
+}
+
+#[cfg(not(feature = "suite-db"))]
+fn no_database() -> Result<ExitCode> {
+    anyhow::bail!(
+        "this coplan was built without the `suite-db` feature (SQLite); rebuild with the default features: cargo build --release"
+    )
+}
+
+#[cfg(feature = "suite-db")]
 fn merge(results: &[PathBuf], db: &Path, manifest: Option<&Path>) -> Result<ExitCode> {
     let mut conn = suite_db::open(db).map_err(anyhow::Error::msg)?;
     let files: Vec<&Path> = results.iter().map(PathBuf::as_path).collect();
@@ -242,6 +263,7 @@ fn merge(results: &[PathBuf], db: &Path, manifest: Option<&Path>) -> Result<Exit
     })
 }
 
+#[cfg(feature = "suite-db")]
 fn report(db: &Path, dir: &Path, shift_ms: f64) -> Result<ExitCode> {
     if !(shift_ms.is_finite() && shift_ms >= 0.0) {
         anyhow::bail!("--shift-ms {shift_ms}: must be a number of milliseconds ≥ 0, e.g. 10");

@@ -235,9 +235,14 @@ struct TargetSolve {
     stats: SolveStats,
 }
 
-/// The cores to work on.
+/// The cores to work on: `COPLAN_THREADS` when it is a positive number (the suite runner
+/// sets it to share the cores between runs), else all the system gives this process.
 fn cores() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    std::env::var("COPLAN_THREADS")
+        .ok()
+        .and_then(|v| v.trim().parse::<usize>().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 /// A scoped thread's result; a worker panic is a bug, re-raised rather than lost.

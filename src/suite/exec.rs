@@ -14,7 +14,7 @@ use std::time::Instant;
 pub struct Job {
     pub instance: InstanceKey,
     pub configuration: Configuration,
-    /// The address-space cap, MiB.
+    /// The memory cap (data segment), MiB.
     pub memory_mb: u64,
 }
 
@@ -44,8 +44,11 @@ pub fn run(job: &Job) -> Result<Metrics, String> {
     Ok(metrics)
 }
 
-/// Caps this process's address space at `mb` MiB, so that running out of memory ends the run
-/// (an allocation failure aborts it) instead of the machine's other work.
+/// Caps this process's data (heap and private writable mappings: RLIMIT_DATA) at `mb` MiB,
+/// so that running out of memory ends the run (an allocation failure aborts it) instead of
+/// the machine's other work. The data limit rather than the address space: glibc reserves
+/// 64 MiB of address space per malloc arena and thread, which would count against a cap of
+/// the address space on a machine of many cores without being used.
 #[cfg(unix)]
 pub fn cap_memory(mb: u64) -> Result<(), String> {
     let bytes = mb.saturating_mul(1 << 20);
@@ -54,7 +57,7 @@ pub fn cap_memory(mb: u64) -> Result<(), String> {
         rlim_max: bytes as libc::rlim_t,
     };
     // SAFETY: setrlimit reads the struct it is given and changes only this process's limit.
-    let rc = unsafe { libc::setrlimit(libc::RLIMIT_AS, &limit) };
+    let rc = unsafe { libc::setrlimit(libc::RLIMIT_DATA, &limit) };
     if rc == 0 {
         Ok(())
     } else {

@@ -5,9 +5,11 @@
 //!
 //! Entry points: [`Suite::load`], [`Suite::instances`], [`Suite::runs`], [`Shard`].
 
+#[cfg(feature = "suite-db")]
 pub mod db;
 pub mod exec;
 pub mod record;
+#[cfg(feature = "suite-db")]
 pub mod report;
 pub mod runner;
 
@@ -29,7 +31,7 @@ pub struct Manifest {
     /// Wall-time limit of one run, s (> 0). Default 120.
     #[serde(default = "default_timeout")]
     pub timeout_s: f64,
-    /// Memory cap of one run (its address space), MiB (≥ 64). Default 4096.
+    /// Memory cap of one run (its heap and other data), MiB (≥ 64). Default 4096.
     #[serde(default = "default_memory")]
     pub memory_mb: u64,
     /// The instance sets.

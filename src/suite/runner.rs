@@ -110,7 +110,10 @@ pub fn run_suite(
                 loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     let Some(run) = todo.get(k) else { break };
-                    if tx.send(execute(suite, run, &opts.program)).is_err() {
+                    if tx
+                        .send(execute(suite, run, &opts.program, opts.jobs))
+                        .is_err()
+                    {
                         break;
                     }
                 }
@@ -157,8 +160,8 @@ fn open_results(path: &Path, resume: bool) -> Result<std::fs::File, String> {
     Ok(f)
 }
 
-/// Runs one run in a child process and reads what became of it.
-pub fn execute(suite: &Suite, run: &Run, program: &Path) -> RunRecord {
+/// Runs one run in a child process (one of `jobs` at a time) and reads what became of it.
+pub fn execute(suite: &Suite, run: &Run, program: &Path, jobs: usize) -> RunRecord {
     let m = &suite.manifest;
     let (inst, conf) = (
         &suite.instances[run.instance],
@@ -170,7 +173,7 @@ pub fn execute(suite: &Suite, run: &Run, program: &Path) -> RunRecord {
         memory_mb: m.memory_mb,
     };
     let start = Instant::now();
-    let (status, message, metrics) = match child(program, &job, m.timeout_s) {
+    let (status, message, metrics) = match child(program, &job, m.timeout_s, jobs) {
         Ok(ended) => classify(ended, m.timeout_s),
         Err(e) => (RunStatus::Error, Some(e), None),
     };
@@ -207,9 +210,16 @@ struct ChildEnd {
     stderr: String,
 }
 
-/// Starts `program suite exec`, hands it the job, and waits at most `timeout_s`.
-fn child(program: &Path, job: &Job, timeout_s: f64) -> Result<ChildEnd, String> {
-    let mut proc = Command::new(program)
+/// Starts `program suite exec`, hands it the job, and waits at most `timeout_s`. Each child
+/// gets its share of the cores (`COPLAN_THREADS` = cores / `jobs`, unless set), so that
+/// runs side by side do not time each other's threads.
+fn child(program: &Path, job: &Job, timeout_s: f64, jobs: usize) -> Result<ChildEnd, String> {
+    let mut cmd = Command::new(program);
+    if std::env::var_os("COPLAN_THREADS").is_none() {
+        let cores = std::thread::available_parallelism().map_or(1, usize::from);
+        cmd.env("COPLAN_THREADS", (cores / jobs.max(1)).max(1).to_string());
+    }
+    let mut proc = cmd
         .args(["suite", "exec"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
