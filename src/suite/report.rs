@@ -39,9 +39,13 @@ struct Row {
 /// The report's files: name and content.
 pub type Files = Vec<crate::report::ReportFile>;
 
+/// The builds of a database with the run ids each holds ([`db::runs_by_build`]).
+type Builds = BTreeMap<(String, String), BTreeSet<String>>;
+
 /// Reads every run of `db` and writes the report (`shift_ms`: the geometric mean's shift).
 pub fn report(db: &Connection, shift_ms: f64) -> Result<Files, String> {
-    let rows = read_rows(db)?;
+    let builds = db::runs_by_build(db)?;
+    let rows = read_rows(db, builds.len() > 1)?;
     if rows.is_empty() {
         return Err("the database holds no runs; merge results first (coplan suite merge)".into());
     }
@@ -51,7 +55,7 @@ pub fn report(db: &Connection, shift_ms: f64) -> Result<Files, String> {
     let time = profile(&rows, &solvers, |r| (r.status == "ok").then_some(r.time_ms));
     let quality = profile(&rows, &solvers, |r| r.quality);
     let mut md = String::new();
-    header(&mut md, db, &rows)?;
+    header(&mut md, &builds, &rows);
     let solver_table = summary_table(
         &by_solver,
         shift_ms,
@@ -167,9 +171,8 @@ fn field_table(db: &Connection) -> Result<Table, String> {
     })
 }
 
-fn read_rows(db: &Connection) -> Result<Vec<Row>, String> {
-    let builds = db::runs_by_build(db)?;
-    let several = builds.len() > 1;
+/// Every run; `several`: the database holds several builds, so solvers carry theirs.
+fn read_rows(db: &Connection, several: bool) -> Result<Vec<Row>, String> {
     let mut stmt = db
         .prepare(
             "SELECT r.configuration, r.git_commit, i.family, i.instance, r.status, r.message,
@@ -221,8 +224,7 @@ fn group<K: Ord>(rows: &[Row], key: impl Fn(&Row) -> K) -> BTreeMap<K, Vec<&Row>
     out
 }
 
-fn header(md: &mut String, db: &Connection, rows: &[Row]) -> Result<(), String> {
-    let builds = db::runs_by_build(db)?;
+fn header(md: &mut String, builds: &Builds, rows: &[Row]) {
     let instances: BTreeSet<&str> = rows.iter().map(|r| r.instance.as_str()).collect();
     let _ = writeln!(md, "# Suite report\n");
     let _ = writeln!(
@@ -231,11 +233,10 @@ fn header(md: &mut String, db: &Connection, rows: &[Row]) -> Result<(), String> 
         rows.len(),
         instances.len()
     );
-    for ((version, commit), ids) in &builds {
+    for ((version, commit), ids) in builds {
         let _ = writeln!(md, "- {version} ({commit}): {} runs", ids.len());
     }
     md.push('\n');
-    Ok(())
 }
 
 /// A table: column names and rows of cells.
