@@ -14,6 +14,8 @@ pub mod flyable;
 pub mod gate;
 pub mod generator;
 pub mod geom;
+pub mod metrics;
+pub mod objectives;
 pub mod plan;
 pub mod progress;
 pub mod report;

@@ -346,11 +346,12 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         notes: Vec::new(),
     });
     out.assigned = assigned_targets(scenario, &out.candidates, &a);
+    let chosen = a.chosen.clone();
     out.assignment = Some(a);
     if !ok {
         return;
     }
-    let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned);
+    let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned, &chosen);
     let failed: Vec<String> = teams
         .iter()
         .filter(|t| t.status != TeamStatus::Ok)
@@ -494,4 +495,85 @@ fn team_status_words(scenario: &Scenario, t: &TimedTeam) -> String {
             vehicle(v)
         ),
     }
+}
+
+/// What the assignment chose for one vehicle and what timing flies, with the reason when
+/// they differ.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Choice {
+    /// The vehicle's id.
+    pub vehicle: String,
+    /// The candidate the assignment chose (its source, e.g. `field:steady`), if sent.
+    pub assigned: Option<String>,
+    /// The candidate timing flies, if timed.
+    pub flown: Option<String>,
+    /// Why they differ (None when they do not).
+    pub reason: Option<String>,
+}
+
+impl Plan {
+    /// For every vehicle: the assignment's candidate, the flown one, and why they differ.
+    /// Timing re-picks among a member's candidates for its target at TOT* unless
+    /// `[planner.timing] keep_assigned_paths` is set, and drops a candidate that a hard
+    /// constraint blocks once timed.
+    pub fn choices(&self, scenario: &Scenario) -> Vec<Choice> {
+        let chosen = self.assignment.as_ref().map(|a| a.chosen.as_slice());
+        let criterion = scenario.planner().timing.criterion;
+        VehicleIx::all(scenario.vehicles().len())
+            .map(|v| {
+                let id = scenario.vehicles()[v].id.to_string();
+                let assigned = chosen.and_then(|c| c.get(v.0).copied().flatten());
+                let team = self.teams.iter().find(|t| t.vehicles.contains(&v));
+                let flown = team.and_then(|t| t.members.iter().find(|m| m.vehicle == v));
+                let source = |i: usize| self.candidates[i].source.to_string();
+                let reason = match (assigned, flown) {
+                    (Some(a), Some(f)) if a == f.candidate => None,
+                    (Some(a), _) => Some(team.map_or_else(
+                        || "not timed".to_owned(),
+                        |t| departure_reason(t, &id, &source(a), criterion, flown.is_some()),
+                    )),
+                    (None, _) => None,
+                };
+                Choice {
+                    vehicle: id,
+                    assigned: assigned.map(source),
+                    flown: flown.map(|m| source(m.candidate)),
+                    reason,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Why timing did not fly the assigned candidate `source` of vehicle `id` in `team`.
+fn departure_reason(
+    team: &TimedTeam,
+    id: &str,
+    source: &str,
+    criterion: crate::scenario::TotCriterion,
+    timed: bool,
+) -> String {
+    let prefix = format!("{id} {source}: ");
+    if let Some(why) = team.rejected.iter().find_map(|r| r.strip_prefix(&prefix)) {
+        return format!("the assigned candidate was dropped: {why}");
+    }
+    if let Some(kept) = team
+        .rejected
+        .iter()
+        .find(|r| r.contains("keep_assigned_paths"))
+    {
+        return kept.clone();
+    }
+    if !timed {
+        return format!("the team was not timed ({})", team.status.as_str());
+    }
+    let name = match criterion {
+        crate::scenario::TotCriterion::Sum => "sum",
+        crate::scenario::TotCriterion::Max => "max",
+        crate::scenario::TotCriterion::Earliest => "earliest",
+    };
+    format!(
+        "timing re-picked at TOT*: a lower coordination cost on this candidate (criterion {name}; \
+         [planner.timing] keep_assigned_paths = true keeps the assignment's)"
+    )
 }

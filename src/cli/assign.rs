@@ -1,11 +1,11 @@
 //! `coplan assign`: candidates from the chosen generator(s), the assignment MILP, its
 //! solution and statistics, and exports for other solvers.
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use coplan::Scenario;
 use coplan::assign::{AssignProblem, AssignStatus, assign, build, save_clarabel_json, to_mps};
 use coplan::candidates::Candidate;
-use coplan::scenario::{AssignOptions, AssignWeights, Objective};
+use coplan::scenario::AssignOptions;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -17,15 +17,6 @@ pub struct AssignArgs {
     /// Candidate generator(s) (default: the scenario's `planner.method`).
     #[arg(long, value_enum)]
     pub method: Option<coplan::scenario::Method>,
-    /// Objective (default: the scenario's `planner.assign.objective`).
-    #[arg(long, value_enum)]
-    pub objective: Option<Objective>,
-    /// Weights of length, exposure, vehicles per target, targets attacked: "1,1,1,10".
-    #[arg(long)]
-    pub weights: Option<String>,
-    /// Satisficing: acceptability ≥ Q·rejectability.
-    #[arg(long, value_name = "Q")]
-    pub satisficing: Option<f64>,
     /// The MILP solver (default: the scenario's `planner.assign.solver`); `highs` needs a
     /// build with `--features highs`.
     #[arg(long, value_enum)]
@@ -39,11 +30,18 @@ pub struct AssignArgs {
     /// Write the root LP relaxation in clarabel's JSON problem format.
     #[arg(long)]
     pub export_json: Option<PathBuf>,
+    /// Write the solution as JSON: status, objective, bound, gap, nodes, LP iterations, wall
+    /// time, and every vehicle's target and candidate.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub overrides: super::overrides::Overrides,
 }
 
 pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     let method = args.method.unwrap_or(s.planner().method);
-    let opts = options(s, args)?;
+    super::check_json_arg(args.json.as_deref())?;
+    let opts = options(s, args);
     let candidates = coplan::plan::generate_candidates(s, method).candidates;
     let problem = AssignProblem::from_candidates(s, &candidates);
     let result = assign(&problem, &opts);
@@ -78,6 +76,13 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
             .with_context(|| format!("cannot write {}", path.display()))?;
         outln!("wrote {}", path.display());
     }
+    if let Some(path) = &args.json {
+        super::write_file(
+            path,
+            &solution_json(s, &opts, &problem, &candidates, &result),
+        )?;
+        outln!("wrote {}", path.display());
+    }
     if let Some(note) = result.unproven() {
         eprintln!("coplan: warning: assign: {note}");
     }
@@ -87,37 +92,10 @@ pub fn run(s: &Scenario, args: &AssignArgs) -> Result<ExitCode> {
     })
 }
 
-fn options(s: &Scenario, args: &AssignArgs) -> Result<AssignOptions> {
+fn options(s: &Scenario, args: &AssignArgs) -> AssignOptions {
     let mut o = s.planner().assign.clone();
-    if let Some(objective) = args.objective {
-        o.objective = objective;
-    }
-    if let Some(w) = &args.weights {
-        let v: Vec<f64> = w
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .with_context(|| format!("--weights {w:?}: give four numbers, e.g. 1,1,1,10"))?;
-        if v.len() != 4 || v.iter().any(|x| !x.is_finite() || *x < 0.0) {
-            bail!(
-                "--weights {w:?}: give four finite weights ≥ 0 (length, exposure, vehicles, targets), e.g. 1,1,1,10"
-            );
-        }
-        o.weights = AssignWeights {
-            length: v[0],
-            exposure: v[1],
-            vehicles: v[2],
-            targets: v[3],
-        };
-    }
-    if let Some(q) = args.satisficing {
-        if !q.is_finite() || q < 0.0 {
-            bail!("--satisficing {q}: give a finite q ≥ 0");
-        }
-        o.satisficing = Some(q);
-    }
     o.timing &= !args.no_timing;
-    Ok(o)
+    o
 }
 
 fn print_choice(s: &Scenario, p: &AssignProblem, cands: &[Candidate], chosen: &[Option<usize>]) {
@@ -139,4 +117,52 @@ fn print_choice(s: &Scenario, p: &AssignProblem, cands: &[Candidate], chosen: &[
             }
         }
     }
+}
+
+/// The solution as JSON, with the effective options, the coplan version and the scenario's
+/// hash; the wall time is the one field that varies between runs.
+fn solution_json(
+    s: &Scenario,
+    opts: &AssignOptions,
+    p: &AssignProblem,
+    cands: &[Candidate],
+    a: &coplan::assign::Assignment,
+) -> String {
+    use serde_json::{Value, json};
+    let finite = |v: f64| if v.is_finite() { json!(v) } else { Value::Null };
+    let vehicles: Vec<Value> = a
+        .chosen
+        .iter()
+        .enumerate()
+        .map(|(v, c)| {
+            json!({
+                "vehicle": s.vehicles()[v].id.to_string(),
+                "target": c.map(|i| s.targets()[p.options[i].target].id.to_string()),
+                "candidate": c,
+                "source": c.map(|i| cands[i].source.to_string()),
+                "length_m": c.map(|i| p.options[i].length_m),
+                "exposure": c.map(|i| p.options[i].exposure),
+            })
+        })
+        .collect();
+    let mut v = json!({
+        "scenario": s.name(),
+        "assign_options": opts,
+        "status": a.status.as_str(),
+        "objective": finite(a.objective),
+        "bound": finite(a.bound),
+        "gap": finite(a.gap),
+        "nodes": a.nodes,
+        "lp_iterations": a.lp_iterations,
+        "unresolved_nodes": a.unresolved,
+        "stopped_by": a.stopped_by.map(|l| l.option()),
+        "vehicles": vehicles,
+        "wall_ms": a.wall_ms,
+    });
+    if let (Value::Object(map), Ok(Value::Object(prov))) =
+        (&mut v, serde_json::to_value(coplan::report::provenance(s)))
+    {
+        map.extend(prov);
+    }
+    coplan::report::pretty_json(&v)
 }

@@ -17,6 +17,8 @@ pub struct CompareArgs {
     /// Report folder; the files go to DIR/<scenario name>-<hash>/ (see docs/cli.md).
     #[arg(short, long, default_value = "out")]
     pub output: PathBuf,
+    #[command(flatten)]
+    pub overrides: super::overrides::Overrides,
 }
 
 pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {

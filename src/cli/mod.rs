@@ -37,6 +37,8 @@ mod check;
 mod compare;
 mod field;
 mod generate;
+mod objectives;
+mod overrides;
 mod plan;
 mod progress;
 mod roadmap;
@@ -82,6 +84,8 @@ enum Command {
     Plan(ReportArgs),
     /// Both generators side by side on one scenario (paper §IV.A): TOT*, lengths, exposure, time.
     Compare(compare::CompareArgs),
+    /// Every assignment objective on one candidate table, timed alike, side by side.
+    Objectives(objectives::ObjectivesArgs),
     /// Fly the plan: pop-up threat detection, replanning, simultaneous arrival; sim.json and figures.
     Simulate(ReportArgs),
     /// Time each team: TOT*, distinct entry points, path stretching; draw the coordination functions.
@@ -118,6 +122,8 @@ pub struct ReportArgs {
     /// `highs` needs a build with `--features highs`.
     #[arg(long, value_enum)]
     pub solver: Option<coplan::scenario::MilpSolver>,
+    #[command(flatten)]
+    pub overrides: overrides::Overrides,
 }
 
 /// Exit code 2, "ran, nothing usable", with the reason on standard error.
@@ -153,17 +159,24 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
         Command::Field(args) => field::run(&load(args.scenario.as_deref())?, &args),
         Command::Assign(args) => {
             let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
-            assign::run(&s, &args)
+            assign::run(&args.overrides.apply(s)?, &args)
         }
         Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
         Command::Plan(args) => {
             let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
-            plan::run(&s, &args)
+            plan::run(&args.overrides.apply(s)?, &args)
         }
-        Command::Compare(args) => compare::run(&load(args.scenario.as_deref())?, &args),
+        Command::Compare(args) => {
+            let s = args.overrides.apply(load(args.scenario.as_deref())?)?;
+            compare::run(&s, &args)
+        }
+        Command::Objectives(args) => {
+            let s = args.overrides.apply(load(args.scenario.as_deref())?)?;
+            objectives::run(&s, &args)
+        }
         Command::Simulate(args) => {
             let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
-            simulate::run(&s, &args)
+            simulate::run(&args.overrides.apply(s)?, &args)
         }
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
         Command::Generate(args) => generate::run(&args),

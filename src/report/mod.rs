@@ -7,6 +7,7 @@ mod compare;
 mod field_map;
 mod folder;
 mod map;
+mod objectives;
 mod plan_json;
 mod raster;
 mod roadmap_map;
@@ -23,7 +24,10 @@ pub use folder::{
     files_of, plan_files, sim_files, write_folder, write_plan, write_sim,
 };
 pub use map::{map_svg, plan_map_svg};
-pub use plan_json::{PlanFile, candidates_csv, plan_file, plan_json, pretty_json};
+pub use objectives::{objectives_json, objectives_md, objectives_svg};
+pub use plan_json::{
+    PlanFile, Provenance, candidates_csv, plan_file, plan_json, pretty_json, provenance,
+};
 pub use raster::{field_json, field_png};
 pub use roadmap_map::roadmap_svg;
 pub use sim_files::{event_text, sim_animation_svg, sim_json, sim_md, sim_svg};

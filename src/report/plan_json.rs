@@ -16,7 +16,14 @@ pub struct PlanFile<'a> {
     scenario: &'a str,
     method: &'static str,
     status: String,
+    #[serde(flatten)]
+    provenance: Provenance<'a>,
     teams: Vec<TeamJson>,
+    /// Per vehicle, the assignment's candidate and the flown one, with the reason when they
+    /// differ.
+    choices: Vec<crate::plan::Choice>,
+    /// The flown plan in physical units (lengths, exposure, times, clearances, turn radii).
+    metrics: crate::metrics::PlanMetrics,
     unassigned: Vec<String>,
     candidates: Vec<CandidateJson<'a>>,
     assignment: Option<AssignmentJson>,
@@ -95,6 +102,25 @@ struct StageJson<'a> {
     notes: &'a [String],
 }
 
+/// What every JSON report records about how it was made: the coplan version, the SHA-256
+/// of the scenario's canonical form (its file with every default filled in, after any
+/// command-line override), and the effective planner options.
+#[derive(Debug, Clone, Serialize)]
+pub struct Provenance<'a> {
+    coplan_version: &'static str,
+    scenario_sha256: String,
+    options: &'a crate::scenario::PlannerOptions,
+}
+
+/// The provenance of a report on `scenario`.
+pub fn provenance(scenario: &Scenario) -> Provenance<'_> {
+    Provenance {
+        coplan_version: env!("CARGO_PKG_VERSION"),
+        scenario_sha256: scenario.content_hash(),
+        options: scenario.planner(),
+    }
+}
+
 /// The serialisable view of `plan`.
 pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
     let vid = |v: VehicleIx| scenario.vehicles()[v].id.to_string();
@@ -162,7 +188,10 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
         scenario: scenario.name(),
         method: plan.method.as_str(),
         status: plan.status(),
+        provenance: provenance(scenario),
         teams,
+        choices: plan.choices(scenario),
+        metrics: crate::metrics::plan_metrics(scenario, &plan.teams),
         unassigned,
         candidates: plan.candidates.iter().map(candidate_json).collect(),
         assignment: plan.assignment.as_ref().map(|a| AssignmentJson {

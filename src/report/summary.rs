@@ -227,7 +227,33 @@ fn assignment_terms(md: &mut String, s: &Scenario, plan: &Plan) {
         attacked,
         s.targets().len()
     );
-    md.push_str(
-        "The timing stage may pick another of a member's candidates than the assignment did (the one that minimises the team's coordination cost at TOT*); the team tables show the paths flown.\n\n",
+    assigned_vs_flown(md, s, plan);
+}
+
+/// Per vehicle, the candidate the assignment chose and the one timing flies, and why they
+/// differ (timing re-picks at TOT* unless `keep_assigned_paths`).
+fn assigned_vs_flown(md: &mut String, s: &Scenario, plan: &Plan) {
+    let keep = s.planner().timing.keep_assigned_paths;
+    let _ = writeln!(
+        md,
+        "### Assigned and flown
+
+{}\n\n| vehicle | assigned | flown | why they differ |\n|---|---|---|---|",
+        if keep {
+            "`[planner.timing] keep_assigned_paths = true`: each member flies the candidate the assignment chose, unless its team cannot be timed on them."
+        } else {
+            "The timing stage may fly another of a member's candidates than the assignment chose: the one that minimises the team's coordination cost at TOT* (`[planner.timing] keep_assigned_paths = true` keeps the assignment's)."
+        }
     );
+    for c in plan.choices(s) {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} |",
+            c.vehicle,
+            c.assigned.as_deref().unwrap_or("not sent"),
+            c.flown.as_deref().unwrap_or("–"),
+            c.reason.as_deref().unwrap_or("")
+        );
+    }
+    md.push('\n');
 }

@@ -54,7 +54,7 @@ pub fn rematch(state: &Scenario, offers: &[Vec<Offer>]) -> Result<Rematched, Str
         made_by.extend(member.iter().map(|o| o.how));
     }
     let assigned = vec![Some(TargetIx(0)); offers.len()];
-    let (teams, _) = coordinate(state, &table, &assigned);
+    let (teams, _) = coordinate(state, &table, &assigned, &[]);
     let team = teams.into_iter().next().ok_or("no member to time")?;
     let (TeamStatus::Ok, Some(tot_s)) = (team.status, team.tot_s) else {
         let last = team

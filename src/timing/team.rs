@@ -130,20 +130,30 @@ pub struct TimedTeam {
 }
 
 /// Timing of every team: `assigned[v]` is the target of vehicle `v` (None: not sent);
-/// `candidates` is the table the assignment chose from. Also returns the wall time, ms.
+/// `candidates` is the table the assignment chose from; `chosen[v]` is the candidate the
+/// assignment chose for vehicle `v` (empty: no preference). With `[planner.timing]
+/// keep_assigned_paths` a member is timed on its chosen candidate alone (see [`time_team`]);
+/// otherwise on all its candidates for the target. Also returns the wall time, ms.
 pub fn coordinate(
     scenario: &Scenario,
     candidates: &[Candidate],
     assigned: &[Option<TargetIx>],
+    chosen: &[Option<usize>],
 ) -> (Vec<TimedTeam>, f64) {
     let t0 = Instant::now();
     let keep_out = scenario.known_keep_out();
+    let keep = scenario.planner().timing.keep_assigned_paths;
     let teams = TargetIx::all(scenario.targets().len())
         .filter_map(|t| {
             let vehicles: Vec<VehicleIx> = VehicleIx::all(assigned.len())
                 .filter(|&v| assigned[v.0] == Some(t))
                 .collect();
-            (!vehicles.is_empty()).then(|| time_team(scenario, candidates, &keep_out, t, vehicles))
+            let kept: Vec<Option<usize>> = vehicles
+                .iter()
+                .map(|v| chosen.get(v.0).copied().flatten().filter(|_| keep))
+                .collect();
+            (!vehicles.is_empty())
+                .then(|| time_team(scenario, candidates, &keep_out, t, vehicles, &kept))
         })
         .collect();
     (teams, t0.elapsed().as_secs_f64() * 1e3)
@@ -151,6 +161,7 @@ pub fn coordinate(
 
 /// The member's candidates for the target, as (candidate index, path, length and spatial
 /// exposure to the entry point).
+#[derive(Clone)]
 struct Options {
     index: Vec<usize>,
     paths: Vec<Polyline>,
@@ -217,19 +228,66 @@ fn exposure_weight(lambda: f64, options: &[Options], vehicles: &[&Vehicle]) -> f
     (1.0 - lambda) / lambda.max(1e-9) * l_ref / e_ref
 }
 
+/// One team's timing. A member with a `kept` candidate is timed on it alone; when the team
+/// cannot be timed that way it is timed again on every candidate, and `rejected` says why
+/// the kept ones were left.
 fn time_team(
     scenario: &Scenario,
     candidates: &[Candidate],
     keep_out: &KeepOut,
     target: TargetIx,
     vehicles: Vec<VehicleIx>,
+    kept: &[Option<usize>],
 ) -> TimedTeam {
-    let opts = &scenario.planner().timing;
-    let vs: Vec<&Vehicle> = vehicles.iter().map(|&v| &scenario.vehicles()[v]).collect();
-    let mut options: Vec<Options> = vehicles
+    let all: Vec<Options> = vehicles
         .iter()
         .map(|&v| member_options(scenario, candidates, v, target))
         .collect();
+    let restricted: Vec<Options> = all
+        .iter()
+        .zip(kept)
+        .map(|(o, k)| match k {
+            Some(c) if o.index.contains(c) => o.only(*c),
+            _ => o.clone(),
+        })
+        .collect();
+    if restricted.iter().zip(&all).all(|(r, a)| r.index == a.index) {
+        return time_team_on(scenario, candidates, keep_out, target, vehicles, all);
+    }
+    let on_kept = time_team_on(
+        scenario,
+        candidates,
+        keep_out,
+        target,
+        vehicles.clone(),
+        restricted,
+    );
+    if on_kept.status == TeamStatus::Ok {
+        return on_kept;
+    }
+    let mut team = time_team_on(scenario, candidates, keep_out, target, vehicles, all);
+    let why = format!(
+        "the assignment's paths kept (keep_assigned_paths): {}{}; timing re-picked",
+        on_kept.status.as_str(),
+        on_kept
+            .rejected
+            .last()
+            .map_or(String::new(), |r| format!(" ({r})"))
+    );
+    team.rejected.insert(0, why);
+    team
+}
+
+fn time_team_on(
+    scenario: &Scenario,
+    candidates: &[Candidate],
+    keep_out: &KeepOut,
+    target: TargetIx,
+    vehicles: Vec<VehicleIx>,
+    mut options: Vec<Options>,
+) -> TimedTeam {
+    let opts = &scenario.planner().timing;
+    let vs: Vec<&Vehicle> = vehicles.iter().map(|&v| &scenario.vehicles()[v]).collect();
     let w = exposure_weight(scenario.planner().lambda, &options, &vs);
     let team_opts = |options: &[Options]| {
         member_options_of(&vs, options.iter().map(|o| o.timing.clone()), opts)
@@ -318,6 +376,16 @@ fn member_options_of(
 }
 
 impl Options {
+    /// Only candidate `c` (which must be one of these).
+    fn only(&self, c: usize) -> Self {
+        let k = self.index.iter().position(|&i| i == c).unwrap_or(0);
+        Self {
+            index: vec![self.index[k]],
+            paths: vec![self.paths[k].clone()],
+            timing: vec![self.timing[k]],
+        }
+    }
+
     fn remove(&mut self, k: usize) {
         self.index.remove(k);
         self.paths.remove(k);

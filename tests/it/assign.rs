@@ -15,7 +15,7 @@ fn random_problem(next: &mut impl FnMut() -> u64) -> AssignProblem {
 }
 
 /// A random instance of 2–`max_vehicles` vehicles and 1–`max_targets` targets.
-fn random_problem_of(
+pub fn random_problem_of(
     next: &mut impl FnMut() -> u64,
     max_vehicles: u64,
     max_targets: u64,
@@ -73,7 +73,7 @@ fn random_case(
 
 /// The objective of one choice per vehicle (None: not sent), or None when infeasible —
 /// written from the model's definition, independently of the MILP.
-fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> Option<f64> {
+pub fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> Option<f64> {
     let (w, sc) = (&o.weights, p.scales());
     let mut total = 0.0;
     for (j, t) in p.targets.iter().enumerate() {

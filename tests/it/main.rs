@@ -9,6 +9,7 @@ mod field;
 mod figures;
 mod fuzzed;
 mod geom;
+mod objectives;
 mod plan;
 mod progress;
 mod roadmap;

@@ -48,6 +48,12 @@ pub struct TimingOptions {
     pub stretch: StretchMethod,
     /// Segments of a stretched path. Default 50.
     pub stretch_segments: u32,
+    /// Time each member on the candidate the assignment chose, instead of re-picking among
+    /// the member's candidates at TOT* (the paper's coordination functions minimise over
+    /// them). Default false. With true, what is flown is what the assignment objective
+    /// chose, so the objective can be measured alone; a team that cannot be timed on the
+    /// kept candidates falls back to re-picking, and the report says why.
+    pub keep_assigned_paths: bool,
 }
 
 impl Default for TimingOptions {
@@ -58,6 +64,7 @@ impl Default for TimingOptions {
             approach_m: 3000.0,
             stretch: StretchMethod::Convex,
             stretch_segments: 50,
+            keep_assigned_paths: false,
         }
     }
 }

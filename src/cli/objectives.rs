@@ -1,0 +1,100 @@
+//! `coplan objectives`: every assignment objective on one candidate table, timed by the same
+//! timing stage (`objectives.md`, `objectives.json`, `objectives.svg`).
+
+use anyhow::{Result, bail};
+use coplan::Scenario;
+use coplan::objectives::compare;
+use coplan::plan::generate_candidates;
+use coplan::report;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Arguments of `coplan objectives`.
+#[derive(clap::Args)]
+pub struct ObjectivesArgs {
+    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    pub scenario: Option<PathBuf>,
+    /// Report folder; the files go to DIR/<scenario name>-<hash>/ (see docs/cli.md).
+    #[arg(short, long, default_value = "out")]
+    pub output: PathBuf,
+    /// Candidate generator(s) (default: the scenario's `planner.method`).
+    #[arg(long, value_enum)]
+    pub method: Option<coplan::scenario::Method>,
+    /// Satisficing levels q, comma-separated (default: three from the instance's own range,
+    /// between the weighted optimum's A/R and the largest feasible q).
+    #[arg(long, value_name = "Q,…")]
+    pub q: Option<String>,
+    #[command(flatten)]
+    pub overrides: super::overrides::Overrides,
+}
+
+pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
+    let method = args.method.unwrap_or(s.planner().method);
+    let levels = args.q.as_deref().map(parse_levels).transpose()?;
+    let set = generate_candidates(s, method);
+    if let Some(st) = set.stages.iter().find(|st| !st.ok()) {
+        return Ok(super::nothing_usable(format!(
+            "objectives: {}: {}",
+            st.name, st.status
+        )));
+    }
+    let c = compare(s, &set.candidates, levels.as_deref());
+    let dir = super::report_dir(&args.output, s);
+    let files = [
+        ("objectives.md", report::objectives_md(s, &c)),
+        ("objectives.json", report::objectives_json(s, &c)),
+        ("objectives.svg", report::objectives_svg(s, &c)),
+    ];
+    report::write_folder(&dir, &files, &[])?;
+    outln!(
+        "objectives of {} ({}, {} candidates):",
+        s.name(),
+        method.as_str(),
+        set.candidates.len()
+    );
+    for r in &c.runs {
+        let m = &r.metrics;
+        outln!(
+            "  {:<24} {:<10} TOT* {:>8}  total {:>7.2} km  worst {:>6.2} km  exposure {:>9.4}  spread {:.2} s  {} nodes",
+            r.kind.label(),
+            r.assignment.status.as_str(),
+            m.latest_tot_s.map_or("–".into(), |t| format!("{t:.1} s")),
+            m.total_length_m / 1000.0,
+            m.worst_length_m / 1000.0,
+            m.total_exposure,
+            m.arrival_spread_s,
+            r.assignment.nodes
+        );
+    }
+    let sc = &c.scale;
+    if let (Some(qw), Some(qm)) = (sc.q_weighted, sc.q_max) {
+        outln!("satisficing: q_w = {qw:.6} (the weighted optimum's A/R), q_max = {qm:.6}");
+    }
+    for q in &c.infeasible_q {
+        eprintln!(
+            "coplan: warning: satisficing q = {q}: infeasible{}",
+            sc.q_max.map_or(String::new(), |m| format!(
+                "; the largest feasible q is {m:.6}"
+            ))
+        );
+    }
+    outln!(
+        "wrote {} (objectives.md, objectives.json, objectives.svg)",
+        dir.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn parse_levels(text: &str) -> Result<Vec<f64>> {
+    let levels: Vec<f64> = text
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| {
+            anyhow::anyhow!("--q {text:?}: give comma-separated numbers ≥ 0, e.g. 0.5,1,2")
+        })?;
+    if levels.iter().any(|q| !q.is_finite() || *q < 0.0) {
+        bail!("--q {text:?}: every q must be finite and ≥ 0");
+    }
+    Ok(levels)
+}

@@ -1,0 +1,280 @@
+//! Every assignment objective on one candidate table, each timed by the same timing stage:
+//! the weighted sum, min-max length, min-max arrival, and satisficing at acceptability levels
+//! taken from the instance's own range (`coplan objectives`).
+//!
+//! Satisficing (Beard & McLain) asks acceptability A ≥ q·rejectability R on top of the
+//! weighted objective R − A, with A the rewards (targets attacked by priority, the
+//! diminishing vehicle slots) and R the costs (length and exposure, each over its largest
+//! option). Below q_w, the ratio A/R of the weighted optimum, the row does not bind and the
+//! answer is the weighted one; above q_max = max A/R over every feasible assignment, nothing
+//! is feasible. q_max is found exactly by Dinkelbach's method: each step solves the weighted
+//! MILP with the cost weights scaled by q.
+
+use crate::assign::{AssignProblem, AssignStatus, Assignment, assign};
+use crate::candidates::Candidate;
+use crate::metrics::{PlanMetrics, plan_metrics};
+use crate::plan::assigned_targets;
+use crate::scenario::{AssignOptions, AssignWeights, Objective, Scenario, TargetIx};
+use crate::timing::{TimedTeam, coordinate};
+
+/// Which objective a run solved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Kind {
+    /// One of the three objective functions, without the satisficing row.
+    Plain(Objective),
+    /// The weighted objective with A ≥ q·R.
+    Satisficing(f64),
+}
+
+impl Kind {
+    /// `weighted`, `minmax-length`, `minmax-arrival`, `satisficing q=0.812`.
+    pub fn label(&self) -> String {
+        match self {
+            Self::Plain(o) => o.as_str().to_owned(),
+            Self::Satisficing(q) => format!("satisficing q={q:.4}"),
+        }
+    }
+
+    /// A short name for figures: `weighted`, `mm-length`, `mm-arrival`, `sat 0.812`.
+    pub fn short_label(&self) -> String {
+        match self {
+            Self::Plain(Objective::Weighted) => "weighted".into(),
+            Self::Plain(Objective::MinmaxLength) => "mm-length".into(),
+            Self::Plain(Objective::MinmaxArrival) => "mm-arrival".into(),
+            Self::Satisficing(q) => format!("sat {q:.3}"),
+        }
+    }
+
+    /// The scenario's assignment options with this objective.
+    pub fn options(&self, base: &AssignOptions) -> AssignOptions {
+        let (objective, satisficing) = match *self {
+            Self::Plain(o) => (o, None),
+            Self::Satisficing(q) => (Objective::Weighted, Some(q)),
+        };
+        AssignOptions {
+            objective,
+            satisficing,
+            ..base.clone()
+        }
+    }
+}
+
+/// Acceptability and rejectability of an assignment (satisficing's two sides).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Terms {
+    /// Rewards: Σ over attacked targets of w_targets·priority / Σ priority, plus
+    /// w_vehicles·(1 + 1/2 + … + 1/n) for a team of n.
+    pub acceptability: f64,
+    /// Costs: Σ over the chosen options of w_length·L/L_max + w_exposure·E/E_max.
+    pub rejectability: f64,
+}
+
+impl Terms {
+    /// A / R (+∞ when R is 0).
+    pub fn ratio(&self) -> f64 {
+        if self.rejectability > 0.0 {
+            self.acceptability / self.rejectability
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+/// The two sides of `chosen` (an option per vehicle, None: not sent) under weights `w`, from
+/// the problem's data and the model's definition.
+pub fn terms(p: &AssignProblem, w: &AssignWeights, chosen: &[Option<usize>]) -> Terms {
+    let sc = p.scales();
+    let mut t = Terms {
+        acceptability: 0.0,
+        rejectability: 0.0,
+    };
+    for (j, target) in p.targets.iter().enumerate() {
+        let n = chosen
+            .iter()
+            .flatten()
+            .filter(|&&i| p.options[i].target == TargetIx(j))
+            .count();
+        if n > 0 {
+            t.acceptability += w.targets * target.priority / sc.priority
+                + w.vehicles * (1..=n).map(|r| 1.0 / r as f64).sum::<f64>();
+        }
+    }
+    for &i in chosen.iter().flatten() {
+        let o = &p.options[i];
+        t.rejectability +=
+            w.length * o.length_m / sc.length + w.exposure * o.exposure / sc.exposure;
+    }
+    t
+}
+
+/// Where satisficing's q is interesting on this instance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SatisficingScale {
+    /// A and R of the weighted optimum (None: no weighted optimum).
+    pub at_weighted: Option<Terms>,
+    /// q_w = A/R of the weighted optimum: at or below it satisficing gives the weighted answer.
+    pub q_weighted: Option<f64>,
+    /// The largest q any feasible assignment meets (None: unbounded or not found).
+    pub q_max: Option<f64>,
+    /// The longest option, m, and the largest option exposure, s·km⁻⁴: R's units.
+    pub length_scale_m: f64,
+    /// See `length_scale_m`.
+    pub exposure_scale: f64,
+}
+
+/// One objective's assignment, as timed and measured.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// Which objective.
+    pub kind: Kind,
+    /// The options it was solved under.
+    pub options: AssignOptions,
+    /// The MILP's answer and statistics.
+    pub assignment: Assignment,
+    /// A and R of the chosen assignment, under the scenario's weights.
+    pub terms: Terms,
+    /// The teams as the timing stage timed them (empty when the assignment failed).
+    pub teams: Vec<TimedTeam>,
+    /// The flown plan in physical units.
+    pub metrics: PlanMetrics,
+}
+
+impl Run {
+    /// Assigned and timed: every team has a common time.
+    pub fn ok(&self) -> bool {
+        matches!(self.assignment.status, AssignStatus::Optimal)
+            && self
+                .teams
+                .iter()
+                .all(|t| t.status == crate::timing::TeamStatus::Ok)
+    }
+}
+
+/// Every objective on the same table.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// The runs: the three objective functions, then satisficing at each level.
+    pub runs: Vec<Run>,
+    /// The satisficing range of this instance.
+    pub scale: SatisficingScale,
+    /// The q levels asked for that no assignment meets, with q_max to name.
+    pub infeasible_q: Vec<f64>,
+    /// Candidates in the table.
+    pub candidates: usize,
+}
+
+/// Runs every objective over `candidates` (one table, as `plan` builds it) and times each
+/// answer with the scenario's timing stage. `levels`: the satisficing q values; None picks
+/// three from the instance's range, q_w + (q_max − q_w)·{1/3, 2/3, 1}.
+pub fn compare(s: &Scenario, candidates: &[Candidate], levels: Option<&[f64]>) -> Comparison {
+    let problem = AssignProblem::from_candidates(s, candidates);
+    let base = &s.planner().assign;
+    let mut runs: Vec<Run> = Objective::ALL
+        .iter()
+        .map(|&o| run(s, candidates, &problem, Kind::Plain(o)))
+        .collect();
+    let at_weighted = (runs[0].assignment.status == AssignStatus::Optimal).then_some(runs[0].terms);
+    let q_weighted = at_weighted.map(|t| t.ratio()).filter(|q| q.is_finite());
+    let q_max = q_weighted.and_then(|q| largest_q(&problem, base, q));
+    let sc = problem.scales();
+    let scale = SatisficingScale {
+        at_weighted,
+        q_weighted,
+        q_max,
+        length_scale_m: sc.length,
+        exposure_scale: sc.exposure,
+    };
+    let chosen: Vec<f64> = match levels {
+        Some(l) => l.to_vec(),
+        None => default_levels(q_weighted, q_max),
+    };
+    let mut infeasible_q = Vec::new();
+    for q in chosen {
+        let r = run(s, candidates, &problem, Kind::Satisficing(q));
+        if r.assignment.status == AssignStatus::Infeasible {
+            infeasible_q.push(q);
+        }
+        runs.push(r);
+    }
+    Comparison {
+        runs,
+        scale,
+        infeasible_q,
+        candidates: candidates.len(),
+    }
+}
+
+/// q_w + (q_max − q_w)·{1/3, 2/3} and q_max less a relative 10⁻⁶ (at q_max itself the row
+/// holds with equality, and rounding may call it infeasible); one level when the range is
+/// empty.
+fn default_levels(q_weighted: Option<f64>, q_max: Option<f64>) -> Vec<f64> {
+    match (q_weighted, q_max) {
+        (Some(lo), Some(hi)) if hi > lo * (1.0 + 1e-6) => vec![
+            lo + (hi - lo) / 3.0,
+            lo + 2.0 * (hi - lo) / 3.0,
+            hi * (1.0 - 1e-6),
+        ],
+        (Some(lo), _) => vec![lo * (1.0 - 1e-6)],
+        _ => Vec::new(),
+    }
+}
+
+/// One objective: assigned, timed and measured.
+fn run(s: &Scenario, candidates: &[Candidate], problem: &AssignProblem, kind: Kind) -> Run {
+    let options = kind.options(&s.planner().assign);
+    let assignment = assign(problem, &options);
+    let ok = matches!(
+        assignment.status,
+        AssignStatus::Optimal | AssignStatus::Feasible { .. }
+    );
+    let teams = if ok {
+        let targets = assigned_targets(s, candidates, &assignment);
+        coordinate(s, candidates, &targets, &assignment.chosen).0
+    } else {
+        Vec::new()
+    };
+    Run {
+        kind,
+        terms: terms(problem, &s.planner().assign.weights, &assignment.chosen),
+        metrics: plan_metrics(s, &teams),
+        options,
+        assignment,
+        teams,
+    }
+}
+
+/// max A/R over the feasible assignments, from q = `start` (a feasible ratio) by Dinkelbach's
+/// method: x_k minimises q_k·R − A (the weighted MILP with the cost weights scaled by q_k);
+/// while that minimum is negative, q_{k+1} = A/R of x_k > q_k. Ends when the minimum is 0
+/// (up to 10⁻⁹): then no assignment has a larger ratio. None when some optimum has R = 0
+/// (the ratio is unbounded) or a MILP is not solved to optimality.
+pub fn largest_q(p: &AssignProblem, base: &AssignOptions, start: f64) -> Option<f64> {
+    let w = base.weights;
+    let mut q = start;
+    for _ in 0..100 {
+        let scaled = AssignOptions {
+            objective: Objective::Weighted,
+            satisficing: None,
+            weights: AssignWeights {
+                length: q * w.length,
+                exposure: q * w.exposure,
+                ..w
+            },
+            ..base.clone()
+        };
+        let a = assign(p, &scaled);
+        if a.status != AssignStatus::Optimal {
+            return None;
+        }
+        let t = terms(p, &w, &a.chosen);
+        let gain = t.acceptability - q * t.rejectability;
+        if gain <= 1e-9 * t.acceptability.abs().max(1.0) {
+            return Some(q);
+        }
+        q = t.ratio();
+        if !q.is_finite() {
+            return None;
+        }
+    }
+    None
+}

@@ -1,0 +1,309 @@
+//! `coplan objectives`: every objective optimal and best on its own measure against every
+//! other objective's assignment; the satisficing range against enumeration; the timing stage
+//! keeping the assignment's paths when asked; the metrics recomputed from the paths.
+
+use crate::assign::{evaluate, random_problem_of};
+use crate::support::xorshift;
+use coplan::assign::{AssignProblem, AssignStatus, assign};
+use coplan::generator::{Family, generate_sized};
+use coplan::objectives::{Kind, compare, largest_q, terms};
+use coplan::plan::{generate_candidates, plan};
+use coplan::scenario::{AssignOptions, Method, TargetIx};
+
+/// Acceptability and rejectability of `choice` written out from their definitions (the
+/// rewards and the costs of the weighted objective), independently of the library.
+fn sides(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> (f64, f64) {
+    let (w, sc) = (&o.weights, p.scales());
+    let mut a = 0.0;
+    for (j, t) in p.targets.iter().enumerate() {
+        let n = choice
+            .iter()
+            .flatten()
+            .filter(|&&i| p.options[i].target == TargetIx(j))
+            .count();
+        if n > 0 {
+            a += w.targets * t.priority / sc.priority;
+            a += w.vehicles * (1..=n).map(|r| 1.0 / r as f64).sum::<f64>();
+        }
+    }
+    let r = choice
+        .iter()
+        .flatten()
+        .map(|&i| {
+            let op = &p.options[i];
+            w.length * op.length_m / sc.length + w.exposure * op.exposure / sc.exposure
+        })
+        .sum();
+    (a, r)
+}
+
+/// The measure an objective minimises, of any choice; None where the choice breaks that
+/// objective's rows (team sizes, windows, and A ≥ q·R for satisficing).
+fn measure(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) -> Option<f64> {
+    if let Some(q) = o.satisficing {
+        let (a, r) = sides(p, o, choice);
+        if a < q * r - 1e-9 * a.abs().max(1.0) {
+            return None;
+        }
+    }
+    evaluate(p, o, choice)
+}
+
+#[test]
+fn every_objective_is_optimal_and_best_on_its_own_measure_on_60_random_scenarios() {
+    let mut compared = 0;
+    for seed in 0..60u64 {
+        let vehicles = 3 + (seed % 6) as u32;
+        let s = generate_sized(Family::Teams, Some(vehicles), 7100 + seed).unwrap();
+        let method = if seed % 10 == 0 {
+            Method::Field
+        } else {
+            Method::Voronoi
+        };
+        let set = generate_candidates(&s, method);
+        if set.candidates.is_empty() {
+            continue;
+        }
+        let p = AssignProblem::from_candidates(&s, &set.candidates);
+        let c = compare(&s, &set.candidates, None);
+        assert!(c.runs.len() >= 4, "seed {seed}: {} runs", c.runs.len());
+        for mine in &c.runs {
+            if mine.assignment.status == AssignStatus::Infeasible {
+                continue;
+            }
+            assert_eq!(
+                mine.assignment.status,
+                AssignStatus::Optimal,
+                "seed {seed}: {} not optimal",
+                mine.kind.label()
+            );
+            let own = measure(&p, &mine.options, &mine.assignment.chosen).unwrap_or_else(|| {
+                panic!("seed {seed}: {} breaks its own rows", mine.kind.label())
+            });
+            assert!(
+                (own - mine.assignment.objective).abs() <= 1e-6 * own.abs().max(1.0),
+                "seed {seed}: {} reports {} but its choice measures {own}",
+                mine.kind.label(),
+                mine.assignment.objective
+            );
+            for other in &c.runs {
+                if let Some(theirs) = measure(&p, &mine.options, &other.assignment.chosen) {
+                    compared += 1;
+                    assert!(
+                        theirs >= own - 1e-6 * own.abs().max(1.0),
+                        "seed {seed}: {}'s assignment beats {} on its own measure: {theirs} < {own}",
+                        other.kind.label(),
+                        mine.kind.label()
+                    );
+                }
+            }
+        }
+    }
+    assert!(compared > 600, "only {compared} comparisons were made");
+}
+
+#[test]
+fn the_largest_satisficing_level_equals_enumeration() {
+    // Dinkelbach's q_max against max A/R over every assignment, on random problems where
+    // the targets need not all be attacked (so A varies).
+    let mut next = xorshift(0x0b1e_c71e);
+    let (mut checked, mut moved) = (0, 0);
+    for case in 0..200 {
+        let p = random_problem_of(&mut next, 5, 3);
+        let o = AssignOptions {
+            attack_all: case % 2 == 0,
+            timing: case % 3 != 0,
+            ..AssignOptions::default()
+        };
+        let weighted = assign(&p, &o);
+        if weighted.status != AssignStatus::Optimal {
+            continue;
+        }
+        let start = terms(&p, &o.weights, &weighted.chosen).ratio();
+        if !start.is_finite() {
+            continue;
+        }
+        let best = best_ratio(&p, &o);
+        let q = largest_q(&p, &o, start).expect("a finite ratio has a largest q");
+        assert!(
+            (q - best).abs() <= 1e-7 * best.max(1.0),
+            "case {case}: Dinkelbach {q} vs enumeration {best}"
+        );
+        checked += 1;
+        moved += usize::from(q > start * (1.0 + 1e-9));
+    }
+    assert!(checked > 80, "only {checked} cases checked");
+    assert!(
+        moved > 20,
+        "q_max above the weighted optimum's ratio in only {moved} of {checked} cases"
+    );
+}
+
+/// max A/R over every feasible choice (A/R with R = 0 left out), by enumeration.
+fn best_ratio(p: &AssignProblem, o: &AssignOptions) -> f64 {
+    let per_vehicle: Vec<Vec<Option<usize>>> = (0..p.vehicles)
+        .map(|v| {
+            std::iter::once(None)
+                .chain(
+                    (0..p.options.len())
+                        .filter(|&i| p.options[i].vehicle.0 == v)
+                        .map(Some),
+                )
+                .collect()
+        })
+        .collect();
+    let mut idx = vec![0usize; p.vehicles];
+    let mut best = f64::NEG_INFINITY;
+    loop {
+        let choice: Vec<Option<usize>> = idx
+            .iter()
+            .enumerate()
+            .map(|(v, &k)| per_vehicle[v][k])
+            .collect();
+        if evaluate(p, o, &choice).is_some() {
+            let (a, r) = sides(p, o, &choice);
+            if r > 0.0 {
+                best = best.max(a / r);
+            }
+        }
+        let mut v = 0;
+        loop {
+            if v == p.vehicles {
+                return best;
+            }
+            idx[v] += 1;
+            if idx[v] < per_vehicle[v].len() {
+                break;
+            }
+            idx[v] = 0;
+            v += 1;
+        }
+    }
+}
+
+#[test]
+fn a_satisficing_level_above_the_largest_is_infeasible_and_says_which_is() {
+    let s = coplan::Scenario::load(std::path::Path::new("problems/two_targets.toml")).unwrap();
+    let set = generate_candidates(&s, Method::Voronoi);
+    let first = compare(&s, &set.candidates, None);
+    let q_max = first.scale.q_max.expect("two_targets has a largest q");
+    let c = compare(&s, &set.candidates, Some(&[q_max * 0.5, q_max * 1.01]));
+    assert_eq!(c.infeasible_q, vec![q_max * 1.01]);
+    let md = coplan::report::objectives_md(&s, &c);
+    assert!(
+        md.contains(&format!("the largest feasible q is {q_max:.6}")),
+        "{md}"
+    );
+    // Below q_w the row does not bind: the weighted answer.
+    let low = c
+        .runs
+        .iter()
+        .find(|r| r.kind == Kind::Satisficing(q_max * 0.5))
+        .unwrap();
+    assert_eq!(low.assignment.chosen, c.runs[0].assignment.chosen);
+}
+
+#[test]
+fn keep_assigned_paths_flies_what_the_assignment_chose() {
+    // On every shipped problem and a few generated ones: with the option, every member flies
+    // its assigned candidate (or the report says why not); without it, the choices record
+    // every difference with a reason.
+    let mut files: Vec<coplan::Scenario> = ["paper", "two_targets", "corridor", "obstacle"]
+        .iter()
+        .map(|n| {
+            coplan::Scenario::load(std::path::Path::new(&format!("problems/{n}.toml"))).unwrap()
+        })
+        .collect();
+    files.extend((0..4).map(|seed| generate_sized(Family::Teams, Some(6), 300 + seed).unwrap()));
+    let mut differed = 0;
+    for s in files {
+        for method in [Method::Field, Method::Voronoi] {
+            let free = plan(&s, method);
+            for c in free.choices(&s) {
+                if c.assigned.is_some() && c.flown.is_some() && c.assigned != c.flown {
+                    differed += 1;
+                    assert!(c.reason.is_some(), "{}: {c:?}", s.name());
+                }
+            }
+            let mut file = s.file().clone();
+            file.planner.timing.keep_assigned_paths = true;
+            let kept_s = coplan::Scenario::new(file, s.name()).unwrap();
+            let kept = plan(&kept_s, method);
+            for c in kept.choices(&kept_s) {
+                if c.flown.is_some() {
+                    assert!(
+                        c.assigned == c.flown
+                            || c.reason.as_deref().is_some_and(|r| r
+                                .contains("keep_assigned_paths")
+                                || r.contains("dropped")),
+                        "{} {method:?}: {c:?}",
+                        s.name()
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        differed > 0,
+        "timing never re-picked: the test lost its point"
+    );
+}
+
+#[test]
+fn plan_metrics_match_an_independent_computation_from_the_paths() {
+    let s = coplan::Scenario::load(std::path::Path::new("problems/two_targets.toml")).unwrap();
+    for method in [Method::Field, Method::Voronoi] {
+        let p = plan(&s, method);
+        let m = coplan::metrics::plan_metrics(&s, &p.teams);
+        let members: Vec<_> = p.teams.iter().flat_map(|t| &t.members).collect();
+        let length: f64 = members
+            .iter()
+            .map(|mm| {
+                mm.path
+                    .points
+                    .windows(2)
+                    .map(|w| ((w[1].x - w[0].x).powi(2) + (w[1].y - w[0].y).powi(2)).sqrt())
+                    .sum::<f64>()
+            })
+            .sum();
+        assert!((m.total_length_m - length).abs() < 1e-6, "{method:?}");
+        // Clearance from the critical discs: the smallest point-to-segment distance to any
+        // known threat's centre, less its radius, over every path up to its entry point.
+        for (team, tm) in p.teams.iter().zip(&m.teams) {
+            let circle = s.targets()[team.target].detection_circle();
+            for (mm, mt) in team.members.iter().zip(&tm.members) {
+                let to_entry = mm.path.split_at_entry(&circle).0;
+                let mut best = f64::INFINITY;
+                for t in s.known_threats() {
+                    for w in to_entry.points.windows(2) {
+                        let (a, b, c) = (w[0], w[1], t.center_m);
+                        let (dx, dy) = (b.x - a.x, b.y - a.y);
+                        let len2 = dx * dx + dy * dy;
+                        let u = if len2 > 0.0 {
+                            (((c.x - a.x) * dx + (c.y - a.y) * dy) / len2).clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        };
+                        let (px, py) = (a.x + u * dx, a.y + u * dy);
+                        let d =
+                            ((c.x - px).powi(2) + (c.y - py).powi(2)).sqrt() - t.critical_radius_m;
+                        best = best.min(d);
+                    }
+                }
+                let got = mt.clearance_critical_m.unwrap_or(f64::INFINITY);
+                assert!(
+                    (got - best).abs() < 1e-6,
+                    "{method:?} {}: {got} vs {best}",
+                    mt.vehicle
+                );
+                assert!(got > 0.0, "a flown path enters a critical area");
+                let arrival = mm.arrival_s;
+                assert_eq!(mt.arrival_s, arrival);
+            }
+            let arrivals: Vec<f64> = team.members.iter().map(|mm| mm.arrival_s).collect();
+            let spread = arrivals.iter().cloned().fold(f64::MIN, f64::max)
+                - arrivals.iter().cloned().fold(f64::MAX, f64::min);
+            assert!((tm.arrival_spread_s - spread).abs() < 1e-9);
+        }
+    }
+}
