@@ -24,6 +24,7 @@ pub mod roadmap;
 pub mod scenario;
 pub mod sim;
 pub mod suite;
+pub mod sweep;
 pub mod timing;
 
 pub use error::{Error, Issue, Result, Rule};

@@ -278,3 +278,163 @@ pub fn largest_q(p: &AssignProblem, base: &AssignOptions, start: f64) -> Option<
     }
     None
 }
+
+/// One point of a length–exposure front: an assignment optimal for its weights or its
+/// ε-constraint, with its totals over the chosen options (nominal speed).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrontPoint {
+    /// How it was found: `weights L 0.70 / E 0.30` or `ε: length ≤ 63.21 km`.
+    pub how: String,
+    /// The option per vehicle.
+    pub chosen: Vec<Option<usize>>,
+    /// Σ of the chosen options' lengths, m.
+    pub length_m: f64,
+    /// Σ of the chosen options' exposures at nominal speed, s·km⁻⁴.
+    pub exposure: f64,
+    /// The reward side A (targets attacked, vehicles per target) under the scenario's weights.
+    pub reward: f64,
+}
+
+/// Tie-break weight of the other term in a weighted point with a zero weight and in an
+/// ε-constraint point: small enough not to move the trade-off, large enough that no reported
+/// point is weakly dominated.
+const TIE_BREAK: f64 = 1e-4;
+
+/// The non-dominated assignments of `p` in (Σ length, Σ exposure, −A) from `steps` weighted
+/// sums (the length weight from 1 down to 0, the exposure weight up from 0, the reward weights
+/// of `base` kept) and `steps` − 2 ε-constraint points (least exposure with Σ length ≤ ε, ε
+/// evenly between the weighted points' shortest and longest), which reach the parts of the
+/// front that weighted sums miss where it is not convex. Every point is an optimum of its
+/// MILP with every weight positive, so none is dominated by any feasible assignment; points
+/// dominated by another found point (or equal to one) are left out. Sorted by length.
+///
+/// The reward A is the third criterion so that sending fewer vehicles is not counted as a
+/// shorter, less exposed plan.
+pub fn front(p: &AssignProblem, base: &AssignOptions, steps: usize) -> Vec<FrontPoint> {
+    let steps = steps.max(2);
+    let mut found = Vec::new();
+    for k in 0..steps {
+        let alpha = k as f64 / (steps - 1) as f64;
+        let (wl, we) = ((1.0 - alpha).max(TIE_BREAK), alpha.max(TIE_BREAK));
+        let how = format!("weights L {:.2} / E {:.2}", 1.0 - alpha, alpha);
+        found.extend(solve_point(p, base, wl, we, &[], how));
+    }
+    let lo = found
+        .iter()
+        .map(|f| f.length_m)
+        .fold(f64::INFINITY, f64::min);
+    let hi = found
+        .iter()
+        .map(|f| f.length_m)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if hi > lo {
+        let lengths: Vec<f64> = p.options.iter().map(|o| o.length_m).collect();
+        for k in 1..steps - 1 {
+            let eps = lo + (hi - lo) * k as f64 / (steps - 1) as f64;
+            let cap = crate::assign::Cap {
+                name: "epsilon_length".into(),
+                per_option: lengths.clone(),
+                at_most: eps,
+            };
+            let how = format!("ε: length ≤ {:.2} km", eps / 1000.0);
+            found.extend(solve_point(p, base, TIE_BREAK, 1.0, &[cap], how));
+        }
+    }
+    non_dominated(found)
+}
+
+fn solve_point(
+    p: &AssignProblem,
+    base: &AssignOptions,
+    length: f64,
+    exposure: f64,
+    caps: &[crate::assign::Cap],
+    how: String,
+) -> Option<FrontPoint> {
+    let opts = AssignOptions {
+        objective: Objective::Weighted,
+        satisficing: None,
+        weights: AssignWeights {
+            length,
+            exposure,
+            ..base.weights
+        },
+        ..base.clone()
+    };
+    let a = crate::assign::assign_capped(p, &opts, caps);
+    if a.status != AssignStatus::Optimal {
+        return None;
+    }
+    let chosen = a.chosen;
+    let pick = |f: fn(&crate::assign::AssignOption) -> f64| -> f64 {
+        chosen.iter().flatten().map(|&i| f(&p.options[i])).sum()
+    };
+    Some(FrontPoint {
+        how,
+        length_m: pick(|o| o.length_m),
+        exposure: pick(|o| o.exposure),
+        reward: terms(p, &base.weights, &chosen).acceptability,
+        chosen,
+    })
+}
+
+/// `a` dominates `b` in (length, exposure, −reward): no worse in all three, better in one
+/// (beyond a relative 10⁻⁹).
+pub fn dominates(a: &FrontPoint, b: &FrontPoint) -> bool {
+    let tol = |x: f64, y: f64| 1e-9 * x.abs().max(y.abs()).max(1.0);
+    let le = |x: f64, y: f64| x <= y + tol(x, y);
+    let lt = |x: f64, y: f64| x < y - tol(x, y);
+    le(a.length_m, b.length_m)
+        && le(a.exposure, b.exposure)
+        && le(-a.reward, -b.reward)
+        && (lt(a.length_m, b.length_m) || lt(a.exposure, b.exposure) || lt(-a.reward, -b.reward))
+}
+
+fn non_dominated(mut found: Vec<FrontPoint>) -> Vec<FrontPoint> {
+    found.sort_by(|a, b| a.length_m.total_cmp(&b.length_m));
+    let mut kept: Vec<FrontPoint> = Vec::new();
+    for (i, f) in found.iter().enumerate() {
+        let dominated = found.iter().any(|g| dominates(g, f));
+        let repeat = kept.iter().any(|k| k.chosen == f.chosen)
+            || found[..i].iter().any(|g| {
+                !dominates(g, f)
+                    && !dominates(f, g)
+                    && g.length_m == f.length_m
+                    && g.exposure == f.exposure
+                    && g.reward == f.reward
+            });
+        if !dominated && !repeat {
+            kept.push(f.clone());
+        }
+    }
+    kept
+}
+
+/// A front point as the timing stage flies it.
+#[derive(Debug, Clone)]
+pub struct TimedPoint {
+    /// The assignment and its totals.
+    pub point: FrontPoint,
+    /// The flown plan in physical units (TOT* per team among them).
+    pub metrics: PlanMetrics,
+}
+
+/// [`front`] over the scenario's candidate table, each point timed by the timing stage.
+pub fn timed_front(s: &Scenario, candidates: &[Candidate], steps: usize) -> Vec<TimedPoint> {
+    let p = AssignProblem::from_candidates(s, candidates);
+    front(&p, &s.planner().assign, steps)
+        .into_iter()
+        .map(|point| {
+            let targets: Vec<Option<TargetIx>> = point
+                .chosen
+                .iter()
+                .map(|c| c.map(|i| p.options[i].target))
+                .collect();
+            let teams = coordinate(s, candidates, &targets, &point.chosen).0;
+            TimedPoint {
+                metrics: plan_metrics(s, &teams),
+                point,
+            }
+        })
+        .collect()
+}

@@ -230,8 +230,37 @@ impl AssignProblem {
 
 /// Solves the assignment of `problem` under `opts`.
 pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
+    assign_capped(problem, opts, &[])
+}
+
+/// A linear cap on the chosen options: Σ_o `per_option[o]`·x_o ≤ `at_most` (an ε-constraint
+/// such as "total length ≤ ε").
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cap {
+    /// Row name in the model (and in MPS).
+    pub name: String,
+    /// One coefficient per option of the problem.
+    pub per_option: Vec<f64>,
+    /// The right-hand side.
+    pub at_most: f64,
+}
+
+/// [`assign`] with extra rows `caps` in the model.
+pub fn assign_capped(problem: &AssignProblem, opts: &AssignOptions, caps: &[Cap]) -> Assignment {
     let t0 = Instant::now();
-    let model = build(problem, opts);
+    let mut model = build(problem, opts);
+    for cap in caps {
+        let coeffs = model
+            .x
+            .iter()
+            .zip(&cap.per_option)
+            .filter(|(_, a)| **a != 0.0)
+            .map(|(&x, &a)| (x, a))
+            .collect();
+        model
+            .milp
+            .row(cap.name.clone(), coeffs, milp::Sense::Le, cap.at_most);
+    }
     let settings = BnbSettings {
         node_limit: opts.node_limit as usize,
         time_limit: opts.time_limit_s.map_or(Duration::MAX, |t| {

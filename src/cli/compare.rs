@@ -1,7 +1,7 @@
 //! `coplan compare`: both generators on one scenario, side by side (`compare.md`,
 //! `compare.json`, `compare.svg`).
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use coplan::Scenario;
 use coplan::plan::plan;
 use coplan::report;
@@ -17,6 +17,13 @@ pub struct CompareArgs {
     /// Report folder; the files go to DIR/<scenario name>-<hash>/ (see docs/cli.md).
     #[arg(short, long, default_value = "out")]
     pub output: PathBuf,
+    /// Also plan both methods at each λ from 0 to 1 in steps of 0.1 (or `--lambdas`), and
+    /// write lambda-sweep.{md,json,svg}.
+    #[arg(long)]
+    pub lambda_sweep: bool,
+    /// The λ values of the sweep, comma-separated, each in [0, 1] (implies --lambda-sweep).
+    #[arg(long, value_name = "L,…")]
+    pub lambdas: Option<String>,
     #[command(flatten)]
     pub overrides: super::overrides::Overrides,
 }
@@ -24,11 +31,37 @@ pub struct CompareArgs {
 pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
     let plans = vec![plan(s, Method::Field), plan(s, Method::Voronoi)];
     let dir = super::report_dir(&args.output, s);
-    let files = [
+    let mut files = vec![
         ("compare.md", report::compare_md(s, &plans)),
         ("compare.json", report::compare_json(s, &plans)),
         ("compare.svg", report::compare_svg(s, &plans)),
     ];
+    let lambdas = match &args.lambdas {
+        Some(text) => Some(parse_lambdas(text)?),
+        None => args.lambda_sweep.then(coplan::sweep::default_lambdas),
+    };
+    if let Some(lambdas) = &lambdas {
+        let points = coplan::sweep::lambda_sweep(s, lambdas)?;
+        files.push(("lambda-sweep.md", report::lambda_md(s, &points)));
+        files.push(("lambda-sweep.json", report::lambda_json(s, &points)));
+        files.push(("lambda-sweep.svg", report::lambda_svg(s, &points)));
+        for p in &points {
+            let cells: Vec<String> = p
+                .methods
+                .iter()
+                .map(|m| {
+                    let tot = m.tot_s.iter().flatten().copied().reduce(f64::max);
+                    format!(
+                        "{} TOT* {} {:.2} km",
+                        m.method,
+                        tot.map_or("–".into(), |t| format!("{t:.1} s")),
+                        m.total_length_m / 1000.0
+                    )
+                })
+                .collect();
+            outln!("λ {:.2}: {}", p.lambda, cells.join("  "));
+        }
+    }
     coplan::report::write_folder(&dir, &files, &[])?;
     for p in &plans {
         let tots: Vec<String> = p
@@ -50,10 +83,8 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
             p.total_ms()
         );
     }
-    outln!(
-        "wrote {} (compare.md, compare.json, compare.svg)",
-        dir.display()
-    );
+    let names: Vec<&str> = files.iter().map(|f| f.0).collect();
+    outln!("wrote {} ({})", dir.display(), names.join(", "));
     let failed: Vec<String> = plans
         .iter()
         .filter(|p| !p.ok())
@@ -64,4 +95,21 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
     } else {
         super::nothing_usable(format!("compare: plan not OK ({})", failed.join("; ")))
     })
+}
+
+/// "0,0.25,1" as λ values, each in [0, 1].
+fn parse_lambdas(text: &str) -> Result<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| {
+            anyhow::anyhow!(
+                "--lambdas {text:?}: give comma-separated numbers in [0, 1], e.g. 0,0.5,1"
+            )
+        })?;
+    if v.is_empty() || v.iter().any(|l| !(0.0..=1.0).contains(l)) {
+        bail!("--lambdas {text:?}: every λ must lie in [0, 1]");
+    }
+    Ok(v)
 }

@@ -24,6 +24,13 @@ pub struct ObjectivesArgs {
     /// between the weighted optimum's A/R and the largest feasible q).
     #[arg(long, value_name = "Q,…")]
     pub q: Option<String>,
+    /// Sweep the weights of two terms and write the non-dominated front
+    /// (front.{md,json,svg}); only `length,exposure`.
+    #[arg(long, value_name = "length,exposure")]
+    pub sweep: Option<String>,
+    /// Weighted points of the sweep (ε-constraint points: two fewer).
+    #[arg(long, default_value_t = 11)]
+    pub steps: usize,
     #[command(flatten)]
     pub overrides: super::overrides::Overrides,
 }
@@ -38,13 +45,46 @@ pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
             st.name, st.status
         )));
     }
+    if let Some(sweep) = &args.sweep {
+        let terms: Vec<&str> = sweep.split(',').map(str::trim).collect();
+        if terms != ["length", "exposure"] && terms != ["exposure", "length"] {
+            bail!(
+                "--sweep {sweep:?}: only `length,exposure` is swept (the weights of those two terms)"
+            );
+        }
+        if !(2..=200).contains(&args.steps) {
+            bail!("--steps {}: give 2 to 200 weighted points", args.steps);
+        }
+    }
     let c = compare(s, &set.candidates, levels.as_deref());
     let dir = super::report_dir(&args.output, s);
-    let files = [
+    let mut files = vec![
         ("objectives.md", report::objectives_md(s, &c)),
         ("objectives.json", report::objectives_json(s, &c)),
         ("objectives.svg", report::objectives_svg(s, &c)),
     ];
+    if args.sweep.is_some() {
+        let front = coplan::objectives::timed_front(s, &set.candidates, args.steps);
+        outln!(
+            "length–exposure front: {} non-dominated points",
+            front.len()
+        );
+        for (i, t) in front.iter().enumerate() {
+            outln!(
+                "  {:>2} {:<28} {:>7.2} km  exposure {:>9.4}  TOT* {}",
+                i + 1,
+                t.point.how,
+                t.point.length_m / 1000.0,
+                t.point.exposure,
+                t.metrics
+                    .latest_tot_s
+                    .map_or("–".into(), |v| format!("{v:.1} s"))
+            );
+        }
+        files.push(("front.md", report::front_md(s, &front)));
+        files.push(("front.json", report::front_json(s, &front)));
+        files.push(("front.svg", report::front_svg(s, &front)));
+    }
     report::write_folder(&dir, &files, &[])?;
     outln!(
         "objectives of {} ({}, {} candidates):",
@@ -78,10 +118,8 @@ pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
             ))
         );
     }
-    outln!(
-        "wrote {} (objectives.md, objectives.json, objectives.svg)",
-        dir.display()
-    );
+    let names: Vec<&str> = files.iter().map(|f| f.0).collect();
+    outln!("wrote {} ({})", dir.display(), names.join(", "));
     Ok(ExitCode::SUCCESS)
 }
 

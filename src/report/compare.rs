@@ -4,13 +4,15 @@
 //! with TOT* marked (`compare.svg`, paper Fig. 18).
 
 use super::chart::{Chart, document, panel_origin, vehicle_colour};
-use super::plan_json::pretty_json;
+use super::plan_json::{pretty_json, provenance};
 use super::svg::Style;
 use crate::geom::{Smoothness, smoothness};
+use crate::metrics::{MemberMetrics, PlanMetrics, plan_metrics};
 use crate::plan::Plan;
 use crate::scenario::{Scenario, VehicleIx};
 use crate::timing::{Criterion, tot_star};
 use serde_json::{Value, json};
+use std::collections::BTreeMap;
 use std::fmt::Write;
 
 /// One method's figures.
@@ -20,14 +22,75 @@ struct Row<'a> {
     tots: Vec<(String, Option<f64>)>,
     /// The earliest time each team could arrive on its candidates (criterion `earliest`).
     earliest: Vec<Option<f64>>,
-    /// (vehicle id, length m, exposure, cost) per member.
-    members: Vec<(String, f64, f64, f64)>,
+    /// The flown plan in physical units.
+    metrics: PlanMetrics,
+    /// Each member's cost on the shared scale, in the order of `metrics`' members.
+    shared_cost: Vec<f64>,
     /// The members' paths taken together: total turning, the largest curvature and the
     /// smallest fillet radius.
     smooth: Smoothness,
 }
 
-fn row<'a>(s: &Scenario, plan: &'a Plan) -> Row<'a> {
+/// The cost scale every method's members are normalised on: per (vehicle, target) pair, the
+/// shortest and longest, least and most exposed candidate over *every* method's table, so a
+/// member's cost λ·L̂ + (1 − λ)·Ê means the same in each column. (Each method's own costs are
+/// normalised within its own candidates, where a method's best member costs 0 whatever its
+/// length.)
+struct SharedScale {
+    /// (vehicle id, target id) → (length min, max, m; exposure min, max).
+    pairs: BTreeMap<(String, String), [f64; 4]>,
+    lambda: f64,
+}
+
+impl SharedScale {
+    fn new(s: &Scenario, plans: &[Plan]) -> Self {
+        let mut pairs: BTreeMap<(String, String), [f64; 4]> = BTreeMap::new();
+        for c in plans.iter().flat_map(|p| &p.candidates) {
+            let e = pairs
+                .entry((c.vehicle.to_string(), c.target.to_string()))
+                .or_insert([
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                ]);
+            *e = [
+                e[0].min(c.length_m),
+                e[1].max(c.length_m),
+                e[2].min(c.exposure),
+                e[3].max(c.exposure),
+            ];
+        }
+        Self {
+            pairs,
+            lambda: s.planner().lambda,
+        }
+    }
+
+    /// λ·L̂ + (1 − λ)·Ê of a candidate of `vehicle` → `target` on this scale.
+    fn cost(&self, vehicle: &str, target: &str, length_m: f64, exposure: f64) -> f64 {
+        let Some(&[l0, l1, e0, e1]) = self.pairs.get(&(vehicle.to_owned(), target.to_owned()))
+        else {
+            return f64::NAN;
+        };
+        let hat = |v: f64, lo: f64, hi: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
+        crate::cost::weighted_total(hat(length_m, l0, l1), hat(exposure, e0, e1), self.lambda)
+    }
+
+    fn json(&self) -> Value {
+        json!({
+            "normalised": "per (vehicle, target) pair, min–max over the candidates of every method compared",
+            "lambda": self.lambda,
+            "pairs": self.pairs.iter().map(|((v, t), [l0, l1, e0, e1])| json!({
+                "vehicle": v, "target": t,
+                "length_min_m": l0, "length_max_m": l1,
+                "exposure_min": e0, "exposure_max": e1,
+            })).collect::<Vec<_>>(),
+        })
+    }
+}
+
+fn row<'a>(s: &Scenario, plan: &'a Plan, scale: &SharedScale) -> Row<'a> {
     let tots = plan
         .teams
         .iter()
@@ -38,17 +101,13 @@ fn row<'a>(s: &Scenario, plan: &'a Plan) -> Row<'a> {
         .iter()
         .map(|t| tot_star(&t.coordination, t.exposure_weight, Criterion::Earliest).map(|e| e.tot_s))
         .collect();
-    let members = plan
+    let shared_cost = plan
         .teams
         .iter()
         .flat_map(|t| &t.members)
         .map(|m| {
-            (
-                s.vehicles()[m.vehicle].id.to_string(),
-                m.path.length(),
-                m.exposure,
-                plan.candidates[m.candidate].cost,
-            )
+            let c = &plan.candidates[m.candidate];
+            scale.cost(&c.vehicle.0, &c.target.0, c.length_m, c.exposure)
         })
         .collect();
     // Each path up to its entry point, the part flown before the time over target.
@@ -77,28 +136,42 @@ fn row<'a>(s: &Scenario, plan: &'a Plan) -> Row<'a> {
         plan,
         tots,
         earliest,
-        members,
+        metrics: plan_metrics(s, &plan.teams),
+        shared_cost,
         smooth,
     }
 }
 
-/// `compare.json`: per method status, TOT* per team, per-vehicle figures and totals;
-/// planning times under `timings_ms` (the only part that is not deterministic).
+impl Row<'_> {
+    fn members(&self) -> impl Iterator<Item = &MemberMetrics> {
+        self.metrics.teams.iter().flat_map(|t| &t.members)
+    }
+
+    fn total_shared_cost(&self) -> f64 {
+        self.shared_cost.iter().sum()
+    }
+}
+
+/// `compare.json`: per method status, TOT* per team, the metrics of the flown plan in
+/// physical units (lengths m, exposure s·km⁻⁴, times s, clearances and turn radii m), each
+/// member's cost on the shared scale (stated under `cost_scale`), smoothness; planning times
+/// under `timings_ms` (the only part that is not deterministic).
 pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
+    let scale = SharedScale::new(s, plans);
     let methods: Vec<Value> = plans
         .iter()
         .map(|p| {
-            let r = row(s, p);
+            let r = row(s, p, &scale);
             json!({
                 "method": p.method.as_str(),
                 "status": p.status(),
                 "teams": r.tots.iter().zip(&r.earliest).map(|((t, tot), e)| json!({"target": t, "tot_s": tot, "earliest_tot_s": e})).collect::<Vec<_>>(),
-                "vehicles": r.members.iter().map(|(v, l, e, c)| json!({
-                    "vehicle": v, "length_m": l, "exposure": e, "cost": c
+                "vehicles": r.members().zip(&r.shared_cost).map(|(m, c)| json!({
+                    "vehicle": m.vehicle, "target": m.target, "length_m": m.length_m,
+                    "exposure": m.exposure, "cost_shared": finite(*c)
                 })).collect::<Vec<_>>(),
-                "total_length_m": r.members.iter().map(|m| m.1).sum::<f64>(),
-                "total_exposure": r.members.iter().map(|m| m.2).sum::<f64>(),
-                "total_cost": r.members.iter().map(|m| m.3).sum::<f64>(),
+                "metrics": r.metrics,
+                "total_cost_shared": finite(r.total_shared_cost()),
                 "candidates": p.candidates.len(),
                 "total_turning_deg": r.smooth.total_turning_deg,
                 "max_curvature_per_km": r.smooth.max_curvature_per_km,
@@ -110,12 +183,19 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
         .iter()
         .map(|p| (p.method.as_str().to_string(), json!(p.total_ms())))
         .collect();
-    pretty_json(&json!({
+    let mut v = json!({
         "scenario": s.name(),
         "lambda": s.planner().lambda,
+        "cost_scale": scale.json(),
         "methods": methods,
         "timings_ms": timings,
-    }))
+    });
+    if let (Value::Object(map), Ok(Value::Object(p))) =
+        (&mut v, serde_json::to_value(provenance(s)))
+    {
+        map.extend(p);
+    }
+    pretty_json(&v)
 }
 
 /// `v`, or null when it is not finite (a straight path's fillet radius).
@@ -123,16 +203,25 @@ fn finite(v: f64) -> Value {
     if v.is_finite() { json!(v) } else { Value::Null }
 }
 
+fn metres(v: Option<f64>) -> String {
+    v.map_or("–".into(), |m| format!("{m:.0}"))
+}
+
 /// `compare.md`: a table of the methods, one of the vehicles, and what the comparison shows.
 pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
-    let rows: Vec<Row> = plans.iter().map(|p| row(s, p)).collect();
+    let scale = SharedScale::new(s, plans);
+    let rows: Vec<Row> = plans.iter().map(|p| row(s, p, &scale)).collect();
     let mut md = format!(
-        "# Compare: {} (λ = {})\n\nBoth generators on the same scenario, the same λ and assignment weights. \
-         TOT* is the team's time over target (crossing of the detection circle).\n\n",
+        "# Compare: {} (λ = {})\n\nBoth generators on the same scenario, the same λ and assignment weights, in physical units: \
+         lengths of the whole paths (start to target), exposure the time integral of Eq. 1 at the flown speed (s·km⁻⁴), \
+         TOT* the team's time over target (crossing of the detection circle), the arrival spread the latest minus the earliest member arrival, \
+         clearance the smallest distance of a path (up to its entry point) from a known critical area, \
+         the turn radius the tightest the paths need. \
+         The cost λ·L̂ + (1 − λ)·Ê is on one **shared scale**: each member's length and exposure normalised min–max over the candidates of *both* methods for its (vehicle, target) pair (compare.json, `cost_scale`), so the two columns are comparable; it is summed within a method, never across.\n\n",
         s.name(),
         s.planner().lambda
     );
-    md.push_str("| method | status | TOT* (s) | earliest possible TOT (s) | total length (km) | total exposure (s·km⁻⁴) | total cost | candidates | planning time (ms) |\n|---|---|---|---|---:|---:|---:|---:|---:|\n");
+    md.push_str("| method | status | TOT* (s) | earliest possible TOT (s) | total length (km) | worst length (km) | total exposure (s·km⁻⁴) | worst exposure | arrival spread (s) | clearance (m) | turn radius (m) | Σ cost, shared scale | candidates | planning time (ms) |\n|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in &rows {
         let tots: Vec<String> = r
             .tots
@@ -144,16 +233,22 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
             .iter()
             .map(|e| e.map_or("–".into(), |v| format!("{v:.1}")))
             .collect();
+        let m = &r.metrics;
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {:.2} | {:.4} | {:.3} | {} | {:.1} |",
+            "| {} | {} | {} | {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.2} | {} | {} | {:.3} | {} | {:.1} |",
             r.plan.method.as_str(),
             r.plan.status(),
             tots.join(", "),
             earliest.join(", "),
-            r.members.iter().map(|m| m.1).sum::<f64>() / 1000.0,
-            r.members.iter().map(|m| m.2).sum::<f64>(),
-            r.members.iter().map(|m| m.3).sum::<f64>(),
+            m.total_length_m / 1000.0,
+            m.worst_length_m / 1000.0,
+            m.total_exposure,
+            m.worst_exposure,
+            m.arrival_spread_s,
+            metres(m.clearance_critical_m),
+            metres(m.turn_radius_m),
+            r.total_shared_cost(),
             r.plan.candidates.len(),
             r.plan.total_ms()
         );
@@ -171,24 +266,34 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
     }
     md.push_str("\n## Per vehicle\n\n| vehicle |");
     for r in &rows {
+        let name = r.plan.method.as_str();
         let _ = write!(
             md,
-            " {} length (km) | {} exposure |",
-            r.plan.method.as_str(),
-            r.plan.method.as_str()
+            " {name} length (km) | {name} flight to entry (s) | {name} exposure | {name} clearance (m) | {name} cost (shared) |"
         );
     }
     md.push_str("\n|---|");
-    md.push_str(&"---:|---:|".repeat(rows.len()));
+    md.push_str(&"---:|---:|---:|---:|---:|".repeat(rows.len()));
     md.push('\n');
     for v in s.vehicles() {
         let _ = write!(md, "| {} |", v.id);
         for r in &rows {
-            match r.members.iter().find(|m| m.0 == v.id.0) {
-                Some(m) => {
-                    let _ = write!(md, " {:.2} | {:.4} |", m.1 / 1000.0, m.2);
+            match r
+                .members()
+                .zip(&r.shared_cost)
+                .find(|(m, _)| m.vehicle == v.id.0)
+            {
+                Some((m, c)) => {
+                    let _ = write!(
+                        md,
+                        " {:.2} | {:.1} | {:.4} | {} | {c:.3} |",
+                        m.length_m / 1000.0,
+                        m.flight_time_s,
+                        m.exposure,
+                        metres(m.clearance_critical_m)
+                    );
                 }
-                None => md.push_str(" – | – |"),
+                None => md.push_str(" – | – | – | – | – |"),
             }
         }
         md.push('\n');
@@ -240,10 +345,7 @@ fn verdict(rows: &[Row]) -> String {
             );
         }
     }
-    let (fl, vl): (f64, f64) = (
-        f.members.iter().map(|m| m.1).sum(),
-        v.members.iter().map(|m| m.1).sum(),
-    );
+    let (fl, vl) = (f.metrics.total_length_m, v.metrics.total_length_m);
     let _ = writeln!(
         out,
         "- Total path length: field {:.2} km vs Voronoi {:.2} km — {}.",

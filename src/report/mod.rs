@@ -6,6 +6,8 @@ mod chart;
 mod compare;
 mod field_map;
 mod folder;
+mod front;
+mod lambda;
 mod map;
 mod objectives;
 mod plan_json;
@@ -23,6 +25,8 @@ pub use folder::{
     Export, Exporter, PLAN_EXPORTERS, PLAN_FILES, ReportFile, SIM_EXPORTERS, SIM_FILES, WriteError,
     files_of, plan_files, sim_files, write_folder, write_plan, write_sim,
 };
+pub use front::{front_json, front_md, front_svg};
+pub use lambda::{lambda_json, lambda_md, lambda_svg};
 pub use map::{map_svg, plan_map_svg};
 pub use objectives::{objectives_json, objectives_md, objectives_svg};
 pub use plan_json::{

@@ -6,7 +6,7 @@ use crate::assign::{evaluate, random_problem_of};
 use crate::support::xorshift;
 use coplan::assign::{AssignProblem, AssignStatus, assign};
 use coplan::generator::{Family, generate_sized};
-use coplan::objectives::{Kind, compare, largest_q, terms};
+use coplan::objectives::{FrontPoint, Kind, compare, dominates, front, largest_q, terms};
 use coplan::plan::{generate_candidates, plan};
 use coplan::scenario::{AssignOptions, Method, TargetIx};
 
@@ -141,6 +141,18 @@ fn the_largest_satisficing_level_equals_enumeration() {
 
 /// max A/R over every feasible choice (A/R with R = 0 left out), by enumeration.
 fn best_ratio(p: &AssignProblem, o: &AssignOptions) -> f64 {
+    let mut best = f64::NEG_INFINITY;
+    for_each_feasible(p, o, |choice| {
+        let (a, r) = sides(p, o, choice);
+        if r > 0.0 {
+            best = best.max(a / r);
+        }
+    });
+    best
+}
+
+/// Calls `f` with every choice (an option or none per vehicle) that meets `o`'s rows.
+fn for_each_feasible(p: &AssignProblem, o: &AssignOptions, mut f: impl FnMut(&[Option<usize>])) {
     let per_vehicle: Vec<Vec<Option<usize>>> = (0..p.vehicles)
         .map(|v| {
             std::iter::once(None)
@@ -153,7 +165,6 @@ fn best_ratio(p: &AssignProblem, o: &AssignOptions) -> f64 {
         })
         .collect();
     let mut idx = vec![0usize; p.vehicles];
-    let mut best = f64::NEG_INFINITY;
     loop {
         let choice: Vec<Option<usize>> = idx
             .iter()
@@ -161,15 +172,12 @@ fn best_ratio(p: &AssignProblem, o: &AssignOptions) -> f64 {
             .map(|(v, &k)| per_vehicle[v][k])
             .collect();
         if evaluate(p, o, &choice).is_some() {
-            let (a, r) = sides(p, o, &choice);
-            if r > 0.0 {
-                best = best.max(a / r);
-            }
+            f(&choice);
         }
         let mut v = 0;
         loop {
             if v == p.vehicles {
-                return best;
+                return;
             }
             idx[v] += 1;
             if idx[v] < per_vehicle[v].len() {
@@ -306,4 +314,63 @@ fn plan_metrics_match_an_independent_computation_from_the_paths() {
             assert!((tm.arrival_spread_s - spread).abs() < 1e-9);
         }
     }
+}
+
+#[test]
+fn no_assignment_dominates_a_front_point_on_random_instances() {
+    // Brute force over every assignment of small random problems: no feasible assignment is
+    // better in (total length, total exposure, reward) than a reported point, and the
+    // reported points do not dominate one another.
+    let mut next = xorshift(0xf0_0f_f0);
+    let (mut points, mut instances) = (0, 0);
+    for case in 0..120 {
+        let mut p = random_problem_of(&mut next, 5, 2);
+        // Continuous exposures, so that the front has more than one point.
+        for o in &mut p.options {
+            o.exposure = (next() % 1000) as f64 / 100.0;
+        }
+        let o = AssignOptions {
+            attack_all: case % 2 == 0,
+            ..AssignOptions::default()
+        };
+        let f = front(&p, &o, 6);
+        if f.is_empty() {
+            continue;
+        }
+        instances += 1;
+        points += f.len();
+        for (i, a) in f.iter().enumerate() {
+            for (j, b) in f.iter().enumerate() {
+                assert!(
+                    i == j || !dominates(a, b),
+                    "case {case}: reported points {i} and {j}"
+                );
+            }
+        }
+        for_each_feasible(&p, &o, |choice| {
+            let sum = |g: fn(&coplan::assign::AssignOption) -> f64| -> f64 {
+                choice.iter().flatten().map(|&i| g(&p.options[i])).sum()
+            };
+            let any = FrontPoint {
+                how: String::new(),
+                chosen: choice.to_vec(),
+                length_m: sum(|x| x.length_m),
+                exposure: sum(|x| x.exposure),
+                reward: sides(&p, &o, choice).0,
+            };
+            for r in &f {
+                assert!(
+                    !dominates(&any, r),
+                    "case {case}: {choice:?} dominates the front point {} ({:?})",
+                    r.how,
+                    r.chosen
+                );
+            }
+        });
+    }
+    assert!(instances > 50, "only {instances} instances had a front");
+    assert!(
+        points > 2 * instances,
+        "{points} points on {instances} fronts: too few to test"
+    );
 }
