@@ -438,3 +438,188 @@ pub fn timed_front(s: &Scenario, candidates: &[Candidate], steps: usize) -> Vec<
         })
         .collect()
 }
+
+/// The measures aggregated over instances, in this order.
+pub const MEASURES: [(&str, &str); 5] = [
+    ("total length", "km"),
+    ("worst length", "km"),
+    ("total exposure", "s·km⁻⁴"),
+    ("latest TOT*", "s"),
+    ("arrival spread", "s"),
+];
+
+/// The value of measure `k` of [`MEASURES`] for a run (None when not timed).
+pub fn measure(r: &Run, k: usize) -> Option<f64> {
+    let m = &r.metrics;
+    if !r.ok() || m.teams.is_empty() {
+        return None;
+    }
+    match k {
+        0 => Some(m.total_length_m / 1000.0),
+        1 => Some(m.worst_length_m / 1000.0),
+        2 => Some(m.total_exposure),
+        3 => m.latest_tot_s,
+        _ => Some(m.arrival_spread_s),
+    }
+}
+
+/// A mean with its 95 % confidence interval (Student's t).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Interval {
+    /// The mean.
+    pub mean: f64,
+    /// Half the width of the 95 % interval (0 for one sample).
+    pub half_width: f64,
+    /// Samples.
+    pub n: usize,
+}
+
+impl Interval {
+    /// The mean and 95 % interval of `v`.
+    pub fn of(v: &[f64]) -> Self {
+        let n = v.len();
+        let mean = v.iter().sum::<f64>() / n.max(1) as f64;
+        if n < 2 {
+            return Self {
+                mean,
+                half_width: 0.0,
+                n,
+            };
+        }
+        let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+        Self {
+            mean,
+            half_width: t_975(n - 1) * (var / n as f64).sqrt(),
+            n,
+        }
+    }
+}
+
+/// The 97.5 % quantile of Student's t with `dof` degrees of freedom (tabulated to 30, then
+/// the normal 1.96 with the first-order correction, within 0.2 % beyond).
+fn t_975(dof: usize) -> f64 {
+    const T: [f64; 30] = [
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+        2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056,
+        2.052, 2.048, 2.045, 2.042,
+    ];
+    match dof {
+        0 => f64::INFINITY,
+        1..=30 => T[dof - 1],
+        _ => 1.959964 * (1.0 + 2.5 / (4.0 * dof as f64)),
+    }
+}
+
+/// One objective over many instances.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ObjectiveSummary {
+    /// The objective (satisficing at its instance's top level, `satisficing q_max`).
+    pub objective: String,
+    /// Per measure of [`MEASURES`]: the mean and its 95 % interval over the instances.
+    pub mean: Vec<Interval>,
+    /// Per measure: the share of instances where this objective is best (ties count for
+    /// every objective tied).
+    pub best_share: Vec<f64>,
+    /// Per measure: the mean paired difference against the weighted objective, with its
+    /// 95 % interval.
+    pub vs_weighted: Vec<Interval>,
+}
+
+/// Every objective over many instances: only instances where every objective was assigned
+/// and timed count.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Aggregate {
+    /// Instances that counted.
+    pub instances: Vec<String>,
+    /// Instances left out, with why.
+    pub skipped: Vec<(String, String)>,
+    /// One summary per objective.
+    pub objectives: Vec<ObjectiveSummary>,
+}
+
+/// The runs of a comparison aggregated: the three objective functions and satisficing at
+/// its last level (the instance's q_max with the default levels).
+fn aggregated_runs(c: &Comparison) -> Vec<&Run> {
+    let mut runs: Vec<&Run> = c
+        .runs
+        .iter()
+        .filter(|r| matches!(r.kind, Kind::Plain(_)))
+        .collect();
+    runs.extend(
+        c.runs
+            .iter()
+            .rfind(|r| matches!(r.kind, Kind::Satisficing(_))),
+    );
+    runs
+}
+
+/// Aggregates the comparisons of many instances (name, comparison).
+pub fn aggregate(items: &[(String, Comparison)]) -> Aggregate {
+    let mut instances = Vec::new();
+    let mut skipped = Vec::new();
+    let mut table: Vec<Vec<Vec<f64>>> = Vec::new(); // instance → objective → measure
+    let mut names: Vec<String> = Vec::new();
+    for (name, c) in items {
+        let runs = aggregated_runs(c);
+        let values: Vec<Option<Vec<f64>>> = runs
+            .iter()
+            .map(|r| (0..MEASURES.len()).map(|k| measure(r, k)).collect())
+            .collect();
+        if let Some(bad) = runs.iter().zip(&values).find(|(_, v)| v.is_none()) {
+            skipped.push((
+                name.clone(),
+                format!("{} not assigned and timed", bad.0.kind.label()),
+            ));
+            continue;
+        }
+        if names.is_empty() {
+            names = runs
+                .iter()
+                .map(|r| match r.kind {
+                    Kind::Satisficing(_) => "satisficing q_max".to_owned(),
+                    k => k.label(),
+                })
+                .collect();
+        }
+        instances.push(name.clone());
+        table.push(values.into_iter().flatten().collect());
+    }
+    let objectives = names
+        .iter()
+        .enumerate()
+        .map(|(o, name)| {
+            let column = |f: &dyn Fn(&[Vec<f64>]) -> f64| -> Vec<f64> {
+                table.iter().map(|inst| f(inst)).collect()
+            };
+            let mean = (0..MEASURES.len())
+                .map(|k| Interval::of(&column(&|inst| inst[o][k])))
+                .collect();
+            let vs_weighted = (0..MEASURES.len())
+                .map(|k| Interval::of(&column(&|inst| inst[o][k] - inst[0][k])))
+                .collect();
+            let best_share = (0..MEASURES.len())
+                .map(|k| {
+                    let best = table
+                        .iter()
+                        .filter(|inst| {
+                            let lo = inst.iter().map(|r| r[k]).fold(f64::INFINITY, f64::min);
+                            inst[o][k] <= lo + 1e-9 * lo.abs().max(1.0)
+                        })
+                        .count();
+                    best as f64 / table.len().max(1) as f64
+                })
+                .collect();
+            ObjectiveSummary {
+                objective: name.clone(),
+                mean,
+                best_share,
+                vs_weighted,
+            }
+        })
+        .collect();
+    Aggregate {
+        instances,
+        skipped,
+        objectives,
+    }
+}

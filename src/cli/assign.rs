@@ -145,7 +145,7 @@ fn solution_json(
             })
         })
         .collect();
-    let mut v = json!({
+    let v = json!({
         "scenario": s.name(),
         "assign_options": opts,
         "status": a.status.as_str(),
@@ -159,10 +159,6 @@ fn solution_json(
         "vehicles": vehicles,
         "wall_ms": a.wall_ms,
     });
-    if let (Value::Object(map), Ok(Value::Object(prov))) =
-        (&mut v, serde_json::to_value(coplan::report::provenance(s)))
-    {
-        map.extend(prov);
-    }
+    let v = coplan::report::with_provenance(s, v);
     coplan::report::pretty_json(&v)
 }

@@ -170,10 +170,13 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             let s = args.overrides.apply(load(args.scenario.as_deref())?)?;
             compare::run(&s, &args)
         }
-        Command::Objectives(args) => {
-            let s = args.overrides.apply(load(args.scenario.as_deref())?)?;
-            objectives::run(&s, &args)
-        }
+        Command::Objectives(args) => match args.scenario.as_deref().filter(|p| p.is_dir()) {
+            Some(dir) => objectives::run_folder(dir, &args),
+            None => {
+                let s = args.overrides.apply(load(args.scenario.as_deref())?)?;
+                objectives::run(&s, &args)
+            }
+        },
         Command::Simulate(args) => {
             let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
             simulate::run(&args.overrides.apply(s)?, &args)

@@ -1,18 +1,19 @@
 //! `coplan objectives`: every assignment objective on one candidate table, timed by the same
 //! timing stage (`objectives.md`, `objectives.json`, `objectives.svg`).
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use coplan::Scenario;
 use coplan::objectives::compare;
 use coplan::plan::generate_candidates;
 use coplan::report;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Arguments of `coplan objectives`.
 #[derive(clap::Args)]
 pub struct ObjectivesArgs {
-    /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
+    /// Scenario file (.toml or .json), or a folder of them (every objective on each, then
+    /// aggregated: objectives-summary.{md,json,svg}); omitted: the built-in paper scenario.
     pub scenario: Option<PathBuf>,
     /// Report folder; the files go to DIR/<scenario name>-<hash>/ (see docs/cli.md).
     #[arg(short, long, default_value = "out")]
@@ -22,7 +23,7 @@ pub struct ObjectivesArgs {
     pub method: Option<coplan::scenario::Method>,
     /// Satisficing levels q, comma-separated (default: three from the instance's own range,
     /// between the weighted optimum's A/R and the largest feasible q).
-    #[arg(long, value_name = "Q,…")]
+    #[arg(long, value_name = "Q,…", allow_hyphen_values = true)]
     pub q: Option<String>,
     /// Sweep the weights of two terms and write the non-dominated front
     /// (front.{md,json,svg}); only `length,exposure`.
@@ -135,4 +136,67 @@ fn parse_levels(text: &str) -> Result<Vec<f64>> {
         bail!("--q {text:?}: every q must be finite and ≥ 0");
     }
     Ok(levels)
+}
+
+/// Every scenario file of `dir` (`.toml`, `.json`, by name), each compared as one file would
+/// be, then aggregated into `OUTPUT/<folder>-objectives/objectives-summary.{md,json,svg}`.
+pub fn run_folder(dir: &Path, args: &ObjectivesArgs) -> Result<ExitCode> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("cannot read folder {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml" || x == "json"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        bail!(
+            "{}: no .toml or .json scenario files in this folder",
+            dir.display()
+        );
+    }
+    let levels = args.q.as_deref().map(parse_levels).transpose()?;
+    let mut items = Vec::new();
+    let mut unreadable = Vec::new();
+    for f in &files {
+        let name = f
+            .file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+        let s = match Scenario::load(f)
+            .map_err(anyhow::Error::from)
+            .and_then(|s| args.overrides.apply(s))
+        {
+            Ok(s) => s,
+            Err(e) => {
+                unreadable.push((name, format!("{e:#}")));
+                continue;
+            }
+        };
+        let method = args.method.unwrap_or(s.planner().method);
+        let set = generate_candidates(&s, method);
+        let c = compare(&s, &set.candidates, levels.as_deref());
+        outln!(
+            "  {name}: {} candidates, {} runs",
+            set.candidates.len(),
+            c.runs.len()
+        );
+        items.push((name, c));
+    }
+    let mut a = coplan::objectives::aggregate(&items);
+    a.skipped.extend(unreadable);
+    let title = dir
+        .file_name()
+        .map_or("scenarios".into(), |n| n.to_string_lossy().into_owned());
+    let out = args.output.join(format!("{title}-objectives"));
+    let files = [
+        ("objectives-summary.md", report::aggregate_md(&title, &a)),
+        ("objectives-summary.json", report::aggregate_json(&a)),
+        ("objectives-summary.svg", report::aggregate_svg(&title, &a)),
+    ];
+    report::write_folder(&out, &files, &[])?;
+    outln!(
+        "objectives over {} instances ({} left out): wrote {} (objectives-summary.md, objectives-summary.json, objectives-summary.svg)",
+        a.instances.len(),
+        a.skipped.len(),
+        out.display()
+    );
+    Ok(ExitCode::SUCCESS)
 }

@@ -17,10 +17,10 @@ pub struct Overrides {
     #[arg(long, value_name = "L,E,V,T")]
     pub weights: Option<String>,
     /// Satisficing: acceptability ≥ Q·rejectability (`planner.assign.satisficing`).
-    #[arg(long, value_name = "Q")]
+    #[arg(long, value_name = "Q", allow_negative_numbers = true)]
     pub satisficing: Option<f64>,
     /// λ of the path cost, length against exposure, in [0, 1] (`planner.lambda`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub lambda: Option<f64>,
     /// Fly the candidates the assignment chose (`planner.timing.keep_assigned_paths`).
     #[arg(long)]

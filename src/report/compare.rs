@@ -4,7 +4,7 @@
 //! with TOT* marked (`compare.svg`, paper Fig. 18).
 
 use super::chart::{Chart, document, panel_origin, vehicle_colour};
-use super::plan_json::{pretty_json, provenance};
+use super::plan_json::{pretty_json, with_provenance};
 use super::svg::Style;
 use crate::geom::{Smoothness, smoothness};
 use crate::metrics::{MemberMetrics, PlanMetrics, plan_metrics};
@@ -147,6 +147,15 @@ impl Row<'_> {
         self.metrics.teams.iter().flat_map(|t| &t.members)
     }
 
+    /// The candidate each member flies, in the order of `metrics`' members.
+    fn flown_candidates(&self) -> impl Iterator<Item = &crate::candidates::Candidate> {
+        self.plan
+            .teams
+            .iter()
+            .flat_map(|t| &t.members)
+            .map(|m| &self.plan.candidates[m.candidate])
+    }
+
     fn total_shared_cost(&self) -> f64 {
         self.shared_cost.iter().sum()
     }
@@ -166,9 +175,12 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
                 "method": p.method.as_str(),
                 "status": p.status(),
                 "teams": r.tots.iter().zip(&r.earliest).map(|((t, tot), e)| json!({"target": t, "tot_s": tot, "earliest_tot_s": e})).collect::<Vec<_>>(),
-                "vehicles": r.members().zip(&r.shared_cost).map(|(m, c)| json!({
+                "vehicles": r.members().zip(&r.shared_cost).zip(r.flown_candidates()).map(|((m, c), cand)| json!({
                     "vehicle": m.vehicle, "target": m.target, "length_m": m.length_m,
-                    "exposure": m.exposure, "cost_shared": finite(*c)
+                    "exposure": m.exposure, "flight_time_s": m.flight_time_s,
+                    "candidate": cand.source.to_string(),
+                    "candidate_length_m": cand.length_m, "candidate_exposure": cand.exposure,
+                    "cost_shared": finite(*c)
                 })).collect::<Vec<_>>(),
                 "metrics": r.metrics,
                 "total_cost_shared": finite(r.total_shared_cost()),
@@ -183,18 +195,14 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
         .iter()
         .map(|p| (p.method.as_str().to_string(), json!(p.total_ms())))
         .collect();
-    let mut v = json!({
+    let v = json!({
         "scenario": s.name(),
         "lambda": s.planner().lambda,
         "cost_scale": scale.json(),
         "methods": methods,
         "timings_ms": timings,
     });
-    if let (Value::Object(map), Ok(Value::Object(p))) =
-        (&mut v, serde_json::to_value(provenance(s)))
-    {
-        map.extend(p);
-    }
+    let v = with_provenance(s, v);
     pretty_json(&v)
 }
 

@@ -2,7 +2,7 @@
 //! (`front.md`, `front.json`, `front.svg`).
 
 use super::chart::{Chart, SERIES, document, panel_origin};
-use super::plan_json::{pretty_json, provenance};
+use super::plan_json::{pretty_json, with_provenance};
 use super::svg::Style;
 use crate::objectives::TimedPoint;
 use crate::scenario::Scenario;
@@ -57,12 +57,8 @@ pub fn front_json(s: &Scenario, points: &[TimedPoint]) -> String {
             })
         })
         .collect();
-    let mut v = json!({ "scenario": s.name(), "front": pts });
-    if let (Value::Object(map), Ok(Value::Object(p))) =
-        (&mut v, serde_json::to_value(provenance(s)))
-    {
-        map.extend(p);
-    }
+    let v = json!({ "scenario": s.name(), "front": pts });
+    let v = with_provenance(s, v);
     pretty_json(&v)
 }
 

@@ -2,11 +2,11 @@
 //! `lambda-sweep.json`, `lambda-sweep.svg`).
 
 use super::chart::{Chart, SERIES, document, panel_origin};
-use super::plan_json::{pretty_json, provenance};
+use super::plan_json::{pretty_json, with_provenance};
 use super::svg::Style;
 use crate::scenario::Scenario;
 use crate::sweep::{LambdaPoint, MethodAt};
-use serde_json::{Value, json};
+use serde_json::json;
 use std::fmt::Write;
 
 /// The latest TOT* of a method's teams (the mission's last strike), s.
@@ -67,12 +67,8 @@ pub fn lambda_md(s: &Scenario, points: &[LambdaPoint]) -> String {
 
 /// The sweep as JSON, with the provenance of the base scenario.
 pub fn lambda_json(s: &Scenario, points: &[LambdaPoint]) -> String {
-    let mut v = json!({ "scenario": s.name(), "points": points });
-    if let (Value::Object(map), Ok(Value::Object(p))) =
-        (&mut v, serde_json::to_value(provenance(s)))
-    {
-        map.extend(p);
-    }
+    let v = json!({ "scenario": s.name(), "points": points });
+    let v = with_provenance(s, v);
     pretty_json(&v)
 }
 

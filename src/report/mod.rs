@@ -28,9 +28,12 @@ pub use folder::{
 pub use front::{front_json, front_md, front_svg};
 pub use lambda::{lambda_json, lambda_md, lambda_svg};
 pub use map::{map_svg, plan_map_svg};
-pub use objectives::{objectives_json, objectives_md, objectives_svg};
+pub use objectives::{
+    aggregate_json, aggregate_md, aggregate_svg, objectives_json, objectives_md, objectives_svg,
+};
 pub use plan_json::{
     PlanFile, Provenance, candidates_csv, plan_file, plan_json, pretty_json, provenance,
+    with_provenance,
 };
 pub use raster::{field_json, field_png};
 pub use roadmap_map::roadmap_svg;

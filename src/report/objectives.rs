@@ -3,11 +3,11 @@
 
 use super::chart::{Chart, PANEL, SERIES, document, panel_origin, vehicle_colour};
 use super::map::{CRITICAL, DETECTION, OBSTACLE};
-use super::plan_json::{pretty_json, provenance};
+use super::plan_json::{pretty_json, with_provenance};
 use super::svg::Style;
 use crate::assign::AssignStatus;
 use crate::geom::Point;
-use crate::objectives::{Comparison, Run};
+use crate::objectives::{Aggregate, Comparison, MEASURES, Run};
 use crate::scenario::Scenario;
 use serde_json::{Value, json};
 use std::fmt::Write;
@@ -215,7 +215,7 @@ pub fn objectives_json(s: &Scenario, c: &Comparison) -> String {
         .iter()
         .map(|r| (r.kind.label(), json!(r.assignment.wall_ms)))
         .collect();
-    let mut v = json!({
+    let v = json!({
         "scenario": s.name(),
         "candidates": c.candidates,
         "runs": c.runs.iter().map(|r| run_json(s, r)).collect::<Vec<_>>(),
@@ -230,11 +230,7 @@ pub fn objectives_json(s: &Scenario, c: &Comparison) -> String {
         },
         "timings_ms": timings,
     });
-    if let (Value::Object(map), Ok(Value::Object(p))) =
-        (&mut v, serde_json::to_value(provenance(s)))
-    {
-        map.extend(p);
-    }
+    let v = with_provenance(s, v);
     pretty_json(&v)
 }
 
@@ -382,4 +378,120 @@ fn small_map(s: &Scenario, r: &Run, origin: (f64, f64), i: usize) -> String {
         });
     }
     chart.finish(&format!("map-{i}"))
+}
+
+/// `objectives-summary.md`: each objective over the instances of a folder — the mean and
+/// 95 % interval of each measure, the share of instances where it is best, and the paired
+/// difference against the weighted objective.
+pub fn aggregate_md(title: &str, a: &Aggregate) -> String {
+    let mut md = format!(
+        "# Objectives over {} instances: {title}\n\nEach instance: every objective on its own candidate table, timed by the same timing stage \
+         (as `coplan objectives` on one file); satisficing at the instance's largest feasible level q_max. \
+         Only instances where every objective was assigned and timed count ({} left out). \
+         Means with their 95 % intervals (Student's t); \"best\" is the share of instances where the objective has the smallest value of the measure \
+         (ties count for each objective tied); \"vs weighted\" the mean paired difference against the weighted objective, instance by instance.\n\n",
+        a.instances.len(),
+        a.skipped.len()
+    );
+    md.push_str("| objective |");
+    for (name, unit) in MEASURES {
+        let _ = write!(md, " {name} ({unit}) | best | vs weighted |");
+    }
+    md.push_str("\n|---|");
+    md.push_str(&"---:|---:|---:|".repeat(MEASURES.len()));
+    md.push('\n');
+    for o in &a.objectives {
+        let _ = write!(md, "| {} |", o.objective);
+        for k in 0..MEASURES.len() {
+            let (m, d) = (o.mean[k], o.vs_weighted[k]);
+            let _ = write!(
+                md,
+                " {:.2} ± {:.2} | {:.0} % | {:+.2} ± {:.2} |",
+                m.mean,
+                m.half_width,
+                100.0 * o.best_share[k],
+                d.mean,
+                d.half_width
+            );
+        }
+        md.push('\n');
+    }
+    if !a.skipped.is_empty() {
+        md.push_str("\nLeft out:\n\n");
+        for (name, why) in &a.skipped {
+            let _ = writeln!(md, "- {name}: {why}");
+        }
+    }
+    md
+}
+
+/// `objectives-summary.json`.
+pub fn aggregate_json(a: &Aggregate) -> String {
+    let v = json!({
+        "coplan_version": env!("CARGO_PKG_VERSION"),
+        "measures": MEASURES.iter().map(|(n, u)| json!({"name": n, "unit": u})).collect::<Vec<_>>(),
+        "aggregate": a,
+    });
+    pretty_json(&v)
+}
+
+/// `objectives-summary.svg`: a panel per measure, each objective's mean as a bar with its
+/// 95 % interval as a whisker.
+pub fn aggregate_svg(title: &str, a: &Aggregate) -> String {
+    let names: Vec<(f64, String)> = a
+        .objectives
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            (
+                i as f64,
+                o.objective
+                    .replace("minmax-", "mm-")
+                    .replace("satisficing", "sat"),
+            )
+        })
+        .collect();
+    let mut body = String::new();
+    for (k, (name, unit)) in MEASURES.iter().enumerate() {
+        let top = a
+            .objectives
+            .iter()
+            .map(|o| o.mean[k].mean + o.mean[k].half_width)
+            .fold(0.0, f64::max);
+        let bottom = a
+            .objectives
+            .iter()
+            .map(|o| o.mean[k].mean - o.mean[k].half_width)
+            .fold(0.0, f64::min);
+        let top = if top > 0.0 { top * 1.05 } else { 1.0 };
+        let rows = a.objectives.len().max(1) as f64;
+        let mut chart = Chart::new(
+            (bottom * 1.05, top),
+            (-0.7, rows - 0.3),
+            panel_origin(k / 3, k % 3),
+        );
+        chart.axes_with_rows(name, unit, "", &names);
+        for (i, o) in a.objectives.iter().enumerate() {
+            let (m, y) = (o.mean[k], i as f64);
+            let colour = SERIES[i % SERIES.len()];
+            chart.line(
+                &[Some((0.0, y)), Some((m.mean, y))],
+                Style::line(colour, 14.0),
+                &format!(
+                    "{}: {:.3} ± {:.3} {unit}",
+                    o.objective, m.mean, m.half_width
+                ),
+            );
+            chart.line(
+                &[
+                    Some((m.mean - m.half_width, y)),
+                    Some((m.mean + m.half_width, y)),
+                ],
+                Style::line("#000", 1.5),
+                "95 % interval",
+            );
+        }
+        body.push_str(&chart.finish(&format!("measure-{k}")));
+    }
+    document(&format!("objectives over instances: {title}"), 2, 3, &body)
 }

@@ -121,6 +121,16 @@ pub fn provenance(scenario: &Scenario) -> Provenance<'_> {
     }
 }
 
+/// `v` (a JSON object) with the provenance of `scenario` added to its keys.
+pub fn with_provenance(scenario: &Scenario, mut v: serde_json::Value) -> serde_json::Value {
+    if let (serde_json::Value::Object(map), Ok(serde_json::Value::Object(p))) =
+        (&mut v, serde_json::to_value(provenance(scenario)))
+    {
+        map.extend(p);
+    }
+    v
+}
+
 /// The serialisable view of `plan`.
 pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
     let vid = |v: VehicleIx| scenario.vehicles()[v].id.to_string();

@@ -61,17 +61,20 @@ pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
         .zip(&sim.min_clearance_m)
         .map(|(t, c)| (t.id.to_string(), json!(c)))
         .collect();
-    pretty_json(&json!({
-        "scenario": s.name(),
-        "method": sim.method.as_str(),
-        "status": sim.status.to_string(),
-        "dt_s": sim.dt_s,
-        "tracks": tracks,
-        "events": events,
-        "teams": teams,
-        "min_clearance_m": clearance,
-        "timings_ms": { "simulation": sim.wall_ms },
-    }))
+    pretty_json(&super::plan_json::with_provenance(
+        s,
+        json!({
+            "scenario": s.name(),
+            "method": sim.method.as_str(),
+            "status": sim.status.to_string(),
+            "dt_s": sim.dt_s,
+            "tracks": tracks,
+            "events": events,
+            "teams": teams,
+            "min_clearance_m": clearance,
+            "timings_ms": { "simulation": sim.wall_ms },
+        }),
+    ))
 }
 
 fn phase_name(p: Phase) -> &'static str {

@@ -374,3 +374,166 @@ fn no_assignment_dominates_a_front_point_on_random_instances() {
         "{points} points on {instances} fronts: too few to test"
     );
 }
+
+#[test]
+fn an_interval_is_students() {
+    use coplan::objectives::Interval;
+    let i = Interval::of(&[1.0, 2.0, 3.0, 4.0]);
+    // mean 2.5, s = √(5/3), t(0.975, 3) = 3.182: 3.182·s/2.
+    assert!((i.mean - 2.5).abs() < 1e-12);
+    assert!((i.half_width - 3.182 * (5.0f64 / 3.0).sqrt() / 2.0).abs() < 1e-9);
+    assert_eq!(Interval::of(&[7.0]).half_width, 0.0);
+}
+
+#[test]
+fn the_folder_aggregate_recomputes_from_the_runs() {
+    use coplan::objectives::{MEASURES, aggregate, measure};
+    let items: Vec<(String, coplan::objectives::Comparison)> = (0..8)
+        .map(|seed| {
+            let s = generate_sized(Family::Teams, Some(5), 900 + seed).unwrap();
+            let set = generate_candidates(&s, Method::Voronoi);
+            (s.name().to_owned(), compare(&s, &set.candidates, None))
+        })
+        .collect();
+    let a = aggregate(&items);
+    assert_eq!(a.instances.len() + a.skipped.len(), items.len());
+    assert!(a.instances.len() >= 5, "{:?}", a.skipped);
+    let counted: Vec<&coplan::objectives::Comparison> = items
+        .iter()
+        .filter(|(n, _)| a.instances.contains(n))
+        .map(|(_, c)| c)
+        .collect();
+    for (o, summary) in a.objectives.iter().enumerate() {
+        for k in 0..MEASURES.len() {
+            let pick = |c: &coplan::objectives::Comparison, i: usize| {
+                // The three objective functions, then the last satisficing level.
+                let r = if i < 3 {
+                    &c.runs[i]
+                } else {
+                    c.runs.last().unwrap()
+                };
+                measure(r, k).unwrap()
+            };
+            let v: Vec<f64> = counted.iter().map(|c| pick(c, o)).collect();
+            let mean = v.iter().sum::<f64>() / v.len() as f64;
+            assert!((summary.mean[k].mean - mean).abs() < 1e-9 * mean.abs().max(1.0));
+            let d: Vec<f64> = counted.iter().map(|c| pick(c, o) - pick(c, 0)).collect();
+            let dm = d.iter().sum::<f64>() / d.len() as f64;
+            assert!((summary.vs_weighted[k].mean - dm).abs() < 1e-9 * dm.abs().max(1.0));
+            let best = counted
+                .iter()
+                .filter(|c| {
+                    (0..4).all(|j| pick(c, o) <= pick(c, j) + 1e-9 * pick(c, j).abs().max(1.0))
+                })
+                .count() as f64
+                / counted.len() as f64;
+            assert!(
+                (summary.best_share[k] - best).abs() < 1e-12,
+                "{} {k}",
+                summary.objective
+            );
+        }
+    }
+}
+
+#[test]
+fn objectives_cli_writes_every_objective_optimal_and_the_front() {
+    use crate::cli::{coplan, tempdir};
+    use crate::support::{problem, report_of};
+    let dir = tempdir();
+    coplan()
+        .args([
+            "objectives",
+            "problems/two_targets.toml",
+            "--method",
+            "voronoi",
+        ])
+        .args(["--sweep", "length,exposure", "--steps", "5", "-o"])
+        .arg(&dir)
+        .assert()
+        .success();
+    let report = report_of(&dir, Some(&problem("two_targets.toml")));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("objectives.json")).unwrap())
+            .unwrap();
+    let runs = json["runs"].as_array().unwrap();
+    let names: Vec<&str> = runs
+        .iter()
+        .map(|r| r["objective"].as_str().unwrap())
+        .collect();
+    assert_eq!(&names[..3], ["weighted", "minmax-length", "minmax-arrival"]);
+    assert!(names[3].starts_with("satisficing q="), "{names:?}");
+    for r in runs {
+        assert_eq!(r["status"], "optimal", "{}", r["objective"]);
+        assert_eq!(r["timed"], true);
+    }
+    assert_eq!(json["coplan_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(json["scenario_sha256"].as_str().unwrap().len(), 64);
+    let md = std::fs::read_to_string(report.join("objectives.md")).unwrap();
+    assert!(
+        md.contains("| minmax-arrival |") && md.contains("## Satisficing"),
+        "{md}"
+    );
+    let front: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("front.json")).unwrap()).unwrap();
+    assert!(!front["front"].as_array().unwrap().is_empty());
+    for f in ["objectives.svg", "front.svg"] {
+        roxmltree::Document::parse(&std::fs::read_to_string(report.join(f)).unwrap()).unwrap();
+    }
+}
+
+#[test]
+fn objectives_cli_aggregates_a_folder() {
+    use crate::cli::{coplan, tempdir};
+    let scenarios = tempdir();
+    for seed in 0..4 {
+        let s = generate_sized(Family::Teams, Some(4), 40 + seed).unwrap();
+        std::fs::write(
+            scenarios.join(format!("t{seed}.toml")),
+            toml::to_string(s.file()).unwrap(),
+        )
+        .unwrap();
+    }
+    let out = tempdir();
+    coplan()
+        .arg("objectives")
+        .arg(&scenarios)
+        .args(["--method", "voronoi", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let name = scenarios
+        .file_name()
+        .unwrap()
+        .to_string_lossy()
+        .into_owned();
+    let summary = out.join(format!("{name}-objectives"));
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(summary.join("objectives-summary.json")).unwrap(),
+    )
+    .unwrap();
+    let a = &json["aggregate"];
+    let counted = a["instances"].as_array().unwrap().len();
+    assert_eq!(counted + a["skipped"].as_array().unwrap().len(), 4);
+    assert_eq!(a["objectives"].as_array().unwrap().len(), 4);
+    let md = std::fs::read_to_string(summary.join("objectives-summary.md")).unwrap();
+    assert!(md.contains("| weighted |"), "{md}");
+}
+
+#[test]
+fn bad_override_and_sweep_flags_are_named() {
+    use crate::cli::coplan;
+    for (args, needle) in [
+        (vec!["plan", "--lambda", "1.5"], "--lambda 1.5"),
+        (vec!["compare", "--lambdas", "0,2"], "--lambdas"),
+        (vec!["objectives", "--sweep", "length,time"], "--sweep"),
+        (vec!["objectives", "--q", "-1"], "--q"),
+        (vec!["assign", "--weights", "1,1"], "--weights"),
+        (vec!["plan", "--satisficing", "nan"], "--satisficing"),
+    ] {
+        let out = coplan().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

@@ -302,7 +302,29 @@ fn compare_writes_both_methods_side_by_side() {
             .iter()
             .map(|v| v["length_m"].as_f64().unwrap())
             .sum();
-        assert!((total - m["total_length_m"].as_f64().unwrap()).abs() < 1e-6);
+        assert!((total - m["metrics"]["total_length_m"].as_f64().unwrap()).abs() < 1e-6);
+        // Each member's cost is on the scale compare.json states: its pair's min–max over
+        // both methods' candidates, so within [0, 1] and recomputable from it.
+        let lambda = json["lambda"].as_f64().unwrap();
+        for v in m["vehicles"].as_array().unwrap() {
+            let pair = json["cost_scale"]["pairs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|p| p["vehicle"] == v["vehicle"] && p["target"] == v["target"])
+                .expect("every member's pair is on the shared scale");
+            let hat = |x: f64, lo: &str, hi: &str| {
+                let (lo, hi) = (pair[lo].as_f64().unwrap(), pair[hi].as_f64().unwrap());
+                if hi > lo { (x - lo) / (hi - lo) } else { 0.0 }
+            };
+            let l = v["candidate_length_m"].as_f64().unwrap();
+            let e = v["candidate_exposure"].as_f64().unwrap();
+            let cost = v["cost_shared"].as_f64().unwrap();
+            assert!((-1e-9..=1.0 + 1e-9).contains(&cost), "{cost}");
+            let expected = lambda * hat(l, "length_min_m", "length_max_m")
+                + (1.0 - lambda) * hat(e, "exposure_min", "exposure_max");
+            assert!((cost - expected).abs() < 1e-12, "{cost} vs {expected}");
+        }
         let tot = m["teams"][0]["tot_s"].as_f64().unwrap();
         assert!(m["teams"][0]["earliest_tot_s"].as_f64().unwrap() <= tot + 1e-9);
         // Smoothness of the paths to their entry points: made flyable before the
