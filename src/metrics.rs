@@ -76,9 +76,7 @@ pub struct PlanMetrics {
 
 /// The metrics of `teams`, timed on `scenario`.
 pub fn plan_metrics(scenario: &Scenario, teams: &[TimedTeam]) -> PlanMetrics {
-    let bare = scenario.known_keep_out_bare();
-    let critical = KeepOut::new(bare.circles().to_vec(), Vec::new());
-    let obstacles = KeepOut::new(Vec::new(), bare.polygons().to_vec());
+    let (critical, obstacles) = split(&scenario.known_keep_out_bare());
     let teams: Vec<TeamMetrics> = teams
         .iter()
         .map(|t| team_metrics(scenario, t, &critical, &obstacles))
@@ -100,6 +98,21 @@ pub fn plan_metrics(scenario: &Scenario, teams: &[TimedTeam]) -> PlanMetrics {
         turn_radius_m: min(|m| m.turn_radius_m),
         teams,
     }
+}
+
+/// The metrics of one team.
+pub fn team_metrics_of(scenario: &Scenario, team: &TimedTeam) -> TeamMetrics {
+    let bare = scenario.known_keep_out_bare();
+    let (critical, obstacles) = split(&bare);
+    team_metrics(scenario, team, &critical, &obstacles)
+}
+
+/// The critical discs and the obstacles of `bare` as two keep-outs, for separate clearances.
+fn split(bare: &KeepOut) -> (KeepOut, KeepOut) {
+    (
+        KeepOut::new(bare.circles().to_vec(), Vec::new()),
+        KeepOut::new(Vec::new(), bare.polygons().to_vec()),
+    )
 }
 
 fn team_metrics(

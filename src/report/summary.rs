@@ -155,35 +155,47 @@ fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::Tim
     }
     let _ = writeln!(
         md,
-        "| vehicle | path source | length (km) | to entry (km) | exposure (s·km⁻⁴) | speed (m/s) | arrival (s) | entry (km) | stretch | clearance (m) |\n|---|---|---:|---:|---:|---:|---:|---|---|---:|"
+        "| vehicle | path source | length (km) | to entry (km) | flight to entry (s) | exposure (s·km⁻⁴) | speed (m/s) | arrival (s) | entry (km) | stretch | clearance (m) | turn radius (m) |\n|---|---|---:|---:|---:|---:|---:|---:|---|---|---:|---:|"
     );
-    let shapes = s.known_keep_out_bare();
-    for m in &t.members {
+    let metrics = crate::metrics::team_metrics_of(s, t);
+    for (m, mm) in t.members.iter().zip(&metrics.members) {
         let c = &plan.candidates[m.candidate];
-        let clearance = super::whole_metres_or(shapes.clearance(&m.path), "–");
+        let metres = |v: Option<f64>| v.map_or("–".to_owned(), |x| format!("{x:.0}"));
+        let clearance = match (mm.clearance_critical_m, mm.clearance_obstacle_m) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
         let _ = writeln!(
             md,
-            "| {} | {}{} | {:.2} | {:.2} | {:.4} | {:.1} | {:.1} | ({:.2}, {:.2}) | {} | {clearance} |",
+            "| {} | {}{} | {:.2} | {:.2} | {:.1} | {:.4} | {:.1} | {:.1} | ({:.2}, {:.2}) | {} | {} | {} |",
             s.vehicles()[m.vehicle].id,
             c.source,
             if m.redirected { " (entry moved)" } else { "" },
-            m.path.length() / 1000.0,
-            m.length_to_entry_m / 1000.0,
-            m.exposure,
+            mm.length_m / 1000.0,
+            mm.length_to_entry_m / 1000.0,
+            mm.flight_time_s,
+            mm.exposure,
             m.speed_mps,
             m.arrival_s,
             m.entry.x / 1000.0,
             m.entry.y / 1000.0,
-            m.stretch.as_str()
+            m.stretch.as_str(),
+            metres(clearance),
+            metres(mm.turn_radius_m)
         );
     }
-    let total_len: f64 = t.members.iter().map(|m| m.path.length()).sum();
-    let total_exp: f64 = t.members.iter().map(|m| m.exposure).sum();
+    let total_len: f64 = metrics.members.iter().map(|m| m.length_m).sum();
+    let total_exp: f64 = metrics.members.iter().map(|m| m.exposure).sum();
     let _ = writeln!(
         md,
-        "| **total** | | {:.2} | | {:.4} | | | | | |\n",
+        "| **total** | | {:.2} | | | {:.4} | | | | | | |\n",
         total_len / 1000.0,
         total_exp
+    );
+    let _ = writeln!(
+        md,
+        "Arrival spread {:.2} s. Clearance: the smallest distance up to the entry point from a known critical area or obstacle; turn radius: the tightest turn the path up to its entry point needs.\n",
+        metrics.arrival_spread_s
     );
 }
 

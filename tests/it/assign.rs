@@ -119,6 +119,17 @@ pub fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) 
 
 /// The best objective over every choice, by enumeration.
 pub fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    for_each_choice(p, |choice| {
+        if let Some(val) = evaluate(p, o, choice) {
+            best = Some(best.map_or(val, |b: f64| b.min(val)));
+        }
+    });
+    best
+}
+
+/// Calls `f` with every choice of at most one option per vehicle (None: not sent).
+pub fn for_each_choice(p: &AssignProblem, mut f: impl FnMut(&[Option<usize>])) {
     let per_vehicle: Vec<Vec<Option<usize>>> = (0..p.vehicles)
         .map(|v| {
             std::iter::once(None)
@@ -130,7 +141,6 @@ pub fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
                 .collect()
         })
         .collect();
-    let mut best: Option<f64> = None;
     let mut idx = vec![0usize; p.vehicles];
     loop {
         let choice: Vec<Option<usize>> = idx
@@ -138,13 +148,11 @@ pub fn brute_force(p: &AssignProblem, o: &AssignOptions) -> Option<f64> {
             .enumerate()
             .map(|(v, &k)| per_vehicle[v][k])
             .collect();
-        if let Some(val) = evaluate(p, o, &choice) {
-            best = Some(best.map_or(val, |b: f64| b.min(val)));
-        }
+        f(&choice);
         let mut v = 0;
         loop {
             if v == p.vehicles {
-                return best;
+                return;
             }
             idx[v] += 1;
             if idx[v] < per_vehicle[v].len() {

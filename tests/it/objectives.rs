@@ -2,7 +2,7 @@
 //! other objective's assignment; the satisficing range against enumeration; the timing stage
 //! keeping the assignment's paths when asked; the metrics recomputed from the paths.
 
-use crate::assign::{evaluate, random_problem_of};
+use crate::assign::{evaluate, for_each_choice, random_problem_of};
 use crate::support::xorshift;
 use coplan::assign::{AssignProblem, AssignStatus, assign};
 use coplan::generator::{Family, generate_sized};
@@ -153,40 +153,11 @@ fn best_ratio(p: &AssignProblem, o: &AssignOptions) -> f64 {
 
 /// Calls `f` with every choice (an option or none per vehicle) that meets `o`'s rows.
 fn for_each_feasible(p: &AssignProblem, o: &AssignOptions, mut f: impl FnMut(&[Option<usize>])) {
-    let per_vehicle: Vec<Vec<Option<usize>>> = (0..p.vehicles)
-        .map(|v| {
-            std::iter::once(None)
-                .chain(
-                    (0..p.options.len())
-                        .filter(|&i| p.options[i].vehicle.0 == v)
-                        .map(Some),
-                )
-                .collect()
-        })
-        .collect();
-    let mut idx = vec![0usize; p.vehicles];
-    loop {
-        let choice: Vec<Option<usize>> = idx
-            .iter()
-            .enumerate()
-            .map(|(v, &k)| per_vehicle[v][k])
-            .collect();
-        if evaluate(p, o, &choice).is_some() {
-            f(&choice);
+    for_each_choice(p, |choice| {
+        if evaluate(p, o, choice).is_some() {
+            f(choice);
         }
-        let mut v = 0;
-        loop {
-            if v == p.vehicles {
-                return;
-            }
-            idx[v] += 1;
-            if idx[v] < per_vehicle[v].len() {
-                break;
-            }
-            idx[v] = 0;
-            v += 1;
-        }
-    }
+    });
 }
 
 #[test]
@@ -535,5 +506,23 @@ fn bad_override_and_sweep_flags_are_named() {
         assert_eq!(out.status.code(), Some(1), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_ten_vehicle_three_target_scenario_gets_every_objective_optimal() {
+    let s = generate_sized(Family::Teams, Some(10), 0).unwrap();
+    assert_eq!((s.vehicles().len(), s.targets().len()), (10, 3));
+    for method in [Method::Field, Method::Voronoi] {
+        let set = generate_candidates(&s, method);
+        let c = compare(&s, &set.candidates, None);
+        for r in &c.runs {
+            assert!(
+                r.ok(),
+                "{method:?} {}: {}",
+                r.kind.label(),
+                r.assignment.status.as_str()
+            );
+        }
     }
 }
