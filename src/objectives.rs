@@ -331,7 +331,7 @@ pub fn front(p: &AssignProblem, base: &AssignOptions, steps: usize) -> Vec<Front
         let lengths: Vec<f64> = p.options.iter().map(|o| o.length_m).collect();
         for k in 1..steps - 1 {
             let eps = lo + (hi - lo) * k as f64 / (steps - 1) as f64;
-            let cap = crate::assign::Cap {
+            let cap = crate::assign::Cap::Options {
                 name: "epsilon_length".into(),
                 per_option: lengths.clone(),
                 at_most: eps,
@@ -340,7 +340,35 @@ pub fn front(p: &AssignProblem, base: &AssignOptions, steps: usize) -> Vec<Front
             found.extend(solve_point(p, base, TIE_BREAK, 1.0, &[cap], how));
         }
     }
-    non_dominated(found)
+    let polished = found.into_iter().map(|f| polish(p, base, f)).collect();
+    non_dominated(polished)
+}
+
+/// Benson's test: the best of L/L_max + E/E_max − A over the assignments no worse than `f` in
+/// length, exposure and reward. Any optimum of it is non-dominated (an assignment dominating
+/// it would be in the same region with a strictly smaller sum), which a weighted sum with a
+/// near-zero weight or an ε-constraint does not guarantee once the MILP's tie-breaking
+/// tolerance swallows the small term (a point with equal length and more exposure than
+/// another was reported on random instances). `f` itself when nothing better is found.
+fn polish(p: &AssignProblem, base: &AssignOptions, f: FrontPoint) -> FrontPoint {
+    let slack = |v: f64| v + 1e-9 * v.abs().max(1.0);
+    let caps = [
+        crate::assign::Cap::Options {
+            name: "polish_length".into(),
+            per_option: p.options.iter().map(|o| o.length_m).collect(),
+            at_most: slack(f.length_m),
+        },
+        crate::assign::Cap::Options {
+            name: "polish_exposure".into(),
+            per_option: p.options.iter().map(|o| o.exposure).collect(),
+            at_most: slack(f.exposure),
+        },
+        crate::assign::Cap::RewardAtLeast(f.reward - 1e-9 * f.reward.abs().max(1.0)),
+    ];
+    match solve_point(p, base, 1.0, 1.0, &caps, f.how.clone()) {
+        Some(better) if dominates(&better, &f) => better,
+        _ => f,
+    }
 }
 
 fn solve_point(

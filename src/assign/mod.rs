@@ -233,16 +233,20 @@ pub fn assign(problem: &AssignProblem, opts: &AssignOptions) -> Assignment {
     assign_capped(problem, opts, &[])
 }
 
-/// A linear cap on the chosen options: Σ_o `per_option[o]`·x_o ≤ `at_most` (an ε-constraint
-/// such as "total length ≤ ε").
+/// An extra row of the model (an ε-constraint, or a bound kept while polishing a point).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Cap {
-    /// Row name in the model (and in MPS).
-    pub name: String,
-    /// One coefficient per option of the problem.
-    pub per_option: Vec<f64>,
-    /// The right-hand side.
-    pub at_most: f64,
+pub enum Cap {
+    /// Σ_o `per_option[o]`·x_o ≤ `at_most`, e.g. total length ≤ ε.
+    Options {
+        /// Row name in the model (and in MPS).
+        name: String,
+        /// One coefficient per option of the problem.
+        per_option: Vec<f64>,
+        /// The right-hand side.
+        at_most: f64,
+    },
+    /// Acceptability (the model's rewards: targets attacked, team slots) at least this.
+    RewardAtLeast(f64),
 }
 
 /// [`assign`] with extra rows `caps` in the model.
@@ -250,16 +254,25 @@ pub fn assign_capped(problem: &AssignProblem, opts: &AssignOptions, caps: &[Cap]
     let t0 = Instant::now();
     let mut model = build(problem, opts);
     for cap in caps {
-        let coeffs = model
-            .x
-            .iter()
-            .zip(&cap.per_option)
-            .filter(|(_, a)| **a != 0.0)
-            .map(|(&x, &a)| (x, a))
-            .collect();
-        model
-            .milp
-            .row(cap.name.clone(), coeffs, milp::Sense::Le, cap.at_most);
+        match cap {
+            Cap::Options {
+                name,
+                per_option,
+                at_most,
+            } => {
+                let coeffs = model
+                    .x
+                    .iter()
+                    .zip(per_option)
+                    .filter(|(_, a)| **a != 0.0)
+                    .map(|(&x, &a)| (x, a))
+                    .collect();
+                model
+                    .milp
+                    .row(name.clone(), coeffs, milp::Sense::Le, *at_most);
+            }
+            Cap::RewardAtLeast(floor) => model::reward_floor_row(&mut model, *floor),
+        }
     }
     let settings = BnbSettings {
         node_limit: opts.node_limit as usize,

@@ -344,8 +344,22 @@ fn bottleneck_rows(
 /// reward terms (−cost of y and z) and rejectability the cost terms (cost of x).
 fn satisficing_row(m: &mut Milp, q: f64, x: &[usize], y: &[usize]) {
     let mut row: Vec<(usize, f64)> = x.iter().map(|&v| (v, q * m.cost[v])).collect();
-    let rewards =
-        (0..m.len()).filter(|v| !x.contains(v) && (y.contains(v) || m.names[*v].starts_with("z_")));
-    row.extend(rewards.map(|v| (v, m.cost[v])).collect::<Vec<_>>());
+    row.extend(reward_terms(m, x, y));
     m.row("satisficing".into(), row, Sense::Le, 0.0);
+}
+
+/// The reward variables (y and the team slots z) with their costs: Σ cost·v = −acceptability.
+fn reward_terms(m: &Milp, x: &[usize], y: &[usize]) -> Vec<(usize, f64)> {
+    (0..m.len())
+        .filter(|v| !x.contains(v) && (y.contains(v) || m.names[*v].starts_with("z_")))
+        .map(|v| (v, m.cost[v]))
+        .collect()
+}
+
+/// Acceptability ≥ `floor`: Σ cost·v ≤ −`floor` over the reward variables.
+pub(super) fn reward_floor_row(model: &mut AssignModel, floor: f64) {
+    let row = reward_terms(&model.milp, &model.x, &model.y);
+    model
+        .milp
+        .row("reward_floor".into(), row, Sense::Le, -floor);
 }

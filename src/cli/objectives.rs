@@ -72,11 +72,12 @@ pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
         );
         for (i, t) in front.iter().enumerate() {
             outln!(
-                "  {:>2} {:<28} {:>7.2} km  exposure {:>9.4}  TOT* {}",
+                "  {:>2} {:<28} {:>7.2} km  exposure {:>9.4}  reward {:.4}  TOT* {}",
                 i + 1,
                 t.point.how,
                 t.point.length_m / 1000.0,
                 t.point.exposure,
+                t.point.reward,
                 t.metrics
                     .latest_tot_s
                     .map_or("–".into(), |v| format!("{v:.1} s"))

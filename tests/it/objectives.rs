@@ -292,54 +292,59 @@ fn no_assignment_dominates_a_front_point_on_random_instances() {
     // Brute force over every assignment of small random problems: no feasible assignment is
     // better in (total length, total exposure, reward) than a reported point, and the
     // reported points do not dominate one another.
-    let mut next = xorshift(0xf0_0f_f0);
+    // The second stream found a weighted point (length weight 1) tied in length with an
+    // assignment of less exposure, before each point was polished by Benson's test: the
+    // MILP's tie-breaking tolerance had swallowed the 10⁻⁴ exposure weight.
     let (mut points, mut instances) = (0, 0);
-    for case in 0..120 {
-        let mut p = random_problem_of(&mut next, 5, 2);
-        // Continuous exposures, so that the front has more than one point.
-        for o in &mut p.options {
-            o.exposure = (next() % 1000) as f64 / 100.0;
-        }
-        let o = AssignOptions {
-            attack_all: case % 2 == 0,
-            ..AssignOptions::default()
-        };
-        let f = front(&p, &o, 6);
-        if f.is_empty() {
-            continue;
-        }
-        instances += 1;
-        points += f.len();
-        for (i, a) in f.iter().enumerate() {
-            for (j, b) in f.iter().enumerate() {
-                assert!(
-                    i == j || !dominates(a, b),
-                    "case {case}: reported points {i} and {j}"
-                );
+    for (stream, seed) in [0xf0_0f_f0u64, 0x0abc_0ff1].into_iter().enumerate() {
+        let mut next = xorshift(seed);
+        for case in 120 * stream..120 * (stream + 1) {
+            let mut p = random_problem_of(&mut next, 5, 2);
+            // Continuous exposures, so that the front has more than one point.
+            for o in &mut p.options {
+                o.exposure = (next() % 1000) as f64 / 100.0;
             }
-        }
-        for_each_feasible(&p, &o, |choice| {
-            let sum = |g: fn(&coplan::assign::AssignOption) -> f64| -> f64 {
-                choice.iter().flatten().map(|&i| g(&p.options[i])).sum()
+            let o = AssignOptions {
+                attack_all: case % 2 == 0,
+                ..AssignOptions::default()
             };
-            let any = FrontPoint {
-                how: String::new(),
-                chosen: choice.to_vec(),
-                length_m: sum(|x| x.length_m),
-                exposure: sum(|x| x.exposure),
-                reward: sides(&p, &o, choice).0,
-            };
-            for r in &f {
-                assert!(
-                    !dominates(&any, r),
-                    "case {case}: {choice:?} dominates the front point {} ({:?})",
-                    r.how,
-                    r.chosen
-                );
+            let f = front(&p, &o, 6);
+            if f.is_empty() {
+                continue;
             }
-        });
+            instances += 1;
+            points += f.len();
+            for (i, a) in f.iter().enumerate() {
+                for (j, b) in f.iter().enumerate() {
+                    assert!(
+                        i == j || !dominates(a, b),
+                        "case {case}: reported points {i} and {j}"
+                    );
+                }
+            }
+            for_each_feasible(&p, &o, |choice| {
+                let sum = |g: fn(&coplan::assign::AssignOption) -> f64| -> f64 {
+                    choice.iter().flatten().map(|&i| g(&p.options[i])).sum()
+                };
+                let any = FrontPoint {
+                    how: String::new(),
+                    chosen: choice.to_vec(),
+                    length_m: sum(|x| x.length_m),
+                    exposure: sum(|x| x.exposure),
+                    reward: sides(&p, &o, choice).0,
+                };
+                for r in &f {
+                    assert!(
+                        !dominates(&any, r),
+                        "case {case}: {choice:?} dominates the front point {} ({:?})",
+                        r.how,
+                        r.chosen
+                    );
+                }
+            });
+        }
     }
-    assert!(instances > 50, "only {instances} instances had a front");
+    assert!(instances > 100, "only {instances} instances had a front");
     assert!(
         points > 2 * instances,
         "{points} points on {instances} fronts: too few to test"
