@@ -5,7 +5,6 @@
 use crate::metrics::plan_metrics;
 use crate::plan::{Plan, plan};
 use crate::scenario::{Method, Scenario};
-use crate::timing::{Criterion, tot_star};
 
 /// One method at one λ.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -62,13 +61,7 @@ fn method_at(s: &Scenario, p: &Plan) -> MethodAt {
         method: p.method.as_str(),
         ok: p.ok(),
         tot_s: p.teams.iter().map(|t| t.tot_s).collect(),
-        earliest_tot_s: p
-            .teams
-            .iter()
-            .map(|t| {
-                tot_star(&t.coordination, t.exposure_weight, Criterion::Earliest).map(|e| e.tot_s)
-            })
-            .collect(),
+        earliest_tot_s: p.teams.iter().map(|t| t.earliest_tot_s()).collect(),
         total_length_m: metrics.total_length_m,
         total_exposure: metrics.total_exposure,
     }

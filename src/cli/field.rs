@@ -59,7 +59,7 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
     outln!("wrote {}", args.output.display());
     if let Some(path) = &args.export {
         let gamma = s.planner().field.gamma(shown.0.grid.cell_m);
-        super::write_file(path, &coplan::report::field_json(&shown.0, gamma))?;
+        super::write_file(path, &coplan::report::field_json(s, &shown.0, gamma))?;
         outln!("wrote {}", path.display());
     }
     if args.timings {

@@ -10,7 +10,6 @@ use crate::geom::{Smoothness, smoothness};
 use crate::metrics::{MemberMetrics, PlanMetrics, plan_metrics};
 use crate::plan::Plan;
 use crate::scenario::{Scenario, VehicleIx};
-use crate::timing::{Criterion, tot_star};
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -96,11 +95,7 @@ fn row<'a>(s: &Scenario, plan: &'a Plan, scale: &SharedScale) -> Row<'a> {
         .iter()
         .map(|t| (s.targets()[t.target].id.to_string(), t.tot_s))
         .collect();
-    let earliest = plan
-        .teams
-        .iter()
-        .map(|t| tot_star(&t.coordination, t.exposure_weight, Criterion::Earliest).map(|e| e.tot_s))
-        .collect();
+    let earliest = plan.teams.iter().map(|t| t.earliest_tot_s()).collect();
     let shared_cost = plan
         .teams
         .iter()

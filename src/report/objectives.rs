@@ -31,6 +31,21 @@ fn who_attacks_what(s: &Scenario, r: &Run) -> String {
     teams.join("; ")
 }
 
+/// `T1: 3, T2: 2` — the team sizes.
+fn team_sizes(r: &Run) -> String {
+    let t: Vec<String> = r
+        .metrics
+        .teams
+        .iter()
+        .map(|t| format!("{}: {}", t.target, t.members.len()))
+        .collect();
+    if t.is_empty() {
+        "–".into()
+    } else {
+        t.join(", ")
+    }
+}
+
 fn tots(r: &Run) -> String {
     let t: Vec<String> = r
         .metrics
@@ -81,15 +96,16 @@ pub fn objectives_md(s: &Scenario, c: &Comparison) -> String {
         w.targets,
         s.planner().lambda
     );
-    md.push_str("| objective | who attacks what | TOT* (s) | total length (km) | worst length (km) | total exposure | worst exposure | arrival spread (s) | status | objective value | bound | gap | nodes | wall (ms) |\n|---|---|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
+    md.push_str("| objective | who attacks what | team sizes | TOT* (s) | total length (km) | worst length (km) | total exposure | worst exposure | arrival spread (s) | status | objective value | bound | gap | nodes | wall (ms) |\n|---|---|---|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
     for r in &c.runs {
         let m = &r.metrics;
         let solved = r.assignment.chosen.iter().any(Option::is_some);
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.2} | {} | {} | {} | {} | {} | {:.1} |",
+            "| {} | {} | {} | {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.2} | {} | {} | {} | {} | {} | {:.1} |",
             r.kind.label(),
             who_attacks_what(s, r),
+            team_sizes(r),
             tots(r),
             m.total_length_m / 1000.0,
             m.worst_length_m / 1000.0,

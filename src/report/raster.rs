@@ -79,10 +79,13 @@ fn ramp(t: f64) -> [u8; 3] {
 }
 
 /// The field export of the file contract: `{ nx, ny, cell_m, origin_m, kind, u, fixed }`, row
-/// major (index j·nx + i).
-pub fn field_json(field: &Field, gamma: f64) -> String {
+/// major (index j·nx + i), with `gamma` and the scenario's provenance (`coplan_version`,
+/// `scenario_sha256`, `options`).
+pub fn field_json(scenario: &crate::scenario::Scenario, field: &Field, gamma: f64) -> String {
     #[derive(serde::Serialize)]
     struct Export<'a> {
+        #[serde(flatten)]
+        provenance: super::plan_json::Provenance<'a>,
         nx: usize,
         ny: usize,
         cell_m: f64,
@@ -100,6 +103,7 @@ pub fn field_json(field: &Field, gamma: f64) -> String {
     };
     let g = &field.grid;
     let export = Export {
+        provenance: super::plan_json::provenance(scenario),
         nx: g.nx,
         ny: g.ny,
         cell_m: g.cell_m,

@@ -129,6 +129,31 @@ pub struct TimedTeam {
     pub rejected: Vec<String>,
 }
 
+impl TimedTeam {
+    /// The earliest time the team could arrive together: the earliest common arrival over the
+    /// members' candidates as the coordination functions saw them, or on the paths flown when
+    /// those arrive earlier (a redirected entry point can shorten a path, so TOT* on the flown
+    /// paths can precede the candidates' earliest common time). None without either.
+    pub fn earliest_tot_s(&self) -> Option<f64> {
+        let on_candidates = super::coordination::tot_star(
+            &self.coordination,
+            self.exposure_weight,
+            Criterion::Earliest,
+        )
+        .map(|e| e.tot_s);
+        let on_flown = self
+            .members
+            .iter()
+            .zip(&self.coordination)
+            .map(|(m, o)| o.depart_s + m.length_to_entry_m / o.v_max)
+            .reduce(f64::max);
+        match (on_candidates, on_flown) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+}
+
 /// Timing of every team: `assigned[v]` is the target of vehicle `v` (None: not sent);
 /// `candidates` is the table the assignment chose from; `chosen[v]` is the candidate the
 /// assignment chose for vehicle `v` (empty: no preference). With `[planner.timing]

@@ -67,39 +67,49 @@ fn every_objective_is_optimal_and_best_on_its_own_measure_on_60_random_scenarios
         let p = AssignProblem::from_candidates(&s, &set.candidates);
         let c = compare(&s, &set.candidates, None);
         assert!(c.runs.len() >= 4, "seed {seed}: {} runs", c.runs.len());
-        for mine in &c.runs {
-            if mine.assignment.status == AssignStatus::Infeasible {
-                continue;
-            }
-            assert_eq!(
-                mine.assignment.status,
-                AssignStatus::Optimal,
-                "seed {seed}: {} not optimal",
-                mine.kind.label()
-            );
-            let own = measure(&p, &mine.options, &mine.assignment.chosen).unwrap_or_else(|| {
-                panic!("seed {seed}: {} breaks its own rows", mine.kind.label())
-            });
-            assert!(
-                (own - mine.assignment.objective).abs() <= 1e-6 * own.abs().max(1.0),
-                "seed {seed}: {} reports {} but its choice measures {own}",
-                mine.kind.label(),
-                mine.assignment.objective
-            );
-            for other in &c.runs {
-                if let Some(theirs) = measure(&p, &mine.options, &other.assignment.chosen) {
-                    compared += 1;
-                    assert!(
-                        theirs >= own - 1e-6 * own.abs().max(1.0),
-                        "seed {seed}: {}'s assignment beats {} on its own measure: {theirs} < {own}",
-                        other.kind.label(),
-                        mine.kind.label()
-                    );
-                }
+        compared += each_best_on_its_own_measure(&p, &c, &format!("seed {seed}"));
+    }
+    assert!(compared > 600, "only {compared} comparisons were made");
+}
+
+/// Checks that every run of `c` is optimal (or infeasible), that its reported objective is its
+/// choice's measure, and that no other run's assignment meeting its rows measures less;
+/// returns the comparisons made.
+fn each_best_on_its_own_measure(
+    p: &AssignProblem,
+    c: &coplan::objectives::Comparison,
+    what: &str,
+) -> usize {
+    let mut compared = 0;
+    for mine in &c.runs {
+        if mine.assignment.status == AssignStatus::Infeasible {
+            continue;
+        }
+        let label = mine.kind.label();
+        assert_eq!(
+            mine.assignment.status,
+            AssignStatus::Optimal,
+            "{what}: {label} not optimal"
+        );
+        let own = measure(p, &mine.options, &mine.assignment.chosen)
+            .unwrap_or_else(|| panic!("{what}: {label} breaks its own rows"));
+        assert!(
+            (own - mine.assignment.objective).abs() <= 1e-6 * own.abs().max(1.0),
+            "{what}: {label} reports {} but its choice measures {own}",
+            mine.assignment.objective
+        );
+        for other in &c.runs {
+            if let Some(theirs) = measure(p, &mine.options, &other.assignment.chosen) {
+                compared += 1;
+                assert!(
+                    theirs >= own - 1e-6 * own.abs().max(1.0),
+                    "{what}: {}'s assignment beats {label} on its own measure: {theirs} < {own}",
+                    other.kind.label()
+                );
             }
         }
     }
-    assert!(compared > 600, "only {compared} comparisons were made");
+    compared
 }
 
 #[test]
@@ -515,7 +525,7 @@ fn bad_override_and_sweep_flags_are_named() {
 }
 
 #[test]
-fn a_ten_vehicle_three_target_scenario_gets_every_objective_optimal() {
+fn two_targets_and_a_ten_by_three_scenario_get_every_objective_optimal_and_best_on_its_own() {
     let s = generate_sized(Family::Teams, Some(10), 0).unwrap();
     assert_eq!((s.vehicles().len(), s.targets().len()), (10, 3));
     for method in [Method::Field, Method::Voronoi] {
@@ -530,4 +540,63 @@ fn a_ten_vehicle_three_target_scenario_gets_every_objective_optimal() {
             );
         }
     }
+}
+
+#[test]
+fn the_lambda_sweep_replans_at_each_lambda_and_never_reports_tot_before_the_earliest() {
+    // At λ = 0 the Voronoi plan's redirected entry points once made TOT* (402.3 s) earlier
+    // than the "earliest possible" TOT on the candidates (404.2 s): the earliest now counts
+    // the flown paths too.
+    let s = coplan::Scenario::paper().unwrap();
+    let points = coplan::sweep::lambda_sweep(&s, &[0.0, 0.5, 1.0]).unwrap();
+    for p in &points {
+        for m in &p.methods {
+            assert!(m.ok, "λ {} {}", p.lambda, m.method);
+            for (tot, earliest) in m.tot_s.iter().zip(&m.earliest_tot_s) {
+                let (tot, earliest) = (tot.unwrap(), earliest.unwrap());
+                assert!(
+                    earliest <= tot + 1e-9,
+                    "λ {} {}: {earliest} > {tot}",
+                    p.lambda,
+                    m.method
+                );
+            }
+        }
+    }
+    // The sweep's λ = 0.5 is the scenario's own λ: the same plans as `plan`.
+    for (m, method) in points[1]
+        .methods
+        .iter()
+        .zip([Method::Field, Method::Voronoi])
+    {
+        let direct = plan(&s, method);
+        assert_eq!(
+            m.tot_s,
+            direct.teams.iter().map(|t| t.tot_s).collect::<Vec<_>>()
+        );
+        assert!((m.total_length_m - direct.flown_length_m()).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn the_objectives_suite_manifest_loads_with_one_configuration_per_objective() {
+    let path = std::path::Path::new("problems/suite/objectives.toml");
+    let suite = coplan::suite::Suite::load(path).unwrap();
+    let runs = suite.runs();
+    assert_eq!(runs.len(), 36 * 4);
+    let names: Vec<&str> = suite
+        .manifest
+        .configurations
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "weighted",
+            "minmax-length",
+            "minmax-arrival",
+            "weighted-kept"
+        ]
+    );
 }
