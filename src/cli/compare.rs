@@ -1,7 +1,7 @@
 //! `coplan compare`: both generators on one scenario, side by side (`compare.md`,
 //! `compare.json`, `compare.svg`).
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use coplan::Scenario;
 use coplan::plan::plan;
 use coplan::report;
@@ -37,7 +37,12 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
         ("compare.svg", report::compare_svg(s, &plans)),
     ];
     let lambdas = match &args.lambdas {
-        Some(text) => Some(parse_lambdas(text)?),
+        Some(text) => Some(super::overrides::parse_numbers(
+            "--lambdas",
+            text,
+            |l| (0.0..=1.0).contains(&l),
+            "in [0, 1]",
+        )?),
         None => args.lambda_sweep.then(coplan::sweep::default_lambdas),
     };
     if let Some(lambdas) = &lambdas {
@@ -95,21 +100,4 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
     } else {
         super::nothing_usable(format!("compare: plan not OK ({})", failed.join("; ")))
     })
-}
-
-/// "0,0.25,1" as λ values, each in [0, 1].
-fn parse_lambdas(text: &str) -> Result<Vec<f64>> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|x| x.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| {
-            anyhow::anyhow!(
-                "--lambdas {text:?}: give comma-separated numbers in [0, 1], e.g. 0,0.5,1"
-            )
-        })?;
-    if v.is_empty() || v.iter().any(|l| !(0.0..=1.0).contains(l)) {
-        bail!("--lambdas {text:?}: every λ must lie in [0, 1]");
-    }
-    Ok(v)
 }

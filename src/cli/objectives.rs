@@ -125,18 +125,9 @@ pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// `--q 0.5,1,2`: satisficing levels, each ≥ 0.
 fn parse_levels(text: &str) -> Result<Vec<f64>> {
-    let levels: Vec<f64> = text
-        .split(',')
-        .map(|x| x.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| {
-            anyhow::anyhow!("--q {text:?}: give comma-separated numbers ≥ 0, e.g. 0.5,1,2")
-        })?;
-    if levels.iter().any(|q| !q.is_finite() || *q < 0.0) {
-        bail!("--q {text:?}: every q must be finite and ≥ 0");
-    }
-    Ok(levels)
+    super::overrides::parse_numbers("--q", text, |q| q >= 0.0, "≥ 0")
 }
 
 /// Every scenario file of `dir` (`.toml`, `.json`, by name), each compared as one file would

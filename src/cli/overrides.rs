@@ -82,3 +82,22 @@ pub fn parse_weights(w: &str) -> Result<AssignWeights> {
         targets: v[3],
     })
 }
+
+/// A comma-separated list of numbers for `flag`, each meeting `valid` (described by `rule`,
+/// e.g. "in [0, 1]"), as in `--lambdas 0,0.5,1`.
+pub fn parse_numbers(
+    flag: &str,
+    text: &str,
+    valid: impl Fn(f64) -> bool,
+    rule: &str,
+) -> Result<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .with_context(|| format!("{flag} {text:?}: give comma-separated numbers {rule}"))?;
+    if v.is_empty() || v.iter().any(|&x| !x.is_finite() || !valid(x)) {
+        bail!("{flag} {text:?}: every value must be finite and {rule}");
+    }
+    Ok(v)
+}

@@ -31,13 +31,13 @@ fn who_attacks_what(s: &Scenario, r: &Run) -> String {
     teams.join("; ")
 }
 
-/// `T1: 3, T2: 2` — the team sizes.
-fn team_sizes(r: &Run) -> String {
+/// One cell per team, `T1: …, T2: …`, or `–` without teams.
+fn per_team(r: &Run, cell: impl Fn(&crate::metrics::TeamMetrics) -> String) -> String {
     let t: Vec<String> = r
         .metrics
         .teams
         .iter()
-        .map(|t| format!("{}: {}", t.target, t.members.len()))
+        .map(|t| format!("{}: {}", t.target, cell(t)))
         .collect();
     if t.is_empty() {
         "–".into()
@@ -46,22 +46,14 @@ fn team_sizes(r: &Run) -> String {
     }
 }
 
+/// `T1: 3, T2: 2` — the team sizes.
+fn team_sizes(r: &Run) -> String {
+    per_team(r, |t| t.members.len().to_string())
+}
+
+/// `T1: 339.4, T2: –` — TOT* per team, s.
 fn tots(r: &Run) -> String {
-    let t: Vec<String> = r
-        .metrics
-        .teams
-        .iter()
-        .map(|t| {
-            t.tot_s.map_or(format!("{}: –", t.target), |v| {
-                format!("{}: {v:.1}", t.target)
-            })
-        })
-        .collect();
-    if t.is_empty() {
-        "–".into()
-    } else {
-        t.join(", ")
-    }
+    per_team(r, |t| t.tot_s.map_or("–".into(), |v| format!("{v:.1}")))
 }
 
 fn status(r: &Run) -> String {
