@@ -322,52 +322,98 @@ fn report_unflyable(stages: &mut [Stage], unflyable: &[Candidate]) {
     }
 }
 
+/// Most times the assignment is solved again with a smaller team for a target whose entry
+/// points could not be spread.
+const TEAM_CAPS: usize = 8;
+
 /// The assignment and timing stages over `out.candidates`; skipped when a stage before them
-/// failed.
+/// failed. When a team's entry points cannot be spread the configured angle apart
+/// (`entry_crowded`: too many members for the clear approaches to its detection circle), the
+/// assignment is solved again with that target's team capped one member smaller, while the
+/// cap stays at or above its `team_min` (at most [`TEAM_CAPS`] times); the assign stage's
+/// notes say so, and its optimum is then that of the capped model.
 fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
     if !out.ok() {
         return;
     }
     let t0 = Instant::now();
-    let problem = AssignProblem::from_candidates(scenario, &out.candidates);
-    let a = assign(&problem, opts);
-    let ok = matches!(
-        a.status,
-        AssignStatus::Optimal | AssignStatus::Feasible { .. }
-    );
-    out.stages.push(Stage {
-        name: StageName::Assign,
-        status: match a.status {
-            AssignStatus::Optimal => StageStatus::Ok,
-            AssignStatus::Feasible { .. } => StageStatus::Partial(a.unproven().unwrap_or_default()),
-            _ => StageStatus::Failed(assign_reason(a.status, &out.candidates)),
-        },
-        wall_ms: t0.elapsed().as_secs_f64() * 1e3,
-        notes: Vec::new(),
-    });
-    out.assigned = assigned_targets(scenario, &out.candidates, &a);
-    let chosen = a.chosen.clone();
-    out.assignment = Some(a);
-    if !ok {
+    let mut problem = AssignProblem::from_candidates(scenario, &out.candidates);
+    let mut notes = Vec::new();
+    let mut timing_ms = 0.0;
+    loop {
+        let a = assign(&problem, opts);
+        let ok = matches!(
+            a.status,
+            AssignStatus::Optimal | AssignStatus::Feasible { .. }
+        );
+        let assign_stage = Stage {
+            name: StageName::Assign,
+            status: match a.status {
+                AssignStatus::Optimal => StageStatus::Ok,
+                AssignStatus::Feasible { .. } => {
+                    StageStatus::Partial(a.unproven().unwrap_or_default())
+                }
+                _ => StageStatus::Failed(assign_reason(a.status, &out.candidates)),
+            },
+            wall_ms: t0.elapsed().as_secs_f64() * 1e3 - timing_ms,
+            notes: notes.clone(),
+        };
+        out.assigned = assigned_targets(scenario, &out.candidates, &a);
+        let chosen = a.chosen.clone();
+        out.assignment = Some(a);
+        if !ok {
+            out.stages.push(assign_stage);
+            return;
+        }
+        let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned, &chosen);
+        timing_ms += wall_ms;
+        if notes.len() < TEAM_CAPS {
+            if let Some(note) = cap_crowded_team(scenario, &mut problem, &teams) {
+                notes.push(note);
+                continue;
+            }
+        }
+        let failed: Vec<String> = teams
+            .iter()
+            .filter(|t| t.status != TeamStatus::Ok)
+            .map(|t| team_reason(scenario, t))
+            .collect();
+        out.stages.push(assign_stage);
+        out.stages.push(Stage {
+            name: StageName::Timing,
+            status: if failed.is_empty() {
+                StageStatus::Ok
+            } else {
+                StageStatus::Failed(failed.join("; "))
+            },
+            wall_ms: timing_ms,
+            notes: Vec::new(),
+        });
+        out.teams = teams;
         return;
     }
-    let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned, &chosen);
-    let failed: Vec<String> = teams
-        .iter()
-        .filter(|t| t.status != TeamStatus::Ok)
-        .map(|t| team_reason(scenario, t))
-        .collect();
-    out.stages.push(Stage {
-        name: StageName::Timing,
-        status: if failed.is_empty() {
-            StageStatus::Ok
-        } else {
-            StageStatus::Failed(failed.join("; "))
-        },
-        wall_ms,
-        notes: Vec::new(),
-    });
-    out.teams = teams;
+}
+
+/// For the first team whose entry points could not be spread and that can lose a member,
+/// caps its target's team one smaller in `problem`; the note saying so.
+fn cap_crowded_team(
+    scenario: &Scenario,
+    problem: &mut AssignProblem,
+    teams: &[TimedTeam],
+) -> Option<String> {
+    let team = teams.iter().find(|t| {
+        t.status == TeamStatus::EntryCrowded
+            && t.vehicles.len() as u32 > problem.targets[t.target.0].team_min.max(1)
+    })?;
+    let n = team.vehicles.len() as u32;
+    problem.targets[team.target.0].team_max = n - 1;
+    Some(format!(
+        "{}: the entry points of {n} members could not be spread {}° apart; \
+         the assignment was solved again with the team capped at {}",
+        scenario.targets()[team.target].id,
+        scenario.planner().timing.entry_separation_deg,
+        n - 1
+    ))
 }
 
 /// Target index of each vehicle from the assignment's chosen options (one option per

@@ -600,3 +600,30 @@ fn the_objectives_suite_manifest_loads_with_one_configuration_per_objective() {
         ]
     );
 }
+
+#[test]
+fn a_team_too_crowded_to_spread_is_capped_and_the_assignment_solved_again() {
+    // The objectives suite's teams-25-2 under min-max arrival: 13 members for T1, whose
+    // entry points could not be spread 20° apart, failed the plan; the assignment is now
+    // solved again with the team capped until the timing stage can spread it.
+    let s = generate_sized(Family::Teams, Some(25), 2).unwrap();
+    let mut file = s.file().clone();
+    file.planner.assign.objective = coplan::scenario::Objective::MinmaxArrival;
+    let s = coplan::Scenario::new(file, s.name()).unwrap();
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let assign = p
+        .stages
+        .iter()
+        .find(|st| st.name == coplan::plan::StageName::Assign)
+        .unwrap();
+    assert!(
+        assign.notes.iter().any(|n| n.contains("capped at")),
+        "{:?}",
+        assign.notes
+    );
+    for t in &p.teams {
+        let target = &s.targets()[t.target];
+        assert!(t.members.len() as u32 >= target.team_min);
+    }
+}
