@@ -322,16 +322,19 @@ fn report_unflyable(stages: &mut [Stage], unflyable: &[Candidate]) {
     }
 }
 
-/// Most times the assignment is solved again with a smaller team for a target whose entry
+/// Most times the assignment is solved again with smaller teams for targets whose entry
 /// points could not be spread.
-const TEAM_CAPS: usize = 8;
+const TEAM_CAPS: usize = 4;
 
 /// The assignment and timing stages over `out.candidates`; skipped when a stage before them
-/// failed. When a team's entry points cannot be spread the configured angle apart
-/// (`entry_crowded`: too many members for the clear approaches to its detection circle), the
-/// assignment is solved again with that target's team capped one member smaller, while the
-/// cap stays at or above its `team_min` (at most [`TEAM_CAPS`] times); the assign stage's
-/// notes say so, and its optimum is then that of the capped model.
+/// failed. When teams' entry points cannot be spread the configured angle apart
+/// (`entry_crowded`: too many members for the clear approaches to a detection circle), the
+/// assignment is solved again with each such target's team capped a quarter smaller (at
+/// least one member, never below its `team_min`), at most [`TEAM_CAPS`] times; the assign
+/// stage's notes say so, and its optimum is then that of the capped model. A timing failure
+/// proves nothing about smaller teams, so this is a fallback, not an exact cut: without it
+/// the plan failed (the min-max objectives, which send every vehicle a slot reward pays for,
+/// on fleets of 25 and 50).
 fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
     if !out.ok() {
         return;
@@ -394,26 +397,38 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
     }
 }
 
-/// For the first team whose entry points could not be spread and that can lose a member,
-/// caps its target's team one smaller in `problem`; the note saying so.
+/// Caps in `problem` the team of every target whose entry points could not be spread and that
+/// can lose a member, a quarter smaller (rounded up, at least one member); the note saying
+/// so, None when no team was capped.
 fn cap_crowded_team(
     scenario: &Scenario,
     problem: &mut AssignProblem,
     teams: &[TimedTeam],
 ) -> Option<String> {
-    let team = teams.iter().find(|t| {
-        t.status == TeamStatus::EntryCrowded
-            && t.vehicles.len() as u32 > problem.targets[t.target.0].team_min.max(1)
-    })?;
-    let n = team.vehicles.len() as u32;
-    problem.targets[team.target.0].team_max = n - 1;
-    Some(format!(
-        "{}: the entry points of {n} members could not be spread {}° apart; \
-         the assignment was solved again with the team capped at {}",
-        scenario.targets()[team.target].id,
-        scenario.planner().timing.entry_separation_deg,
-        n - 1
-    ))
+    let mut capped = Vec::new();
+    for t in teams
+        .iter()
+        .filter(|t| t.status == TeamStatus::EntryCrowded)
+    {
+        let target = &mut problem.targets[t.target.0];
+        let n = t.vehicles.len() as u32;
+        let cap = n.saturating_sub(n.div_ceil(4)).max(target.team_min).max(1);
+        if cap < n {
+            target.team_max = cap;
+            capped.push(format!(
+                "{} from {n} to {cap}",
+                scenario.targets()[t.target].id
+            ));
+        }
+    }
+    (!capped.is_empty()).then(|| {
+        format!(
+            "entry points could not be spread {}° apart; the assignment was solved again with \
+             the teams capped: {}",
+            scenario.planner().timing.entry_separation_deg,
+            capped.join(", ")
+        )
+    })
 }
 
 /// Target index of each vehicle from the assignment's chosen options (one option per

@@ -618,7 +618,10 @@ fn a_team_too_crowded_to_spread_is_capped_and_the_assignment_solved_again() {
         .find(|st| st.name == coplan::plan::StageName::Assign)
         .unwrap();
     assert!(
-        assign.notes.iter().any(|n| n.contains("capped at")),
+        assign
+            .notes
+            .iter()
+            .any(|n| n.contains("the teams capped: T1 from 13 to")),
         "{:?}",
         assign.notes
     );
