@@ -581,6 +581,14 @@ fn aggregated_runs(c: &Comparison) -> Vec<&Run> {
     runs
 }
 
+/// An aggregated run's objective: satisficing under one name whatever its level.
+fn aggregated_name(kind: Kind) -> String {
+    match kind {
+        Kind::Satisficing(_) => "satisficing q_max".to_owned(),
+        k => k.label(),
+    }
+}
+
 /// Aggregates the comparisons of many instances (name, comparison).
 pub fn aggregate(items: &[(String, Comparison)]) -> Aggregate {
     let mut instances = Vec::new();
@@ -600,14 +608,16 @@ pub fn aggregate(items: &[(String, Comparison)]) -> Aggregate {
             ));
             continue;
         }
+        let kinds: Vec<String> = runs.iter().map(|r| aggregated_name(r.kind)).collect();
+        if !names.is_empty() && kinds != names {
+            skipped.push((
+                name.clone(),
+                format!("other objectives ({})", kinds.join(", ")),
+            ));
+            continue;
+        }
         if names.is_empty() {
-            names = runs
-                .iter()
-                .map(|r| match r.kind {
-                    Kind::Satisficing(_) => "satisficing q_max".to_owned(),
-                    k => k.label(),
-                })
-                .collect();
+            names = kinds;
         }
         instances.push(name.clone());
         table.push(values.into_iter().flatten().collect());

@@ -371,7 +371,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned, &chosen);
         timing_ms += wall_ms;
         if notes.len() < TEAM_CAPS {
-            if let Some(note) = cap_crowded_team(scenario, &mut problem, &teams) {
+            if let Some(note) = cap_crowded_teams(scenario, &mut problem, &teams) {
                 notes.push(note);
                 continue;
             }
@@ -400,7 +400,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
 /// Caps in `problem` the team of every target whose entry points could not be spread and that
 /// can lose a member, a quarter smaller (rounded up, at least one member); the note saying
 /// so, None when no team was capped.
-fn cap_crowded_team(
+fn cap_crowded_teams(
     scenario: &Scenario,
     problem: &mut AssignProblem,
     teams: &[TimedTeam],

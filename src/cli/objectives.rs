@@ -39,13 +39,6 @@ pub struct ObjectivesArgs {
 pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
     let method = args.method.unwrap_or(s.planner().method);
     let levels = args.q.as_deref().map(parse_levels).transpose()?;
-    let set = generate_candidates(s, method);
-    if let Some(st) = set.stages.iter().find(|st| !st.ok()) {
-        return Ok(super::nothing_usable(format!(
-            "objectives: {}: {}",
-            st.name, st.status
-        )));
-    }
     if let Some(sweep) = &args.sweep {
         let terms: Vec<&str> = sweep.split(',').map(str::trim).collect();
         if terms != ["length", "exposure"] && terms != ["exposure", "length"] {
@@ -56,6 +49,13 @@ pub fn run(s: &Scenario, args: &ObjectivesArgs) -> Result<ExitCode> {
         if !(2..=200).contains(&args.steps) {
             bail!("--steps {}: give 2 to 200 weighted points", args.steps);
         }
+    }
+    let set = generate_candidates(s, method);
+    if let Some(st) = set.stages.iter().find(|st| !st.ok()) {
+        return Ok(super::nothing_usable(format!(
+            "objectives: {}: {}",
+            st.name, st.status
+        )));
     }
     let c = compare(s, &set.candidates, levels.as_deref());
     let dir = super::report_dir(&args.output, s);

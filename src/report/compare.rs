@@ -96,14 +96,8 @@ fn row<'a>(s: &Scenario, plan: &'a Plan, scale: &SharedScale) -> Row<'a> {
         .map(|t| (s.targets()[t.target].id.to_string(), t.tot_s))
         .collect();
     let earliest = plan.teams.iter().map(|t| t.earliest_tot_s()).collect();
-    let shared_cost = plan
-        .teams
-        .iter()
-        .flat_map(|t| &t.members)
-        .map(|m| {
-            let c = &plan.candidates[m.candidate];
-            scale.cost(&c.vehicle.0, &c.target.0, c.length_m, c.exposure)
-        })
+    let shared_cost = flown_candidates(plan)
+        .map(|c| scale.cost(&c.vehicle.0, &c.target.0, c.length_m, c.exposure))
         .collect();
     // Each path up to its entry point, the part flown before the time over target.
     let each: Vec<Smoothness> = plan
@@ -137,18 +131,18 @@ fn row<'a>(s: &Scenario, plan: &'a Plan, scale: &SharedScale) -> Row<'a> {
     }
 }
 
+/// The candidate each member of `plan` flies, team by team (the order of its metrics'
+/// members).
+fn flown_candidates(plan: &Plan) -> impl Iterator<Item = &crate::candidates::Candidate> {
+    plan.teams
+        .iter()
+        .flat_map(|t| &t.members)
+        .map(|m| &plan.candidates[m.candidate])
+}
+
 impl Row<'_> {
     fn members(&self) -> impl Iterator<Item = &MemberMetrics> {
         self.metrics.teams.iter().flat_map(|t| &t.members)
-    }
-
-    /// The candidate each member flies, in the order of `metrics`' members.
-    fn flown_candidates(&self) -> impl Iterator<Item = &crate::candidates::Candidate> {
-        self.plan
-            .teams
-            .iter()
-            .flat_map(|t| &t.members)
-            .map(|m| &self.plan.candidates[m.candidate])
     }
 
     fn total_shared_cost(&self) -> f64 {
@@ -170,7 +164,7 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
                 "method": p.method.as_str(),
                 "status": p.status(),
                 "teams": r.tots.iter().zip(&r.earliest).map(|((t, tot), e)| json!({"target": t, "tot_s": tot, "earliest_tot_s": e})).collect::<Vec<_>>(),
-                "vehicles": r.members().zip(&r.shared_cost).zip(r.flown_candidates()).map(|((m, c), cand)| json!({
+                "vehicles": r.members().zip(&r.shared_cost).zip(flown_candidates(p)).map(|((m, c), cand)| json!({
                     "vehicle": m.vehicle, "target": m.target, "length_m": m.length_m,
                     "exposure": m.exposure, "flight_time_s": m.flight_time_s,
                     "candidate": cand.source.to_string(),

@@ -271,10 +271,12 @@ fn time_team(
     let restricted: Vec<Options> = all
         .iter()
         .zip(kept)
-        .map(|(o, k)| match k {
-            Some(c) if o.index.contains(c) => o.only(*c),
-            _ => o.clone(),
-        })
+        .map(
+            |(o, k)| match k.and_then(|c| o.index.iter().position(|&i| i == c)) {
+                Some(at) => o.only(at),
+                None => o.clone(),
+            },
+        )
         .collect();
     if restricted.iter().zip(&all).all(|(r, a)| r.index == a.index) {
         return time_team_on(scenario, candidates, keep_out, target, vehicles, all);
@@ -401,9 +403,8 @@ fn member_options_of(
 }
 
 impl Options {
-    /// Only candidate `c` (which must be one of these).
-    fn only(&self, c: usize) -> Self {
-        let k = self.index.iter().position(|&i| i == c).unwrap_or(0);
+    /// Only the option at position `k`.
+    fn only(&self, k: usize) -> Self {
         Self {
             index: vec![self.index[k]],
             paths: vec![self.paths[k].clone()],

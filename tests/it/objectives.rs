@@ -286,8 +286,19 @@ fn plan_metrics_match_an_independent_computation_from_the_paths() {
                     mt.vehicle
                 );
                 assert!(got > 0.0, "a flown path enters a critical area");
-                let arrival = mm.arrival_s;
-                assert_eq!(mt.arrival_s, arrival);
+                // Flight time from the path to its entry point and the member's speed.
+                let to_entry_m: f64 = to_entry
+                    .points
+                    .windows(2)
+                    .map(|w| ((w[1].x - w[0].x).powi(2) + (w[1].y - w[0].y).powi(2)).sqrt())
+                    .sum();
+                let flight = to_entry_m / mm.speed_mps;
+                assert!(
+                    (mt.flight_time_s - flight).abs() < 1e-6 * flight,
+                    "{method:?} {}: {} vs {flight}",
+                    mt.vehicle,
+                    mt.flight_time_s
+                );
             }
             let arrivals: Vec<f64> = team.members.iter().map(|mm| mm.arrival_s).collect();
             let spread = arrivals.iter().cloned().fold(f64::MIN, f64::max)
