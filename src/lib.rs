@@ -7,6 +7,7 @@
 
 pub mod assign;
 pub mod candidates;
+pub(crate) mod convex;
 pub mod cost;
 pub mod error;
 pub mod field;
@@ -16,6 +17,7 @@ pub mod generator;
 pub mod geom;
 pub mod metrics;
 pub mod objectives;
+pub mod parallel;
 pub mod plan;
 pub mod progress;
 pub mod report;

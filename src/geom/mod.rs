@@ -7,6 +7,7 @@
 
 mod circle;
 mod depart;
+mod homotopy;
 mod keepout;
 mod point;
 mod polygon;
@@ -14,6 +15,7 @@ mod polyline;
 
 pub use circle::Circle;
 pub use depart::{depart, departure_length, fillet};
+pub use homotopy::{interior_point, same_homotopy, winding_number};
 pub use keepout::{KeepOut, Shape};
 pub use point::{Point, num};
 pub use polygon::{Polygon, PolygonError};

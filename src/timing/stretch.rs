@@ -19,48 +19,16 @@
 //! seed gets a small sine detour on whichever side is clear. Iteration stops on the true
 //! length. Coordinates are scaled by L* so the solver sees numbers of order one.
 
+pub use crate::convex::Corridor;
+use crate::convex::{
+    self, Coord, Frame, Lin, Quadratic, Rows, add_box_rows, add_fixed_point_rows,
+    add_keep_out_rows, fixed_points,
+};
 use crate::gate::TRACKING_MARGIN_M;
 pub use crate::geom::flyable_radius;
 use crate::geom::flyable_radius_leaving;
-use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
-use std::collections::BTreeMap;
+use crate::geom::{Circle, Point, Polyline};
 use std::ops::RangeInclusive;
-
-/// Where a reshaped section may go.
-#[derive(Debug, Clone)]
-pub struct Corridor<'a> {
-    /// Hard keep-out (critical areas, obstacles).
-    pub keep_out: &'a KeepOut,
-    /// Further discs the section's interior must not enter (the target's detection circle,
-    /// which the section may only touch at its fixed end).
-    pub avoid: Vec<Circle>,
-    /// Lower-left corner of the battlefield, m.
-    pub area_min: Point,
-    /// Upper-right corner of the battlefield, m.
-    pub area_max: Point,
-}
-
-impl Corridor<'_> {
-    fn circles(&self) -> impl Iterator<Item = &Circle> {
-        self.keep_out.circles().iter().chain(&self.avoid)
-    }
-
-    /// `path` stays in the battlefield and out of every keep-out region and avoided disc
-    /// (exact geometry).
-    pub fn admits(&self, path: &Polyline) -> bool {
-        let inside = |p: &Point| {
-            p.x >= self.area_min.x - 1e-9
-                && p.y >= self.area_min.y - 1e-9
-                && p.x <= self.area_max.x + 1e-9
-                && p.y <= self.area_max.y + 1e-9
-        };
-        path.points.iter().all(inside)
-            && self.keep_out.path_is_clear(path)
-            && self.avoid.iter().all(|c| path.clearance(c) >= -1e-6)
-    }
-}
 
 /// Solves without a 1 % gain in the flyable radius after which smoothing stops.
 const STALL_SOLVES: usize = 8;
@@ -157,7 +125,7 @@ pub fn stretch(
     if !corridor.admits(&x) {
         return Err(StretchFailure::InfeasibleStart);
     }
-    let fixed = fixed_points(&x, settings);
+    let fixed = fixed_points(&x, settings.fixed_start_m, settings.start_heading.is_some());
     let r = settings.useless_below_radius_m;
     if beyond_curvature_bound(&x, fixed, target_m, settings.tolerance, r) {
         return Err(StretchFailure::CurvatureBound);
@@ -308,73 +276,9 @@ fn seed_detour(x: &Polyline, target_m: f64, corridor: &Corridor, fixed: usize) -
     x.clone()
 }
 
-/// Scaled coordinates: z = (p − origin)/scale.
-struct Frame {
-    origin: Point,
-    scale: f64,
-}
-
-impl Frame {
-    fn to(&self, p: Point) -> Point {
-        (p - self.origin) * (1.0 / self.scale)
-    }
-    fn from(&self, z: Point) -> Point {
-        self.origin + z * self.scale
-    }
-}
-
-/// A coordinate of a waypoint: a variable (free interior point) or a constant (fixed end).
-#[derive(Clone, Copy)]
-enum Coord {
-    Var(usize),
-    Const(f64),
-}
-
-/// A linear expression Σ aᵢxᵢ + c.
-#[derive(Default, Clone)]
-struct Lin {
-    terms: Vec<(usize, f64)>,
-    constant: f64,
-}
-
-impl Lin {
-    fn add(&mut self, c: Coord, a: f64) {
-        match c {
-            Coord::Var(i) => self.terms.push((i, a)),
-            Coord::Const(v) => self.constant += a * v,
-        }
-    }
-}
-
-/// Rows of Ax + s = b in one cone block.
-#[derive(Default)]
-struct Rows {
-    rows: Vec<Lin>,
-    rhs: Vec<f64>,
-}
-
-impl Rows {
-    /// e ≤ 0 (non-negative cone: s = −e ≥ 0).
-    fn le(&mut self, e: Lin) {
-        self.rhs.push(-e.constant);
-        self.rows.push(e);
-    }
-    /// s = e in a second-order cone: rows −e with b = constant.
-    fn cone_member(&mut self, e: Lin) {
-        self.rhs.push(e.constant);
-        let neg = Lin {
-            terms: e.terms.iter().map(|&(i, a)| (i, -a)).collect(),
-            constant: 0.0,
-        };
-        self.rows.push(neg);
-    }
-}
-
 const W_SMOOTH: f64 = 1.0;
 const W_CLOSE: f64 = 0.1;
 const W_SLACK: f64 = 100.0;
-/// Clearance kept from a tangent line, in units of L*.
-const MARGIN: f64 = 1e-7;
 
 /// One convex subproblem around `x`; the new section (m), or `None` when clarabel fails.
 fn subproblem(
@@ -430,7 +334,7 @@ fn subproblem(
     for (i, &zi) in z.iter().enumerate().take(fixed + 1).skip(1) {
         add_fixed_point_rows(&mut lin, i, zi, &coord);
     }
-    add_keep_out_rows(&mut lin, &z, corridor, trust, frame, &coord);
+    add_keep_out_rows(&mut lin, &z, corridor, 4.0 * trust, frame, &coord);
     if n - 2 > fixed {
         add_entry_rows(&mut lin, &z, corridor, frame, &coord);
     }
@@ -448,34 +352,9 @@ fn subproblem(
             soc.cone_member(e);
         }
     }
-    let (p, q) = objective(&z, nvar, var_s, &coord);
-    let n_lin = lin.rows.len();
-    let (mut ri, mut ci, mut vals) = (Vec::new(), Vec::new(), Vec::new());
-    for (r, row) in lin.rows.iter().chain(&soc.rows).enumerate() {
-        for &(c, a) in &row.terms {
-            ri.push(r);
-            ci.push(c);
-            vals.push(a);
-        }
-    }
-    let b: Vec<f64> = lin.rhs.iter().chain(&soc.rhs).copied().collect();
-    let a = CscMatrix::new_from_triplets(b.len(), nvar, ri, ci, vals);
-    let mut cones = vec![SupportedConeT::NonnegativeConeT(n_lin)];
-    cones.extend((0..segs).map(|_| SupportedConeT::SecondOrderConeT(3)));
-    let settings = DefaultSettings {
-        verbose: false,
-        max_iter: 100,
-        ..DefaultSettings::default()
-    };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
-    if !matches!(
-        solver.solution.status,
-        SolverStatus::Solved | SolverStatus::AlmostSolved
-    ) {
-        return None;
-    }
-    let sol = &solver.solution.x;
+    let objective = objective(&z, nvar, var_s, &coord);
+    let sizes = vec![3; segs];
+    let sol = &convex::solve(objective, &lin, &soc, &sizes, 100, false)?;
     // The fixed points exactly as they were (the solver holds them only within MARGIN).
     let pts = (0..n)
         .map(|i| match (coord(i, 0), coord(i, 1)) {
@@ -486,46 +365,6 @@ fn subproblem(
         })
         .collect();
     Some(Polyline::new(pts))
-}
-
-/// How many interior points of the densified section `x`, from the first, stay where they
-/// are: those within `fixed_start_m` of the start and the one after, and with a start heading
-/// at least the first (so the section leaves the way it did). Never the last interior point.
-fn fixed_points(x: &Polyline, settings: &StretchSettings) -> usize {
-    let interior = x.points.len().saturating_sub(2);
-    let mut flown = 0.0;
-    let within = x
-        .segments()
-        .take_while(|(a, b)| {
-            flown += a.distance(*b);
-            flown <= settings.fixed_start_m * (1.0 + 1e-9)
-        })
-        .count();
-    // The first point past the fixed length too: the segment leaving the fixed part keeps
-    // its direction, so no corner forms where the fixed part ends.
-    let past = if within > 0 { within + 1 } else { 0 };
-    let first = usize::from(settings.start_heading.is_some());
-    past.max(first).min(interior.saturating_sub(1))
-}
-
-/// Waypoint `i` kept at `zi` (within [`MARGIN`], room for the interior-point method).
-fn add_fixed_point_rows(
-    lin: &mut Rows,
-    i: usize,
-    zi: Point,
-    coord: &dyn Fn(usize, usize) -> Coord,
-) {
-    for (axis, v) in [(0, zi.x), (1, zi.y)] {
-        for sign in [1.0, -1.0] {
-            // sign·(p − v) − MARGIN ≤ 0
-            let mut e = Lin {
-                constant: -sign * v - MARGIN,
-                ..Lin::default()
-            };
-            e.add(coord(i, axis), sign);
-            lin.le(e);
-        }
-    }
 }
 
 /// Smallest angle at which the section's last segment may cross an avoided circle it ends on,
@@ -579,124 +418,14 @@ fn add_entry_rows(
     }
 }
 
-/// Tangent half-planes: for each segment and each circle or polygon within reach of the
-/// trust region, both free endpoints beyond the line through the obstacle's nearest point.
-fn add_keep_out_rows(
-    lin: &mut Rows,
-    z: &[Point],
-    corridor: &Corridor,
-    trust: f64,
-    frame: &Frame,
-    coord: &dyn Fn(usize, usize) -> Coord,
-) {
-    let reach = 4.0 * trust;
-    let n = z.len();
-    let mut half_plane = |j: usize, normal: Point, offset: f64| {
-        // normal·p ≥ offset + MARGIN for the free endpoints of segment j.
-        for i in [j, j + 1] {
-            if i == 0 || i == n - 1 {
-                continue;
-            }
-            let mut e = Lin {
-                constant: offset + MARGIN,
-                ..Lin::default()
-            };
-            e.add(coord(i, 0), -normal.x);
-            e.add(coord(i, 1), -normal.y);
-            lin.le(e);
-        }
-    };
-    for circle in corridor.circles() {
-        let c = frame.to(circle.center);
-        let r = circle.radius / frame.scale;
-        for j in 0..n - 1 {
-            let near = closest_on_segment(c, z[j], z[j + 1]);
-            let d = near.distance(c);
-            if d - r > reach || d == 0.0 {
-                continue;
-            }
-            let normal = (near - c) * (1.0 / d);
-            half_plane(j, normal, normal.dot(c) + r + margin(d - r, frame));
-        }
-    }
-    for polygon in corridor.keep_out.polygons() {
-        let verts: Vec<Point> = polygon.vertices().iter().map(|&v| frame.to(v)).collect();
-        for j in 0..n - 1 {
-            let Some((on_seg, on_poly)) = nearest_pair(z[j], z[j + 1], &verts) else {
-                continue;
-            };
-            let d = on_seg.distance(on_poly);
-            if d > reach || d == 0.0 {
-                continue;
-            }
-            let normal = (on_seg - on_poly) * (1.0 / d);
-            half_plane(j, normal, normal.dot(on_poly) + margin(d, frame));
-        }
-    }
-}
-
-/// The extra offset of a keep-out half-plane, in frame units: [`TRACKING_MARGIN_M`], or
-/// the segment's current clearance `gap` when that is less (so the iterate stays feasible).
-fn margin(gap: f64, frame: &Frame) -> f64 {
-    (TRACKING_MARGIN_M / frame.scale).min(gap.max(0.0))
-}
-
-/// The nearest points of segment a–b and the polygon boundary through `verts`.
-fn nearest_pair(a: Point, b: Point, verts: &[Point]) -> Option<(Point, Point)> {
-    let m = verts.len();
-    (0..m)
-        .flat_map(|k| {
-            let (c, d) = (verts[k], verts[(k + 1) % m]);
-            [
-                (a, closest_on_segment(a, c, d)),
-                (b, closest_on_segment(b, c, d)),
-                (closest_on_segment(c, a, b), c),
-                (closest_on_segment(d, a, b), d),
-            ]
-        })
-        .min_by(|x, y| x.0.distance(x.1).total_cmp(&y.0.distance(y.1)))
-}
-
-/// Trust region ∩ battlefield as bounds on each free coordinate.
-fn add_box_rows(lin: &mut Rows, z: &[Point], corridor: &Corridor, trust: f64, frame: &Frame) {
-    let (lo, hi) = (frame.to(corridor.area_min), frame.to(corridor.area_max));
-    for (i, p) in z.iter().enumerate().take(z.len() - 1).skip(1) {
-        for (axis, v, l, h) in [(0, p.x, lo.x, hi.x), (1, p.y, lo.y, hi.y)] {
-            let var = 2 * (i - 1) + axis;
-            let upper = (v + trust).min(h);
-            let lower = (v - trust).max(l);
-            lin.le(Lin {
-                terms: vec![(var, 1.0)],
-                constant: -upper,
-            });
-            lin.le(Lin {
-                terms: vec![(var, -1.0)],
-                constant: lower,
-            });
-        }
-    }
-}
-
-/// ½xᵀPx + qᵀx for smoothness, closeness to the iterate and the slack penalty; P upper
-/// triangular as clarabel expects.
+/// ½xᵀPx + qᵀx for smoothness, closeness to the iterate and the slack penalty.
 fn objective(
     z: &[Point],
     nvar: usize,
     var_s: usize,
     coord: &dyn Fn(usize, usize) -> Coord,
-) -> (CscMatrix<f64>, Vec<f64>) {
-    // Upper-triangle entries only, summed per (row, column): each term touches at most three
-    // waypoints, so P has a few entries per row (a dense n × n array would be O(n²) memory).
-    let mut entries: BTreeMap<(usize, usize), f64> = BTreeMap::new();
-    let mut q = vec![0.0; nvar];
-    let mut square = |e: &Lin, w: f64| {
-        for &(i, a) in &e.terms {
-            for &(j, b) in e.terms.iter().filter(|t| t.0 >= i) {
-                *entries.entry((i, j)).or_insert(0.0) += 2.0 * w * a * b;
-            }
-            q[i] += 2.0 * w * a * e.constant;
-        }
-    };
+) -> Quadratic {
+    let mut objective = Quadratic::new(nvar);
     let n = z.len();
     for (i, zi) in z.iter().enumerate().take(n - 1).skip(1) {
         for axis in 0..2 {
@@ -704,21 +433,15 @@ fn objective(
             e.add(coord(i + 1, axis), 1.0);
             e.add(coord(i, axis), -2.0);
             e.add(coord(i - 1, axis), 1.0);
-            square(&e, W_SMOOTH * (n as f64).powi(2));
+            objective.square(&e, W_SMOOTH * (n as f64).powi(2));
             let mut c = Lin::default();
             c.add(coord(i, axis), 1.0);
             c.constant = -if axis == 0 { zi.x } else { zi.y };
-            square(&c, W_CLOSE);
+            objective.square(&c, W_CLOSE);
         }
     }
-    q[var_s] = W_SLACK;
-    let (mut ri, mut ci, mut vals) = (Vec::new(), Vec::new(), Vec::new());
-    for ((i, j), v) in entries.into_iter().filter(|e| e.1 != 0.0) {
-        ri.push(i);
-        ci.push(j);
-        vals.push(v);
-    }
-    (CscMatrix::new_from_triplets(nvar, nvar, ri, ci, vals), q)
+    objective.q[var_s] = W_SLACK;
+    objective
 }
 
 /// Most whole turns of one loiter orbit (36 points each).
