@@ -1,5 +1,7 @@
-//! The whole pipeline on the paper scenario (candidates → assignment → timing), both methods,
-//! with and without the two unsteady snapshots; prints the per-stage split of one run.
+//! The whole pipeline on the paper scenario (candidates → refinement → assignment → timing),
+//! both methods, with and without the two unsteady snapshots, and with and without the
+//! refinement on the paper and on a 24-vehicle, 6-target fleet; prints the per-stage split of
+//! one run.
 
 use coplan::Scenario;
 use coplan::plan::plan;
@@ -14,17 +16,29 @@ fn without_snapshots() -> Scenario {
     Scenario::from_str_as(&text, Format::Toml, "paper-no-snapshots").expect("valid")
 }
 
+/// `s` with `[planner.refine] enabled = on`.
+fn refinement(s: &Scenario, on: bool) -> Scenario {
+    let mut file = s.file().clone();
+    file.planner.refine.enabled = on;
+    Scenario::new(file, s.name()).expect("valid")
+}
+
+/// Plans `s` once with `method` and prints the per-stage split under `name`.
+fn print_split(name: &str, s: &Scenario, method: Method) {
+    let p = plan(s, method);
+    let split: Vec<String> = p
+        .stages
+        .iter()
+        .map(|st| format!("{} {:.1} ms", st.name, st.wall_ms))
+        .collect();
+    println!("plan {name}: {} ({})", p.status(), split.join(", "));
+}
+
 fn benches(c: &mut Criterion) {
     let paper = Scenario::paper().expect("paper scenario");
     let bare = without_snapshots();
     for (name, s) in [("with snapshots", &paper), ("without snapshots", &bare)] {
-        let p = plan(s, Method::Both);
-        let split: Vec<String> = p
-            .stages
-            .iter()
-            .map(|st| format!("{} {:.1} ms", st.name, st.wall_ms))
-            .collect();
-        println!("plan both {name}: {} ({})", p.status(), split.join(", "));
+        print_split(&format!("both {name}"), s, Method::Both);
     }
     let mut g = c.benchmark_group("plan");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
@@ -37,6 +51,37 @@ fn benches(c: &mut Criterion) {
     g.bench_function("paper voronoi", |b| {
         b.iter(|| plan(&paper, Method::Voronoi))
     });
+    let paper_refined = refinement(&paper, true);
+    print_split("paper both, refinement on", &paper_refined, Method::Both);
+    g.bench_function("paper both methods, with snapshots, refinement on", |b| {
+        b.iter(|| plan(&paper_refined, Method::Both))
+    });
+    g.bench_function("paper voronoi, refinement on", |b| {
+        b.iter(|| plan(&paper_refined, Method::Voronoi))
+    });
+    let fleet_path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/benches/scenarios/fleet-24x6.toml"
+    );
+    let fleet = Scenario::load(std::path::Path::new(fleet_path)).expect("fleet-24x6");
+    for on in [false, true] {
+        let s = refinement(&fleet, on);
+        let state = if on { "on" } else { "off" };
+        // The field plan of this fleet takes ~15 s: its split is printed once, not sampled.
+        print_split(
+            &format!("fleet-24x6 field, refinement {state}"),
+            &s,
+            Method::Field,
+        );
+        print_split(
+            &format!("fleet-24x6 voronoi, refinement {state}"),
+            &s,
+            Method::Voronoi,
+        );
+        g.bench_function(format!("fleet-24x6 voronoi, refinement {state}"), |b| {
+            b.iter(|| plan(&s, Method::Voronoi))
+        });
+    }
     g.finish();
 }
 

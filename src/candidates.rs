@@ -77,6 +77,9 @@ pub struct Candidate {
     /// the entry point), s after departure.
     #[serde(serialize_with = "window_pair", rename = "tot_window_s")]
     pub window: TimeWindow,
+    /// The seed this candidate was refined from and how (None: not refined).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refinement: Option<crate::refine::Refinement>,
 }
 
 fn window_pair<S: serde::Serializer>(w: &TimeWindow, s: S) -> Result<S::Ok, S::Error> {
@@ -121,6 +124,7 @@ impl Candidate {
             cost: 0.0,
             window: TimeWindow::new(length_to_entry_m, v.min, v.max),
             path,
+            refinement: None,
         }
     }
 }

@@ -109,11 +109,17 @@ pub fn depart_as_flown(
 /// Length of the departure turn [`depart_as_flown`] put at the start of `path`, m (0: none).
 pub fn departure_of(v: &Vehicle, path: &Polyline) -> f64 {
     v.heading_deg.map_or(0.0, |h| {
-        DEPART_RADII
-            .iter()
-            .map(|&k| departure_length(path, h.to_radians(), k * v.min_turn_radius_m))
-            .fold(0.0, f64::max)
+        departure_from(path, h.to_radians(), v.min_turn_radius_m)
     })
+}
+
+/// Length of the departure turn at the start of `path` for a vehicle leaving at
+/// `heading_rad` with turn radius `r_min_m` (the longest over [`DEPART_RADII`]), m.
+pub fn departure_from(path: &Polyline, heading_rad: f64, r_min_m: f64) -> f64 {
+    DEPART_RADII
+        .iter()
+        .map(|&k| departure_length(path, heading_rad, k * r_min_m))
+        .fold(0.0, f64::max)
 }
 
 /// `path` unchanged when its section up to the first crossing of `circle` can be flown at

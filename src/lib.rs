@@ -20,6 +20,7 @@ pub mod objectives;
 pub mod parallel;
 pub mod plan;
 pub mod progress;
+pub mod refine;
 pub mod report;
 pub mod rng;
 pub mod roadmap;

@@ -6,8 +6,9 @@ use crate::assign::{AssignProblem, AssignStatus, Assignment, assign};
 use crate::candidates::Candidate;
 use crate::field::{self, FieldCandidates, PairStatus};
 use crate::flyable::make_flyable;
+use crate::refine::refine_candidates;
 use crate::roadmap::{Roadmap, RoadmapPair};
-use crate::scenario::{AssignOptions, Method, Scenario, TargetIx, VehicleIx};
+use crate::scenario::{AssignOptions, Method, RefineOptions, Scenario, TargetIx, VehicleIx};
 use crate::timing::{TeamStatus, TimedTeam, coordinate};
 use std::time::Instant;
 
@@ -18,6 +19,8 @@ pub enum StageName {
     Field,
     /// Voronoi roadmap candidates.
     Roadmap,
+    /// Refinement of every candidate by convex programs.
+    Refine,
     /// Target assignment.
     Assign,
     /// Time over target and path stretching.
@@ -25,11 +28,12 @@ pub enum StageName {
 }
 
 impl StageName {
-    /// The contract's name: `field`, `roadmap`, `assign` or `timing`.
+    /// The contract's name: `field`, `roadmap`, `refine`, `assign` or `timing`.
     pub fn as_str(self) -> &'static str {
         match self {
             Self::Field => "field",
             Self::Roadmap => "roadmap",
+            Self::Refine => "refine",
             Self::Assign => "assign",
             Self::Timing => "timing",
         }
@@ -187,7 +191,12 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
             stages: pooled
                 .stages
                 .iter()
-                .filter(|s| matches!(s.name, StageName::Field | StageName::Roadmap))
+                .filter(|s| {
+                    matches!(
+                        s.name,
+                        StageName::Field | StageName::Roadmap | StageName::Refine
+                    )
+                })
                 .cloned()
                 .collect(),
             ..pooled.clone()
@@ -285,6 +294,11 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
     }
     let unflyable = make_flyable(scenario, &mut out.candidates);
     report_unflyable(&mut out.stages, &unflyable);
+    let refine = &scenario.planner().refine;
+    if refine.enabled && !out.candidates.is_empty() {
+        out.stages
+            .push(refine_stage(scenario, &mut out.candidates, refine));
+    }
     if out.candidates.is_empty() {
         // Nothing to assign: the generators failed, and the stages after them do not run.
         for stage in &mut out.stages {
@@ -296,6 +310,33 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
         }
     }
     out
+}
+
+/// The refinement stage over `candidates` ([`refine_candidates`]): always OK (a candidate
+/// whose refinement fails keeps its seed); the notes count what happened.
+fn refine_stage(
+    scenario: &Scenario,
+    candidates: &mut Vec<Candidate>,
+    opts: &RefineOptions,
+) -> Stage {
+    let t0 = Instant::now();
+    let s = refine_candidates(scenario, candidates, opts);
+    let mut notes = vec![format!(
+        "{} refined, {} kept as seeded; {} convex programs, {} stopped on the first-order criterion",
+        s.refined, s.seeds_kept, s.programs, s.converged
+    )];
+    if s.merged > 0 {
+        notes.push(format!(
+            "{} merged as near-duplicates after refinement",
+            crate::report::count(s.merged, "candidate")
+        ));
+    }
+    Stage {
+        name: StageName::Refine,
+        status: StageStatus::Ok,
+        wall_ms: t0.elapsed().as_secs_f64() * 1e3,
+        notes,
+    }
 }
 
 /// Each generator's stage names the candidates of its own that were dropped because no

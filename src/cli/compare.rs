@@ -9,6 +9,22 @@ use coplan::scenario::Method;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// Both generators' plans: with refinement on (`[planner.refine] enabled` or `--refine`),
+/// first on the generators' paths as they are (the paper's comparison of the seeds), then
+/// refined.
+fn plans_compared(s: &Scenario) -> Result<Vec<coplan::plan::Plan>> {
+    let methods = [Method::Field, Method::Voronoi];
+    let mut plans = Vec::new();
+    if s.planner().refine.enabled {
+        let mut file = s.file().clone();
+        file.planner.refine.enabled = false;
+        let raw = Scenario::new(file, s.name())?;
+        plans.extend(methods.iter().map(|&m| plan(&raw, m)));
+    }
+    plans.extend(methods.iter().map(|&m| plan(s, m)));
+    Ok(plans)
+}
+
 /// Arguments of `coplan compare`.
 #[derive(clap::Args)]
 pub struct CompareArgs {
@@ -29,7 +45,7 @@ pub struct CompareArgs {
 }
 
 pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
-    let plans = vec![plan(s, Method::Field), plan(s, Method::Voronoi)];
+    let plans = plans_compared(s)?;
     let dir = super::report_dir(&args.output, s);
     let mut files = vec![
         ("compare.md", report::compare_md(s, &plans)),
@@ -80,8 +96,8 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
             .collect();
         let length = p.flown_length_m() / 1000.0;
         outln!(
-            "{:<8} {:<4}  TOT* {}  total length {:.2} km  {:.1} ms",
-            p.method.as_str(),
+            "{:<16} {:<4}  TOT* {}  total length {:.2} km  {:.1} ms",
+            report::plan_label(p),
             if p.ok() { "ok" } else { "not ok" },
             tots.join(", "),
             length,
@@ -93,7 +109,7 @@ pub fn run(s: &Scenario, args: &CompareArgs) -> Result<ExitCode> {
     let failed: Vec<String> = plans
         .iter()
         .filter(|p| !p.ok())
-        .map(|p| format!("{}: {}", p.method.as_str(), p.status()))
+        .map(|p| format!("{}: {}", report::plan_label(p), p.status()))
         .collect();
     Ok(if failed.is_empty() {
         ExitCode::SUCCESS

@@ -1,6 +1,6 @@
 //! Command-line overrides of the planner options shared by `plan`, `compare`, `simulate`,
 //! `assign` and `objectives`: `--objective`, `--weights`, `--satisficing`, `--lambda`,
-//! `--keep-assigned-paths`. They change the scenario's options before anything runs, and the
+//! `--keep-assigned-paths`, `--refine`. They change the scenario's options before anything runs, and the
 //! changed scenario is validated like a file (so a bad value is named as its key).
 
 use anyhow::{Context, Result, bail};
@@ -25,6 +25,9 @@ pub struct Overrides {
     /// Fly the candidates the assignment chose (`planner.timing.keep_assigned_paths`).
     #[arg(long)]
     pub keep_assigned_paths: bool,
+    /// Refine every candidate by convex programs (`planner.refine.enabled`).
+    #[arg(long)]
+    pub refine: bool,
 }
 
 impl Overrides {
@@ -35,6 +38,7 @@ impl Overrides {
             && self.satisficing.is_none()
             && self.lambda.is_none()
             && !self.keep_assigned_paths
+            && !self.refine
         {
             return Ok(s);
         }
@@ -59,6 +63,7 @@ impl Overrides {
             p.lambda = l;
         }
         p.timing.keep_assigned_paths |= self.keep_assigned_paths;
+        p.refine.enabled |= self.refine;
         Ok(Scenario::new(file, s.name())?)
     }
 }

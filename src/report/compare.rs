@@ -14,6 +14,17 @@ use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
+/// A plan's column name: its method, with ` refined` when its candidates were refined (the
+/// raw columns are the generators' paths as the paper compares them).
+pub fn plan_label(plan: &Plan) -> String {
+    let refined = plan.candidates.iter().any(|c| c.refinement.is_some());
+    format!(
+        "{}{}",
+        plan.method.as_str(),
+        if refined { " refined" } else { "" }
+    )
+}
+
 /// One method's figures.
 struct Row<'a> {
     plan: &'a Plan,
@@ -162,6 +173,7 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
             let r = row(s, p, &scale);
             json!({
                 "method": p.method.as_str(),
+                "refined": p.candidates.iter().any(|c| c.refinement.is_some()),
                 "status": p.status(),
                 "teams": r.tots.iter().zip(&r.earliest).map(|((t, tot), e)| json!({"target": t, "tot_s": tot, "earliest_tot_s": e})).collect::<Vec<_>>(),
                 "vehicles": r.members().zip(&r.shared_cost).zip(flown_candidates(p)).map(|((m, c), cand)| json!({
@@ -182,7 +194,7 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
         .collect();
     let timings: serde_json::Map<String, Value> = plans
         .iter()
-        .map(|p| (p.method.as_str().to_string(), json!(p.total_ms())))
+        .map(|p| (plan_label(p), json!(p.total_ms())))
         .collect();
     let v = json!({
         "scenario": s.name(),
@@ -234,7 +246,7 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.2} | {} | {} | {:.3} | {} | {:.1} |",
-            r.plan.method.as_str(),
+            plan_label(r.plan),
             r.plan.status(),
             tots.join(", "),
             earliest.join(", "),
@@ -256,14 +268,14 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
         let _ = writeln!(
             md,
             "| {} | {:.1} | {:.2} | {radius} |",
-            r.plan.method.as_str(),
+            plan_label(r.plan),
             r.smooth.total_turning_deg,
             r.smooth.max_curvature_per_km
         );
     }
     md.push_str("\n## Per vehicle\n\n| vehicle |");
     for r in &rows {
-        let name = r.plan.method.as_str();
+        let name = plan_label(r.plan);
         let _ = write!(
             md,
             " {name} length (km) | {name} flight to entry (s) | {name} exposure | {name} clearance (m) | {name} cost (shared) |"
@@ -303,7 +315,7 @@ pub fn compare_md(s: &Scenario, plans: &[Plan]) -> String {
 
 /// The paper's direction (field TOT* below Voronoi TOT*, shorter paths), as observed.
 fn verdict(rows: &[Row]) -> String {
-    let by = |name: &str| rows.iter().find(|r| r.plan.method.as_str() == name);
+    let by = |name: &str| rows.iter().find(|r| plan_label(r.plan) == name);
     let (Some(f), Some(v)) = (by("field"), by("voronoi")) else {
         return String::new();
     };
@@ -354,6 +366,21 @@ fn verdict(rows: &[Row]) -> String {
             "Voronoi paths are shorter here"
         }
     );
+    for (raw, name) in [(f, "field"), (v, "voronoi")] {
+        let Some(refined) = by(&format!("{name} refined")) else {
+            continue;
+        };
+        let (a, b) = (&raw.metrics, &refined.metrics);
+        let _ = writeln!(
+            out,
+            "- Refined, {name}: total length {:.2} → {:.2} km ({:+.1} %), exposure {:.4} → {:.4}.",
+            a.total_length_m / 1000.0,
+            b.total_length_m / 1000.0,
+            100.0 * (b.total_length_m / a.total_length_m - 1.0),
+            a.total_exposure,
+            b.total_exposure
+        );
+    }
     out
 }
 
@@ -389,7 +416,7 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
             .map(|(vi, v)| ((n - 1 - vi) as f64, v.id.to_string()))
             .collect();
         c.axes_with_rows(
-            &format!("{}: candidate arrival windows", p.method.as_str()),
+            &format!("{}: candidate arrival windows", plan_label(p)),
             "arrival at the detection circle (s)",
             "vehicle (row) · candidates",
             &rows,
@@ -455,7 +482,7 @@ pub fn compare_svg(s: &Scenario, plans: &[Plan]) -> String {
         if !p.ok() {
             c.notice(&format!("no plan: {}", p.status()));
         }
-        body.push_str(&c.finish(&format!("windows-{}", p.method.as_str())));
+        body.push_str(&c.finish(&format!("windows-{}", plan_label(p).replace(' ', "-"))));
     }
     document(
         &format!("{}: field vs Voronoi", s.name()),

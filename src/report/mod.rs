@@ -19,7 +19,7 @@ mod svg;
 mod tot;
 
 pub use chart::{Chart, PANEL, SERIES, document, panel_origin, vehicle_colour};
-pub use compare::{compare_json, compare_md, compare_svg};
+pub use compare::{compare_json, compare_md, compare_svg, plan_label};
 pub use field_map::{field_svg, source_style};
 pub use folder::{
     Export, Exporter, PLAN_EXPORTERS, PLAN_FILES, ReportFile, SIM_EXPORTERS, SIM_FILES, WriteError,

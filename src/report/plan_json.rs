@@ -71,6 +71,9 @@ struct CandidateJson<'a> {
     cost: f64,
     tot_window_s: [f64; 2],
     path_m: &'a Polyline,
+    /// The seed and the refinement (absent when refinement is off).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    refinement: Option<&'a crate::refine::Refinement>,
 }
 
 #[derive(Debug, Serialize)]
@@ -186,7 +189,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
         .map(vid)
         .collect();
     // Every key of the contract, 0 for a stage that did not run.
-    let mut timings_ms: BTreeMap<String, f64> = ["field", "roadmap", "assign", "timing"]
+    let mut timings_ms: BTreeMap<String, f64> = ["field", "roadmap", "refine", "assign", "timing"]
         .iter()
         .map(|k| (k.to_string(), 0.0))
         .collect();
@@ -242,6 +245,7 @@ fn candidate_json(c: &Candidate) -> CandidateJson<'_> {
         cost: c.cost,
         tot_window_s: [c.window.earliest_s, c.window.latest_s],
         path_m: &c.path,
+        refinement: c.refinement.as_ref(),
     }
 }
 
@@ -298,10 +302,12 @@ fn write_value(v: &serde_json::Value, depth: usize, out: &mut String) {
     }
 }
 
-/// `candidates.csv`: one row per candidate with its costs and window (for R and pandas).
+/// `candidates.csv`: one row per candidate with its costs and window, and its seed's length,
+/// exposure and cost with the refined cost on the seeds' scale and why refinement stopped
+/// (empty when refinement is off), for R and pandas.
 pub fn candidates_csv(plan: &Plan) -> String {
     let mut out = String::from(
-        "vehicle,target,source,length_m,length_to_entry_m,spatial_exposure,exposure,cost,window_earliest_s,window_latest_s,chosen\n",
+        "vehicle,target,source,length_m,length_to_entry_m,spatial_exposure,exposure,cost,window_earliest_s,window_latest_s,chosen,seed_length_m,seed_exposure,seed_cost,refined_cost,refine_stop\n",
     );
     let chosen: Vec<usize> = plan
         .teams
@@ -309,8 +315,17 @@ pub fn candidates_csv(plan: &Plan) -> String {
         .flat_map(|t| t.members.iter().map(|m| m.candidate))
         .collect();
     for (i, c) in plan.candidates.iter().enumerate() {
+        let seed = c.refinement.as_ref().map_or_else(
+            || ",,,,".to_string(),
+            |r| {
+                format!(
+                    "{},{},{},{},{}",
+                    r.seed_length_m, r.seed_exposure, r.seed_cost, r.cost, r.stop
+                )
+            },
+        );
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
             csv_field(&c.vehicle.0),
             csv_field(&c.target.0),
             c.source,
@@ -321,7 +336,8 @@ pub fn candidates_csv(plan: &Plan) -> String {
             c.cost,
             c.window.earliest_s,
             c.window.latest_s,
-            chosen.contains(&i)
+            chosen.contains(&i),
+            seed
         ));
     }
     out

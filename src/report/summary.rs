@@ -21,6 +21,7 @@ pub fn summary_md(scenario: &Scenario, plan: &Plan, files: &[&str]) -> String {
         team_table(&mut md, scenario, plan, t);
     }
     assignment_terms(&mut md, scenario, plan);
+    refinement_table(&mut md, plan);
     let _ = writeln!(
         md,
         "## Stages\n\n| stage | status | wall time (ms) |\n|---|---|---:|"
@@ -45,6 +46,54 @@ pub fn summary_md(scenario: &Scenario, plan: &Plan, files: &[&str]) -> String {
     md
 }
 
+/// Seed against refined, per generator and for the flown members (nothing when refinement
+/// is off).
+fn refinement_table(md: &mut String, plan: &Plan) {
+    if plan.candidates.iter().all(|c| c.refinement.is_none()) {
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "## Refinement\n\nEvery candidate is the seed of a sequence of convex programs; costs on \
+         the seeds' scale (λ·L̂ + (1 − λ)·Ê, normalised over each set of seeds).\n\n\
+         | generator | candidates | refined | seed kept | length, seed → refined (km) | \
+         exposure, seed → refined | mean cost, seed → refined | converged |\n\
+         |---|---:|---:|---:|---|---|---|---:|"
+    );
+    for field in [true, false] {
+        let rows: Vec<_> = plan
+            .candidates
+            .iter()
+            .filter(|c| c.source.is_field() == field)
+            .filter_map(|c| c.refinement.as_ref().map(|r| (c, r)))
+            .collect();
+        if rows.is_empty() {
+            continue;
+        }
+        let n = rows.len() as f64;
+        let sum =
+            |f: &dyn Fn(&(&crate::candidates::Candidate, &crate::refine::Refinement)) -> f64| {
+                rows.iter().map(f).sum::<f64>()
+            };
+        let kept = rows.iter().filter(|(_, r)| r.seed_kept).count();
+        let converged = rows.iter().filter(|(_, r)| r.stop == "converged").count();
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {kept} | {:.2} → {:.2} | {:.3} → {:.3} | {:.4} → {:.4} | {converged} |",
+            if field { "field" } else { "voronoi" },
+            rows.len(),
+            rows.len() - kept,
+            sum(&|(_, r)| r.seed_length_m) / 1000.0,
+            sum(&|(c, _)| c.length_m) / 1000.0,
+            sum(&|(_, r)| r.seed_exposure),
+            sum(&|(c, _)| c.exposure),
+            sum(&|(_, r)| r.seed_cost) / n,
+            sum(&|(_, r)| r.cost) / n,
+        );
+    }
+    md.push('\n');
+}
+
 fn describe(file: &str) -> &'static str {
     match file {
         "plan.json" => ": the plan for programs (file contract)",
@@ -56,7 +105,9 @@ fn describe(file: &str) -> &'static str {
         "tot.svg" => {
             ": coordination functions with TOT*, and distance to the entry point against time"
         }
-        "candidates.csv" => ": one row per candidate with its costs and window",
+        "candidates.csv" => {
+            ": one row per candidate with its costs and window, and its seed's when refined"
+        }
         _ => "",
     }
 }

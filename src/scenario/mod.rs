@@ -16,8 +16,8 @@ pub use load::Format;
 pub use model::{Area, ObstacleSpec, ScenarioFile, SpeedRange, Target, Threat, Vehicle};
 pub use options::{
     AssignOptions, AssignWeights, Dropout, FieldOptions, Limits, Method, MilpSolver, Objective,
-    PlannerOptions, PopupModel, ReplanScope, ReplanStrategy, RoadmapOptions, SimOptions,
-    StretchMethod, TimingOptions, TotCriterion,
+    PlannerOptions, PopupModel, RefineOptions, ReplanScope, ReplanStrategy, RoadmapOptions,
+    SimOptions, StretchMethod, TimingOptions, TotCriterion,
 };
 pub use validate::{MAX_AREA_EXTENT_M, MAX_GRID_CELLS};
 

@@ -12,6 +12,7 @@ mod geom;
 mod objectives;
 mod plan;
 mod progress;
+mod refine;
 mod roadmap;
 mod robust;
 mod sim;

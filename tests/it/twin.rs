@@ -88,7 +88,6 @@ pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
     let name = s.name();
     let mut out = Vec::new();
     let vehicle = |id: &str| s.vehicles().iter().find(|v| v.id.0 == id).unwrap();
-    let (lo, hi) = (s.area().min_m, s.area().max_m);
     for team in json["teams"].as_array().unwrap() {
         let target = s
             .targets()
@@ -103,83 +102,104 @@ pub fn plan_violations(s: &Scenario, json: &Value) -> Vec<String> {
         for m in members {
             let v = vehicle(m["vehicle"].as_str().unwrap());
             let who = format!("{name} {}", v.id);
-            let mut bad = |what: String| out.push(format!("{who}: {what}"));
             let path: Vec<P> = m["path_m"].as_array().unwrap().iter().map(pt).collect();
-            let start = (v.start_m.x, v.start_m.y);
-            let goal = (target.position_m.x, target.position_m.y);
-            if dist(path[0], start) > 1e-6 {
-                bad("does not start at its vehicle".into());
-            }
-            if dist(*path.last().unwrap(), goal) > 1e-6 {
-                bad("does not end at its target".into());
-            }
-            for &p in &path {
-                if p.0 < lo.x - 1e-6 || p.1 < lo.y - 1e-6 || p.0 > hi.x + 1e-6 || p.1 > hi.y + 1e-6
-                {
-                    bad(format!("leaves the area at {p:?}"));
-                }
-            }
-            let clearance = s.planner().clearance_m;
-            for w in path.windows(2) {
-                for t in s.known_threats() {
-                    let c = (t.center_m.x, t.center_m.y);
-                    let gap = seg_dist(c, w[0], w[1]) - t.critical_radius_m;
-                    if gap < -1e-6 {
-                        bad(format!(
-                            "enters the critical area of {} by {:.3} m",
-                            t.id, -gap
-                        ));
-                    } else if gap < clearance - 1e-6 {
-                        bad(format!(
-                            "passes {gap:.3} m from the critical area of {}",
-                            t.id
-                        ));
-                    }
-                }
-                for o in s.obstacles() {
-                    let poly: Vec<P> = o.polygon.vertices().iter().map(|p| (p.x, p.y)).collect();
-                    let edges = || (0..poly.len()).map(|k| (poly[k], poly[(k + 1) % poly.len()]));
-                    let cut =
-                        inside(w[0], &poly) || edges().any(|(c, d)| crosses(w[0], w[1], c, d));
-                    // Two disjoint segments are nearest at an endpoint of one of them.
-                    let gap = edges()
-                        .map(|(c, d)| {
-                            seg_dist(w[0], c, d)
-                                .min(seg_dist(w[1], c, d))
-                                .min(seg_dist(c, w[0], w[1]))
-                        })
-                        .fold(f64::INFINITY, f64::min);
-                    if cut {
-                        bad(format!("crosses obstacle {}", o.id));
-                    } else if gap < clearance - 1e-6 {
-                        bad(format!("passes {gap:.3} m from obstacle {}", o.id));
-                    }
-                }
+            let mut bad = |what: String| out.push(format!("{who}: {what}"));
+            for what in path_violations(s, v, target, &path) {
+                bad(what);
             }
             let speed = m["speed_mps"].as_f64().unwrap();
             if !(speed >= v.speed_mps.min * (1.0 - 1e-9) && speed <= v.speed_mps.max * (1.0 + 1e-9))
             {
                 bad(format!("speed {speed} outside the envelope"));
             }
+            let goal = (target.position_m.x, target.position_m.y);
             let Some(to_entry) = length_to_circle(&path, goal, target.detection_radius_m) else {
-                bad("never reaches the detection circle".into());
                 continue;
             };
             let flown = v.start_s + to_entry / speed;
             if (flown - tot).abs() > 0.5 {
                 bad(format!("flown arrival {flown:.2} s vs TOT* {tot:.2} s"));
             }
-            let heading = v
-                .heading_deg
-                .map(|h| (h.to_radians().cos(), h.to_radians().sin()));
-            let radius = fillet_radius(&path, to_entry, heading);
-            if radius < v.min_turn_radius_m * (1.0 - 1e-6) {
+        }
+    }
+    out
+}
+
+/// Every hard constraint `path` (vehicle `v` to `target`) breaks, speed and timing aside: it
+/// starts at the vehicle and ends at the target, stays in the area, out of every known
+/// critical area and obstacle by `[planner] clearance_m`, and is flyable at the minimum turn
+/// radius up to its entry point.
+pub fn path_violations(
+    s: &Scenario,
+    v: &coplan::scenario::Vehicle,
+    target: &coplan::scenario::Target,
+    path: &[P],
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut bad = |what: String| out.push(what);
+    let (lo, hi) = (s.area().min_m, s.area().max_m);
+    let start = (v.start_m.x, v.start_m.y);
+    let goal = (target.position_m.x, target.position_m.y);
+    if dist(path[0], start) > 1e-6 {
+        bad("does not start at its vehicle".into());
+    }
+    if dist(*path.last().unwrap(), goal) > 1e-6 {
+        bad("does not end at its target".into());
+    }
+    for &p in path {
+        if p.0 < lo.x - 1e-6 || p.1 < lo.y - 1e-6 || p.0 > hi.x + 1e-6 || p.1 > hi.y + 1e-6 {
+            bad(format!("leaves the area at {p:?}"));
+        }
+    }
+    let clearance = s.planner().clearance_m;
+    for w in path.windows(2) {
+        for t in s.known_threats() {
+            let c = (t.center_m.x, t.center_m.y);
+            let gap = seg_dist(c, w[0], w[1]) - t.critical_radius_m;
+            if gap < -1e-6 {
                 bad(format!(
-                    "needs a turn radius of {radius:.1} m before its entry point (minimum {})",
-                    v.min_turn_radius_m
+                    "enters the critical area of {} by {:.3} m",
+                    t.id, -gap
+                ));
+            } else if gap < clearance - 1e-6 {
+                bad(format!(
+                    "passes {gap:.3} m from the critical area of {}",
+                    t.id
                 ));
             }
         }
+        for o in s.obstacles() {
+            let poly: Vec<P> = o.polygon.vertices().iter().map(|p| (p.x, p.y)).collect();
+            let edges = || (0..poly.len()).map(|k| (poly[k], poly[(k + 1) % poly.len()]));
+            let cut = inside(w[0], &poly) || edges().any(|(c, d)| crosses(w[0], w[1], c, d));
+            // Two disjoint segments are nearest at an endpoint of one of them.
+            let gap = edges()
+                .map(|(c, d)| {
+                    seg_dist(w[0], c, d)
+                        .min(seg_dist(w[1], c, d))
+                        .min(seg_dist(c, w[0], w[1]))
+                })
+                .fold(f64::INFINITY, f64::min);
+            if cut {
+                bad(format!("crosses obstacle {}", o.id));
+            } else if gap < clearance - 1e-6 {
+                bad(format!("passes {gap:.3} m from obstacle {}", o.id));
+            }
+        }
+    }
+    let Some(to_entry) = length_to_circle(path, goal, target.detection_radius_m) else {
+        bad("never reaches the detection circle".into());
+        return out;
+    };
+    let heading = v
+        .heading_deg
+        .map(|h| (h.to_radians().cos(), h.to_radians().sin()));
+    let radius = fillet_radius(path, to_entry, heading);
+    if radius < v.min_turn_radius_m * (1.0 - 1e-6) {
+        bad(format!(
+            "needs a turn radius of {radius:.1} m before its entry point (minimum {})",
+            v.min_turn_radius_m
+        ));
     }
     out
 }

@@ -6,6 +6,7 @@
 mod assign;
 mod field;
 mod limits;
+mod refine;
 mod roadmap;
 mod sim;
 mod timing;
@@ -13,6 +14,7 @@ mod timing;
 pub use assign::{AssignOptions, AssignWeights, MilpSolver, Objective};
 pub use field::FieldOptions;
 pub use limits::Limits;
+pub use refine::RefineOptions;
 pub use roadmap::RoadmapOptions;
 pub use sim::{Dropout, PopupModel, ReplanScope, ReplanStrategy, SimOptions};
 pub use timing::{StretchMethod, TimingOptions, TotCriterion};
@@ -68,6 +70,8 @@ pub struct PlannerOptions {
     pub field: FieldOptions,
     /// Options of the Voronoi roadmap (`[planner.roadmap]`).
     pub roadmap: RoadmapOptions,
+    /// Options of the refinement of every candidate (`[planner.refine]`).
+    pub refine: RefineOptions,
     /// Options of the target assignment (`[planner.assign]`).
     pub assign: AssignOptions,
     /// Options of the simultaneous-arrival stage (`[planner.timing]`).
@@ -84,6 +88,7 @@ impl Default for PlannerOptions {
             clearance_m: 0.0,
             field: FieldOptions::default(),
             roadmap: RoadmapOptions::default(),
+            refine: RefineOptions::default(),
             assign: AssignOptions::default(),
             timing: TimingOptions::default(),
         }
@@ -99,6 +104,7 @@ impl PlannerOptions {
         c.issues.extend(self.assign.validate());
         c.issues.extend(self.timing.validate());
         c.issues.extend(self.roadmap.validate());
+        c.issues.extend(self.refine.validate());
         c.range(
             (0.0..=1.0).contains(&self.lambda),
             "planner",
