@@ -28,6 +28,10 @@ pub struct FieldArgs {
     /// Print where the time went.
     #[arg(long)]
     pub timings: bool,
+    /// Refine the drawn candidates by convex programs and draw their seeds too (also on with
+    /// `[planner.refine] enabled`).
+    #[arg(long)]
+    pub refine: bool,
 }
 
 pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
@@ -46,12 +50,15 @@ pub fn run(s: &Scenario, args: &FieldArgs) -> Result<ExitCode> {
         outln!("note: {note}");
     }
     let shown = shown_field(s, args, index, &result);
-    let cands: Vec<_> = result
+    let mut cands: Vec<_> = result
         .pairs
         .iter()
         .filter(|p| p.target == shown.1)
         .flat_map(|p| p.candidates.clone())
         .collect();
+    if args.refine || s.planner().refine.enabled {
+        super::refine_drawn(s, &mut cands);
+    }
     super::write_file(
         &args.output,
         &coplan::report::field_svg(s, &shown.1, &shown.0, &cands),

@@ -101,6 +101,10 @@ enum Command {
         /// Output SVG.
         #[arg(short, long, default_value = "roadmap.svg")]
         output: PathBuf,
+        /// Refine the k paths by convex programs and draw their seeds too (also on with
+        /// `[planner.refine] enabled`).
+        #[arg(long)]
+        refine: bool,
     },
 }
 
@@ -124,6 +128,35 @@ pub struct ReportArgs {
     pub solver: Option<coplan::scenario::MilpSolver>,
     #[command(flatten)]
     pub overrides: overrides::Overrides,
+}
+
+/// Refines `candidates` (one or more vehicle–target sets) for a figure and prints one line
+/// per candidate: seed and refined cost, and why the refinement stopped.
+fn refine_drawn(s: &Scenario, candidates: &mut Vec<coplan::candidates::Candidate>) {
+    let summary = coplan::refine::refine_candidates(s, candidates, &s.planner().refine);
+    for c in candidates.iter() {
+        if let Some(r) = &c.refinement {
+            outln!(
+                "  refined {} {} → {}: {:.2} → {:.2} km, cost {:.4} → {:.4} ({}, {} programs)",
+                c.source,
+                c.vehicle,
+                c.target,
+                r.seed_length_m / 1000.0,
+                c.length_m / 1000.0,
+                r.seed_cost,
+                r.cost,
+                r.stop,
+                r.programs
+            );
+        }
+    }
+    outln!(
+        "refinement: {} refined, {} kept as seeded, {} merged, {} convex programs",
+        summary.refined,
+        summary.seeds_kept,
+        summary.merged,
+        summary.programs
+    );
 }
 
 /// Exit code 2, "ran, nothing usable", with the reason on standard error.
@@ -161,7 +194,11 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
             assign::run(&args.overrides.apply(s)?, &args)
         }
-        Command::Roadmap { scenario, output } => roadmap::run(&load(scenario.as_deref())?, &output),
+        Command::Roadmap {
+            scenario,
+            output,
+            refine,
+        } => roadmap::run(&load(scenario.as_deref())?, &output, refine),
         Command::Plan(args) => {
             let s = with_solver(load(args.scenario.as_deref())?, args.solver)?;
             plan::run(&args.overrides.apply(s)?, &args)

@@ -7,10 +7,12 @@ use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
 
-pub fn run(s: &Scenario, output: &Path) -> Result<ExitCode> {
+/// Builds and draws the roadmap of `s` to `output`; with `refine` (or `[planner.refine]
+/// enabled`) the k paths are refined and drawn over their seeds.
+pub fn run(s: &Scenario, output: &Path, refine: bool) -> Result<ExitCode> {
     let t0 = Instant::now();
     let roadmap = Roadmap::build(s);
-    let pairs = roadmap.candidates(s);
+    let mut pairs = roadmap.candidates(s);
     let ms = t0.elapsed().as_secs_f64() * 1e3;
     let voronoi = roadmap
         .edges
@@ -45,6 +47,11 @@ pub fn run(s: &Scenario, output: &Path) -> Result<ExitCode> {
             p.candidates.len()
         );
         super::print_candidates(&p.candidates);
+    }
+    if refine || s.planner().refine.enabled {
+        for p in &mut pairs {
+            super::refine_drawn(s, &mut p.candidates);
+        }
     }
     super::write_file(output, &coplan::report::roadmap_svg(s, &roadmap, &pairs))?;
     outln!("wrote {}", output.display());

@@ -58,7 +58,7 @@ pub fn field_svg(
     }
     super::map::target_markers(&mut c, scenario);
     // The swatches sit on the field's dark end: the streamlines and critical rings are light.
-    let rows = [
+    let mut rows = vec![
         (STEADY, false, "steady streamline"),
         (REPULSE, false, "with repulsion (Eq. 7)"),
         (SNAPSHOT, false, "unsteady snapshot"),
@@ -71,6 +71,13 @@ pub fn field_svg(
             "held at 0 (with √2·h margin)",
         ),
     ];
+    if super::map::any_refined(candidates) {
+        rows.push((
+            super::map::seed_style(STEADY),
+            false,
+            "seed, before refinement",
+        ));
+    }
     c.legend_on(&rows, Some(FIELD_BACKDROP));
     colour_bar(&mut c, field, rows.len());
     c.caption(&format!("target {target}: {}", field.kind.label()));

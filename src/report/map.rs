@@ -185,9 +185,32 @@ pub(super) fn candidate_path(c: &mut Canvas, cand: &crate::candidates::Candidate
         cand.length_m / 1000.0,
         cand.exposure
     );
+    if let Some(r) = cand.refinement.as_ref().filter(|r| !r.seed_kept) {
+        let seed_title = format!(
+            "seed of {}: {:.2} km, exposure {:.4}",
+            cand.source,
+            r.seed_length_m / 1000.0,
+            r.seed_exposure
+        );
+        c.open_group(&format!("seed-{id}"), "seed", &seed_title);
+        c.polyline(&r.seed_path_m.points, seed_style(style));
+        c.close_group();
+    }
     c.open_group(&id, "candidate", &title);
     c.polyline(&cand.path.points, style);
     c.close_group();
+}
+
+/// Whether any of `candidates` was refined away from its seed (its seed is drawn).
+pub(super) fn any_refined(candidates: &[crate::candidates::Candidate]) -> bool {
+    candidates
+        .iter()
+        .any(|c| c.refinement.as_ref().is_some_and(|r| !r.seed_kept))
+}
+
+/// The style a refined candidate's seed is drawn in: its candidate's colour, thin and dotted.
+pub(super) const fn seed_style(candidate: Style) -> Style {
+    Style::line(candidate.stroke, 0.8).dashed("2 3")
 }
 
 /// A threat's danger and critical rings in a `<g id="threat-ID">` (shared by every figure).

@@ -51,6 +51,13 @@ pub fn roadmap_svg(scenario: &Scenario, roadmap: &Roadmap, pairs: &[RoadmapPair]
         (CORNER, false, "around an obstacle".into()),
         (TANGENT, false, "around a critical area".into()),
     ];
+    if pairs.iter().any(|p| super::map::any_refined(&p.candidates)) {
+        legend.push((
+            super::map::seed_style(VORONOI),
+            false,
+            "seed, before refinement".into(),
+        ));
+    }
     for (vi, v) in scenario.vehicles().iter().enumerate() {
         let colour = super::chart::vehicle_colour(crate::scenario::VehicleIx(vi));
         for pair in pairs.iter().filter(|p| p.vehicle == v.id) {

@@ -648,6 +648,37 @@ fn every_replanning_strategy_clears_the_paper_popup_with_both_methods() {
 }
 
 #[test]
+fn replanning_with_refinement_clears_the_paper_popup_and_keeps_the_team_simultaneous() {
+    use coplan::scenario::ReplanStrategy;
+    let base = paper();
+    for method in [Method::Field, Method::Voronoi] {
+        // The plan is the same as without refinement: only the replanned paths are refined.
+        let p = plan(&base, method);
+        for strategy in [ReplanStrategy::ChainOfMasses, ReplanStrategy::Scanning] {
+            let mut file = base.file().clone();
+            file.sim.replan = strategy;
+            file.sim.replan_scope = coplan::scenario::ReplanScope::Affected;
+            file.planner.refine.enabled = true;
+            let s = Scenario::new(file, "refined replanning").unwrap();
+            let sim = simulate(&s, &p);
+            assert!(
+                sim.events.iter().any(|e| e.kind.name() == "replanned"),
+                "{} {strategy:?}: no replanning",
+                method.as_str()
+            );
+            assert!(
+                sim.status.is_ok(),
+                "{}: {} {strategy:?}",
+                sim.status,
+                method.as_str()
+            );
+            assert_no_breach(&s, &sim);
+            assert_simultaneous(&s, &sim);
+        }
+    }
+}
+
+#[test]
 fn every_problem_flies_with_both_methods_without_a_breach() {
     for path in crate::support::all_problems() {
         let s = Scenario::load(&path).unwrap();

@@ -19,6 +19,7 @@ use crate::flyable::ease_corners;
 use crate::gate::{Hazards, check_route, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
 use crate::plan::Plan;
+use crate::refine::refine_replanned;
 use crate::scenario::{Method, ReplanScope, ReplanStrategy, Scenario, TargetIx, Threat};
 use crate::scenario::{ThreatIx, VehicleIx};
 use std::time::Instant;
@@ -134,7 +135,9 @@ pub fn new_paths(input: &Input, wanted: Wanted) -> Vec<(Polyline, Replanner)> {
             p
         };
         let p = depart(&p, input.pose.heading, r_min, clear_as(&hazards, &p));
-        check_route(&hazards, &p).is_empty().then_some((p, how))
+        check_route(&hazards, &p)
+            .is_empty()
+            .then(|| (refined(input, &hazards, p), how))
     };
     let mut found = Vec::new();
     for how in chain(strategy, input.plan.method, wanted) {
@@ -150,6 +153,28 @@ pub fn new_paths(input: &Input, wanted: Wanted) -> Vec<(Polyline, Replanner)> {
         }
     }
     found
+}
+
+/// `path`, a gated replanned path, refined by convex programs when `[planner.refine]` is
+/// enabled ([`refine_replanned`]): the refined path when it passes the same gate and is still
+/// flyable when the seed was, else `path`.
+fn refined(input: &Input, hazards: &Hazards, path: Polyline) -> Polyline {
+    let opts = &input.initial.planner().refine;
+    if !opts.enabled {
+        return path;
+    }
+    let out = refine_replanned(
+        input.world,
+        &input.world.vehicles()[input.vehicle],
+        &input.world.targets()[input.target],
+        &path,
+        input.pose.heading,
+        input.popup.danger_circle(),
+        opts,
+    );
+    let keeps = check_route(hazards, &out.path).is_empty()
+        && (input.flyable(&out.path) || !input.flyable(&path));
+    if keeps { out.path } else { path }
 }
 
 /// `path` can be flown at `r_min_m` leaving at `heading` (rad) up to its entry into
