@@ -230,6 +230,30 @@ fn nearest_pair(a: Point, b: Point, verts: &[Point]) -> Option<(Point, Point)> {
         .min_by(|x, y| x.0.distance(x.1).total_cmp(&y.0.distance(y.1)))
 }
 
+/// One second-order cone of three rows per segment j of `segs`: t_j ≥ ‖z_{j+1} − z_j‖, with
+/// t_j the variable `var_t(j)`; the cones' sizes go to `sizes`.
+pub(crate) fn add_segment_length_cones(
+    soc: &mut Rows,
+    sizes: &mut Vec<usize>,
+    segs: usize,
+    var_t: &dyn Fn(usize) -> usize,
+    coord: &dyn Fn(usize, usize) -> Coord,
+) {
+    for j in 0..segs {
+        soc.cone_member(Lin {
+            terms: vec![(var_t(j), 1.0)],
+            constant: 0.0,
+        });
+        for axis in 0..2 {
+            let mut e = Lin::default();
+            e.add(coord(j + 1, axis), 1.0);
+            e.add(coord(j, axis), -1.0);
+            soc.cone_member(e);
+        }
+        sizes.push(3);
+    }
+}
+
 /// Trust region ∩ battlefield as bounds on each free coordinate.
 pub(crate) fn add_box_rows(
     lin: &mut Rows,
@@ -308,7 +332,8 @@ impl Quadratic {
 
 /// Solves min ½xᵀPx + qᵀx subject to `lin` (non-negative cone) and `soc` (second-order cones
 /// of the sizes `soc_sizes`, in order) with clarabel; the solution when clarabel reports it
-/// solved (or almost solved).
+/// solved (or almost solved). `loose`: a proposal the caller checks exactly (the refinement),
+/// solved to four digits; otherwise clarabel's defaults (the stretch).
 pub(crate) fn solve(
     objective: Quadratic,
     lin: &Rows,
@@ -341,12 +366,15 @@ pub(crate) fn solve(
         ..DefaultSettings::default()
     };
     if loose {
-        settings.tol_gap_abs = 1e-6;
-        settings.tol_gap_rel = 1e-6;
-        settings.tol_feas = 1e-6;
-        settings.iterative_refinement_reltol = 1e-10;
-        settings.iterative_refinement_abstol = 1e-10;
-        settings.iterative_refinement_max_iter = 3;
+        // A proposal whose step the caller checks exactly: four digits suffice (the
+        // first-order stop asks for 10⁻³ of the cost), and without iterative refinement and
+        // presolve (no infinite bounds here) a program of ~80 variables and ~400 rows takes
+        // 1.3 ms instead of 2.3 [measured on the paper scenario, 96 programs, same paths].
+        settings.tol_gap_abs = 1e-4;
+        settings.tol_gap_rel = 1e-4;
+        settings.tol_feas = 1e-4;
+        settings.iterative_refinement_enable = false;
+        settings.presolve_enable = false;
     }
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
     solver.solve();

@@ -18,7 +18,9 @@
 //! first-order criterion), when the trust region collapses, or at the iteration limit.
 
 use crate::convex::{self, Coord, Corridor, Frame, Lin, Quadratic, Rows};
-use crate::convex::{add_box_rows, add_fixed_point_rows, add_keep_out_rows, fixed_points};
+use crate::convex::{
+    add_box_rows, add_fixed_point_rows, add_keep_out_rows, add_segment_length_cones, fixed_points,
+};
 use crate::cost::{Radar, segment_exposure_exact};
 use crate::field::simplify;
 use crate::geom::{
@@ -370,19 +372,7 @@ fn program(
         soc.cone_member(e);
     }
     sizes.push(3);
-    for j in 0..segs {
-        soc.cone_member(Lin {
-            terms: vec![(var_t(j), 1.0)],
-            constant: 0.0,
-        });
-        for axis in 0..2 {
-            let mut e = Lin::default();
-            e.add(coord(j + 1, axis), 1.0);
-            e.add(coord(j, axis), -1.0);
-            soc.cone_member(e);
-        }
-        sizes.push(3);
-    }
+    add_segment_length_cones(&mut soc, &mut sizes, segs, &var_t, &coord);
     let radius = flight.keep_radius_m * CORNER_SLACK / frame.scale;
     for i in (fixed.max(1))..n - 1 {
         let second = z[i + 1] - z[i] * 2.0 + z[i - 1];

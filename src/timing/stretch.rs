@@ -22,7 +22,7 @@
 pub use crate::convex::Corridor;
 use crate::convex::{
     self, Coord, Frame, Lin, Quadratic, Rows, add_box_rows, add_fixed_point_rows,
-    add_keep_out_rows, fixed_points,
+    add_keep_out_rows, add_segment_length_cones, fixed_points,
 };
 use crate::gate::TRACKING_MARGIN_M;
 pub use crate::geom::flyable_radius;
@@ -340,20 +340,9 @@ fn subproblem(
     }
     add_box_rows(&mut lin, &z, corridor, trust, frame);
     let mut soc = Rows::default();
-    for j in 0..segs {
-        soc.cone_member(Lin {
-            terms: vec![(var_t(j), 1.0)],
-            constant: 0.0,
-        });
-        for axis in 0..2 {
-            let mut e = Lin::default();
-            e.add(coord(j + 1, axis), 1.0);
-            e.add(coord(j, axis), -1.0);
-            soc.cone_member(e);
-        }
-    }
+    let mut sizes = Vec::with_capacity(segs);
+    add_segment_length_cones(&mut soc, &mut sizes, segs, &var_t, &coord);
     let objective = objective(&z, nvar, var_s, &coord);
-    let sizes = vec![3; segs];
     let sol = &convex::solve(objective, &lin, &soc, &sizes, 100, false)?;
     // The fixed points exactly as they were (the solver holds them only within MARGIN).
     let pts = (0..n)

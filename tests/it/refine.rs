@@ -358,34 +358,7 @@ fn a_replanned_chain_of_masses_refined_costs_no_more_and_still_clears_the_popup(
     let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
     let (mut refined, mut chains) = (0, 0);
     for case in 0..40 {
-        let critical = 500.0 + 500.0 * unit();
-        let danger = critical * (1.4 + 0.8 * unit());
-        let offset = (2.0 * unit() - 1.0) * 0.8 * danger;
-        // The world after detection: the pop-up is known.
-        let file = format!(
-            r#"
-name = "replanned"
-[area]
-min_m = [0.0, -10000.0]
-max_m = [24000.0, 10000.0]
-[[vehicle]]
-id = "U1"
-start_m = [1000.0, 0.0]
-speed_mps = {{ min = 50.0, max = 80.0 }}
-min_turn_radius_m = 300.0
-sensor_range_m = 1500.0
-[[target]]
-id = "T1"
-position_m = [23000.0, 0.0]
-detection_radius_m = 1000.0
-[[threat]]
-id = "P"
-center_m = [12000.0, {offset}]
-critical_radius_m = {critical}
-danger_radius_m = {danger}
-"#
-        );
-        let world = Scenario::from_str_as(&file, Format::Toml, "replanned").unwrap();
+        let world = crate::support::threat_ahead(&mut unit, true);
         let popup = world.threats()[0].clone();
         let keep_out = world.known_keep_out();
         let rest = Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)]);

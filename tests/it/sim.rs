@@ -250,34 +250,7 @@ fn chain_of_masses_is_never_longer_than_the_scanning_route_and_clears_the_danger
     let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
     let mut both = 0;
     for case in 0..60 {
-        let critical = 500.0 + 500.0 * unit();
-        let danger = critical * (1.4 + 0.8 * unit());
-        let offset = (2.0 * unit() - 1.0) * 0.8 * danger;
-        let file = format!(
-            r#"
-name = "chain"
-[area]
-min_m = [0.0, -10000.0]
-max_m = [24000.0, 10000.0]
-[[vehicle]]
-id = "U1"
-start_m = [1000.0, 0.0]
-speed_mps = {{ min = 50.0, max = 80.0 }}
-min_turn_radius_m = 300.0
-sensor_range_m = 1500.0
-[[target]]
-id = "T1"
-position_m = [23000.0, 0.0]
-detection_radius_m = 1000.0
-[[threat]]
-id = "P"
-center_m = [12000.0, {offset}]
-critical_radius_m = {critical}
-danger_radius_m = {danger}
-known = false
-"#
-        );
-        let s = Scenario::from_str_as(&file, Format::Toml, "chain").unwrap();
+        let s = crate::support::threat_ahead(&mut unit, false);
         let popup = s.threats()[0].clone();
         let keep_out = KeepOut::new(vec![popup.critical_circle()], Vec::new());
         let rest = Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)]);

@@ -103,3 +103,37 @@ pub fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
         seed
     }
 }
+
+/// One vehicle flying east along y = 0 from x = 1 km to a target at x = 23 km, and a threat
+/// across its way at x = 12 km, `offset_m` off the line, a pop-up unless `known`; radii drawn
+/// from `unit` (critical 0.5–1 km, danger 1.4–2.2 × critical, |offset| < 0.8 × danger).
+pub fn threat_ahead(unit: &mut impl FnMut() -> f64, known: bool) -> Scenario {
+    let critical = 500.0 + 500.0 * unit();
+    let danger = critical * (1.4 + 0.8 * unit());
+    let offset = (2.0 * unit() - 1.0) * 0.8 * danger;
+    let file = format!(
+        r#"
+name = "threat-ahead"
+[area]
+min_m = [0.0, -10000.0]
+max_m = [24000.0, 10000.0]
+[[vehicle]]
+id = "U1"
+start_m = [1000.0, 0.0]
+speed_mps = {{ min = 50.0, max = 80.0 }}
+min_turn_radius_m = 300.0
+sensor_range_m = 1500.0
+[[target]]
+id = "T1"
+position_m = [23000.0, 0.0]
+detection_radius_m = 1000.0
+[[threat]]
+id = "P"
+center_m = [12000.0, {offset}]
+critical_radius_m = {critical}
+danger_radius_m = {danger}
+known = {known}
+"#
+    );
+    Scenario::from_str_as(&file, Format::Toml, "threat-ahead").expect("valid")
+}
