@@ -230,6 +230,19 @@ fn nearest_pair(a: Point, b: Point, verts: &[Point]) -> Option<(Point, Point)> {
         .min_by(|x, y| x.0.distance(x.1).total_cmp(&y.0.distance(y.1)))
 }
 
+/// The layout of both programs over the points `z`: the two ends are constants, the interior
+/// point i's coordinate `axis` is variable 2·(i − 1) + axis.
+pub(crate) fn ends_fixed(z: &[Point]) -> impl Fn(usize, usize) -> Coord + '_ {
+    let n = z.len();
+    move |i: usize, axis: usize| {
+        if i == 0 || i == n - 1 {
+            Coord::Const(if axis == 0 { z[i].x } else { z[i].y })
+        } else {
+            Coord::Var(2 * (i - 1) + axis)
+        }
+    }
+}
+
 /// One second-order cone of three rows per segment j of `segs`: t_j ≥ ‖z_{j+1} − z_j‖, with
 /// t_j the variable `var_t(j)`; the cones' sizes go to `sizes`.
 pub(crate) fn add_segment_length_cones(

@@ -19,7 +19,8 @@
 
 use crate::convex::{self, Coord, Corridor, Frame, Lin, Quadratic, Rows};
 use crate::convex::{
-    add_box_rows, add_fixed_point_rows, add_keep_out_rows, add_segment_length_cones, fixed_points,
+    add_box_rows, add_fixed_point_rows, add_keep_out_rows, add_segment_length_cones, ends_fixed,
+    fixed_points,
 };
 use crate::cost::{Radar, segment_exposure_exact};
 use crate::field::simplify;
@@ -336,13 +337,7 @@ fn program(
     let segs = n - 1;
     let var_t = |j: usize| 2 * free + j;
     let nvar = 2 * free + segs;
-    let coord = |i: usize, axis: usize| {
-        if i == 0 || i == n - 1 {
-            Coord::Const(if axis == 0 { z[i].x } else { z[i].y })
-        } else {
-            Coord::Var(2 * (i - 1) + axis)
-        }
-    };
+    let coord = ends_fixed(&z);
     let mut lin = Rows::default();
     for (i, &zi) in z.iter().enumerate().take(fixed + 1).skip(1) {
         add_fixed_point_rows(&mut lin, i, zi, &coord);

@@ -22,7 +22,7 @@
 pub use crate::convex::Corridor;
 use crate::convex::{
     self, Coord, Frame, Lin, Quadratic, Rows, add_box_rows, add_fixed_point_rows,
-    add_keep_out_rows, add_segment_length_cones, fixed_points,
+    add_keep_out_rows, add_segment_length_cones, ends_fixed, fixed_points,
 };
 use crate::gate::TRACKING_MARGIN_M;
 pub use crate::geom::flyable_radius;
@@ -297,13 +297,7 @@ fn subproblem(
     let var_t = |j: usize| 2 * free + j;
     let var_s = 2 * free + segs;
     let nvar = var_s + 1;
-    let coord = |i: usize, axis: usize| {
-        if i == 0 || i == n - 1 {
-            Coord::Const(if axis == 0 { z[i].x } else { z[i].y })
-        } else {
-            Coord::Var(2 * (i - 1) + axis)
-        }
-    };
+    let coord = ends_fixed(&z);
     let mut lin = Rows::default();
     // Σ t_j ≤ 1 + tol (lengths in units of L*).
     let mut sum_t = Lin::default();
