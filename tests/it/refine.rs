@@ -192,39 +192,68 @@ fn refinement_breaches(s: &Scenario, c: &Candidate) -> Vec<String> {
     out
 }
 
-#[test]
-fn on_random_scenarios_refinement_never_costs_more_breaks_the_gate_or_changes_sides() {
-    // 200 Voronoi instances of the five campaign families and 10 field ones.
+/// Refines the candidates of `voronoi` Voronoi and `field` field instances of each campaign
+/// family (seeds from `first_seed`, the field ones after the Voronoi ones), checks every candidate with [`refinement_breaches`] and,
+/// with `plans`, the whole plan of each with the twin's plan check; the breaches, and how
+/// many of how many candidates refinement changed.
+fn refinement_campaign(
+    first_seed: u64,
+    voronoi: u64,
+    field: u64,
+    plans: bool,
+) -> (Vec<String>, usize, usize) {
     let mut runs: Vec<(Scenario, Method)> = Vec::new();
     for family in Family::CAMPAIGN {
-        for seed in 0..40 {
-            runs.push((
-                with_refine(&generate(family, 7000 + seed), true),
-                Method::Voronoi,
-            ));
+        for seed in 0..voronoi {
+            let s = generate(family, first_seed + seed);
+            runs.push((with_refine(&s, true), Method::Voronoi));
         }
-        for seed in 0..2 {
-            runs.push((
-                with_refine(&generate(family, 7100 + seed), true),
-                Method::Field,
-            ));
+        for seed in 0..field {
+            let s = generate(family, first_seed + voronoi.max(100) + seed);
+            runs.push((with_refine(&s, true), Method::Field));
         }
     }
     let (mut breaches, mut refined, mut candidates) = (Vec::new(), 0, 0);
     for (s, method) in &runs {
-        let set = generate_candidates(s, *method);
-        for c in &set.candidates {
+        let set = if plans {
+            let p = plan(s, *method);
+            if p.ok() {
+                let json: serde_json::Value = serde_json::from_str(&plan_json(s, &p)).unwrap();
+                breaches.extend(plan_violations(s, &json));
+            }
+            p.candidates
+        } else {
+            generate_candidates(s, *method).candidates
+        };
+        for c in &set {
             candidates += 1;
             refined += usize::from(c.refinement.as_ref().is_some_and(|r| !r.seed_kept));
             breaches.extend(refinement_breaches(s, c));
         }
     }
+    (breaches, refined, candidates)
+}
+
+#[test]
+fn on_random_scenarios_refinement_never_costs_more_breaks_the_gate_or_changes_sides() {
+    // 200 Voronoi instances of the five campaign families and 10 field ones.
+    let (breaches, refined, candidates) = refinement_campaign(7000, 40, 2, false);
     assert!(breaches.is_empty(), "{}", breaches.join("\n"));
     // The check means something only if most candidates did change.
     assert!(
         refined * 2 > candidates,
         "{refined} of {candidates} candidates refined"
     );
+}
+
+/// `cargo test --release -- --ignored refinement_on_random_scenarios_long`: 2000 Voronoi and 100 field
+/// instances on other seeds, whole plans checked too.
+#[test]
+#[ignore]
+fn refinement_on_random_scenarios_long() {
+    let (breaches, refined, candidates) = refinement_campaign(20_000, 400, 20, true);
+    assert!(breaches.is_empty(), "{}", breaches.join("\n"));
+    assert!(refined * 2 > candidates, "{refined} of {candidates}");
 }
 
 /// `scenario` with `[planner.refine] enabled` set.
@@ -419,4 +448,22 @@ fn a_replanned_chain_of_masses_refined_costs_no_more_and_still_clears_the_popup(
         2 * refined >= chains,
         "only {refined} of {chains} chains were made 1 % cheaper by refinement"
     );
+}
+
+/// A known failure, kept (`cargo test -- --ignored mixed_1_refined`): not fixed yet.
+#[test]
+#[ignore]
+fn mixed_1_refined_flies_its_loiter_clear_of_the_detection_circle_and_arrives_on_time() {
+    use coplan::sim::simulate;
+    // Found with refinement on: U5, without a heading, waits on an orbit through its start
+    // that comes within 7 m of T1's detection circle; the path-following law drifts wide and
+    // the vehicle crosses the circle 31 s before TOT*. Keeping the tracking margin from the
+    // detection circle in the loiter placement (timing::stretch, `Fit`) fixes this case but
+    // picks a smaller orbit for mixed-1073's U1, whose flight then arrives 1.9 s early at the
+    // end of its orbit, 38 m from its entry point.
+    let s = with_refine(&generate(Family::Mixed, 1), true);
+    let p = plan(&s, Method::Field);
+    assert!(p.ok(), "{}", p.status());
+    let sim = simulate(&s, &p);
+    assert!(sim.status.is_ok(), "{}", sim.status);
 }
