@@ -18,9 +18,7 @@ fn without_snapshots() -> Scenario {
 
 /// `s` with `[planner.refine] enabled = on`.
 fn refinement(s: &Scenario, on: bool) -> Scenario {
-    let mut file = s.file().clone();
-    file.planner.refine.enabled = on;
-    Scenario::new(file, s.name()).expect("valid")
+    s.with_refinement(on).expect("valid")
 }
 
 /// Plans `s` once with `method` and prints the per-stage split under `name`.

@@ -8,6 +8,7 @@
 
 use crate::gate::TRACKING_MARGIN_M;
 use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
+use crate::scenario::Area;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use std::collections::BTreeMap;
@@ -26,7 +27,17 @@ pub struct Corridor<'a> {
     pub area_max: Point,
 }
 
-impl Corridor<'_> {
+impl<'a> Corridor<'a> {
+    /// `keep_out` and the discs `avoid` inside the battlefield `area`.
+    pub fn in_area(keep_out: &'a KeepOut, avoid: Vec<Circle>, area: &Area) -> Self {
+        Self {
+            keep_out,
+            avoid,
+            area_min: area.min_m,
+            area_max: area.max_m,
+        }
+    }
+
     pub(crate) fn circles(&self) -> impl Iterator<Item = &Circle> {
         self.keep_out.circles().iter().chain(&self.avoid)
     }

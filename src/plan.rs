@@ -136,6 +136,11 @@ impl Plan {
             .map_or_else(|| "ok".to_string(), |s| format!("{}: {}", s.name, s.status))
     }
 
+    /// Whether the candidates were refined (`[planner.refine] enabled`).
+    pub fn refined(&self) -> bool {
+        self.candidates.iter().any(|c| c.refinement.is_some())
+    }
+
     /// Total length of every member's path as flown (start to target), m.
     pub fn flown_length_m(&self) -> f64 {
         // A fold from +0: `sum` of no members is −0, printed "-0.00 km".

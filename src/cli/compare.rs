@@ -16,9 +16,7 @@ fn plans_compared(s: &Scenario) -> Result<Vec<coplan::plan::Plan>> {
     let methods = [Method::Field, Method::Voronoi];
     let mut plans = Vec::new();
     if s.planner().refine.enabled {
-        let mut file = s.file().clone();
-        file.planner.refine.enabled = false;
-        let raw = Scenario::new(file, s.name())?;
+        let raw = s.with_refinement(false)?;
         plans.extend(methods.iter().map(|&m| plan(&raw, m)));
     }
     plans.extend(methods.iter().map(|&m| plan(s, m)));

@@ -17,7 +17,7 @@ use crate::candidates::{Candidate, near_duplicate, normalise_costs};
 use crate::convex::Corridor;
 use crate::cost::{ExposureRule, spatial_exposure};
 use crate::flyable::{departure_from, departure_of};
-use crate::gate::{Hazards, TURN_MARGIN, check_route, turn_ok};
+use crate::gate::{Hazards, check_route, turn_ok};
 use crate::geom::{Circle, Point, Polyline, flyable_radius_leaving};
 use crate::parallel::on_all_cores;
 use crate::scenario::{RefineOptions, Scenario, Target, Vehicle};
@@ -118,13 +118,7 @@ pub fn refine_candidates(
 ) -> Summary {
     let lambda = scenario.planner().lambda;
     let keep_out = scenario.known_keep_out();
-    let area = scenario.area();
-    let corridor = Corridor {
-        keep_out: &keep_out,
-        avoid: Vec::new(),
-        area_min: area.min_m,
-        area_max: area.max_m,
-    };
+    let corridor = Corridor::in_area(&keep_out, Vec::new(), scenario.area());
     let radars = scenario.known_radars();
     let hazards = Hazards::known(scenario);
     let limits = Limits::from(opts);
@@ -142,7 +136,6 @@ pub fn refine_candidates(
         let v = scenario.vehicles().iter().find(|v| v.id == c.vehicle)?;
         let t = scenario.targets().iter().find(|t| t.id == c.target)?;
         let entry = t.detection_circle();
-        let seed_radius = flyable_radius_leaving(&c.path.split_at_entry(&entry).0, v.heading());
         let problem = Problem {
             corridor: &corridor,
             radars: &radars,
@@ -150,12 +143,13 @@ pub fn refine_candidates(
             per_exposure: scale.per_exposure,
             smoothness: opts.smoothness,
         };
-        let flight = Flight {
-            heading: v.heading(),
-            fixed_start_m: departure_of(v, &c.path),
+        let flight = Flight::new(
+            &c.path,
+            v.heading(),
+            departure_of(v, &c.path),
             entry,
-            keep_radius_m: seed_radius.min(TURN_MARGIN * v.min_turn_radius_m),
-        };
+            v.min_turn_radius_m,
+        );
         let outcome = refine_path(&c.path, &problem, &flight, &limits);
         let passes = |p: &Polyline| {
             check_route(&hazards, p).is_empty()
@@ -239,13 +233,7 @@ pub fn refine_replanned(
     opts: &RefineOptions,
 ) -> Outcome {
     let keep_out = world.known_keep_out();
-    let area = world.area();
-    let corridor = Corridor {
-        keep_out: &keep_out,
-        avoid: vec![avoid],
-        area_min: area.min_m,
-        area_max: area.max_m,
-    };
+    let corridor = Corridor::in_area(&keep_out, vec![avoid], world.area());
     let radars = world.known_radars();
     let lambda = world.planner().lambda;
     let length_m = path.length();
@@ -259,14 +247,13 @@ pub fn refine_replanned(
         smoothness: opts.smoothness,
     };
     let entry = target.detection_circle();
-    let heading = Some(Point::from_angle(heading_rad));
-    let seed_radius = flyable_radius_leaving(&path.split_at_entry(&entry).0, heading);
-    let flight = Flight {
-        heading,
-        fixed_start_m: departure_from(path, heading_rad, v.min_turn_radius_m),
+    let flight = Flight::new(
+        path,
+        Some(Point::from_angle(heading_rad)),
+        departure_from(path, heading_rad, v.min_turn_radius_m),
         entry,
-        keep_radius_m: seed_radius.min(TURN_MARGIN * v.min_turn_radius_m),
-    };
+        v.min_turn_radius_m,
+    );
     refine_path(path, &problem, &flight, &Limits::from(opts))
 }
 

@@ -24,6 +24,7 @@ use crate::convex::{
 };
 use crate::cost::{Radar, segment_exposure_exact};
 use crate::field::simplify;
+use crate::gate::TURN_MARGIN;
 use crate::geom::{
     Circle, Point, Polyline, closest_on_segment, flyable_radius_leaving, same_homotopy,
 };
@@ -53,6 +54,27 @@ pub struct Flight {
     pub entry: Circle,
     /// The radius the refined path must be flyable at up to the entry point, m.
     pub keep_radius_m: f64,
+}
+
+impl Flight {
+    /// The flight of `seed` for a vehicle with turn radius `r_min_m`: the refined path keeps
+    /// the seed's own flyable radius up to the entry point, or [`TURN_MARGIN`] × `r_min_m`
+    /// when that is less.
+    pub fn new(
+        seed: &Polyline,
+        heading: Option<Point>,
+        fixed_start_m: f64,
+        entry: Circle,
+        r_min_m: f64,
+    ) -> Self {
+        let seed_radius = flyable_radius_leaving(&seed.split_at_entry(&entry).0, heading);
+        Self {
+            heading,
+            fixed_start_m,
+            entry,
+            keep_radius_m: seed_radius.min(TURN_MARGIN * r_min_m),
+        }
+    }
 }
 
 /// Limits of the sequence of programs.

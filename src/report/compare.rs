@@ -17,11 +17,10 @@ use std::fmt::Write;
 /// A plan's column name: its method, with ` refined` when its candidates were refined (the
 /// raw columns are the generators' paths as the paper compares them).
 pub fn plan_label(plan: &Plan) -> String {
-    let refined = plan.candidates.iter().any(|c| c.refinement.is_some());
     format!(
         "{}{}",
         plan.method.as_str(),
-        if refined { " refined" } else { "" }
+        if plan.refined() { " refined" } else { "" }
     )
 }
 
@@ -173,7 +172,7 @@ pub fn compare_json(s: &Scenario, plans: &[Plan]) -> String {
             let r = row(s, p, &scale);
             json!({
                 "method": p.method.as_str(),
-                "refined": p.candidates.iter().any(|c| c.refinement.is_some()),
+                "refined": p.refined(),
                 "status": p.status(),
                 "teams": r.tots.iter().zip(&r.earliest).map(|((t, tot), e)| json!({"target": t, "tot_s": tot, "earliest_tot_s": e})).collect::<Vec<_>>(),
                 "vehicles": r.members().zip(&r.shared_cost).zip(flown_candidates(p)).map(|((m, c), cand)| json!({

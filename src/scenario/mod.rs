@@ -87,6 +87,13 @@ impl Scenario {
         &self.file
     }
 
+    /// This scenario with `[planner.refine] enabled` set to `enabled`, the rest as it is.
+    pub fn with_refinement(&self, enabled: bool) -> Result<Self> {
+        let mut file = self.file.clone();
+        file.planner.refine.enabled = enabled;
+        Self::new(file, &self.file.name)
+    }
+
     /// Name (report titles, output folders).
     pub fn name(&self) -> &str {
         &self.file.name

@@ -491,12 +491,7 @@ impl Attempt<'_> {
                 orbit_tot_s: None,
             });
         };
-        let corridor = Corridor {
-            keep_out: self.keep_out,
-            avoid: vec![circle],
-            area_min: scenario.area().min_m,
-            area_max: scenario.area().max_m,
-        };
+        let corridor = Corridor::in_area(self.keep_out, vec![circle], scenario.area());
         let mut members = Vec::new();
         for (k, (path, redirected)) in spread.into_iter().enumerate() {
             let v = self.vs[k];

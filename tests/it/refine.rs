@@ -9,7 +9,7 @@ use coplan::geom::{Circle, KeepOut, Point, Polygon, Polyline};
 use coplan::plan::{generate_candidates, plan};
 use coplan::refine::{Flight, Limits, Problem, refine_path};
 use coplan::report::plan_json;
-use coplan::scenario::{Format, Method, Scenario};
+use coplan::scenario::{Method, Scenario};
 use coplan::timing::Corridor;
 
 /// Refines `seed` for length alone (no radars) in a 40 km square around `keep_out`, the
@@ -258,10 +258,7 @@ fn refinement_on_random_scenarios_long() {
 
 /// `scenario` with `[planner.refine] enabled` set.
 fn with_refine(s: &Scenario, enabled: bool) -> Scenario {
-    let mut file = s.file().clone();
-    file.planner.refine.enabled = enabled;
-    let text = toml::to_string(&file).unwrap();
-    Scenario::from_str_as(&text, Format::Toml, s.name()).unwrap()
+    s.with_refinement(enabled).unwrap()
 }
 
 #[test]
@@ -382,7 +379,6 @@ fn the_roadmap_figure_draws_every_refined_seed_under_its_path_and_none_unrefined
 #[test]
 fn a_replanned_chain_of_masses_refined_costs_no_more_and_still_clears_the_popup() {
     use coplan::refine::refine_replanned;
-    use coplan::sim::replan::chain_of_masses;
     let mut next = crate::support::xorshift(0x5e1f_0019);
     let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
     let (mut refined, mut chains) = (0, 0);
@@ -390,15 +386,7 @@ fn a_replanned_chain_of_masses_refined_costs_no_more_and_still_clears_the_popup(
         let world = crate::support::threat_ahead(&mut unit, true);
         let popup = world.threats()[0].clone();
         let keep_out = world.known_keep_out();
-        let rest = Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)]);
-        let Some(chain) = chain_of_masses(
-            &rest,
-            &popup,
-            std::slice::from_ref(&popup),
-            &keep_out,
-            24,
-            600.0,
-        ) else {
+        let Some(chain) = crate::support::chain_ahead(&popup, &keep_out) else {
             continue;
         };
         chains += 1;

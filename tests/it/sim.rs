@@ -8,7 +8,7 @@ use coplan::Scenario;
 use coplan::geom::{Circle, KeepOut, Point, Polyline, point_segment_distance};
 use coplan::plan::plan;
 use coplan::scenario::{Format, Method, PopupModel, ScenarioFile, VehicleIx};
-use coplan::sim::replan::{chain_of_masses, scanning_route};
+use coplan::sim::replan::scanning_route;
 use coplan::sim::track::{Pose, Reference, errors, step, turn_rate};
 use coplan::sim::{EventKind, Simulation, simulate};
 
@@ -253,19 +253,12 @@ fn chain_of_masses_is_never_longer_than_the_scanning_route_and_clears_the_danger
         let s = crate::support::threat_ahead(&mut unit, false);
         let popup = s.threats()[0].clone();
         let keep_out = KeepOut::new(vec![popup.critical_circle()], Vec::new());
-        let rest = Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)]);
+        let rest = crate::support::rest_ahead();
         let pose = Pose {
             at: Point::new(4000.0, 0.0),
             heading: 0.0,
         };
-        let chain = chain_of_masses(
-            &rest,
-            &popup,
-            std::slice::from_ref(&popup),
-            &keep_out,
-            24,
-            600.0,
-        );
+        let chain = crate::support::chain_ahead(&popup, &keep_out);
         let scan = scanning_route(pose, &rest, &popup, &keep_out, 300.0);
         if let Some(c) = &chain {
             assert!(

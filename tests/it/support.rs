@@ -137,3 +137,19 @@ known = {known}
     );
     Scenario::from_str_as(&file, Format::Toml, "threat-ahead").expect("valid")
 }
+
+/// The rest of [`threat_ahead`]'s flight from (4 km, 0): east to the target.
+pub fn rest_ahead() -> coplan::geom::Polyline {
+    use coplan::geom::{Point, Polyline};
+    Polyline::new(vec![Point::new(4000.0, 0.0), Point::new(23000.0, 0.0)])
+}
+
+/// The chain of masses (24 masses, 600 m lead) round `popup`, the threat of a
+/// [`threat_ahead`] scenario, on the rest of the flight from (4 km, 0).
+pub fn chain_ahead(
+    popup: &coplan::scenario::Threat,
+    keep_out: &coplan::geom::KeepOut,
+) -> Option<coplan::geom::Polyline> {
+    let threats = std::slice::from_ref(popup);
+    coplan::sim::replan::chain_of_masses(&rest_ahead(), popup, threats, keep_out, 24, 600.0)
+}
