@@ -9,6 +9,7 @@
 use crate::gate::TRACKING_MARGIN_M;
 use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
 use crate::scenario::Area;
+use crate::solve_log::{self, Call, Size, Solver, Verdict};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use std::collections::BTreeMap;
@@ -400,11 +401,57 @@ pub(crate) fn solve(
         settings.iterative_refinement_enable = false;
         settings.presolve_enable = false;
     }
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
-    let ok = matches!(
-        solver.solution.status,
-        SolverStatus::Solved | SolverStatus::AlmostSolved
-    );
-    ok.then(|| solver.solution.x.clone())
+    let size = Size {
+        variables: nvar as u64,
+        constraints: b.len() as u64,
+        nonzeros: a.nnz() as u64,
+    };
+    solve_log::timed(|| {
+        if solve_log::forced(Solver::ClarabelSocp) {
+            return (None, Call::forced(Solver::ClarabelSocp, size));
+        }
+        let Ok(mut solver) = DefaultSolver::new(&p, &q, &a, &b, &cones, settings) else {
+            let call = Call::new(
+                Solver::ClarabelSocp,
+                size,
+                "setup failed",
+                Verdict::Failed,
+                0,
+            );
+            return (None, call);
+        };
+        solver.solve();
+        let status = solver.solution.status;
+        let verdict = match status {
+            SolverStatus::Solved => Verdict::Optimal,
+            SolverStatus::AlmostSolved => Verdict::Inexact,
+            _ => Verdict::Failed,
+        };
+        let mut call = Call::new(
+            Solver::ClarabelSocp,
+            size,
+            &format!("{status:?}"),
+            verdict,
+            u64::from(solver.info.iterations),
+        );
+        call.objective = Some(solver.info.cost_primal);
+        call.primal_residual = Some(solver.info.res_primal);
+        call.dual_residual = Some(solver.info.res_dual);
+        call.stop = clarabel_stop(status).to_string();
+        let x = (verdict != Verdict::Failed).then(|| solver.solution.x.clone());
+        (x, call)
+    })
+}
+
+/// Why clarabel stopped, in a report's words.
+pub(crate) fn clarabel_stop(status: SolverStatus) -> &'static str {
+    match status {
+        SolverStatus::Solved => "tolerance",
+        SolverStatus::AlmostSolved => "reduced tolerance",
+        SolverStatus::MaxIterations => "iteration limit",
+        SolverStatus::MaxTime => "time limit",
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => "infeasible",
+        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => "unbounded",
+        _ => "numerical failure",
+    }
 }

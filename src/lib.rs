@@ -26,6 +26,7 @@ pub mod rng;
 pub mod roadmap;
 pub mod scenario;
 pub mod sim;
+pub mod solve_log;
 pub mod suite;
 pub mod sweep;
 pub mod timing;

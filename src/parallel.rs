@@ -1,6 +1,8 @@
 //! Work spread over the cores, with results in the items' order whatever the threads did
 //! (so every output stays deterministic).
 
+use crate::solve_log;
+
 /// The cores to work on: `COPLAN_THREADS` when it is a positive number (the suite runner
 /// sets it to share the cores between runs), else all the system gives this process.
 pub fn cores() -> usize {
@@ -20,10 +22,14 @@ pub fn join<T>(handle: std::thread::ScopedJoinHandle<'_, T>) -> T {
 
 /// `f` of every item, computed on all cores (each thread takes the next item when it is free,
 /// so uneven items balance), returned in the items' order whatever the threads did.
+///
+/// The optimiser calls each item makes are filed in the caller's solve-log scope, in the
+/// items' order ([`crate::solve_log`]).
 pub fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let threads = cores().min(items.len().max(1));
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
+    let log = solve_log::Scope::current();
+    let mut done: Vec<(usize, (R, solve_log::Calls))> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|_| {
                 scope.spawn(|| {
@@ -33,7 +39,7 @@ pub fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -
                         let Some(item) = items.get(k) else {
                             return mine;
                         };
-                        mine.push((k, f(item)));
+                        mine.push((k, solve_log::run_in(log.clone(), || f(item))));
                     }
                 })
             })
@@ -41,5 +47,10 @@ pub fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -
         handles.into_iter().flat_map(join).collect()
     });
     done.sort_by_key(|(k, _)| *k);
-    done.into_iter().map(|(_, r)| r).collect()
+    done.into_iter()
+        .map(|(_, (r, calls))| {
+            solve_log::absorb(calls);
+            r
+        })
+        .collect()
 }

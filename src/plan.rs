@@ -9,6 +9,7 @@ use crate::flyable::make_flyable;
 use crate::refine::refine_candidates;
 use crate::roadmap::{Roadmap, RoadmapPair};
 use crate::scenario::{AssignOptions, Method, RefineOptions, Scenario, TargetIx, VehicleIx};
+use crate::solve_log::{self, SolveRecord};
 use crate::timing::{TeamStatus, TimedTeam, coordinate};
 use std::time::Instant;
 
@@ -91,6 +92,8 @@ pub struct Stage {
     /// What the reader should know about how the stage ran that is not a shortfall (e.g.
     /// snapshot steps raised to Eq. 8's bound).
     pub notes: Vec<String>,
+    /// Every optimiser call the stage made, aggregated ([`crate::solve_log`]).
+    pub solves: Vec<SolveRecord>,
 }
 
 impl Stage {
@@ -150,6 +153,11 @@ impl Plan {
             .fold(0.0, |total, m| total + m.path.length())
     }
 
+    /// Every optimiser call of every stage, in stage order: the reports' `solver_log`.
+    pub fn solver_log(&self) -> Vec<SolveRecord> {
+        self.stages.iter().flat_map(|s| s.solves.clone()).collect()
+    }
+
     /// Total wall time of the stages, ms.
     pub fn total_ms(&self) -> f64 {
         self.stages.iter().map(|s| s.wall_ms).sum()
@@ -176,7 +184,20 @@ pub fn plan(scenario: &Scenario, method: Method) -> Plan {
 /// Plans `scenario` with `method` and assignment options `opts`. With [`Method::Both`], when
 /// the pooled candidates give no OK plan, the field's and then the roadmap's candidates are
 /// tried alone, so `both` never does worse than either method.
+///
+/// A solve that was not optimal adds a note to its stage (see [`Stage::solves`]).
 pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
+    let mut p = plan_or_fall_back(scenario, method, opts);
+    for stage in &mut p.stages {
+        let lines = solve_log::shortfalls(&stage.solves);
+        stage
+            .notes
+            .extend(lines.into_iter().map(|l| format!("solver: {l}")));
+    }
+    p
+}
+
+fn plan_or_fall_back(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
     let pooled = plan_candidates(scenario, method, opts);
     if method != Method::Both || pooled.ok() {
         return pooled;
@@ -263,7 +284,8 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
     };
     if matches!(method, Method::Field | Method::Both) {
         let t0 = Instant::now();
-        let (f, refined_m) = field_candidates(scenario);
+        let ((f, refined_m), solves) =
+            solve_log::in_stage(StageName::Field.as_str(), || field_candidates(scenario));
         let missing: Vec<String> = f
             .pairs
             .iter()
@@ -274,6 +296,7 @@ pub fn generate_candidates(scenario: &Scenario, method: Method) -> CandidateSet 
             .extend(f.pairs.iter().flat_map(|p| p.candidates.clone()));
         let mut stage = candidate_stage(StageName::Field, &missing, t0);
         stage.notes.clone_from(&f.notes);
+        stage.solves = solves;
         if let Some(cell) = refined_m {
             // Every pair reached on the finer grid still says which grid it took.
             stage.status =
@@ -325,7 +348,9 @@ fn refine_stage(
     opts: &RefineOptions,
 ) -> Stage {
     let t0 = Instant::now();
-    let s = refine_candidates(scenario, candidates, opts);
+    let (s, solves) = solve_log::in_stage(StageName::Refine.as_str(), || {
+        refine_candidates(scenario, candidates, opts)
+    });
     let mut notes = vec![format!(
         "{} refined, {} kept as seeded; {} convex programs, {} stopped on the first-order criterion",
         s.refined, s.seeds_kept, s.programs, s.converged
@@ -341,6 +366,7 @@ fn refine_stage(
         status: StageStatus::Ok,
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
         notes,
+        solves,
     }
 }
 
@@ -389,8 +415,12 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
     let mut problem = AssignProblem::from_candidates(scenario, &out.candidates);
     let mut notes = Vec::new();
     let mut timing_ms = 0.0;
+    // Every round's calls (the assignment is solved again when teams are capped).
+    let (mut assign_solves, mut timing_solves) = (Vec::new(), Vec::new());
     loop {
-        let a = assign(&problem, opts);
+        let (a, solves) =
+            solve_log::in_stage(StageName::Assign.as_str(), || assign(&problem, opts));
+        assign_solves.extend(solves);
         let ok = matches!(
             a.status,
             AssignStatus::Optimal | AssignStatus::Feasible { .. }
@@ -406,6 +436,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
             },
             wall_ms: t0.elapsed().as_secs_f64() * 1e3 - timing_ms,
             notes: notes.clone(),
+            solves: solve_log::merge(&assign_solves),
         };
         out.assigned = assigned_targets(scenario, &out.candidates, &a);
         let chosen = a.chosen.clone();
@@ -414,7 +445,10 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
             out.stages.push(assign_stage);
             return;
         }
-        let (teams, wall_ms) = coordinate(scenario, &out.candidates, &out.assigned, &chosen);
+        let ((teams, wall_ms), solves) = solve_log::in_stage(StageName::Timing.as_str(), || {
+            coordinate(scenario, &out.candidates, &out.assigned, &chosen)
+        });
+        timing_solves.extend(solves);
         timing_ms += wall_ms;
         if notes.len() < TEAM_CAPS {
             if let Some(note) = cap_crowded_teams(scenario, &mut problem, &teams) {
@@ -437,6 +471,7 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
             },
             wall_ms: timing_ms,
             notes: Vec::new(),
+            solves: solve_log::merge(&timing_solves),
         });
         out.teams = teams;
         return;
@@ -546,6 +581,7 @@ fn candidate_stage(name: StageName, missing: &[String], t0: Instant) -> Stage {
         },
         wall_ms: t0.elapsed().as_secs_f64() * 1e3,
         notes: Vec::new(),
+        solves: Vec::new(),
     }
 }
 

@@ -4,6 +4,7 @@
 //! inequalities and finite bounds (rewritten as a·x ≤ b) to the non-negative cone.
 
 use super::milp::{Milp, Sense};
+use crate::solve_log::{self, Call, Size, Solver, Verdict};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 
@@ -102,13 +103,61 @@ pub fn solve_lp_with(
         };
         return (optimal, 0);
     }
-    let mut solver = match setup(milp, &reduced, lower, upper, accuracy) {
+    solve_log::timed(|| clarabel_lp(milp, &reduced, lower, upper, accuracy))
+}
+
+/// The reduced LP solved by clarabel, with its solve record.
+fn clarabel_lp(
+    milp: &Milp,
+    reduced: &Reduced,
+    lower: &[f64],
+    upper: &[f64],
+    accuracy: LpAccuracy,
+) -> ((LpOutcome, u32), Call) {
+    let size = Size {
+        variables: reduced.free.len() as u64,
+        constraints: (reduced.eq.len() + reduced.ineq.len()) as u64,
+        nonzeros: reduced
+            .eq
+            .iter()
+            .chain(&reduced.ineq)
+            .map(|r| r.0.len() as u64)
+            .sum(),
+    };
+    if solve_log::forced(Solver::ClarabelLp) {
+        let failed = LpOutcome::Failed(solve_log::FORCED.to_string());
+        return ((failed, 0), Call::forced(Solver::ClarabelLp, size));
+    }
+    let mut solver = match setup(milp, reduced, lower, upper, accuracy) {
         Ok(s) => s,
-        Err(e) => return (LpOutcome::Failed(e), 0),
+        Err(e) => {
+            let call = Call::new(Solver::ClarabelLp, size, "setup failed", Verdict::Failed, 0);
+            return ((LpOutcome::Failed(e), 0), call);
+        }
     };
     solver.solve();
     let iterations = solver.info.iterations;
     let sol = &solver.solution;
+    let verdict = match sol.status {
+        SolverStatus::Solved | SolverStatus::PrimalInfeasible | SolverStatus::DualInfeasible => {
+            Verdict::Optimal
+        }
+        SolverStatus::AlmostSolved
+        | SolverStatus::AlmostPrimalInfeasible
+        | SolverStatus::AlmostDualInfeasible => Verdict::Inexact,
+        _ => Verdict::Failed,
+    };
+    let mut call = Call::new(
+        Solver::ClarabelLp,
+        size,
+        &format!("{:?}", sol.status),
+        verdict,
+        u64::from(iterations),
+    );
+    call.objective = Some(solver.info.cost_primal);
+    call.primal_residual = Some(solver.info.res_primal);
+    call.dual_residual = Some(solver.info.res_dual);
+    call.stop = crate::convex::clarabel_stop(sol.status).to_string();
     let outcome = match sol.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => {
             let x = reduced.expand(&sol.x);
@@ -127,7 +176,7 @@ pub fn solve_lp_with(
         SolverStatus::MaxIterations | SolverStatus::MaxTime => LpOutcome::Limit,
         other => LpOutcome::Failed(format!("{other:?}")),
     };
-    (outcome, iterations)
+    ((outcome, iterations), call)
 }
 
 /// The LP over its free variables: the fixed ones substituted into the rows.

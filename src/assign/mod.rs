@@ -24,6 +24,7 @@ pub use threshold::{Bottleneck, threshold_search};
 
 use crate::candidates::Candidate;
 use crate::scenario::{AssignOptions, MilpSolver, Scenario, TargetIx, VehicleIx};
+use crate::solve_log::{self, Size, Solver, Verdict};
 use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
 
@@ -330,6 +331,57 @@ pub fn assign_capped(problem: &AssignProblem, opts: &AssignOptions, caps: &[Cap]
 
 /// The model solved by the chosen solver; `None` when that solver is not in this build.
 fn solve(model: &AssignModel, opts: &AssignOptions, settings: &BnbSettings) -> Option<BnbResult> {
+    let solver = match opts.solver {
+        MilpSolver::Coplan => Solver::Bnb,
+        MilpSolver::Highs => Solver::Highs,
+    };
+    let m = &model.milp;
+    let size = Size {
+        variables: m.len() as u64,
+        constraints: m.rows.len() as u64,
+        nonzeros: m.rows.iter().map(|r| r.coeffs.len() as u64).sum(),
+    };
+    solve_log::timed(|| {
+        if solve_log::forced(solver) {
+            let failed = BnbResult::nothing(BnbStatus::NumericalFailure);
+            return (Some(failed), solve_log::Call::forced(solver, size));
+        }
+        let r = solve_milp(model, opts, settings);
+        let call = r.as_ref().map_or_else(
+            || solve_log::Call::new(solver, size, "not in this build", Verdict::Failed, 0),
+            |r| milp_call(solver, size, r),
+        );
+        (r, call)
+    })
+}
+
+/// The solve record of a finished search.
+fn milp_call(solver: Solver, size: Size, r: &BnbResult) -> solve_log::Call {
+    let verdict = match r.status {
+        BnbStatus::Optimal | BnbStatus::Infeasible => Verdict::Optimal,
+        BnbStatus::FeasibleAtLimit => Verdict::Inexact,
+        BnbStatus::LimitNoSolution | BnbStatus::NumericalFailure => Verdict::Failed,
+    };
+    let status = format!("{:?}", r.status);
+    let mut call = solve_log::Call::new(solver, size, &status, verdict, r.nodes as u64);
+    call.objective = r.x.is_some().then_some(r.objective);
+    call.bound = r.bound.is_finite().then_some(r.bound);
+    call.stop = match (r.stopped_by, r.status) {
+        (Some(BnbLimit::Nodes), _) => "node limit".into(),
+        (Some(BnbLimit::Time), _) => "time limit".into(),
+        (None, BnbStatus::Optimal) => "gap closed".into(),
+        (None, BnbStatus::Infeasible) => "proven infeasible".into(),
+        (None, _) => "root LP failed".into(),
+    };
+    call
+}
+
+/// [`solve`] without its record.
+fn solve_milp(
+    model: &AssignModel,
+    opts: &AssignOptions,
+    settings: &BnbSettings,
+) -> Option<BnbResult> {
     match opts.solver {
         MilpSolver::Coplan => {
             // Min-max objectives by threshold search (exact, and far fewer nodes), the plain

@@ -50,6 +50,7 @@ mod timing;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use coplan::Scenario;
+use coplan::solve_log;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -59,6 +60,14 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Print every optimiser call on standard error as it happens (solver, status,
+    /// iterations, objective, wall time).
+    #[arg(long, global = true)]
+    verbose: bool,
+    /// Test-only: make every call of this optimiser fail as if the solver had (repeatable),
+    /// to see a failure reach the console, summary.md and plan.json.
+    #[arg(long, global = true, value_enum, hide = true)]
+    force_failure: Vec<coplan::solve_log::Solver>,
 }
 
 #[derive(Subcommand)]
@@ -178,7 +187,14 @@ pub fn run() -> Result<ExitCode> {
         }
     };
     progress::install();
-    let code = dispatch(cli)?;
+    let (verbose, forced) = (cli.verbose, cli.force_failure.clone());
+    let code = solve_log::forcing(&forced, || {
+        if verbose {
+            solve_log::verbosely(|| dispatch(cli))
+        } else {
+            dispatch(cli)
+        }
+    })?;
     if let Some(e) = stdout_error() {
         anyhow::bail!("cannot write to standard output: {e}");
     }
@@ -221,6 +237,13 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
         Command::Generate(args) => generate::run(&args),
         Command::Suite(args) => suite::run(&args),
+    }
+}
+
+/// One warning line on standard error per solve record that was not optimal.
+fn warn_shortfalls(log: &[solve_log::SolveRecord]) {
+    for line in solve_log::shortfalls(log) {
+        eprintln!("coplan: warning: solver: {line}");
     }
 }
 

@@ -56,13 +56,21 @@ pub fn print_teams(s: &Scenario, p: &Plan) {
             ),
             None => outln!("{}: no common time ({})", target.id, t.status.as_str()),
         }
-        for m in &t.members {
+        let why = t.tot.as_ref();
+        for (k, m) in t.members.iter().enumerate() {
+            let phi = why.map_or(String::new(), |w| {
+                format!(
+                    "  φ {:.4}, window {}",
+                    w.phi[k] / 1000.0,
+                    coplan::report::window_text(w.windows_s[k])
+                )
+            });
             let c = &p.candidates[m.candidate];
             let angle = (m.entry - target.position_m)
                 .y
                 .atan2((m.entry - target.position_m).x);
             outln!(
-                "  {:<4} {:<14} {:>7.2} km to entry  {:>5.1} m/s  arrives {:>7.1} s  entry ({:.0}, {:.0}) at {:>6.1}°{}  stretch {}",
+                "  {:<4} {:<14} {:>7.2} km to entry  {:>5.1} m/s  arrives {:>7.1} s  entry ({:.0}, {:.0}) at {:>6.1}°{}  stretch {}{phi}",
                 s.vehicles()[m.vehicle].id.to_string(),
                 c.source.to_string(),
                 m.length_to_entry_m / 1000.0,
@@ -72,8 +80,11 @@ pub fn print_teams(s: &Scenario, p: &Plan) {
                 m.entry.y,
                 angle.to_degrees(),
                 if m.redirected { " moved" } else { "" },
-                m.stretch.as_str()
+                m.stretch.as_str(),
             );
+        }
+        if let Some(text) = coplan::report::tot_explained_text(s, t) {
+            outln!("  {text}");
         }
     }
 }

@@ -13,6 +13,7 @@ use crate::geom::{KeepOut, Point, Polyline};
 use crate::parallel::{cores, join, on_all_cores};
 use crate::progress::{Meter, Task};
 use crate::scenario::{Scenario, Target, TargetId, Vehicle, VehicleId};
+use crate::solve_log;
 use std::time::Instant;
 
 /// Whether a pair got any candidate.
@@ -64,6 +65,9 @@ pub struct FieldTimings {
     pub sink_route: SinkRoute,
 }
 
+/// The solve-log subject of every sink-at-start solve (and the Green's functions they use).
+const SINK_SUBJECT: &str = "sink fields";
+
 /// Every pair's result, in scenario order (targets outer, vehicles inner).
 #[derive(Debug, Clone)]
 pub struct FieldCandidates {
@@ -98,6 +102,8 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
     let mut timings = FieldTimings::default();
     // The unsteady snapshots do not depend on the steady solves: they run beside them, and
     // the sink fields (which need only the steady fields) run beside the snapshots.
+    // The solve records of the sink fields, made on every thread, come back to this one.
+    let log = solve_log::Scope::current();
     let (snaps, mut sink_results) = std::thread::scope(|scope| {
         let snapshots = scope.spawn(|| {
             let t = Instant::now();
@@ -107,16 +113,23 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
                 .map(|(g, steps)| snapshot_fields(g, ctx.opts(), steps))
                 .collect();
             let elapsed = ms(t.elapsed());
-            (snaps, elapsed, sinks.drain(&ctx, &meter))
+            (
+                snaps,
+                elapsed,
+                sinks.drain_logged(&ctx, &meter, log.clone()),
+            )
         });
         let t = Instant::now();
         // One hierarchy per target: its steady field and every vehicle's sink field.
         let solved: Vec<TargetSolve> = grids
             .iter()
-            .map(|grid| {
+            .zip(targets)
+            .map(|(grid, target)| {
                 let solver = SteadySolver::new(grid, ctx.opts().gamma(grid.cell_m));
-                let (steady, stats) = steady_field_with(&solver, grid, None, ctx.opts())
-                    .expect("the solver of the grid itself");
+                let (steady, stats) = solve_log::about(&target.id.0, || {
+                    steady_field_with(&solver, grid, None, ctx.opts())
+                })
+                .expect("the solver of the grid itself");
                 meter.add(1);
                 TargetSolve {
                     solver,
@@ -130,7 +143,9 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         let route = SinkRoute::for_pairs(targets.len(), vehicles.len());
         let goals: Vec<Point> = targets.iter().map(|t| t.position_m).collect();
         let grid_refs: Vec<&Grid> = grids.iter().collect();
-        let sink_solver = SinkSolver::new(route, &grid_refs, &goals, ctx.opts());
+        let sink_solver = solve_log::about(SINK_SUBJECT, || {
+            SinkSolver::new(route, &grid_refs, &goals, ctx.opts())
+        });
         timings.sink_route = route;
         timings.sink_solve_ms = ms(t.elapsed());
         timings.sink_solves = sink_solver.cost.solves;
@@ -139,14 +154,19 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
         // Every core takes sink fields; the snapshot thread joins in when it is done.
         let busy = if snapshots.is_finished() { 1 } else { 2 };
         let helpers: Vec<_> = (0..cores().saturating_sub(busy))
-            .map(|_| scope.spawn(|| sinks.drain(&ctx, &meter)))
+            .map(|_| scope.spawn(|| sinks.drain_logged(&ctx, &meter, log.clone())))
             .collect();
-        let mut done = sinks.drain(&ctx, &meter);
-        done.extend(helpers.into_iter().flat_map(join));
-        let (snaps, snapshots_ms, theirs) = join(snapshots);
+        let mut done = sinks.drain_logged(&ctx, &meter, log.clone());
+        for (theirs, calls) in helpers.into_iter().map(join) {
+            done.0.extend(theirs);
+            solve_log::absorb(calls);
+        }
+        let (snaps, snapshots_ms, (theirs, calls)) = join(snapshots);
         timings.snapshots_ms = snapshots_ms;
-        done.extend(theirs);
-        (snaps, done)
+        done.0.extend(theirs);
+        solve_log::absorb(calls);
+        solve_log::absorb(done.1);
+        (snaps, done.0)
     });
     let (solved, _) = sinks
         .state
@@ -264,6 +284,22 @@ impl<'a> SinkJobs<'a> {
     /// Takes vehicles until none is left (none before the steady fields are set); returns
     /// their outcomes (one per target) and timings by vehicle index. Which thread takes which
     /// vehicle does not change any outcome.
+    /// [`Self::drain`] in the solve-log scope `log`, under the sink fields' subject; the
+    /// results and the calls made.
+    fn drain_logged(
+        &self,
+        ctx: &Context,
+        meter: &Meter,
+        log: Option<solve_log::Scope>,
+    ) -> (
+        Vec<(usize, Vec<SinkOutcome>, FieldTimings)>,
+        solve_log::Calls,
+    ) {
+        solve_log::run_in(log, || {
+            solve_log::about(SINK_SUBJECT, || self.drain(ctx, meter))
+        })
+    }
+
     fn drain(&self, ctx: &Context, meter: &Meter) -> Vec<(usize, Vec<SinkOutcome>, FieldTimings)> {
         let Some((solved, sink_solver)) = self.state.get() else {
             return Vec::new();

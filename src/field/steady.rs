@@ -7,6 +7,7 @@ use super::grid::Grid;
 use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, SolveLevel, interior};
 use super::wide::stencil_slices;
 use super::wide::wide_kernel;
+use crate::solve_log::{self, Call, Size, Solver, Verdict};
 
 /// How the steady solve went.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,6 +25,30 @@ pub struct SolveStats {
     /// Mean residual reduction per CG iteration, (Π ‖r_end‖/‖r_start‖ over rounds)^(1/iterations):
     /// 0.1 gains a digit an iteration. 0 when no iteration ran.
     pub convergence_factor: f64,
+}
+
+/// The solve record of a finished steady solve to componentwise accuracy `tol`.
+fn pcg_call(size: Size, stats: &SolveStats, tol: f64) -> Call {
+    let converged = stats.componentwise_residual <= tol;
+    let (status, verdict) = if converged {
+        ("converged", Verdict::Optimal)
+    } else {
+        ("tolerance not reached", Verdict::Inexact)
+    };
+    let iterations = stats.iterations as u64;
+    let mut call = Call::new(Solver::PcgMultigrid, size, status, verdict, iterations);
+    call.primal_residual = Some(stats.componentwise_residual);
+    call.stop = format!(
+        "{} after {} round{}",
+        if converged {
+            "tolerance"
+        } else {
+            "round limit"
+        },
+        stats.rounds,
+        if stats.rounds == 1 { "" } else { "s" },
+    );
+    call
 }
 
 /// Most defect-correction rounds; each gains about eight digits where the field is small.
@@ -136,7 +161,54 @@ impl SteadySolver {
         self.solve_with(grid, &free, vec![(k, 1.0)], None, tol, max_iter)
     }
 
+    /// [`Self::solve_from`] with its solve record filed ([`crate::solve_log`]); a forced
+    /// failure returns the zero field with an infinite backward error and no iteration.
     fn solve_with(
+        &self,
+        grid: &Grid,
+        free: &[bool],
+        b: Vec<(usize, f64)>,
+        start: Option<&[f64]>,
+        tol: f64,
+        max_iter: usize,
+    ) -> Option<(Vec<f64>, SolveStats)> {
+        let cells = free.iter().filter(|&&f| f).count() as u64;
+        let size = Size {
+            variables: cells,
+            constraints: cells,
+            nonzeros: 5 * cells,
+        };
+        solve_log::timed(|| {
+            if solve_log::forced(Solver::PcgMultigrid) {
+                let stats = SolveStats {
+                    iterations: 0,
+                    rounds: 0,
+                    relative_residual: 1.0,
+                    componentwise_residual: f64::INFINITY,
+                    levels: self.mg.depth(),
+                    convergence_factor: 0.0,
+                };
+                let zero = Some((vec![0.0; grid.len()], stats));
+                return (zero, Call::forced(Solver::PcgMultigrid, size));
+            }
+            let solved = self.solve_from(grid, free, b, start, tol, max_iter);
+            let call = solved.as_ref().map_or_else(
+                || {
+                    Call::new(
+                        Solver::PcgMultigrid,
+                        size,
+                        "not solvable",
+                        Verdict::Failed,
+                        0,
+                    )
+                },
+                |(_, stats)| pcg_call(size, stats, tol),
+            );
+            (solved, call)
+        })
+    }
+
+    fn solve_from(
         &self,
         grid: &Grid,
         free: &[bool],

@@ -14,6 +14,7 @@ mod plan_json;
 mod raster;
 mod roadmap_map;
 mod sim_files;
+mod solves;
 mod summary;
 mod svg;
 mod tot;
@@ -38,9 +39,10 @@ pub use plan_json::{
 pub use raster::{field_json, field_png};
 pub use roadmap_map::roadmap_svg;
 pub use sim_files::{event_text, sim_animation_svg, sim_json, sim_md, sim_svg};
+pub use solves::solver_table;
 pub use summary::summary_md;
 pub use svg::{Canvas, Style};
-pub use tot::tot_svg;
+pub use tot::{criterion_symbol, tot_explained_text, tot_svg, window_text};
 
 /// `m` in whole metres, or `absent` when it is not finite (no shape, a straight path).
 pub fn whole_metres_or(m: f64, absent: &str) -> String {

@@ -28,6 +28,9 @@ pub struct PlanFile<'a> {
     candidates: Vec<CandidateJson<'a>>,
     assignment: Option<AssignmentJson>,
     stages: Vec<StageJson<'a>>,
+    /// Every optimiser call, aggregated per stage, subject and solver (its `wall_ms` and
+    /// `slowest_ms` are timings).
+    solver_log: Vec<crate::solve_log::SolveRecord>,
     timings_ms: BTreeMap<String, f64>,
 }
 
@@ -230,6 +233,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
                 notes: &s.notes,
             })
             .collect(),
+        solver_log: plan.solver_log(),
         timings_ms,
     }
 }

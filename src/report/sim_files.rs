@@ -72,6 +72,7 @@ pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
             "events": events,
             "teams": teams,
             "min_clearance_m": clearance,
+            "solver_log": sim.solver_log,
             "timings_ms": { "simulation": sim.wall_ms },
         }),
     ))
@@ -273,7 +274,8 @@ pub fn sim_md(s: &Scenario, sim: &Simulation) -> String {
             let _ = writeln!(md, "| {:.1} | {strategy} | {wall_ms:.2} |", e.t_s);
         }
     }
-    let _ = writeln!(md, "\nWhole simulation: {:.1} ms wall time.", sim.wall_ms);
+    let _ = writeln!(md, "\nWhole simulation: {:.1} ms wall time.\n", sim.wall_ms);
+    super::solver_table(&mut md, &sim.solver_log);
     md
 }
 

@@ -36,6 +36,7 @@ pub fn summary_md(scenario: &Scenario, plan: &Plan, files: &[&str]) -> String {
         }
         md.push('\n');
     }
+    super::solver_table(&mut md, &plan.solver_log());
     md.push_str(
         "Wall times vary from run to run; everything else in this folder is deterministic.\n\n",
     );
@@ -44,6 +45,29 @@ pub fn summary_md(scenario: &Scenario, plan: &Plan, files: &[&str]) -> String {
         let _ = writeln!(md, "- [{f}]({f}){}", describe(f));
     }
     md
+}
+
+/// Why TOT* is where it is: the sentence of [`super::tot_explained_text`], then each
+/// member's φ at TOT*, the candidate that realises it and the window it could reach.
+fn tot_explained(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::TimedTeam) {
+    let (Some(text), Some(why)) = (super::tot_explained_text(s, t), t.tot.as_ref()) else {
+        return;
+    };
+    let _ = writeln!(
+        md,
+        "{text}\n\n| vehicle | φ there (km-equivalent) | realised by | reachable arrival window |\n|---|---:|---|---|"
+    );
+    for ((m, phi), window) in t.members.iter().zip(&why.phi).zip(&why.windows_s) {
+        let _ = writeln!(
+            md,
+            "| {} | {:.4} | {} | {} |",
+            s.vehicles()[m.vehicle].id,
+            phi / 1000.0,
+            plan.candidates[m.candidate].source,
+            super::window_text(*window)
+        );
+    }
+    md.push('\n');
 }
 
 /// Seed against refined, per generator and for the flown members (nothing when refinement
@@ -204,6 +228,7 @@ fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::Tim
     if t.members.is_empty() {
         return;
     }
+    tot_explained(md, s, plan, t);
     let _ = writeln!(
         md,
         "| vehicle | path source | length (km) | to entry (km) | flight to entry (s) | exposure (s·km⁻⁴) | speed (m/s) | arrival (s) | entry (km) | stretch | clearance (m) | turn radius (m) |\n|---|---|---:|---:|---:|---:|---:|---:|---|---|---:|---:|"

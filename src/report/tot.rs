@@ -1,11 +1,11 @@
-//! `tot.svg`: per team, each member's coordination function φ_i(θ) with the team's Σφ and
-//! TOT* marked (paper Fig. 11(b), 12(d), 18), and each member's remaining distance to its
-//! entry point against time (Fig. 11(c), 12(e)).
+//! `tot.svg`: per team, each member's coordination function φ_i(θ) with the team's Σφ,
+//! TOT* and the two runner-up times marked (paper Fig. 11(b), 12(d), 18), and each
+//! member's remaining distance to its entry point against time (Fig. 11(c), 12(e)).
 
 use super::chart::{Chart, document, panel_origin, vehicle_colour};
 use super::svg::Style;
 use crate::plan::Plan;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, TotCriterion};
 use crate::timing::{TimedTeam, coordination_cost};
 
 /// Samples of each coordination function.
@@ -96,6 +96,15 @@ fn coordination_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> Stri
     if let Some(t) = team.tot_s {
         c.vline(t, Style::line("#555", 1.0).dashed("2 2"), "");
     }
+    if let Some(why) = team.tot.as_ref().filter(|w| !w.runners_up.is_empty()) {
+        let style = Style::line("#999", 1.0).dashed("1 4");
+        // Labelled on rows of their own: a runner-up is often a few seconds from TOT*.
+        for (k, &(t, value)) in why.runners_up.iter().enumerate() {
+            let label = format!("runner-up {}: {t:.1} s, {:.3}", k + 1, value / 1000.0);
+            c.vline_at_row(t, style, &label, k + 1);
+        }
+        legend.push((style, "runner-ups".to_string()));
+    }
     c.legend(&legend);
     c.finish(&format!("coordination-{target}"))
 }
@@ -144,4 +153,64 @@ fn distance_panel(scenario: &Scenario, team: &TimedTeam, row: usize) -> String {
 fn tot_note(team: &TimedTeam) -> String {
     team.tot_s
         .map_or(String::new(), |t| format!(", TOT* = {t:.1} s (dotted)"))
+}
+
+/// The criterion TOT* minimises, as the reports name it: `Σφ`, `max φ`, `θ`.
+pub fn criterion_symbol(scenario: &Scenario) -> &'static str {
+    match scenario.planner().timing.criterion {
+        TotCriterion::Sum => "Σφ",
+        TotCriterion::Max => "max φ",
+        TotCriterion::Earliest => "θ",
+    }
+}
+
+/// One sentence on why TOT* is where it is: the criterion at its minimum over the
+/// candidates, the times examined and the two runner-ups with their values and the
+/// difference (costs in km-equivalent, times in s), and where TOT* moved when matched again
+/// on the chosen paths; `None` for a team that was not timed.
+pub fn tot_explained_text(scenario: &Scenario, team: &TimedTeam) -> Option<String> {
+    let (tot, why) = (team.tot_s?, team.tot.as_ref()?);
+    let symbol = criterion_symbol(scenario);
+    let scale = |v: f64| match scenario.planner().timing.criterion {
+        TotCriterion::Earliest => v,
+        _ => v / 1000.0,
+    };
+    let runners: Vec<String> = why
+        .runners_up
+        .iter()
+        .map(|&(t, v)| {
+            format!(
+                "{t:.1} s ({symbol} {:.4}, {:+.4})",
+                scale(v),
+                scale(v) - scale(why.value)
+            )
+        })
+        .collect();
+    let moved = if (why.tot_s - tot).abs() > 1e-6 {
+        format!(
+            " Matched again on the chosen paths to their entry points, TOT* moved to {tot:.1} s."
+        )
+    } else {
+        String::new()
+    };
+    Some(format!(
+        "{:.1} s minimises {symbol} = {:.4} over the candidates' coordination functions ({} times examined: every path's window opening); runner-ups: {}.{moved}",
+        why.tot_s,
+        scale(why.value),
+        why.examined,
+        if runners.is_empty() {
+            "none (no other time suits every member)".to_string()
+        } else {
+            runners.join(", ")
+        }
+    ))
+}
+
+/// A member's reachable arrival window, `[earliest, latest] s` (`[earliest, ∞) s` when its
+/// paths may be stretched).
+pub fn window_text(window: (f64, Option<f64>)) -> String {
+    match window.1 {
+        Some(latest) => format!("[{:.1}, {latest:.1}] s", window.0),
+        None => format!("[{:.1}, ∞) s", window.0),
+    }
 }

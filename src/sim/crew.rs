@@ -8,6 +8,7 @@ use super::{Phase, Replanner, Sim, SimTeam, Strategies};
 use crate::candidates::{Candidate, Source, normalise_costs};
 use crate::geom::Polyline;
 use crate::scenario::{Method, Scenario, TargetIx, VehicleIx};
+use crate::solve_log;
 use crate::timing::{TeamStatus, coordinate};
 use std::time::Instant;
 
@@ -86,6 +87,12 @@ impl Sim<'_> {
     /// The rest of the dropped vehicle's team carries on if it is still large enough, else
     /// every vehicle still flying is reassigned from where it is (Voronoi roadmap: fast).
     pub(super) fn after_dropout(&mut self, v: VehicleIx) {
+        let subject = format!("{} dropout at {:.0} s", self.vehicle(v).id, self.t);
+        solve_log::about(&subject, || self.carry_on_without(v));
+    }
+
+    /// [`Self::after_dropout`] without its solve-log subject.
+    fn carry_on_without(&mut self, v: VehicleIx) {
         let Some(k) = self.team_of(v) else {
             return;
         };

@@ -218,6 +218,9 @@ pub struct Simulation {
     pub min_clearance_m: Vec<f64>,
     /// Wall time of the whole simulation, ms.
     pub wall_ms: f64,
+    /// Every optimiser call of the flight's replanning, aggregated per event
+    /// ([`crate::solve_log`]).
+    pub solver_log: Vec<crate::solve_log::SolveRecord>,
 }
 
 impl Sim<'_> {
@@ -367,6 +370,7 @@ impl Sim<'_> {
             teams: self.teams,
             min_clearance_m: self.min_clearance,
             wall_ms: 0.0,
+            solver_log: Vec::new(),
         }
     }
 }

@@ -149,8 +149,9 @@ pub fn simulate(scenario: &Scenario, plan: &Plan) -> Simulation {
         ));
         return out;
     }
-    sim.run();
+    let ((), solves) = crate::solve_log::in_stage("simulation", || sim.run());
     let mut out = sim.finish();
+    out.solver_log = solves;
     out.wall_ms = t0.elapsed().as_secs_f64() * 1e3;
     out
 }

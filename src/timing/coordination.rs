@@ -8,6 +8,8 @@
 //! non-decreasing between the points where a path's window opens: the optimum is at one of
 //! those, so enumerating them is exact.
 
+use crate::solve_log::{self, Call, Size, Solver, Verdict};
+
 /// One path as timing sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PathTiming {
@@ -68,6 +70,11 @@ pub struct TeamTot {
     /// The member that cannot arrive earlier on its chosen path (its earliest arrival is
     /// latest; ties: the lowest index), which sets TOT* for `Earliest` and often for the others.
     pub critical: usize,
+    /// The two best other times examined and the criterion's value at each (the runner-ups,
+    /// best first; fewer when fewer times suit every member).
+    pub runners_up: Vec<(f64, f64)>,
+    /// Times examined (the window openings, and the floor when there is one).
+    pub examined: usize,
 }
 
 /// φ(θ) of one member with exposure weight `w`: the cheapest path feasible at θ and its cost,
@@ -120,8 +127,39 @@ pub fn tot_star_after(
         .collect();
     openings.sort_by(f64::total_cmp);
     openings.dedup();
+    let size = Size {
+        variables: 1,
+        constraints: team.len() as u64,
+        nonzeros: team.iter().map(|m| m.paths.len() as u64).sum(),
+    };
+    solve_log::timed(|| {
+        if solve_log::forced(Solver::TotEnumeration) {
+            return (None, Call::forced(Solver::TotEnumeration, size));
+        }
+        let best = enumerate(team, w, criterion, &openings);
+        let (status, verdict) = match &best {
+            Some(_) => ("optimal", Verdict::Optimal),
+            None => ("no common time", Verdict::Failed),
+        };
+        let examined = openings.len() as u64;
+        let mut call = Call::new(Solver::TotEnumeration, size, status, verdict, examined);
+        call.objective = best.as_ref().map(|b| b.value);
+        call.stop = "every window opening examined".into();
+        (best, call)
+    })
+}
+
+/// The best of `openings` for the team (the earliest of equal optima) with the runner-ups.
+fn enumerate(
+    team: &[MemberOptions],
+    w: f64,
+    criterion: Criterion,
+    openings: &[f64],
+) -> Option<TeamTot> {
     let mut best: Option<TeamTot> = None;
-    for theta in openings {
+    // Every time that suits each member, with the criterion's value there.
+    let mut suited: Vec<(f64, f64)> = Vec::new();
+    for &theta in openings {
         let Some(choices) = team
             .iter()
             .map(|m| coordination_cost(m, w, theta))
@@ -137,6 +175,7 @@ pub fn tot_star_after(
                 .fold(f64::NEG_INFINITY, f64::max),
             Criterion::Earliest => theta,
         };
+        suited.push((theta, value));
         if best
             .as_ref()
             .is_none_or(|b| value < b.value - 1e-12 * b.value.abs().max(1.0))
@@ -144,7 +183,14 @@ pub fn tot_star_after(
             best = Some(team_tot(team, theta, value, &choices));
         }
     }
-    best
+    let mut best = best?;
+    best.examined = openings.len();
+    // A stable sort by value keeps the earlier of equal values first.
+    suited.retain(|&(theta, _)| theta != best.tot_s);
+    suited.sort_by(|a, b| a.1.total_cmp(&b.1));
+    suited.truncate(2);
+    best.runners_up = suited;
+    Some(best)
 }
 
 fn team_tot(team: &[MemberOptions], theta: f64, value: f64, choices: &[(usize, f64)]) -> TeamTot {
@@ -167,5 +213,7 @@ fn team_tot(team: &[MemberOptions], theta: f64, value: f64, choices: &[(usize, f
         value,
         members,
         critical,
+        runners_up: Vec::new(),
+        examined: 0,
     }
 }

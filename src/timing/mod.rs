@@ -20,4 +20,6 @@ pub use stretch::{
     Corridor, StretchFailure, StretchSettings, Stretched, densify, flyable_radius, insert_loiter,
     stretch,
 };
-pub use team::{SPEED_RESERVE, StretchUsed, TeamStatus, TimedMember, TimedTeam, coordinate};
+pub use team::{
+    SPEED_RESERVE, StretchUsed, TeamStatus, TimedMember, TimedTeam, TotExplained, coordinate,
+};

@@ -3,7 +3,7 @@
 //! turn-radius check and repair. Time is measured to the entry point (the crossing of the
 //! target's detection circle), from the common epoch.
 
-use super::coordination::{Criterion, MemberOptions, PathTiming, tot_star_after};
+use super::coordination::{Criterion, MemberOptions, PathTiming, TeamTot, tot_star_after};
 use super::entry::{angle_on, redirect, spread_angles_weighted};
 use super::stretch::{Corridor, StretchSettings, insert_loiter, loiter_turn_m, stretch};
 use crate::candidates::Candidate;
@@ -14,6 +14,7 @@ use crate::geom::{Circle, KeepOut, Point, Polyline, fillet, flyable_radius_leavi
 use crate::scenario::{
     Scenario, StretchMethod, TargetIx, TimingOptions, TotCriterion, Vehicle, VehicleIx,
 };
+use crate::solve_log;
 use std::time::Instant;
 
 /// Members are timed at most this fraction below their top speed, so that in flight a member
@@ -127,6 +128,8 @@ pub struct TimedTeam {
     /// Candidates dropped on the way, in order: `vehicle source: why` (the constraint that
     /// blocked each one).
     pub rejected: Vec<String>,
+    /// Why TOT* is where it is (when the team was timed).
+    pub tot: Option<TotExplained>,
 }
 
 impl TimedTeam {
@@ -170,6 +173,7 @@ pub fn coordinate(
     let keep = scenario.planner().timing.keep_assigned_paths;
     let teams = TargetIx::all(scenario.targets().len())
         .filter_map(|t| {
+            let subject = &scenario.targets()[t].id.0;
             let vehicles: Vec<VehicleIx> = VehicleIx::all(assigned.len())
                 .filter(|&v| assigned[v.0] == Some(t))
                 .collect();
@@ -177,8 +181,11 @@ pub fn coordinate(
                 .iter()
                 .map(|v| chosen.get(v.0).copied().flatten().filter(|_| keep))
                 .collect();
-            (!vehicles.is_empty())
-                .then(|| time_team(scenario, candidates, &keep_out, t, vehicles, &kept))
+            (!vehicles.is_empty()).then(|| {
+                solve_log::about(subject, || {
+                    time_team(scenario, candidates, &keep_out, t, vehicles, &kept)
+                })
+            })
         })
         .collect();
     (teams, t0.elapsed().as_secs_f64() * 1e3)
@@ -329,6 +336,7 @@ fn time_team_on(
         coordination: team_opts(&options),
         exposure_weight: w,
         rejected: Vec::new(),
+        tot: None,
     };
     let attempt = Attempt {
         scenario,
@@ -348,9 +356,10 @@ fn time_team_on(
     let mut raised = 0;
     loop {
         match attempt.run(&options, not_before_s) {
-            Ok((tot_s, critical, members)) => {
+            Ok((tot_s, critical, members, why)) => {
                 team.status = TeamStatus::Ok;
                 team.tot_s = Some(tot_s);
+                team.tot = Some(why);
                 team.critical = Some(critical);
                 team.members = members;
                 return team;
@@ -448,7 +457,7 @@ impl Attempt<'_> {
         &self,
         options: &[Options],
         not_before_s: f64,
-    ) -> Result<(f64, VehicleIx, Vec<TimedMember>), Blocked> {
+    ) -> Result<(f64, VehicleIx, Vec<TimedMember>, TotExplained), Blocked> {
         let scenario = self.scenario;
         let opts = &scenario.planner().timing;
         let circle = scenario.targets()[self.target].detection_circle();
@@ -462,6 +471,7 @@ impl Attempt<'_> {
                 orbit_tot_s: None,
             });
         };
+        let why = TotExplained::of(&tot, &team);
         let chosen: Vec<usize> = tot.members.iter().map(|m| m.path).collect();
         let paths: Vec<&Polyline> = chosen
             .iter()
@@ -517,14 +527,15 @@ impl Attempt<'_> {
                 path,
                 redirected,
             };
-            let m = time_member(v, member, tot.tot_s, &circle, &corridor, opts, &radars).map_err(
-                |()| {
-                    blame(
-                        TeamStatus::StretchFailed(vehicle),
-                        "could be neither stretched nor given a loiter orbit".into(),
-                    )
-                },
-            )?;
+            let m = solve_log::about(&v.id.0, || {
+                time_member(v, member, tot.tot_s, &circle, &corridor, opts, &radars)
+            })
+            .map_err(|()| {
+                blame(
+                    TeamStatus::StretchFailed(vehicle),
+                    "could be neither stretched nor given a loiter orbit".into(),
+                )
+            })?;
             if !turn_ok(m.flyable_radius_m, v.min_turn_radius_m) {
                 return Err(blame(
                     TeamStatus::TurnRadius(vehicle),
@@ -540,7 +551,50 @@ impl Attempt<'_> {
             }
             members.push(m);
         }
-        Ok((tot.tot_s, self.vehicles[tot.critical], members))
+        Ok((tot.tot_s, self.vehicles[tot.critical], members, why))
+    }
+}
+
+/// Why TOT* is where it is, on the members' coordination functions over their candidates
+/// (as `tot.svg` draws them): the time that minimises the criterion, its value there (Σφ for
+/// the default criterion), the two best other times examined, each member's φ there and the
+/// arrival window its candidates could reach. TOT* itself is then matched again on the
+/// chosen paths to their (possibly redirected) entry points, where it can move.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TotExplained {
+    /// The time that minimises the criterion over the candidates, s.
+    pub tot_s: f64,
+    /// The criterion's value there.
+    pub value: f64,
+    /// The two best other times examined, s, with the criterion's value at each.
+    pub runners_up: Vec<(f64, f64)>,
+    /// Times examined (every path's window opening).
+    pub examined: usize,
+    /// Each member's φ at TOT*, in member order.
+    pub phi: Vec<f64>,
+    /// Each member's reachable arrival window over its candidates, s from the common epoch:
+    /// earliest, latest (None: no latest, its paths may be stretched).
+    pub windows_s: Vec<(f64, Option<f64>)>,
+}
+
+impl TotExplained {
+    /// The explanation of `tot` over the members' options `team`.
+    fn of(tot: &TeamTot, team: &[MemberOptions]) -> Self {
+        let window = |m: &MemberOptions| {
+            let lengths = m.paths.iter().map(|p| p.length_m);
+            let shortest = lengths.clone().fold(f64::INFINITY, f64::min);
+            let longest = lengths.fold(0.0, f64::max);
+            let latest = (!m.stretch).then(|| m.depart_s + longest / m.v_min);
+            (m.depart_s + shortest / m.v_max, latest)
+        };
+        TotExplained {
+            tot_s: tot.tot_s,
+            value: tot.value,
+            runners_up: tot.runners_up.clone(),
+            examined: tot.examined,
+            phi: tot.members.iter().map(|c| c.cost).collect(),
+            windows_s: team.iter().map(window).collect(),
+        }
     }
 }
 

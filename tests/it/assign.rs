@@ -571,10 +571,7 @@ fn a_search_stopped_by_its_node_limit_says_so_and_repeats_exactly() {
     let json = |p: &coplan::plan::Plan| {
         let v: serde_json::Value = serde_json::from_str(&coplan::report::plan_json(&s, p)).unwrap();
         let mut v = v;
-        v.as_object_mut().unwrap().remove("timings_ms");
-        for st in v["stages"].as_array_mut().unwrap() {
-            st.as_object_mut().unwrap().remove("wall_ms");
-        }
+        crate::support::without_wall_times(&mut v);
         v
     };
     let first = json(&p);

@@ -16,6 +16,7 @@ mod refine;
 mod roadmap;
 mod robust;
 mod sim;
+mod solver_log;
 mod suite;
 mod support;
 mod timing;

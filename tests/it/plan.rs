@@ -98,12 +98,12 @@ fn assert_same_reports(a: &Path, b: &Path) {
     }
 }
 
-/// The file with its wall times blanked: the `timings_ms` object of JSON files, the last
-/// column of the Markdown tables headed "… time (ms)".
+/// The file with its wall times blanked: `timings_ms` and every `wall_ms` / `slowest_ms` of
+/// JSON files, the last column of the Markdown tables headed "… time (ms)".
 fn mask_timings(name: &str, text: &str) -> String {
     if name.ends_with(".json") {
         let mut v: Value = serde_json::from_str(text).unwrap();
-        v["timings_ms"] = Value::Null;
+        crate::support::without_wall_times(&mut v);
         return v.to_string();
     }
     if !name.ends_with(".md") {

@@ -422,12 +422,7 @@ fn same_scenario_same_sim_json_apart_from_wall_times() {
         .map(|_| {
             let mut v: serde_json::Value =
                 serde_json::from_str(&coplan::report::sim_json(&s, &simulate(&s, &p))).unwrap();
-            v["timings_ms"] = serde_json::Value::Null;
-            for e in v["events"].as_array_mut().unwrap() {
-                if e.get("wall_ms").is_some() {
-                    e["wall_ms"] = serde_json::Value::Null;
-                }
-            }
+            crate::support::without_wall_times(&mut v);
             v.to_string()
         })
         .collect();

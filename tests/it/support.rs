@@ -153,3 +153,18 @@ pub fn chain_ahead(
     let threats = std::slice::from_ref(popup);
     coplan::sim::replan::chain_of_masses(&rest_ahead(), popup, threats, keep_out, 24, 600.0)
 }
+
+/// A JSON report with every wall time taken out: `timings_ms`, and `wall_ms` / `slowest_ms`
+/// wherever they appear (stages, events, the solver log). The rest is deterministic.
+pub fn without_wall_times(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(map) => {
+            for key in ["timings_ms", "wall_ms", "slowest_ms"] {
+                map.remove(key);
+            }
+            map.values_mut().for_each(without_wall_times);
+        }
+        serde_json::Value::Array(items) => items.iter_mut().for_each(without_wall_times),
+        _ => {}
+    }
+}

@@ -9,6 +9,7 @@ use crate::gate::TRACKING_MARGIN_M;
 use crate::geom::{Circle, KeepOut, Point, Polyline};
 use crate::scenario::Threat;
 use crate::sim::track::Pose;
+use crate::solve_log::{self, Call, Size, Solver, Verdict};
 use argmin::core::{CostFunction, Error, Executor, Gradient, State};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
@@ -220,26 +221,55 @@ pub fn chain_of_masses(
     };
     // Double the repulsion from weak until the chain clears, then bisect (in log scale)
     // between the last two strengths: the least deformed chain that clears.
-    let mut strength = 1e-3 * r_km.powi(4);
-    let (mut x, mut found) = (x0, None);
-    for _ in 0..24 {
-        let (next, line) = equilibrium(strength, x)?;
-        x = next;
-        if let Some(line) = line {
-            found = Some((strength, x.clone(), line));
-            break;
+    let search = |steps: &mut u64| -> Option<(f64, Polyline)> {
+        let mut strength = 1e-3 * r_km.powi(4);
+        let (mut x, mut found) = (x0, None);
+        for _ in 0..24 {
+            *steps += 1;
+            let (next, line) = equilibrium(strength, x)?;
+            x = next;
+            if let Some(line) = line {
+                found = Some((strength, x.clone(), line));
+                break;
+            }
+            strength *= 2.0;
         }
-        strength *= 2.0;
-    }
-    let (mut hi, mut x_hi, mut best) = found?;
-    let mut lo = hi / 2.0;
-    for _ in 0..4 {
-        let mid = (lo * hi).sqrt();
-        match equilibrium(mid, x_hi.clone())? {
-            (xm, Some(line)) => (hi, x_hi, best) = (mid, xm, line),
-            _ => lo = mid,
+        let (mut hi, mut x_hi, mut best) = found?;
+        let mut lo = hi / 2.0;
+        for _ in 0..4 {
+            *steps += 1;
+            let mid = (lo * hi).sqrt();
+            match equilibrium(mid, x_hi.clone())? {
+                (xm, Some(line)) => (hi, x_hi, best) = (mid, xm, line),
+                _ => lo = mid,
+            }
         }
-    }
+        Some((hi, best))
+    };
+    let size = Size {
+        variables: 1,
+        constraints: 1,
+        nonzeros: 0,
+    };
+    let best = solve_log::timed(|| {
+        if solve_log::forced(Solver::Bisection) {
+            return (None, Call::forced(Solver::Bisection, size));
+        }
+        let mut steps = 0;
+        let found = search(&mut steps);
+        let (status, verdict) = match found {
+            Some(_) => ("cleared", Verdict::Optimal),
+            None => ("no clearing strength", Verdict::Failed),
+        };
+        let mut call = Call::new(Solver::Bisection, size, status, verdict, steps);
+        call.objective = found.as_ref().map(|f| f.0);
+        call.stop = if found.is_some() {
+            "four halvings of the bracket".into()
+        } else {
+            "no chain cleared".into()
+        };
+        (found.map(|f| f.1), call)
+    })?;
     Some(join(
         &path.slice(0.0, s_a),
         &best,
@@ -262,15 +292,49 @@ fn push_out(p: Point, danger: &Circle, chord: Point) -> Point {
     danger.center + dir * (1.05 * danger.radius)
 }
 
+/// The chain's equilibrium from `x0` by L-BFGS (at most 200 steps), with its solve record.
 fn minimise(chain: Chain, x0: Masses) -> Option<Masses> {
-    let solver = LBFGS::new(MoreThuenteLineSearch::new(), 7)
-        .with_tolerance_grad(1e-10)
-        .ok()?;
-    let res = Executor::new(chain, solver)
-        .configure(|s| s.param(x0).max_iters(200))
-        .run()
-        .ok()?;
-    res.state().get_best_param().cloned()
+    let size = Size {
+        variables: x0.len() as u64,
+        constraints: 0,
+        nonzeros: 0,
+    };
+    solve_log::timed(|| {
+        if solve_log::forced(Solver::Lbfgs) {
+            return (None, Call::forced(Solver::Lbfgs, size));
+        }
+        let failed = |why: &str| {
+            (
+                None,
+                Call::new(Solver::Lbfgs, size, why, Verdict::Failed, 0),
+            )
+        };
+        let Ok(solver) = LBFGS::new(MoreThuenteLineSearch::new(), 7).with_tolerance_grad(1e-10)
+        else {
+            return failed("bad settings");
+        };
+        let Ok(res) = Executor::new(chain, solver)
+            .configure(|s| s.param(x0).max_iters(200))
+            .run()
+        else {
+            return failed("error");
+        };
+        let state = res.state();
+        let reason = match state.get_termination_status() {
+            argmin::core::TerminationStatus::Terminated(r) => r.text().to_string(),
+            argmin::core::TerminationStatus::NotTerminated => "not terminated".to_string(),
+        };
+        let verdict = match state.get_termination_reason() {
+            Some(argmin::core::TerminationReason::SolverConverged) => Verdict::Optimal,
+            Some(argmin::core::TerminationReason::MaxItersReached) => Verdict::Inexact,
+            _ if state.get_best_param().is_some() => Verdict::Inexact,
+            _ => Verdict::Failed,
+        };
+        let mut call = Call::new(Solver::Lbfgs, size, &reason, verdict, state.get_iter());
+        call.objective = Some(state.get_best_cost());
+        call.gradient_norm = state.get_gradient().map(|g| g.norm());
+        (state.get_best_param().cloned(), call)
+    })
 }
 
 /// Three polylines end to end (shared joints once).

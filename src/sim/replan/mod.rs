@@ -22,6 +22,7 @@ use crate::plan::Plan;
 use crate::refine::refine_replanned;
 use crate::scenario::{Method, ReplanScope, ReplanStrategy, Scenario, TargetIx, Threat};
 use crate::scenario::{ThreatIx, VehicleIx};
+use crate::solve_log;
 use std::time::Instant;
 
 /// What every replanner is given: one vehicle's state, what is known now, and the pop-up.
@@ -200,6 +201,12 @@ impl Sim<'_> {
     /// (`[sim] replan_scope`: with `team` every flying member of those teams gets a new
     /// candidate set, with `affected` only the affected vehicles get a new path).
     pub(super) fn replan(&mut self, threat: ThreatIx) {
+        let subject = format!("{} at {:.0} s", self.world.threats()[threat].id, self.t);
+        solve_log::about(&subject, || self.replan_around(threat));
+    }
+
+    /// [`Self::replan`] without its solve-log subject.
+    fn replan_around(&mut self, threat: ThreatIx) {
         let t0 = Instant::now();
         let popup = self.world.threats()[threat].clone();
         let danger = popup.danger_circle();
