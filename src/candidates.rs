@@ -4,7 +4,7 @@
 use crate::cost::{self, ExposureRule, Radar, TimeWindow};
 use crate::geom::{Point, Polyline};
 use crate::scenario::{Target, TargetId, Vehicle, VehicleId};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Which generator produced a path, and how. Displays as the tag used in files
 /// (`field:steady`, `field:repulse`, `field:t5000`, `field:sink:07`, `voronoi:k1`).
@@ -44,6 +44,43 @@ impl std::fmt::Display for Source {
     }
 }
 
+impl std::str::FromStr for Source {
+    type Err = String;
+
+    /// The tag of [`Source`]'s `Display` back to the source (`voronoi:k3`, `field:sink:07`).
+    fn from_str(tag: &str) -> Result<Self, String> {
+        let number = |rest: &str| {
+            rest.parse::<u32>()
+                .map_err(|_| format!("bad source `{tag}`"))
+        };
+        match tag {
+            "field:steady" => Ok(Self::FieldSteady),
+            "field:repulse" => Ok(Self::FieldRepulse),
+            _ => {
+                if let Some(d) = tag.strip_prefix("field:sink:") {
+                    number(d).map(Self::FieldSink)
+                } else if let Some(step) = tag.strip_prefix("field:t") {
+                    number(step).map(Self::FieldSnapshot)
+                } else if let Some(k) = tag.strip_prefix("voronoi:k") {
+                    number(k).map(Self::Voronoi)
+                } else if let Some(k) = tag.strip_prefix("in_flight:") {
+                    number(k).map(Self::InFlight)
+                } else {
+                    Err(format!("unknown source `{tag}`"))
+                }
+            }
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Source {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        String::deserialize(d)?
+            .parse()
+            .map_err(serde::de::Error::custom)
+    }
+}
+
 impl Serialize for Source {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.collect_str(self)
@@ -51,7 +88,7 @@ impl Serialize for Source {
 }
 
 /// One candidate path with its costs.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Candidate {
     /// The vehicle that would fly it.
     pub vehicle: VehicleId,
@@ -75,15 +112,27 @@ pub struct Candidate {
     pub cost: f64,
     /// Arrival window at the detection circle [L_e/v_max, L_e/v_min] (L_e the length to
     /// the entry point), s after departure.
-    #[serde(serialize_with = "window_pair", rename = "tot_window_s")]
+    #[serde(
+        serialize_with = "window_pair",
+        deserialize_with = "pair_window",
+        rename = "tot_window_s"
+    )]
     pub window: TimeWindow,
     /// The seed this candidate was refined from and how (None: not refined).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refinement: Option<crate::refine::Refinement>,
 }
 
 fn window_pair<S: serde::Serializer>(w: &TimeWindow, s: S) -> Result<S::Ok, S::Error> {
     [w.earliest_s, w.latest_s].serialize(s)
+}
+
+fn pair_window<'de, D: serde::Deserializer<'de>>(d: D) -> Result<TimeWindow, D::Error> {
+    let [earliest_s, latest_s] = <[f64; 2]>::deserialize(d)?;
+    Ok(TimeWindow {
+        earliest_s,
+        latest_s,
+    })
 }
 
 impl Candidate {

@@ -15,6 +15,7 @@ pub mod flyable;
 pub mod gate;
 pub mod generator;
 pub mod geom;
+pub mod json_f64;
 pub mod metrics;
 pub mod objectives;
 pub mod parallel;

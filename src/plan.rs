@@ -14,7 +14,7 @@ use crate::timing::{TeamStatus, TimedTeam, coordinate};
 use std::time::Instant;
 
 /// A step of the pipeline.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum StageName {
     /// Field candidates.
     Field,
@@ -48,7 +48,7 @@ impl std::fmt::Display for StageName {
 }
 
 /// How a stage ended.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum StageStatus {
     /// Everything it should.
     Ok,
@@ -81,7 +81,7 @@ impl std::fmt::Display for StageStatus {
 }
 
 /// One stage's outcome.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Stage {
     /// Which stage.
     pub name: StageName,
@@ -104,7 +104,7 @@ impl Stage {
 }
 
 /// Everything the planner produced.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Plan {
     /// The generator(s) used.
     pub method: Method,
@@ -198,10 +198,12 @@ pub fn plan_with(scenario: &Scenario, method: Method, opts: &AssignOptions) -> P
 }
 
 fn plan_or_fall_back(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {
-    let pooled = plan_candidates(scenario, method, opts);
+    let mut pooled = plan_candidates(scenario, method, opts);
     if method != Method::Both || pooled.ok() {
         return pooled;
     }
+    // The assignment and timing records of the attempts not kept.
+    let mut retries = Vec::new();
     for field_alone in [true, false] {
         let subset: Vec<Candidate> = pooled
             .candidates
@@ -229,10 +231,42 @@ fn plan_or_fall_back(scenario: &Scenario, method: Method, opts: &AssignOptions) 
         };
         assign_and_time(scenario, opts, &mut retry);
         if retry.ok() {
+            retries.splice(0..0, attempt_solves(&pooled, "pooled candidates"));
+            file_attempt_solves(&mut retry, retries);
             return retry;
         }
+        let label = if field_alone { "field" } else { "roadmap" };
+        retries.extend(attempt_solves(&retry, &format!("{label} candidates alone")));
     }
+    file_attempt_solves(&mut pooled, retries);
     pooled
+}
+
+/// The assignment and timing records of a `both` attempt that was not kept, filed under
+/// `label` (so the kept plan's log still counts every call made for it).
+fn attempt_solves(p: &Plan, label: &str) -> Vec<SolveRecord> {
+    p.stages
+        .iter()
+        .filter(|st| matches!(st.name, StageName::Assign | StageName::Timing))
+        .flat_map(|st| st.solves.iter().cloned())
+        .map(|mut r| {
+            r.subject = if r.subject.is_empty() {
+                label.to_string()
+            } else {
+                format!("{label} · {}", r.subject)
+            };
+            r
+        })
+        .collect()
+}
+
+/// Adds `records` to the stages of `p` they were made in (the assign and timing stages).
+fn file_attempt_solves(p: &mut Plan, records: Vec<SolveRecord>) {
+    for r in records {
+        if let Some(st) = p.stages.iter_mut().find(|st| st.name.as_str() == r.stage) {
+            st.solves.push(r);
+        }
+    }
 }
 
 fn plan_candidates(scenario: &Scenario, method: Method, opts: &AssignOptions) -> Plan {

@@ -115,7 +115,7 @@ impl BnbResult {
 }
 
 /// A limit of the search.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum BnbLimit {
     /// [`BnbSettings::node_limit`].
     Nodes,

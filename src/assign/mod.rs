@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
 
 /// How the assignment went.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum AssignStatus {
     /// Proven optimal.
     Optimal,
@@ -93,17 +93,20 @@ impl AssignStatus {
 }
 
 /// The assignment and the solver's statistics.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Assignment {
     /// How it went.
     pub status: AssignStatus,
     /// For each vehicle, the index of its option in the problem (None: not sent).
     pub chosen: Vec<Option<usize>>,
     /// Objective value (true costs).
+    #[serde(with = "crate::json_f64")]
     pub objective: f64,
     /// Best lower bound.
+    #[serde(with = "crate::json_f64")]
     pub bound: f64,
     /// Relative gap.
+    #[serde(with = "crate::json_f64")]
     pub gap: f64,
     /// Branch-and-bound nodes.
     pub nodes: usize,

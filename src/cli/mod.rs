@@ -41,6 +41,7 @@ mod objectives;
 mod overrides;
 mod plan;
 mod progress;
+mod report;
 mod roadmap;
 mod show;
 mod simulate;
@@ -103,6 +104,14 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Benchmark suites: list, write and run a manifest's instances under its configurations.
     Suite(suite::SuiteArgs),
+    /// Re-draw a plan's report (summary.md and the figures) from its saved plan.json alone.
+    Report {
+        /// A plan.json written by `coplan plan` (it archives the scenario and the plan).
+        file: PathBuf,
+        /// Folder to write the report into (default: the file's own folder).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// Build the Voronoi roadmap and its k-shortest paths; draw them.
     Roadmap {
         /// Scenario file (.toml or .json); omitted: the built-in paper scenario.
@@ -237,6 +246,7 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
         Command::Timing(args) => timing::run(&load(args.scenario.as_deref())?, &args),
         Command::Generate(args) => generate::run(&args),
         Command::Suite(args) => suite::run(&args),
+        Command::Report { file, output } => report::run(&file, output.as_deref()),
     }
 }
 

@@ -17,7 +17,7 @@ use crate::solve_log;
 use std::time::Instant;
 
 /// Whether a pair got any candidate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum PairStatus {
     /// At least one candidate reaches the target.
     Ok,
@@ -26,7 +26,7 @@ pub enum PairStatus {
 }
 
 /// The candidates of one (vehicle, target) pair and what happened to the rest.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct PairResult {
     /// The vehicle.
     pub vehicle: VehicleId,
@@ -45,7 +45,7 @@ pub struct PairResult {
 }
 
 /// Time of each part, ms (summed over threads for the per-pair parts).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FieldTimings {
     /// Steady solves (one per target).
     pub steady_ms: f64,
@@ -69,7 +69,7 @@ pub struct FieldTimings {
 const SINK_SUBJECT: &str = "sink fields";
 
 /// Every pair's result, in scenario order (targets outer, vehicles inner).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FieldCandidates {
     /// One entry per (vehicle, target).
     pub pairs: Vec<PairResult>,
@@ -80,12 +80,18 @@ pub struct FieldCandidates {
     /// Each target's steady solve: iterations, rounds, residuals, convergence factor.
     pub steady_stats: Vec<SolveStats>,
     /// Each target's steady field (scenario order), for figures and exports.
+    #[serde(serialize_with = "first_only")]
     pub steady: Vec<Field>,
     /// Each target's snapshot steps as run: `snapshot_steps` with those below the target's
     /// Eq. 8 bound raised to it.
     pub snapshot_steps: Vec<Vec<u32>>,
     /// What the reader should know about how the fields were made (raised snapshot steps).
     pub notes: Vec<String>,
+}
+
+/// The first of `fields` only: a plan's archive keeps the field its figure draws.
+fn first_only<S: serde::Serializer>(fields: &[Field], s: S) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&fields[..fields.len().min(1)], s)
 }
 
 /// Generates the field candidates of every (vehicle, target) pair.

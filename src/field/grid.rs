@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 /// Cells, which of them are fixed, and the fixed values. Nearly every fixed cell holds 0 (the
 /// border and the keep-out); the few that do not (the goal, a sink) are kept by index, so a
 /// grid costs one byte per cell and its copies (one per sink field) stay cheap.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Grid {
     /// Cells along x.
     pub nx: usize,
@@ -18,6 +18,7 @@ pub struct Grid {
     /// Lower-left corner of cell (0, 0), m.
     pub origin: Point,
     /// `true` where the value is held (goal, keep-out, border).
+    #[serde(with = "super::packed::mask")]
     pub fixed: Vec<bool>,
     /// The held cells whose value is not 0, by index.
     nonzero: BTreeMap<usize, f64>,

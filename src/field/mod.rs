@@ -12,6 +12,7 @@ mod compact;
 mod explicit;
 mod grid;
 mod multigrid;
+mod packed;
 mod simplify;
 mod sink;
 mod steady;
@@ -33,7 +34,7 @@ use crate::progress::{Meter, Task};
 use crate::scenario::{FieldOptions, Scenario, Target};
 
 /// Which field a set of values is.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum FieldKind {
     /// The steady state.
     Steady,
@@ -60,11 +61,12 @@ impl FieldKind {
 }
 
 /// A field on its grid.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Field {
     /// The grid (fixed cells and their values).
     pub grid: Grid,
     /// One value per cell, row-major.
+    #[serde(with = "packed::values")]
     pub u: Vec<f64>,
     /// What it is.
     pub kind: FieldKind,

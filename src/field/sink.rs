@@ -22,7 +22,7 @@ use crate::geom::Point;
 use crate::scenario::FieldOptions;
 
 /// How a scenario's sink fields are solved.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum SinkRoute {
     /// Each pair's field by its target's solver from the target's steady field.
     #[default]

@@ -10,15 +10,17 @@ use super::wide::wide_kernel;
 use crate::solve_log::{self, Call, Size, Solver, Verdict};
 
 /// How the steady solve went.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SolveStats {
     /// CG iterations, all rounds.
     pub iterations: usize,
     /// Defect-correction rounds (one CG solve each).
     pub rounds: usize,
     /// Final ‖b − A·u‖ / ‖b‖ over the free cells.
+    #[serde(with = "crate::json_f64")]
     pub relative_residual: f64,
     /// Final max over free cells of |r_k| / (|A|·|u| + |b|)_k, the componentwise backward error.
+    #[serde(with = "crate::json_f64")]
     pub componentwise_residual: f64,
     /// Multigrid levels.
     pub levels: usize,
@@ -37,7 +39,7 @@ fn pcg_call(size: Size, stats: &SolveStats, tol: f64) -> Call {
     };
     let iterations = stats.iterations as u64;
     let mut call = Call::new(Solver::PcgMultigrid, size, status, verdict, iterations);
-    call.primal_residual = Some(stats.componentwise_residual);
+    call.primal_residual = Some(stats.componentwise_residual).filter(|r| r.is_finite());
     call.stop = format!(
         "{} after {} round{}",
         if converged {

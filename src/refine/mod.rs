@@ -24,7 +24,7 @@ use crate::scenario::{RefineOptions, Scenario, Target, Vehicle};
 use serde::Serialize;
 
 /// A candidate's seed and what refinement made of it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Refinement {
     /// The seed's path, m.
     pub seed_path_m: Polyline,
@@ -42,10 +42,13 @@ pub struct Refinement {
     pub accepted: usize,
     /// Why it stopped: `converged`, `trust_region`, `iteration_limit`, `solver_failed`, or
     /// `gate` (the refined path failed the exact gate and the seed was kept).
-    pub stop: &'static str,
+    pub stop: String,
     /// The seed was kept (no cheaper path passed the checks).
     pub seed_kept: bool,
 }
+
+/// The stop of a refined path that failed the exact gate (its seed kept).
+const GATE: &str = "gate";
 
 /// What the stage did, for its notes.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -174,11 +177,7 @@ pub fn refine_candidates(
             cost: scale.cost(out.length_m, out.spatial_exposure),
             programs: outcome.programs,
             accepted: outcome.accepted,
-            stop: if gate_ok {
-                outcome.stop.as_str()
-            } else {
-                "gate"
-            },
+            stop: if gate_ok { outcome.stop.as_str() } else { GATE }.to_string(),
             seed_kept: !changed || !gate_ok,
         });
         Some(out)

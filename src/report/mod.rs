@@ -33,12 +33,12 @@ pub use objectives::{
     aggregate_json, aggregate_md, aggregate_svg, objectives_json, objectives_md, objectives_svg,
 };
 pub use plan_json::{
-    PlanFile, Provenance, candidates_csv, plan_file, plan_json, pretty_json, provenance,
-    with_provenance,
+    Archive, PlanFile, Provenance, candidates_csv, plan_file, plan_json, pretty_json, provenance,
+    read_plan, with_provenance,
 };
 pub use raster::{field_json, field_png};
 pub use roadmap_map::roadmap_svg;
-pub use sim_files::{event_text, sim_animation_svg, sim_json, sim_md, sim_svg};
+pub use sim_files::{event_text, read_sim, sim_animation_svg, sim_json, sim_md, sim_svg};
 pub use solves::solver_table;
 pub use summary::summary_md;
 pub use svg::{Canvas, Style};

@@ -6,8 +6,9 @@
 use crate::candidates::Candidate;
 use crate::geom::{Point, Polyline};
 use crate::plan::Plan;
+use crate::scenario::ScenarioFile;
 use crate::scenario::{Scenario, VehicleIx};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// The whole file.
@@ -32,6 +33,39 @@ pub struct PlanFile<'a> {
     /// `slowest_ms` are timings).
     solver_log: Vec<crate::solve_log::SolveRecord>,
     timings_ms: BTreeMap<String, f64>,
+    /// The effective scenario file and the whole plan, for `coplan report` ([`read_plan`]).
+    archive: Archive<&'a ScenarioFile, &'a Plan>,
+}
+
+/// What `coplan report` re-draws a plan's report from: the effective scenario file (every
+/// default filled in, after any override) and the plan as the planner returned it (the field
+/// of the first target only: the one `field.svg` draws). Serialised by reference, read back
+/// owned.
+#[derive(Debug, Serialize, Deserialize)]
+pub struct Archive<F, P> {
+    /// The scenario's name (its report folder's prefix).
+    pub scenario_name: String,
+    /// The scenario file.
+    pub scenario: F,
+    /// The plan.
+    pub plan: P,
+}
+
+/// The scenario and the plan archived in the text of a `plan.json`, to render its report
+/// again without planning ([`crate::report::plan_files`] gives the same bytes); an error
+/// names what is missing or wrong.
+pub fn read_plan(text: &str) -> Result<(Scenario, Plan), String> {
+    #[derive(Deserialize)]
+    struct File {
+        archive: Option<Archive<ScenarioFile, Plan>>,
+    }
+    let file: File = serde_json::from_str(text).map_err(|e| format!("not a plan.json: {e}"))?;
+    let archive = file.archive.ok_or(
+        "no `archive` key: this plan.json was written by an older coplan; plan again to re-render it",
+    )?;
+    let scenario = Scenario::new(archive.scenario, &archive.scenario_name)
+        .map_err(|e| format!("the archived scenario: {e}"))?;
+    Ok((scenario, archive.plan))
 }
 
 #[derive(Debug, Serialize)]
@@ -235,6 +269,11 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
             .collect(),
         solver_log: plan.solver_log(),
         timings_ms,
+        archive: Archive {
+            scenario_name: scenario.name().to_string(),
+            scenario: scenario.file(),
+            plan,
+        },
     }
 }
 

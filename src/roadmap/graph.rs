@@ -21,7 +21,7 @@ const RING_NODES: usize = 12;
 const RING_GAP: f64 = 0.01;
 
 /// What an edge of the roadmap is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum EdgeKind {
     /// A Voronoi edge.
     Voronoi,
@@ -37,7 +37,7 @@ pub enum EdgeKind {
 }
 
 /// A Voronoi edge removed because it enters a keep-out region.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PrunedEdge {
     /// Endpoints, m.
     pub ends: [Point; 2],
@@ -56,7 +56,7 @@ struct Edge {
 }
 
 /// The k-shortest paths of one (vehicle, target) pair.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct RoadmapPair {
     /// The vehicle.
     pub vehicle: VehicleId,
@@ -67,7 +67,7 @@ pub struct RoadmapPair {
 }
 
 /// The pruned, hooked-up, costed roadmap of a scenario.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Roadmap {
     /// Node positions: Voronoi vertices and border cuts, then starts, then targets.
     pub nodes: Vec<Point>,

@@ -8,7 +8,7 @@ use crate::scenario::{Method, TargetIx, ThreatIx, VehicleIx};
 use std::time::Instant;
 
 /// One line of the event log.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Event {
     /// When, s.
     pub t_s: f64,
@@ -17,7 +17,7 @@ pub struct Event {
 }
 
 /// What happened.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum EventKind {
     /// A vehicle sensed a pop-up threat at `range_m` from its centre.
     PopupDetected {
@@ -102,7 +102,7 @@ impl EventKind {
 }
 
 /// One way of giving vehicles new paths or times in flight.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Replanner {
     /// The chain of masses around the pop-up.
     ChainOfMasses,
@@ -134,7 +134,7 @@ impl Replanner {
 
 /// The methods of one replanning, each once, in the order of their names; shown joined by
 /// "+" (the contract's `strategy`, e.g. `chain_of_masses+scanning`).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Strategies(Vec<Replanner>);
 
 impl Strategies {
@@ -159,7 +159,7 @@ impl std::fmt::Display for Strategies {
 }
 
 /// A team as the simulation keeps it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SimTeam {
     /// Target index.
     pub target: TargetIx,
@@ -170,7 +170,7 @@ pub struct SimTeam {
 }
 
 /// How the simulated mission ended.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum SimStatus {
     /// Every team arrived together, every track clear.
     Ok,
@@ -199,7 +199,7 @@ impl std::fmt::Display for SimStatus {
 }
 
 /// The whole simulated mission.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Simulation {
     /// Method of the plan flown.
     pub method: Method,

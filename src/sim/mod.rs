@@ -24,7 +24,7 @@ use std::time::Instant;
 use track::{Pose, Reference};
 
 /// A vehicle's situation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Phase {
     /// Not part of any team.
     Idle,
@@ -39,7 +39,7 @@ pub enum Phase {
 }
 
 /// One vehicle's flight.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Flight {
     /// Index in the scenario.
     pub vehicle: VehicleIx,
@@ -66,7 +66,7 @@ pub struct Flight {
 
 /// How closely a vehicle followed its plan: the distance of each flown sample from the path
 /// it was following then (the corners' fillets included, so a plan with sharp corners shows).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CrossTrack {
     /// Samples measured (while flying).
     pub samples: usize,

@@ -11,7 +11,7 @@ use crate::geom::{KeepOut, Point, Polyline, corner_half_tangents, corner_share};
 use nalgebra::{Isometry2, Point2, Rotation2, UnitComplex, Vector2};
 
 /// A densely sampled flyable reference: points, headings, curvatures, arc lengths.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Reference {
     /// Samples, m.
     pub points: Vec<Point>,
@@ -172,7 +172,7 @@ fn arc_points(a: Point, u: Point, turn: f64, r: f64) -> Vec<Point> {
 }
 
 /// A unicycle's state.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Pose {
     /// Position, m.
     pub at: Point,

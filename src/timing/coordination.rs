@@ -11,7 +11,7 @@
 use crate::solve_log::{self, Call, Size, Solver, Verdict};
 
 /// One path as timing sees it.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PathTiming {
     /// Length, m.
     pub length_m: f64,
@@ -20,7 +20,7 @@ pub struct PathTiming {
 }
 
 /// A team member: its speed envelope, departure time and candidate paths.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MemberOptions {
     /// Slowest speed, m/s.
     pub v_min: f64,

@@ -23,7 +23,7 @@ use std::time::Instant;
 pub const SPEED_RESERVE: f64 = 0.01;
 
 /// How a member's path was made long enough for TOT*.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum StretchUsed {
     /// Speed alone.
     None,
@@ -48,7 +48,7 @@ impl StretchUsed {
 }
 
 /// One member's timed plan.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TimedMember {
     /// The vehicle.
     pub vehicle: VehicleIx,
@@ -71,11 +71,12 @@ pub struct TimedMember {
     /// How the path was lengthened.
     pub stretch: StretchUsed,
     /// Largest turn radius with which the section up to the entry point can be flown, m.
+    #[serde(with = "crate::json_f64")]
     pub flyable_radius_m: f64,
 }
 
 /// How a team's timing went.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum TeamStatus {
     /// Every member arrives at TOT*.
     Ok,
@@ -106,7 +107,7 @@ impl TeamStatus {
 }
 
 /// One team's timing.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TimedTeam {
     /// The target.
     pub target: TargetIx,
@@ -560,7 +561,7 @@ impl Attempt<'_> {
 /// the default criterion), the two best other times examined, each member's φ there and the
 /// arrival window its candidates could reach. TOT* itself is then matched again on the
 /// chosen paths to their (possibly redirected) entry points, where it can move.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TotExplained {
     /// The time that minimises the criterion over the candidates, s.
     pub tot_s: f64,

@@ -557,3 +557,91 @@ fn a_start_nearer_than_the_clearance_is_refused_with_the_distance_and_the_fix() 
     file.planner.clearance_m = 100.0;
     assert!(Scenario::new(file, "near").is_ok());
 }
+
+#[test]
+fn coplan_report_redraws_every_file_of_a_saved_plan_or_flight_byte_for_byte() {
+    let runs: [(&[&str], &str); 5] = [
+        (&["plan", "--method", "both"], "plan.json"),
+        (
+            &["plan", "problems/two_targets.toml", "--method", "both"],
+            "plan.json",
+        ),
+        (
+            &[
+                "plan",
+                "problems/obstacle.toml",
+                "--method",
+                "voronoi",
+                "--refine",
+            ],
+            "plan.json",
+        ),
+        // A plan that is not OK is re-drawn as it was, failure and all.
+        (
+            &["plan", "--method", "voronoi", "--force-failure", "bnb"],
+            "plan.json",
+        ),
+        // A flight: the pop-up, the replanning and the arrivals.
+        (&["simulate", "--method", "voronoi"], "sim.json"),
+    ];
+    for (args, saved) in runs {
+        let (planned, redrawn) = (tempdir(), tempdir());
+        coplan()
+            .args(args)
+            .arg("-o")
+            .arg(&planned)
+            .output()
+            .unwrap();
+        let folders: Vec<_> = std::fs::read_dir(&planned)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        let [folder] = folders.as_slice() else {
+            panic!("{args:?}: one report folder expected, got {folders:?}");
+        };
+        coplan()
+            .arg("report")
+            .arg(folder.join(saved))
+            .arg("-o")
+            .arg(&redrawn)
+            .assert()
+            .success();
+        let mut names: Vec<String> = std::fs::read_dir(folder)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        let markdown = if saved == "plan.json" {
+            "summary.md"
+        } else {
+            "sim.md"
+        };
+        assert!(names.contains(&markdown.to_string()), "{args:?}: {names:?}");
+        for name in &names {
+            let a = std::fs::read(folder.join(name)).unwrap();
+            let b = std::fs::read(redrawn.join(name))
+                .unwrap_or_else(|_| panic!("{args:?}: {name} not re-drawn"));
+            assert!(a == b, "{args:?}: {name} differs after coplan report");
+        }
+        let extra = std::fs::read_dir(&redrawn).unwrap().count();
+        assert_eq!(extra, names.len(), "{args:?}: the same files and no more");
+    }
+}
+
+#[test]
+fn coplan_report_names_what_is_wrong_with_a_file_it_cannot_read() {
+    let dir = tempdir();
+    let old = dir.join("plan.json");
+    std::fs::write(
+        &old,
+        r#"{"scenario": "paper", "method": "field", "status": "ok"}"#,
+    )
+    .unwrap();
+    let out = coplan().arg("report").arg(&old).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("no `archive` key"), "{stderr}");
+    std::fs::write(&old, "not json").unwrap();
+    let out = coplan().arg("report").arg(&old).output().unwrap();
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not a plan.json"));
+}
