@@ -310,16 +310,15 @@ impl SolveRecord {
         self.status = status_text(&self.statuses);
     }
 
-    /// The record's one console line when a call was not optimal, e.g. `refine U1 → T1:
+    /// The record's one console line when a call was not optimal, e.g. `refine:
     /// clarabel-socp inexact in 2 of 96 calls (AlmostSolved ×2, Solved ×94)`.
     pub fn shortfall(&self) -> Option<String> {
         if self.verdict == Verdict::Optimal {
             return None;
         }
-        let place = if self.subject.is_empty() {
-            self.stage.clone()
-        } else {
-            format!("{} {}", self.stage, self.subject)
+        let place = match within(&self.stage, &self.subject) {
+            p if p.is_empty() => "outside the planner's stages".to_string(),
+            p => p,
         };
         Some(format!(
             "{place}: {} {} in {} of {} calls ({})",
@@ -447,19 +446,17 @@ fn child(stage: &'static str, subject: String) -> Scope {
 /// Runs `f` as the stage `stage`; returns its result and the log of every optimiser call
 /// made in it, aggregated per subject and solver.
 ///
-/// Inside another scope (the whole planner run again while a simulation replans) the calls
-/// are filed in that scope too, under its subject.
+/// Inside another scope (the whole planner run again while a simulation replans, or the
+/// command line's) the calls are filed in that scope too, under its subject and this stage's
+/// name (`U1 dropout at 300 s · assign`).
 pub fn in_stage<R>(stage: &'static str, f: impl FnOnce() -> R) -> (R, Vec<SolveRecord>) {
     let outer = Scope::current();
     let (r, scope) = with_scope(child(stage, String::new()), f);
     let records = aggregate(stage, &scope.calls);
     if let Some(outer) = outer {
         let calls = scope.calls.into_iter();
-        absorb(
-            calls
-                .map(|(s, c)| (within(&outer.subject, &s), c))
-                .collect(),
-        );
+        let subject = |s: &str| within(&outer.subject, &within(stage, s));
+        absorb(calls.map(|(s, c)| (subject(&s), c)).collect());
     }
     (r, records)
 }
@@ -541,14 +538,25 @@ pub fn forced(solver: Solver) -> bool {
 pub fn forcing<R>(solvers: &[Solver], f: impl FnOnce() -> R) -> R {
     let mut scope = child("", String::new());
     scope.forced = Arc::new(solvers.to_vec());
-    scope.run(f).0
+    let (r, calls) = scope.run(f);
+    absorb(calls);
+    r
 }
 
 /// Runs `f` printing every optimiser call on standard error as it happens.
 pub fn verbosely<R>(f: impl FnOnce() -> R) -> R {
     let mut scope = child("", String::new());
     scope.verbose = true;
-    scope.run(f).0
+    let (r, calls) = scope.run(f);
+    absorb(calls);
+    r
+}
+
+/// Runs `f` and returns, with its result, the records of every optimiser call it made
+/// (subjects prefixed with their stage): what a command line reports at its end.
+pub fn collecting<R>(f: impl FnOnce() -> R) -> (R, Vec<SolveRecord>) {
+    let (r, calls) = child("", String::new()).run(f);
+    (r, aggregate("", &calls))
 }
 
 /// Times `solve`, then files the call it returns with its wall time; returns its result.

@@ -197,13 +197,20 @@ pub fn run() -> Result<ExitCode> {
     };
     progress::install();
     let (verbose, forced) = (cli.verbose, cli.force_failure.clone());
-    let code = solve_log::forcing(&forced, || {
-        if verbose {
-            solve_log::verbosely(|| dispatch(cli))
-        } else {
-            dispatch(cli)
-        }
-    })?;
+    let (code, log) = solve_log::collecting(|| {
+        solve_log::forcing(&forced, || {
+            if verbose {
+                solve_log::verbosely(|| dispatch(cli))
+            } else {
+                dispatch(cli)
+            }
+        })
+    });
+    // Whatever the command, a solve that was not optimal is one line on stderr.
+    for line in solve_log::shortfalls(&log) {
+        eprintln!("coplan: warning: solver: {line}");
+    }
+    let code = code?;
     if let Some(e) = stdout_error() {
         anyhow::bail!("cannot write to standard output: {e}");
     }
@@ -247,13 +254,6 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
         Command::Generate(args) => generate::run(&args),
         Command::Suite(args) => suite::run(&args),
         Command::Report { file, output } => report::run(&file, output.as_deref()),
-    }
-}
-
-/// One warning line on standard error per solve record that was not optimal.
-fn warn_shortfalls(log: &[solve_log::SolveRecord]) {
-    for line in solve_log::shortfalls(log) {
-        eprintln!("coplan: warning: solver: {line}");
     }
 }
 

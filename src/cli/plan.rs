@@ -40,7 +40,8 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     );
     for st in &p.stages {
         outln!("  {:<8} {:>8.1} ms  {}", st.name, st.wall_ms, st.status);
-        for note in &st.notes {
+        // A solver's shortfall is a warning line of its own (see `cli::run`).
+        for note in st.notes.iter().filter(|n| !n.starts_with("solver: ")) {
             outln!("           note: {note}");
         }
     }

@@ -13,7 +13,6 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
     let method = args.method.unwrap_or(s.planner().method);
     let p = plan(s, method);
     let dir = super::report_dir(&args.output, s);
-    super::warn_shortfalls(&p.solver_log());
     if !p.ok() {
         // No flight: an earlier run's sim files must not stay beside this scenario's report.
         report::write_folder(&dir, &[], report::SIM_FILES)?;
@@ -66,7 +65,6 @@ pub fn run(s: &Scenario, args: &super::ReportArgs) -> Result<ExitCode> {
         sim.wall_ms,
         dir.display()
     );
-    super::warn_shortfalls(&sim.solver_log);
     Ok(if sim.status.is_ok() {
         ExitCode::SUCCESS
     } else {
