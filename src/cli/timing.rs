@@ -80,7 +80,7 @@ pub fn print_teams(s: &Scenario, p: &Plan) {
                 m.entry.y,
                 angle.to_degrees(),
                 if m.redirected { " moved" } else { "" },
-                m.stretch.as_str(),
+                m.stretch_text(),
             );
         }
         if let Some(text) = coplan::report::tot_explained_text(s, t) {

@@ -73,7 +73,9 @@ const SINK_SUBJECT: &str = "sink fields";
 pub struct FieldCandidates {
     /// One entry per (vehicle, target).
     pub pairs: Vec<PairResult>,
-    /// Where the time went.
+    /// Where the time went (not archived: no report draws it, and a plan's archive keeps
+    /// wall times only under `wall_ms` keys).
+    #[serde(skip)]
     pub timings: FieldTimings,
     /// CG iterations of each target's steady solve.
     pub steady_iterations: Vec<usize>,

@@ -91,6 +91,9 @@ struct MemberJson {
     entry_angle_deg: f64,
     arrival_s: f64,
     stretch: &'static str,
+    /// Why a loiter orbit was flown instead of a convex stretch (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    loiter_reason: Option<String>,
     redirected: bool,
     flyable_radius_m: Option<f64>,
     /// Smallest distance from a known critical area or obstacle, m (null when there are none).
@@ -204,6 +207,7 @@ pub fn plan_file<'a>(scenario: &'a Scenario, plan: &'a Plan) -> PlanFile<'a> {
                             entry_angle_deg: d.y.atan2(d.x).to_degrees(),
                             arrival_s: m.arrival_s,
                             stretch: m.stretch.as_str(),
+                            loiter_reason: m.loiter_reason.clone(),
                             redirected: m.redirected,
                             flyable_radius_m: m
                                 .flyable_radius_m

@@ -255,7 +255,7 @@ fn team_table(md: &mut String, s: &Scenario, plan: &Plan, t: &crate::timing::Tim
             m.arrival_s,
             m.entry.x / 1000.0,
             m.entry.y / 1000.0,
-            m.stretch.as_str(),
+            m.stretch_text(),
             metres(clearance),
             metres(mm.turn_radius_m)
         );

@@ -102,6 +102,20 @@ pub enum StretchFailure {
     CurvatureBound,
 }
 
+impl StretchFailure {
+    /// Why, in a report's words.
+    pub fn text(&self) -> String {
+        match self {
+            Self::TooShort => "the length aimed at is below the distance between the ends".into(),
+            Self::InfeasibleStart => "the section to stretch is not admissible".into(),
+            Self::Stalled(l) => format!("the programs stopped making progress at {l:.0} m"),
+            Self::CurvatureBound => {
+                "no curve of that length within the turn radius joins the ends".into()
+            }
+        }
+    }
+}
+
 /// `section` reshaped, endpoints fixed, to a length in [L*, L*(1 + tolerance)] inside
 /// `corridor`. A section already longer than that is shortened the same way (the bounds are
 /// symmetric), which also serves to smooth a path at its own length.

@@ -70,6 +70,9 @@ pub struct TimedMember {
     pub redirected: bool,
     /// How the path was lengthened.
     pub stretch: StretchUsed,
+    /// Why a loiter orbit was flown instead of a convex stretch (None without an orbit).
+    #[serde(default)]
+    pub loiter_reason: Option<String>,
     /// Largest turn radius with which the section up to the entry point can be flown, m.
     #[serde(with = "crate::json_f64")]
     pub flyable_radius_m: f64,
@@ -666,6 +669,17 @@ struct Member {
     redirected: bool,
 }
 
+impl TimedMember {
+    /// The stretching used, with the reason when it is a loiter orbit: `none`, `convex`,
+    /// `loiter (the convex stretch failed: …)`.
+    pub fn stretch_text(&self) -> String {
+        match &self.loiter_reason {
+            Some(why) => format!("loiter ({why})"),
+            None => self.stretch.as_str().to_string(),
+        }
+    }
+}
+
 /// Speed and, when needed, stretching of one member's path for `tot_s`; then the turn check
 /// with smoothing at the same length as the repair.
 fn time_member(
@@ -717,6 +731,7 @@ fn time_member(
         }
     }
     let mut used = StretchUsed::None;
+    let mut loiter_reason = None;
     let unstretched = section.clone();
     // From the length aimed at to as long as the speed envelope allows (a whole orbit may
     // not fit below it).
@@ -738,15 +753,24 @@ fn time_member(
     let target = (v_min * (1.0 + 2.0 * settings.tolerance)).min(v_max) * flight;
     if section.length() < v_min * flight {
         // Aim a little above v_min so the accepted length band keeps the speed in range.
-        let convex = (opts.stretch == StretchMethod::Convex)
-            .then(|| stretch(&section, target, corridor, &settings).ok())
-            .flatten();
-        if let Some(s) = convex {
-            section = s.path;
-            used = StretchUsed::Convex { solves: s.solves };
-        } else {
-            section = loiter(&section, target).ok_or(())?;
-            used = StretchUsed::Loiter;
+        let convex = match opts.stretch {
+            StretchMethod::Convex => stretch(&section, target, corridor, &settings)
+                .map_err(|e| format!("the convex stretch failed: {}", e.text())),
+            _ => Err(format!(
+                "[planner.timing] stretch = \"{}\"",
+                opts.stretch.as_str()
+            )),
+        };
+        match convex {
+            Ok(s) => {
+                section = s.path;
+                used = StretchUsed::Convex { solves: s.solves };
+            }
+            Err(why) => {
+                section = loiter(&section, target).ok_or(())?;
+                used = StretchUsed::Loiter;
+                loiter_reason = Some(why);
+            }
         }
     }
     if !turn_ok(radius_of(&section), v.min_turn_radius_m) && used != StretchUsed::Loiter {
@@ -768,6 +792,8 @@ fn time_member(
         if let Some(p) = loiter(&unstretched, target) {
             section = p;
             used = StretchUsed::Loiter;
+            loiter_reason =
+                Some("the convex stretch left turns tighter than the minimum radius".into());
         }
     }
     let length_to_entry_m = section.length();
@@ -789,6 +815,7 @@ fn time_member(
         exposure,
         redirected: member.redirected,
         stretch: used,
+        loiter_reason,
         flyable_radius_m,
     })
 }

@@ -455,7 +455,12 @@ fn a_raised_snapshot_step_is_run_and_noted_in_the_field_stage() {
         Method::Field,
     );
     assert!(p.stages.iter().all(|st| st.notes.is_empty()));
-    assert!(!coplan::report::plan_json(&s, &p).contains("\"notes\""));
+    let json: serde_json::Value = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+    let stages = json["stages"].as_array().unwrap();
+    assert!(
+        stages.iter().all(|st| st.get("notes").is_none()),
+        "{stages:?}"
+    );
 }
 
 #[test]

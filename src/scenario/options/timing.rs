@@ -32,6 +32,17 @@ pub enum StretchMethod {
     None,
 }
 
+impl StretchMethod {
+    /// The name in the file: `convex`, `loiter`, `none`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Convex => "convex",
+            Self::Loiter => "loiter",
+            Self::None => "none",
+        }
+    }
+}
+
 /// Options of the simultaneous-arrival stage, `[planner.timing]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
