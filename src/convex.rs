@@ -9,7 +9,7 @@
 use crate::gate::TRACKING_MARGIN_M;
 use crate::geom::{Circle, KeepOut, Point, Polyline, closest_on_segment};
 use crate::scenario::Area;
-use crate::solve_log::{self, Call, Size, Solver, Verdict};
+use crate::solve_log::{self, Call, Finals, Size, Solver, Verdict};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use std::collections::BTreeMap;
@@ -434,13 +434,21 @@ pub(crate) fn solve(
             verdict,
             u64::from(solver.info.iterations),
         );
-        call.objective = Some(solver.info.cost_primal);
-        call.primal_residual = Some(solver.info.res_primal);
-        call.dual_residual = Some(solver.info.res_dual);
+        call.finals = clarabel_finals(&solver.info);
         call.stop = clarabel_stop(status).to_string();
         let x = (verdict != Verdict::Failed).then(|| solver.solution.x.clone());
         (x, call)
     })
+}
+
+/// The objective and residuals clarabel ended with.
+pub(crate) fn clarabel_finals(info: &clarabel::solver::DefaultInfo<f64>) -> Finals {
+    Finals {
+        objective: Some(info.cost_primal),
+        primal_residual: Some(info.res_primal),
+        dual_residual: Some(info.res_dual),
+        ..Finals::default()
+    }
 }
 
 /// Why clarabel stopped, in a report's words.

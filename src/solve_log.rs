@@ -128,6 +128,39 @@ impl Size {
     }
 }
 
+/// What a solve ended with, each where the solver has it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Finals {
+    /// The final objective.
+    pub objective: Option<f64>,
+    /// The proven bound on the objective (a MILP's).
+    pub bound: Option<f64>,
+    /// The final primal residual (relative, the solver's measure; the field's componentwise
+    /// backward error).
+    pub primal_residual: Option<f64>,
+    /// The final dual residual.
+    pub dual_residual: Option<f64>,
+    /// The final gradient norm (L-BFGS).
+    pub gradient_norm: Option<f64>,
+}
+
+impl Finals {
+    /// Several calls' together: no one objective or bound, the largest residuals.
+    fn joined(self, o: Finals) -> Finals {
+        let largest = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(x), Some(y)) => Some(x.max(y)),
+            (x, y) => x.or(y),
+        };
+        Finals {
+            objective: None,
+            bound: None,
+            primal_residual: largest(self.primal_residual, o.primal_residual),
+            dual_residual: largest(self.dual_residual, o.dual_residual),
+            gradient_norm: largest(self.gradient_norm, o.gradient_norm),
+        }
+    }
+}
+
 /// One optimiser call.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Call {
@@ -142,16 +175,8 @@ pub struct Call {
     /// The solver's iterations (IPM iterations, CG iterations, nodes, L-BFGS steps,
     /// breakpoints examined, bisection steps).
     pub iterations: u64,
-    /// The final objective, where there is one.
-    pub objective: Option<f64>,
-    /// The proven bound on the objective (a MILP's), where there is one.
-    pub bound: Option<f64>,
-    /// The final primal residual (relative, the solver's measure), where there is one.
-    pub primal_residual: Option<f64>,
-    /// The final dual residual, where there is one.
-    pub dual_residual: Option<f64>,
-    /// The final gradient norm (L-BFGS), where there is one.
-    pub gradient_norm: Option<f64>,
+    /// The final objective, bound, residuals and gradient norm, where there are.
+    pub finals: Finals,
     /// Why it stopped, in coplan's words (`tolerance`, `iteration limit`, `forced failure`).
     pub stop: String,
     /// Wall time, ms (not deterministic).
@@ -174,11 +199,7 @@ impl Call {
             status: status.to_string(),
             verdict,
             iterations,
-            objective: None,
-            bound: None,
-            primal_residual: None,
-            dual_residual: None,
-            gradient_norm: None,
+            finals: Finals::default(),
             stop: status.to_string(),
             wall_ms: 0.0,
         }
@@ -218,16 +239,10 @@ pub struct SolveRecord {
     pub not_optimal: u64,
     /// Iterations over all calls.
     pub iterations: u64,
-    /// The objective of the one call (null when several are aggregated).
-    pub objective: Option<f64>,
-    /// The bound of the one call (null when several are aggregated or it has none).
-    pub bound: Option<f64>,
-    /// The largest final primal residual.
-    pub primal_residual: Option<f64>,
-    /// The largest final dual residual.
-    pub dual_residual: Option<f64>,
-    /// The largest final gradient norm.
-    pub gradient_norm: Option<f64>,
+    /// The one call's objective and bound (null when several are aggregated), the largest
+    /// final residuals and gradient norm.
+    #[serde(flatten)]
+    pub finals: Finals,
     /// Calls by why they stopped.
     pub stops: BTreeMap<String, u64>,
     /// Wall time of every call together, ms (not deterministic).
@@ -249,11 +264,7 @@ impl SolveRecord {
             verdict: Verdict::Optimal,
             not_optimal: 0,
             iterations: 0,
-            objective: c.objective,
-            bound: c.bound,
-            primal_residual: None,
-            dual_residual: None,
-            gradient_norm: None,
+            finals: Finals::default(),
             stops: BTreeMap::new(),
             wall_ms: 0.0,
             slowest_ms: 0.0,
@@ -261,9 +272,10 @@ impl SolveRecord {
     }
 
     fn add(&mut self, c: &Call) {
-        let worst = |a: Option<f64>, b: Option<f64>| match (a, b) {
-            (Some(x), Some(y)) => Some(x.max(y)),
-            (x, y) => x.or(y),
+        self.finals = if self.calls == 0 {
+            c.finals
+        } else {
+            self.finals.joined(c.finals)
         };
         self.calls += 1;
         self.size = self.size.max(c.size);
@@ -272,13 +284,6 @@ impl SolveRecord {
         self.verdict = self.verdict.max(c.verdict);
         self.not_optimal += u64::from(c.verdict != Verdict::Optimal);
         self.iterations += c.iterations;
-        if self.calls > 1 {
-            self.objective = None;
-            self.bound = None;
-        }
-        self.primal_residual = worst(self.primal_residual, c.primal_residual);
-        self.dual_residual = worst(self.dual_residual, c.dual_residual);
-        self.gradient_norm = worst(self.gradient_norm, c.gradient_norm);
         self.wall_ms += c.wall_ms;
         self.slowest_ms = self.slowest_ms.max(c.wall_ms);
         self.status = status_text(&self.statuses);
@@ -286,10 +291,7 @@ impl SolveRecord {
 
     /// Adds `o`'s calls (the same stage, subject and solver) to this record.
     fn merge(&mut self, o: &SolveRecord) {
-        let worst = |a: Option<f64>, b: Option<f64>| match (a, b) {
-            (Some(x), Some(y)) => Some(x.max(y)),
-            (x, y) => x.or(y),
-        };
+        self.finals = self.finals.joined(o.finals);
         self.calls += o.calls;
         self.size = self.size.max(o.size);
         for (k, n) in &o.statuses {
@@ -301,10 +303,6 @@ impl SolveRecord {
         self.verdict = self.verdict.max(o.verdict);
         self.not_optimal += o.not_optimal;
         self.iterations += o.iterations;
-        (self.objective, self.bound) = (None, None);
-        self.primal_residual = worst(self.primal_residual, o.primal_residual);
-        self.dual_residual = worst(self.dual_residual, o.dual_residual);
-        self.gradient_norm = worst(self.gradient_norm, o.gradient_norm);
         self.wall_ms += o.wall_ms;
         self.slowest_ms = self.slowest_ms.max(o.slowest_ms);
         self.status = status_text(&self.statuses);
@@ -510,6 +508,7 @@ pub fn record(call: Call) {
 /// One call as `--verbose` prints it.
 fn call_line(stage: &str, subject: &str, c: &Call) -> String {
     let objective = c
+        .finals
         .objective
         .map_or(String::new(), |o| format!(", objective {o:.6e}"));
     format!(

@@ -154,9 +154,7 @@ fn clarabel_lp(
         verdict,
         u64::from(iterations),
     );
-    call.objective = Some(solver.info.cost_primal);
-    call.primal_residual = Some(solver.info.res_primal);
-    call.dual_residual = Some(solver.info.res_dual);
+    call.finals = crate::convex::clarabel_finals(&solver.info);
     call.stop = crate::convex::clarabel_stop(sol.status).to_string();
     let outcome = match sol.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => {

@@ -367,8 +367,8 @@ fn milp_call(solver: Solver, size: Size, r: &BnbResult) -> solve_log::Call {
     };
     let status = format!("{:?}", r.status);
     let mut call = solve_log::Call::new(solver, size, &status, verdict, r.nodes as u64);
-    call.objective = r.x.is_some().then_some(r.objective);
-    call.bound = r.bound.is_finite().then_some(r.bound);
+    call.finals.objective = r.x.is_some().then_some(r.objective);
+    call.finals.bound = r.bound.is_finite().then_some(r.bound);
     call.stop = match (r.stopped_by, r.status) {
         (Some(BnbLimit::Nodes), _) => "node limit".into(),
         (Some(BnbLimit::Time), _) => "time limit".into(),

@@ -39,7 +39,7 @@ fn pcg_call(size: Size, stats: &SolveStats, tol: f64) -> Call {
     };
     let iterations = stats.iterations as u64;
     let mut call = Call::new(Solver::PcgMultigrid, size, status, verdict, iterations);
-    call.primal_residual = Some(stats.componentwise_residual).filter(|r| r.is_finite());
+    call.finals.primal_residual = Some(stats.componentwise_residual).filter(|r| r.is_finite());
     call.stop = format!(
         "{} after {} round{}",
         if converged {

@@ -37,7 +37,7 @@ pub fn solver_table(md: &mut String, log: &[SolveRecord]) {
                 }
             })
             .collect();
-        let residual = r.primal_residual.or(r.gradient_norm);
+        let residual = r.finals.primal_residual.or(r.finals.gradient_norm);
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {size} | {} | {} | {} | {} | {} | {} | {:.1} |",
@@ -52,7 +52,7 @@ pub fn solver_table(md: &mut String, log: &[SolveRecord]) {
             r.status,
             r.verdict.as_str(),
             r.iterations,
-            r.objective.map_or("–".into(), |o| format!("{o:.6}")),
+            r.finals.objective.map_or("–".into(), |o| format!("{o:.6}")),
             residual.map_or("–".into(), |v| format!("{v:.1e}")),
             stops.join(", "),
             r.wall_ms

@@ -143,7 +143,7 @@ pub fn tot_star_after(
         };
         let examined = openings.len() as u64;
         let mut call = Call::new(Solver::TotEnumeration, size, status, verdict, examined);
-        call.objective = best.as_ref().map(|b| b.value);
+        call.finals.objective = best.as_ref().map(|b| b.value);
         call.stop = "every window opening examined".into();
         (best, call)
     })

@@ -262,7 +262,7 @@ pub fn chain_of_masses(
             None => ("no clearing strength", Verdict::Failed),
         };
         let mut call = Call::new(Solver::Bisection, size, status, verdict, steps);
-        call.objective = found.as_ref().map(|f| f.0);
+        call.finals.objective = found.as_ref().map(|f| f.0);
         call.stop = if found.is_some() {
             "four halvings of the bracket".into()
         } else {
@@ -331,8 +331,8 @@ fn minimise(chain: Chain, x0: Masses) -> Option<Masses> {
             _ => Verdict::Failed,
         };
         let mut call = Call::new(Solver::Lbfgs, size, &reason, verdict, state.get_iter());
-        call.objective = Some(state.get_best_cost());
-        call.gradient_norm = state.get_gradient().map(|g| g.norm());
+        call.finals.objective = Some(state.get_best_cost());
+        call.finals.gradient_norm = state.get_gradient().map(|g| g.norm());
         (state.get_best_param().cloned(), call)
     })
 }
