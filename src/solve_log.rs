@@ -377,8 +377,11 @@ impl Scope {
     pub fn current() -> Option<Scope> {
         SCOPE.with(|s| {
             s.borrow().as_ref().map(|sc| Scope {
+                stage: sc.stage,
+                subject: sc.subject.clone(),
+                forced: Arc::clone(&sc.forced),
+                verbose: sc.verbose,
                 calls: Vec::new(),
-                ..sc.clone()
             })
         })
     }
