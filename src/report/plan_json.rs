@@ -37,17 +37,18 @@ pub struct PlanFile<'a> {
     archive: Archive<&'a ScenarioFile, &'a Plan>,
 }
 
-/// What `coplan report` re-draws a plan's report from: the effective scenario file (every
-/// default filled in, after any override) and the plan as the planner returned it (the field
-/// of the first target only: the one `field.svg` draws). Serialised by reference, read back
-/// owned.
+/// What `coplan report` re-draws a report from: the effective scenario file (every default
+/// filled in, after any override) and the result — the plan as the planner returned it (the
+/// field of the first target only: the one `field.svg` draws), or the simulation (written
+/// under the key `simulation`). Serialised by reference, read back owned.
 #[derive(Debug, Serialize, Deserialize)]
 pub struct Archive<F, P> {
     /// The scenario's name (its report folder's prefix).
     pub scenario_name: String,
     /// The scenario file.
     pub scenario: F,
-    /// The plan.
+    /// The plan (or, read from a `sim.json`, the simulation).
+    #[serde(alias = "simulation")]
     pub plan: P,
 }
 
@@ -55,14 +56,27 @@ pub struct Archive<F, P> {
 /// again without planning ([`crate::report::plan_files`] gives the same bytes); an error
 /// names what is missing or wrong.
 pub fn read_plan(text: &str) -> Result<(Scenario, Plan), String> {
+    read_archive(text, "plan.json", "plan")
+}
+
+/// The scenario and the result archived in the text of a report's JSON (`file`, e.g.
+/// `sim.json`; `again`: the command that writes a new one).
+pub fn read_archive<P: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+    again: &str,
+) -> Result<(Scenario, P), String> {
     #[derive(Deserialize)]
-    struct File {
-        archive: Option<Archive<ScenarioFile, Plan>>,
+    struct File<P> {
+        archive: Option<Archive<ScenarioFile, P>>,
     }
-    let file: File = serde_json::from_str(text).map_err(|e| format!("not a plan.json: {e}"))?;
-    let archive = file.archive.ok_or(
-        "no `archive` key: this plan.json was written by an older coplan; plan again to re-render it",
-    )?;
+    let parsed: File<P> = serde_json::from_str(text).map_err(|e| format!("not a {file}: {e}"))?;
+    let archive = parsed.archive.ok_or_else(|| {
+        format!(
+            "no `archive` key: this {file} was written by an older coplan; {again} again to \
+             re-render it"
+        )
+    })?;
     let scenario = Scenario::new(archive.scenario, &archive.scenario_name)
         .map_err(|e| format!("the archived scenario: {e}"))?;
     Ok((scenario, archive.plan))

@@ -86,23 +86,7 @@ pub fn sim_json(s: &Scenario, sim: &Simulation) -> String {
 /// The scenario and the simulation archived in the text of a `sim.json`, to render its files
 /// again without flying ([`crate::report::sim_files`] gives the same bytes).
 pub fn read_sim(text: &str) -> Result<(Scenario, Simulation), String> {
-    #[derive(serde::Deserialize)]
-    struct Archive {
-        scenario_name: String,
-        scenario: crate::scenario::ScenarioFile,
-        simulation: Simulation,
-    }
-    #[derive(serde::Deserialize)]
-    struct File {
-        archive: Option<Archive>,
-    }
-    let file: File = serde_json::from_str(text).map_err(|e| format!("not a sim.json: {e}"))?;
-    let a = file.archive.ok_or(
-        "no `archive` key: this sim.json was written by an older coplan; simulate again to re-render it",
-    )?;
-    let scenario = Scenario::new(a.scenario, &a.scenario_name)
-        .map_err(|e| format!("the archived scenario: {e}"))?;
-    Ok((scenario, a.simulation))
+    super::plan_json::read_archive(text, "sim.json", "simulate")
 }
 
 fn phase_name(p: Phase) -> &'static str {
