@@ -30,22 +30,11 @@ import subprocess
 import sys
 import time
 
+import peer_env
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-VENV = ROOT / "target" / "peers" / "venv"
 COPLAN = ROOT / "target" / "release" / "coplan"
 AREA_M = 25_000.0  # the paper scenario's square
-
-
-def ensure_venv():
-    """Re-executes this script inside target/peers/venv, creating it on first use."""
-    if pathlib.Path(sys.prefix).resolve() == VENV.resolve():
-        return
-    python = VENV / "bin" / "python"
-    if not python.exists():
-        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-        subprocess.run([str(python), "-m", "pip", "install", "-q", "numpy", "scipy", "pyamg"],
-                       check=True)
-    os.execv(str(python), [str(python), __file__, *sys.argv[1:]])
 
 
 def scenario_text(cells: int) -> str:
@@ -107,7 +96,7 @@ def problem(field):
 
 
 def main() -> int:
-    ensure_venv()
+    peer_env.ensure("venv", ["numpy", "scipy", "pyamg"], __file__)
     import numpy as np
     import pyamg
     import scipy
