@@ -389,6 +389,12 @@ fn refine_stage(
         "{} refined, {} kept as seeded; {} convex programs, {} stopped on the first-order criterion",
         s.refined, s.seeds_kept, s.programs, s.converged
     )];
+    if s.same_class > 0 {
+        notes.push(format!(
+            "{} left out: a cheaper seed of the set passes every keep-out shape on the same side",
+            crate::report::count(s.same_class, "seed")
+        ));
+    }
     if s.merged > 0 {
         notes.push(format!(
             "{} merged as near-duplicates after refinement",

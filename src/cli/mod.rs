@@ -169,9 +169,10 @@ fn refine_drawn(s: &Scenario, candidates: &mut Vec<coplan::candidates::Candidate
         }
     }
     outln!(
-        "refinement: {} refined, {} kept as seeded, {} merged, {} convex programs",
+        "refinement: {} refined, {} kept as seeded, {} left out (same class as a cheaper seed), {} merged, {} convex programs",
         summary.refined,
         summary.seeds_kept,
+        summary.same_class,
         summary.merged,
         summary.programs
     );

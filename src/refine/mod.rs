@@ -18,7 +18,7 @@ use crate::convex::Corridor;
 use crate::cost::{ExposureRule, spatial_exposure};
 use crate::flyable::{departure_from, departure_of};
 use crate::gate::{Hazards, check_route, turn_ok};
-use crate::geom::{Circle, Point, Polyline, flyable_radius_leaving};
+use crate::geom::{Circle, KeepOut, Point, Polyline, flyable_radius_leaving, same_homotopy};
 use crate::parallel::on_all_cores;
 use crate::scenario::{RefineOptions, Scenario, Target, Vehicle};
 use serde::Serialize;
@@ -60,6 +60,9 @@ pub struct Summary {
     /// Candidates dropped as near-duplicates of another of their set (seeds before
     /// refinement, refined paths after).
     pub merged: usize,
+    /// Seeds left out before refinement: a cheaper seed of their set lies in the same
+    /// homotopy class (`[planner.refine] one_per_class`).
+    pub same_class: usize,
     /// Convex programs solved in all.
     pub programs: usize,
     /// Candidates whose refinement stopped on the first-order criterion.
@@ -134,6 +137,12 @@ pub fn refine_candidates(
         let set = &table[range.clone()];
         jobs.extend(range.map(|k| (k, Scale::of(set, &table[k], lambda))));
     }
+    let left_out = if opts.one_per_class {
+        dearer_in_class(table, &jobs, &keep_out)
+    } else {
+        vec![false; table.len()]
+    };
+    jobs.retain(|&(k, _)| !left_out[k]);
     let refined = on_all_cores(&jobs, |&(k, scale)| {
         let c = &table[k];
         let v = scenario.vehicles().iter().find(|v| v.id == c.vehicle)?;
@@ -183,11 +192,17 @@ pub fn refine_candidates(
         Some(out)
     });
     let mut summary = Summary::default();
-    for (slot, new) in candidates.iter_mut().zip(refined) {
+    for (&(k, _), new) in jobs.iter().zip(refined) {
         if let Some(new) = new {
-            *slot = new;
+            candidates[k] = new;
         }
     }
+    let mut k = 0;
+    candidates.retain(|_| {
+        k += 1;
+        !left_out[k - 1]
+    });
+    summary.same_class = left_out.iter().filter(|&&l| l).count();
     for c in candidates.iter() {
         if let Some(r) = &c.refinement {
             summary.programs += r.programs;
@@ -254,6 +269,36 @@ pub fn refine_replanned(
         v.min_turn_radius_m,
     );
     refine_path(path, &problem, &flight, &Limits::from(opts))
+}
+
+/// For each candidate of `table`: whether a cheaper seed of its set (on the set's scale,
+/// `jobs` giving each candidate's; the earlier one on a tie) passes every shape of `keep_out`
+/// on the same side. Refining one seed per class suffices: the shortest path of a homotopy
+/// class is unique, and with the exposure the refined seeds of one class mostly meet as
+/// near-duplicates [measured: docs/performance.md]; the cheapest seed's refined path costs no
+/// more than it, so no more than any seed it stands for.
+fn dearer_in_class(table: &[Candidate], jobs: &[(usize, Scale)], keep_out: &KeepOut) -> Vec<bool> {
+    let mut left_out = vec![false; table.len()];
+    for range in sets(table) {
+        let cost = |k: usize| {
+            let scale = jobs[k].1;
+            scale.cost(table[k].length_m, table[k].spatial_exposure)
+        };
+        let mut order: Vec<usize> = range.collect();
+        order.sort_by(|&a, &b| cost(a).total_cmp(&cost(b)).then(a.cmp(&b)));
+        let mut kept: Vec<usize> = Vec::new();
+        for k in order {
+            if kept
+                .iter()
+                .any(|&r| same_homotopy(&table[r].path, &table[k].path, keep_out))
+            {
+                left_out[k] = true;
+            } else {
+                kept.push(k);
+            }
+        }
+    }
+    left_out
 }
 
 /// The index ranges of the candidate sets: one generator's candidates of one (vehicle,

@@ -455,3 +455,114 @@ fn mixed_1_refined_flies_its_loiter_clear_of_the_detection_circle_and_arrives_on
     let sim = simulate(&s, &p);
     assert!(sim.status.is_ok(), "{}", sim.status);
 }
+
+/// `s` refined, one seed per homotopy class or every seed.
+fn refined_per_class(s: &Scenario, one_per_class: bool) -> Scenario {
+    let mut file = s.file().clone();
+    file.planner.refine.enabled = true;
+    file.planner.refine.one_per_class = one_per_class;
+    Scenario::new(file, s.name()).unwrap()
+}
+
+/// The breaches of [`one_seed_per_class_is_the_cheapest_of_its_class_and_every_class_keeps_one`]
+/// in one scenario's candidates of `method`, against the same refinement of every seed; and
+/// per class, the refined cost over the least that refining every seed of it reached (on
+/// the set's scale: what leaving seeds out gave up).
+fn per_class_breaches(s: &Scenario, method: Method) -> (Vec<String>, Vec<f64>) {
+    use coplan::geom::same_homotopy;
+    let every = generate_candidates(&refined_per_class(s, false), method).candidates;
+    let one = generate_candidates(&refined_per_class(s, true), method).candidates;
+    let keep_out = s.known_keep_out();
+    let set_of = |c: &Candidate| (c.vehicle.clone(), c.target.clone(), c.source.is_field());
+    // (seed path, seed cost, refined cost) on the set's scale.
+    let seed_of = |c: &Candidate| {
+        let r = c.refinement.as_ref().expect("every candidate refined");
+        (r.seed_path_m.clone(), r.seed_cost, r.cost)
+    };
+    let (mut out, mut loss) = (Vec::new(), Vec::new());
+    let mut sets: Vec<_> = every.iter().map(set_of).collect();
+    sets.dedup();
+    for set in sets {
+        let who = format!("{} {}→{} (field: {})", s.name(), set.0, set.1, set.2);
+        // The classes of the seeds (those left after refinement merged near-duplicates).
+        let mut classes: Vec<Vec<(Polyline, f64, f64)>> = Vec::new();
+        for (path, cost, refined) in every.iter().filter(|c| set_of(c) == set).map(seed_of) {
+            match classes
+                .iter_mut()
+                .find(|k| same_homotopy(&k[0].0, &path, &keep_out))
+            {
+                Some(k) => k.push((path, cost, refined)),
+                None => classes.push(vec![(path, cost, refined)]),
+            }
+        }
+        let kept: Vec<_> = one
+            .iter()
+            .filter(|c| set_of(c) == set)
+            .map(seed_of)
+            .collect();
+        if kept.len() != classes.len() {
+            out.push(format!(
+                "{who}: {} candidates for {} classes of seeds",
+                kept.len(),
+                classes.len()
+            ));
+        }
+        for class in &classes {
+            let least = class.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
+            let eps = 1e-9 * least.abs().max(1.0);
+            let mine: Vec<_> = kept
+                .iter()
+                .filter(|(path, _, _)| same_homotopy(&class[0].0, path, &keep_out))
+                .collect();
+            match mine[..] {
+                [(_, seed_cost, cost)] if *seed_cost > least + eps || *cost > least + eps => {
+                    out.push(format!(
+                        "{who}: refined a seed of cost {seed_cost} to {cost}; the class's cheapest seed costs {least}"
+                    ))
+                }
+                [(_, _, cost)] => {
+                    let best = class.iter().map(|s| s.2).fold(f64::INFINITY, f64::min);
+                    loss.push(cost - best);
+                }
+                _ => out.push(format!(
+                    "{who}: {} candidates in a class of {} seeds",
+                    mine.len(),
+                    class.len()
+                )),
+            }
+        }
+    }
+    (out, loss)
+}
+
+#[test]
+fn one_seed_per_class_is_the_cheapest_of_its_class_and_every_class_keeps_one() {
+    // Against refining every seed (`one_per_class = false`): each (vehicle, target,
+    // generator) set keeps exactly one candidate per homotopy class of its seeds, the refined
+    // cheapest seed of the class, costing no more than any seed of it. The paper scenario
+    // with both generators, and 25 random Voronoi and 5 field instances of the campaign
+    // families.
+    let (mut breaches, mut loss) = per_class_breaches(&Scenario::paper().unwrap(), Method::Both);
+    for family in Family::CAMPAIGN {
+        for seed in 0..6 {
+            let method = if seed == 0 {
+                Method::Field
+            } else {
+                Method::Voronoi
+            };
+            let (b, l) = per_class_breaches(&generate(family, 7300 + seed), method);
+            breaches.extend(b);
+            loss.extend(l);
+        }
+    }
+    assert!(breaches.is_empty(), "{}", breaches.join("\n"));
+    // Not asserted, reported (docs/algorithms.md): the cheapest seed's refined path is not
+    // always the cheapest refined path of its class.
+    loss.sort_by(f64::total_cmp);
+    let gave_up = loss.iter().filter(|&&l| l > 1e-6).count();
+    println!(
+        "{} classes; {gave_up} refined to more than refining every seed reached, by at most {:.3} on the sets' scale",
+        loss.len(),
+        loss.last().copied().unwrap_or(0.0)
+    );
+}

@@ -26,6 +26,12 @@ pub struct RefineOptions {
     /// are split so there are about this many; a seed with more vertices than half of them is
     /// simplified first). Default 24.
     pub segments: u32,
+    /// Refine one seed per homotopy class of each set (one generator's candidates of one
+    /// vehicle and target): the cheapest; the other seeds of its class, which pass every
+    /// keep-out shape on the same side, are left out (refined, they mostly end as
+    /// near-duplicates of it, and its refined path costs no more than any of them).
+    /// Default true; false refines every seed.
+    pub one_per_class: bool,
 }
 
 impl Default for RefineOptions {
@@ -36,6 +42,7 @@ impl Default for RefineOptions {
             smoothness: 1e-3,
             tolerance: 1e-3,
             segments: 24,
+            one_per_class: true,
         }
     }
 }
