@@ -197,11 +197,8 @@ pub fn refine_candidates(
             candidates[k] = new;
         }
     }
-    let mut k = 0;
-    candidates.retain(|_| {
-        k += 1;
-        !left_out[k - 1]
-    });
+    let mut dropped = left_out.iter();
+    candidates.retain(|_| dropped.next() != Some(&true));
     summary.same_class = left_out.iter().filter(|&&l| l).count();
     for c in candidates.iter() {
         if let Some(r) = &c.refinement {
@@ -273,10 +270,10 @@ pub fn refine_replanned(
 
 /// For each candidate of `table`: whether a cheaper seed of its set (on the set's scale,
 /// `jobs` giving each candidate's; the earlier one on a tie) passes every shape of `keep_out`
-/// on the same side. Refining one seed per class suffices: the shortest path of a homotopy
-/// class is unique, and with the exposure the refined seeds of one class mostly meet as
-/// near-duplicates [measured: docs/performance.md]; the cheapest seed's refined path costs no
-/// more than it, so no more than any seed it stands for.
+/// on the same side. The shortest path of a homotopy class is unique, and with the exposure
+/// the refined seeds of one class mostly meet as near-duplicates; the cheapest seed's refined
+/// path costs no more than it, so no more than any seed it stands for. Not always the best
+/// of its class: the programs find local optima (docs/algorithms.md measures what is given up).
 fn dearer_in_class(table: &[Candidate], jobs: &[(usize, Scale)], keep_out: &KeepOut) -> Vec<bool> {
     let mut left_out = vec![false; table.len()];
     for range in sets(table) {
