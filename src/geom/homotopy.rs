@@ -5,15 +5,27 @@
 use super::{KeepOut, Point, Polygon, Polyline};
 
 /// Winding number of the closed loop through `points` (last joined to first) about `p`, by
-/// the sum of the signed angles the loop's edges subtend at `p`. `p` must not lie on the loop.
+/// counting the loop's signed crossings of the ray from `p` towards +x (Sunday's crossing
+/// rule: an edge going up with `p` on its left counts +1, one going down with `p` on its
+/// right −1, each edge half-open in y so a vertex on the ray counts once). Only comparisons
+/// and the sign of one cross product per crossing edge: no trigonometry, and exact whenever
+/// that sign is (the sum of atan2 angles it replaces cost ~4 % of a fleet plan's CPU). `p`
+/// must not lie on the loop.
 pub fn winding_number(points: &[Point], p: Point) -> i64 {
     let n = points.len();
-    let mut total = 0.0;
+    let mut winding = 0;
     for k in 0..n {
-        let (a, b) = (points[k] - p, points[(k + 1) % n] - p);
-        total += a.cross(b).atan2(a.dot(b));
+        let (a, b) = (points[k], points[(k + 1) % n]);
+        let side = (b - a).cross(p - a);
+        if a.y <= p.y {
+            if b.y > p.y && side > 0.0 {
+                winding += 1;
+            }
+        } else if b.y <= p.y && side < 0.0 {
+            winding -= 1;
+        }
     }
-    (total / std::f64::consts::TAU).round() as i64
+    winding
 }
 
 /// A point strictly inside `polygon`: the centroid of its vertices when inside, else the

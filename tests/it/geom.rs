@@ -2,6 +2,7 @@
 
 use coplan::geom::{
     Circle, KeepOut, Point, Polygon, Polyline, Shape, point_segment_distance, smoothness,
+    winding_number,
 };
 use proptest::prelude::*;
 
@@ -76,8 +77,41 @@ fn keep_out_and_queries() -> impl Strategy<Value = (KeepOut, Vec<(Point, Point)>
     })
 }
 
+/// Independent winding number: the signed angles the loop's edges subtend at `p`, summed.
+fn angle_sum_winding(points: &[Point], p: Point) -> i64 {
+    let n = points.len();
+    let total: f64 = (0..n)
+        .map(|k| {
+            let (a, b) = (points[k] - p, points[(k + 1) % n] - p);
+            a.cross(b).atan2(a.dot(b))
+        })
+        .sum();
+    (total / std::f64::consts::TAU).round() as i64
+}
+
+/// A closed loop on a coarse integer lattice (so vertices and edges often lie exactly on
+/// the horizontal through the query point), possibly self-crossing and winding several times.
+fn lattice_loop() -> impl Strategy<Value = Vec<Point>> {
+    prop::collection::vec((-6i32..=6, -6i32..=6), 3..24).prop_map(|v| {
+        v.into_iter()
+            .map(|(x, y)| Point::new(x.into(), y.into()))
+            .collect()
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(500))]
+
+    #[test]
+    fn winding_number_matches_the_angle_sum(points in lattice_loop(), qx in -7i32..=7, qy in -7i32..=7, half in any::<bool>()) {
+        // Off the lattice in x by half a unit when `half` (never on a vertex then), and the
+        // query skipped when it lies on the loop, where neither definition applies.
+        let p = Point::new(f64::from(qx) + if half { 0.5 } else { 0.0 }, f64::from(qy));
+        let n = points.len();
+        let on_loop = (0..n).any(|k| point_segment_distance(p, points[k], points[(k + 1) % n]) < 1e-9);
+        prop_assume!(!on_loop);
+        prop_assert_eq!(winding_number(&points, p), angle_sum_winding(&points, p));
+    }
 
     #[test]
     fn keep_out_broad_phase_answers_as_the_linear_scan((keep_out, segments) in keep_out_and_queries()) {
