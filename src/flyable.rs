@@ -140,6 +140,7 @@ pub fn ease_corners(
         return path.clone();
     }
     let mut best = (own, path.clone());
+    let mut tried = vec![path.clone()];
     for step in EASE_STEPS {
         let eased = simplify(path, step * radius_m, keep_out);
         let r = radius_of(&eased);
@@ -147,8 +148,55 @@ pub fn ease_corners(
             return eased;
         }
         if r > best.0 {
-            best = (r, eased);
+            best = (r, eased.clone());
+        }
+        tried.push(eased);
+    }
+    // The corner no easing rounds is often the last before the entry point: a roadmap node
+    // a few hundred metres outside the detection circle, where the path turns towards the
+    // target (paper-like-20-1: 132 m before the circle, a 70° turn). Flying straight on
+    // into the circle instead puts that turn at the entry point, which is not flown.
+    for p in &tried {
+        let Some(entered) = straight_entry(p, circle, keep_out) else {
+            continue;
+        };
+        let r = radius_of(&entered);
+        if r >= wanted {
+            return entered;
+        }
+        if r > best.0 {
+            best = (r, entered);
         }
     }
     best.1
+}
+
+/// `path` with its approach to `circle` straightened: its section up to the entry point ends
+/// with the segment into its last vertex before the circle carried straight on until it
+/// crosses the circle, then a straight leg to the path's end (the target). `None` when that
+/// line misses the circle, a new leg enters the keep-out, or the path has no such vertex.
+fn straight_entry(path: &Polyline, circle: &Circle, keep_out: &KeepOut) -> Option<Polyline> {
+    let section = path.split_at_entry(circle).0.points;
+    let n = section.len();
+    if n < 3 {
+        return None;
+    }
+    let (from, last) = (section[n - 3], section[n - 2]);
+    let length = from.distance(last);
+    if length <= 0.0 || circle.contains(last) {
+        return None;
+    }
+    // Far enough along the line to pass through the circle whatever its size.
+    let reach = last.distance(circle.center) + circle.radius;
+    let ahead = last + (last - from) * (reach / length);
+    let t = *circle.segment_crossings(last, ahead).first()?;
+    let entry = last + (ahead - last) * t;
+    let end = *path.points.last()?;
+    if keep_out.segment_hits(last, entry) || keep_out.segment_hits(entry, end) {
+        return None;
+    }
+    let mut points = section[..n - 1].to_vec();
+    points.extend([entry, end]);
+    points.dedup();
+    Some(Polyline::new(points))
 }

@@ -253,7 +253,9 @@ fn campaign_over_the_suite_families_keeps_every_hard_constraint() {
     // The Voronoi roadmap still gives up on a few scenarios that the field and the raster
     // plan: those are listed here, so that a new one fails the test and a fixed one is
     // noticed (remove it from the list).
-    const KNOWN_UNJUSTIFIED: [&str; 3] = ["walls-1000-0", "paper-like-20-1", "paper-like-20-9"];
+    // paper-like-20-1 left the list when the last corner before the entry point could be
+    // flown straight into the detection circle (`flyable::ease_corners`).
+    const KNOWN_UNJUSTIFIED: [&str; 2] = ["walls-1000-0", "paper-like-20-9"];
     let t = run_families(0..10, &Family::SIZED);
     assert_hard_constraints(&t);
     let names: Vec<&str> = t

@@ -284,3 +284,49 @@ fn smoothness_of_a_corner_an_arc_and_a_line_by_closed_forms() {
     );
     assert!(line.flyable_radius_m.is_infinite());
 }
+
+/// A roadmap-like approach: a long leg east to a node 126 m outside the detection circle,
+/// then a 70° turn to the target. No easing rounds that corner at R = 400 m (its next
+/// segment is 126 m), so `ease_corners` carries the leg straight on into the circle: the
+/// section is then straight, enters the circle on the leg's line and ends at the target. With
+/// a keep-out disc on that line it may not (no leg of the result enters the keep-out).
+#[test]
+fn ease_corners_flies_straight_into_the_circle_when_the_last_corner_cannot_be_rounded() {
+    use coplan::flyable::ease_corners;
+    let (start, node, target) = (
+        Point::new(0.0, 0.0),
+        Point::new(9000.0, 250.0),
+        Point::new(10_000.0, 3000.0),
+    );
+    let circle = Circle::new(target, 2800.0);
+    let path = Polyline::new(vec![start, node, target]);
+    let r_min = 400.0;
+    // By hand: the node's corner needs R·tan(35°) of a 126 m segment.
+    assert!(node.distance(target) - 2800.0 < 130.0);
+    let eased = ease_corners(&path, r_min, &circle, &KeepOut::new(Vec::new(), Vec::new()));
+    let section = eased.split_at_entry(&circle).0;
+    let entry = *section.points.last().unwrap();
+    assert_eq!(*eased.points.last().unwrap(), target);
+    assert!((entry.distance(target) - 2800.0).abs() < 1e-6, "{entry:?}");
+    // Every section point on the line start–node (so no corner before the entry point).
+    let along = (node - start) * (1.0 / node.distance(start));
+    for p in &section.points {
+        assert!(
+            (*p - start).cross(along).abs() < 1e-6,
+            "{p:?} off the leg's line"
+        );
+    }
+    assert!(entry.x > node.x, "the leg goes on past the node");
+
+    // A disc sitting on that line, clear of the original path: the straight entry is refused.
+    let blocker = Circle::new(Point::new(9300.0, 230.0), 60.0);
+    let keep_out = KeepOut::new(vec![blocker], Vec::new());
+    assert!(!keep_out.segment_hits(start, node) && !keep_out.segment_hits(node, target));
+    let eased = ease_corners(&path, r_min, &circle, &keep_out);
+    for (a, b) in eased.segments() {
+        assert!(
+            !keep_out.segment_hits(a, b),
+            "{a:?}–{b:?} enters the keep-out"
+        );
+    }
+}
