@@ -1,9 +1,11 @@
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// A point or vector in the plane, metres. Serialised as `[x, y]`.
+/// A point or vector in the plane, metres. Serialised as `[x, y]`; read from exactly two
+/// numbers (the TOML reader handed `[f64; 2]` the first two of `[11011, 1, 8500.0]` and
+/// dropped the third without a word, so a threat meant for y = 8500 sat at y = 1).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(from = "[f64; 2]", into = "[f64; 2]")]
+#[serde(try_from = "Vec<f64>", into = "[f64; 2]")]
 pub struct Point {
     /// East coordinate, m.
     pub x: f64,
@@ -45,6 +47,20 @@ impl Point {
     /// The unit vector at angle `rad` from east, counter-clockwise.
     pub fn from_angle(rad: f64) -> Self {
         Self::new(rad.cos(), rad.sin())
+    }
+}
+
+impl TryFrom<Vec<f64>> for Point {
+    type Error = String;
+
+    fn try_from(v: Vec<f64>) -> Result<Self, String> {
+        match v[..] {
+            [x, y] => Ok(Self { x, y }),
+            _ => Err(format!(
+                "a point is two numbers [x, y] in metres, found {}: {v:?}; write it as [x, y]",
+                v.len()
+            )),
+        }
     }
 }
 

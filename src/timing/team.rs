@@ -775,7 +775,12 @@ fn time_member(
     }
     if !turn_ok(radius_of(&section), v.min_turn_radius_m) && used != StretchUsed::Loiter {
         let l = section.length();
-        let smooth_m = l.clamp(v_min * flight, v_max * flight / (1.0 + settings.tolerance));
+        // The band of lengths the speed envelope allows; empty when v_min and v_max are
+        // within the tolerance of each other (a fixed speed), which left `clamp` with
+        // min > max (a fuzz finding: speed_mps = { min = 80, max = 80 }): then v_min's length.
+        let shortest = v_min * flight;
+        let longest = (v_max * flight / (1.0 + settings.tolerance)).max(shortest);
+        let smooth_m = l.clamp(shortest, longest);
         if let Ok(s) = stretch(&section, smooth_m, corridor, &settings) {
             if radius_of(&s.path) > radius_of(&section) {
                 section = s.path;

@@ -554,3 +554,29 @@ fn every_options_struct_validates_itself() {
         assert_eq!(issues[0].rule, Rule::OutOfRange);
     }
 }
+
+#[test]
+fn a_point_of_three_or_one_numbers_is_rejected_in_toml_and_json() {
+    // AFL found the TOML reader taking the first two of [5000, 1, 5000.0] (a typo for
+    // [5000.1, 5000.0]) and dropping the third: a threat moved to y = 1 m without a word.
+    for (written, count) in [("[5000, 1, 5000.0]", 3), ("[5000.0]", 1)] {
+        let text = BASE.replace(
+            "center_m = [5000.0, 5000.0]",
+            &format!("center_m = {written}"),
+        );
+        assert_ne!(text, BASE);
+        let msg = parse_err(&text);
+        assert!(msg.contains("center_m = "), "the line is shown: {msg}");
+        assert!(
+            msg.contains(&format!("two numbers [x, y] in metres, found {count}")),
+            "{msg}"
+        );
+        let mut json: serde_json::Value =
+            serde_json::to_value(toml::from_str::<toml::Value>(BASE).unwrap()).unwrap();
+        json["threat"][0]["center_m"] = serde_json::from_str(written).unwrap();
+        let Err(e) = Scenario::from_str_as(&json.to_string(), Format::Json, "t") else {
+            panic!("JSON accepted {written}");
+        };
+        assert!(e.to_string().contains(&format!("found {count}")), "{e}");
+    }
+}
