@@ -1,5 +1,5 @@
 //! The whole pipeline on the paper scenario (candidates → refinement → assignment → timing),
-//! both methods, with and without the two unsteady snapshots, and with and without the
+//! each method and both, with and without the two unsteady snapshots, and with and without the
 //! refinement on the paper and on a 24-vehicle, 6-target fleet; prints the per-stage split of
 //! one run.
 
@@ -49,6 +49,8 @@ fn benches(c: &mut Criterion) {
     g.bench_function("paper voronoi", |b| {
         b.iter(|| plan(&paper, Method::Voronoi))
     });
+    // The paper scenario's own method (`planner.method = "field"`), what `coplan plan` runs.
+    g.bench_function("paper field", |b| b.iter(|| plan(&paper, Method::Field)));
     let paper_refined = refinement(&paper, true);
     print_split("paper both, refinement on", &paper_refined, Method::Both);
     g.bench_function("paper both methods, with snapshots, refinement on", |b| {
@@ -56,6 +58,9 @@ fn benches(c: &mut Criterion) {
     });
     g.bench_function("paper voronoi, refinement on", |b| {
         b.iter(|| plan(&paper_refined, Method::Voronoi))
+    });
+    g.bench_function("paper field, refinement on", |b| {
+        b.iter(|| plan(&paper_refined, Method::Field))
     });
     let fleet_path = concat!(
         env!("CARGO_MANIFEST_DIR"),
