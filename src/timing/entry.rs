@@ -113,27 +113,108 @@ pub fn redirect(
     approach_m: f64,
     keep_out: &KeepOut,
 ) -> Option<Polyline> {
-    let entry = circle.center + Point::from_angle(theta) * circle.radius;
-    let ring = Circle::new(circle.center, circle.radius + approach_m);
-    let (turn, flown) = path.first_entry(&ring)?;
-    let mut pts: Vec<Point> = Vec::new();
-    let mut acc = 0.0;
-    for (a, b) in path.segments() {
-        pts.push(a);
-        acc += a.distance(b);
-        if acc >= flown {
-            break;
+    let approach = Approach::of(path, circle, theta, approach_m)?;
+    approach.leg_in(Vec::new(), keep_out)
+}
+
+/// How far before the new entry angle [`redirect_along_ring`] leaves the ring for its straight
+/// leg in, rad, in the order tried: a chord from the ring (at twice the circle's radius, the
+/// default approach) crosses the circle at 60°–80° from its tangent with these leads.
+const RING_LEADS_RAD: [f64; 4] = [0.52, 0.79, 0.35, 1.05];
+
+/// Longest step of the polyline that follows the ring, rad (its chords stay within
+/// ρ·(1 − cos 5°) = 0.4 % of the ring's radius ρ of the ring).
+const RING_STEP_RAD: f64 = 0.175;
+
+/// [`redirect`] for an entry that no straight leg from the approach ring reaches (a path that
+/// comes in along the circle crosses it at a grazing angle, or early): from the point where
+/// the path first comes within `approach_m` of the circle it follows that ring, the short way
+/// round, to a lead angle before `theta`, then flies straight to the new entry point and on
+/// to the centre. The first lead of [`RING_LEADS_RAD`] whose legs pass [`redirect`]'s tests
+/// (clear, the circle first crossed at the entry point, at least [`MIN_CROSSING_RAD`]) is
+/// taken; `None` when none does, or when the entry is reached without following the ring.
+pub fn redirect_along_ring(
+    path: &Polyline,
+    circle: &Circle,
+    theta: f64,
+    approach_m: f64,
+    keep_out: &KeepOut,
+) -> Option<Polyline> {
+    let approach = Approach::of(path, circle, theta, approach_m)?;
+    let ring_radius = circle.radius + approach_m;
+    let from = angle_on(circle, approach.turn);
+    // Signed angle from the turn point to the entry, the short way round, in (−π, π].
+    let to_go = std::f64::consts::PI - (std::f64::consts::PI - (theta - from)).rem_euclid(TAU);
+    RING_LEADS_RAD.iter().find_map(|&lead| {
+        let sweep = to_go - lead.copysign(to_go);
+        if sweep * to_go <= 0.0 {
+            return None;
         }
+        let steps = (sweep.abs() / RING_STEP_RAD).ceil().max(1.0) as usize;
+        let arc = (1..=steps)
+            .map(|k| {
+                let angle = from + sweep * k as f64 / steps as f64;
+                circle.center + Point::from_angle(angle) * ring_radius
+            })
+            .collect();
+        approach.leg_in(arc, keep_out)
+    })
+}
+
+/// A path's approach to a new entry point: the path as flown up to its turn point, where it
+/// first comes within the approach distance of the circle.
+struct Approach<'a> {
+    circle: &'a Circle,
+    /// The path up to and including the turn point.
+    flown: Vec<Point>,
+    turn: Point,
+    entry: Point,
+}
+
+impl<'a> Approach<'a> {
+    fn of(path: &Polyline, circle: &'a Circle, theta: f64, approach_m: f64) -> Option<Self> {
+        let entry = circle.center + Point::from_angle(theta) * circle.radius;
+        let ring = Circle::new(circle.center, circle.radius + approach_m);
+        let (turn, flown_m) = path.first_entry(&ring)?;
+        let mut flown: Vec<Point> = Vec::new();
+        let mut acc = 0.0;
+        for (a, b) in path.segments() {
+            flown.push(a);
+            acc += a.distance(b);
+            if acc >= flown_m {
+                break;
+            }
+        }
+        flown.push(turn);
+        Some(Self {
+            circle,
+            flown,
+            turn,
+            entry,
+        })
     }
-    pts.push(turn);
-    pts.push(entry);
-    pts.push(circle.center);
-    pts.dedup();
-    let new = Polyline::new(pts);
-    let (first, _) = new.first_entry(circle)?;
-    let clear = keep_out.path_is_clear(&Polyline::new(vec![turn, entry]));
-    let leg = entry - turn;
-    let inward = (circle.center - entry) * (1.0 / circle.radius.max(1e-9));
-    let steep = leg.dot(inward) >= MIN_CROSSING_RAD.sin() * leg.norm();
-    (first.distance(entry) <= 1e-6 * circle.radius.max(1.0) && clear && steep).then_some(new)
+
+    /// The path flown to the turn point, then through `via` and straight to the entry point
+    /// and the centre; `None` when the legs from the turn point enter a keep-out region, the
+    /// circle is crossed before the entry point, or the last leg crosses it at less than
+    /// [`MIN_CROSSING_RAD`].
+    fn leg_in(&self, via: Vec<Point>, keep_out: &KeepOut) -> Option<Polyline> {
+        let circle = self.circle;
+        let mut legs = vec![self.turn];
+        legs.extend(via);
+        legs.push(self.entry);
+        let from = legs[legs.len() - 2];
+        let mut pts = self.flown.clone();
+        pts.extend(&legs[1..]);
+        pts.push(circle.center);
+        pts.dedup();
+        let new = Polyline::new(pts);
+        let (first, _) = new.first_entry(circle)?;
+        let clear = keep_out.path_is_clear(&Polyline::new(legs));
+        let leg = self.entry - from;
+        let inward = (circle.center - self.entry) * (1.0 / circle.radius.max(1e-9));
+        let steep = leg.dot(inward) >= MIN_CROSSING_RAD.sin() * leg.norm();
+        let at_entry = first.distance(self.entry) <= 1e-6 * circle.radius.max(1.0);
+        (at_entry && clear && steep).then_some(new)
+    }
 }

@@ -4,7 +4,7 @@
 //! as the fallback), and the turn-radius check.
 //!
 //! Entry points: [`coordinate`] (the plan's timing stage), [`tot_star`],
-//! [`coordination_cost`], [`spread_angles`], [`redirect`], [`stretch`], [`insert_loiter`],
+//! [`coordination_cost`], [`spread_angles`], [`redirect`], [`redirect_along_ring`], [`stretch`], [`insert_loiter`],
 //! [`flyable_radius`].
 
 mod coordination;
@@ -15,7 +15,7 @@ mod team;
 pub use coordination::{
     Criterion, MemberChoice, MemberOptions, PathTiming, TeamTot, coordination_cost, tot_star,
 };
-pub use entry::{angle_on, redirect, spread_angles, spread_angles_weighted};
+pub use entry::{angle_on, redirect, redirect_along_ring, spread_angles, spread_angles_weighted};
 pub use stretch::{
     Corridor, StretchFailure, StretchSettings, Stretched, densify, flyable_radius, insert_loiter,
     stretch,

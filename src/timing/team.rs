@@ -4,7 +4,7 @@
 //! target's detection circle), from the common epoch.
 
 use super::coordination::{Criterion, MemberOptions, PathTiming, TeamTot, tot_star_after};
-use super::entry::{angle_on, redirect, spread_angles_weighted};
+use super::entry::{angle_on, redirect, redirect_along_ring, spread_angles_weighted};
 use super::stretch::{Corridor, StretchSettings, insert_loiter, loiter_turn_m, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
@@ -602,13 +602,17 @@ impl TotExplained {
     }
 }
 
+/// Approach distances a redirection tries, in units of `[timing] approach_m`, in order.
+const APPROACH_FACTORS: [f64; 5] = [1.0, 2.0, 0.5, 4.0, 0.25];
+
 /// Weight of a member's displacement once its redirection was blocked: the others make room.
 const PINNED: f64 = 1e6;
 
 /// Each member's path with its entry point spread from the others (and whether it was
 /// redirected). A member whose redirected approach is blocked (by a keep-out, the area or
-/// the circle itself) is pinned near its natural entry and the others are spread around it.
-/// `Err(None)` when the circle cannot hold the team at the configured separation,
+/// the circle itself) is pinned near its natural entry and the others are spread around it;
+/// when that leaves a member blocked still, redirections may follow the approach ring
+/// ([`redirect_along_ring`]). `Err(None)` when the circle cannot hold the team at the configured separation,
 /// `Err(Some(k))` when member `k`'s approach is blocked even when pinned.
 fn spread_members(
     chosen: &[&Polyline],
@@ -627,6 +631,8 @@ fn spread_members(
         .collect();
     let sep = opts.entry_separation_deg.to_radians();
     let mut weights = vec![1.0; chosen.len()];
+    // Following the approach ring is a detour: tried only once pinning did not help.
+    let mut along_ring = false;
     loop {
         let spread = spread_angles_weighted(&natural, &weights, sep).ok_or(None)?;
         let placed = chosen
@@ -638,9 +644,17 @@ fn spread_members(
                     return Ok(((*path).clone(), false));
                 }
                 let admits = clear_as(hazards, path);
-                [1.0, 2.0, 0.5, 4.0, 0.25]
+                let approaches = APPROACH_FACTORS.map(|f| opts.approach_m * f);
+                // Straight legs in first, then (once allowed) along the approach ring.
+                let straight = approaches
                     .iter()
-                    .filter_map(|f| redirect(path, circle, b, opts.approach_m * f, keep_out))
+                    .filter_map(|&d| redirect(path, circle, b, d, keep_out));
+                let ring = approaches
+                    .iter()
+                    .filter(|_| along_ring)
+                    .filter_map(|&d| redirect_along_ring(path, circle, b, d, keep_out));
+                straight
+                    .chain(ring)
                     .find(|p| admits(p))
                     // A redirection that cuts into the departure turn begins it again.
                     .map(|p| (depart_as_flown(vs[k], &p, &clear_as(hazards, &p)), true))
@@ -650,6 +664,7 @@ fn spread_members(
         match placed {
             Ok(paths) => return Ok(paths),
             Err(k) if weights[k] < PINNED => weights[k] = PINNED,
+            Err(_) if !along_ring => along_ring = true,
             Err(k) => return Err(Some(k)),
         }
     }

@@ -254,8 +254,10 @@ fn campaign_over_the_suite_families_keeps_every_hard_constraint() {
     // plan: those are listed here, so that a new one fails the test and a fixed one is
     // noticed (remove it from the list).
     // paper-like-20-1 left the list when the last corner before the entry point could be
-    // flown straight into the detection circle (`flyable::ease_corners`).
-    const KNOWN_UNJUSTIFIED: [&str; 2] = ["walls-1000-0", "paper-like-20-9"];
+    // flown straight into the detection circle (`flyable::ease_corners`), paper-like-20-9
+    // when a spread entry point could be reached along the approach ring
+    // (`timing::redirect_along_ring`).
+    const KNOWN_UNJUSTIFIED: [&str; 1] = ["walls-1000-0"];
     let t = run_families(0..10, &Family::SIZED);
     assert_hard_constraints(&t);
     let names: Vec<&str> = t
@@ -326,10 +328,23 @@ fn campaign_with_a_clearance_and_wide_turns_every_plan_keeps_both() {
 }
 
 #[test]
-#[ignore = "long campaign: 2000 scenarios × 3 methods, minutes in release"]
+#[ignore = "long campaign: 2000 scenarios × 3 methods, minutes in release; COPLAN_CAMPAIGN_SEEDS=a..b for others"]
 fn campaign_long() {
-    let t = run(1000..1400);
+    let t = run(long_seeds());
     assert_clean(&t);
+}
+
+/// The long campaign's seeds: 1000..1400, or `COPLAN_CAMPAIGN_SEEDS=a..b` to explore new ones
+/// (a failure found there is kept as a regression test of its own).
+fn long_seeds() -> std::ops::Range<u64> {
+    let Ok(range) = std::env::var("COPLAN_CAMPAIGN_SEEDS") else {
+        return 1000..1400;
+    };
+    let parsed = range
+        .split_once("..")
+        .and_then(|(a, b)| Some(a.trim().parse().ok()?..b.trim().parse().ok()?));
+    parsed
+        .unwrap_or_else(|| panic!("COPLAN_CAMPAIGN_SEEDS={range:?}: give a range, e.g. 2000..2100"))
 }
 
 #[test]

@@ -157,7 +157,9 @@ fn exact_enumeration_equals_a_fine_grid_scan_on_200_random_instances() {
 mod entry {
     use crate::support::xorshift;
     use coplan::geom::{Circle, KeepOut, Point, Polyline};
-    use coplan::timing::{angle_on, redirect, spread_angles, spread_angles_weighted};
+    use coplan::timing::{
+        angle_on, redirect, redirect_along_ring, spread_angles, spread_angles_weighted,
+    };
     use std::f64::consts::{PI, TAU};
 
     fn gap(a: f64, b: f64) -> f64 {
@@ -266,6 +268,44 @@ mod entry {
         }
         // An entry on the far side cannot be reached without crossing the circle first.
         assert!(redirect(&path, &circle, 0.0, 1000.0, &keep_out).is_none());
+    }
+
+    #[test]
+    fn a_grazing_approach_follows_the_ring_to_an_entry_no_straight_leg_reaches() {
+        // Found by the campaign (paper-like-20-9, Voronoi): every path came in nearly along
+        // the detection circle, so the straight leg to a spread entry point either crossed the
+        // circle early or grazed it, and timing gave up. Here the path crosses the circle at
+        // 18° from its tangent; the entry asked for is 48° round the circle from its own.
+        let circle = Circle::new(Point::new(10_000.0, 0.0), 2000.0);
+        let path = Polyline::new(vec![
+            Point::new(0.0, 1900.0),
+            Point::new(10_000.0, 1900.0),
+            circle.center,
+        ]);
+        let (approach, theta) = (2000.0, 60f64.to_radians());
+        let none = KeepOut::new(vec![], vec![]);
+        assert!(redirect(&path, &circle, theta, approach, &none).is_none());
+        let new =
+            redirect_along_ring(&path, &circle, theta, approach, &none).expect("via the ring");
+        let (first, _) = new.first_entry(&circle).unwrap();
+        assert!((angle_on(&circle, first) - theta).abs() < 1e-9, "{first:?}");
+        assert_eq!(new.points[0], path.points[0]);
+        assert_eq!(*new.points.last().unwrap(), circle.center);
+        // Up to the entry point every vertex lies between the circle and the ring, and the
+        // last leg crosses the circle at 15° or more from its tangent.
+        let k = new.points.len() - 2;
+        let ring = circle.radius + approach;
+        for p in &new.points[1..k] {
+            let r = p.distance(circle.center);
+            assert!(r > circle.radius && r <= ring + 1e-6, "{p:?} at {r} m");
+        }
+        let (a, e) = (new.points[k - 1], new.points[k]);
+        let inward = (circle.center - e) * (1.0 / circle.radius);
+        assert!((e - a).dot(inward) >= 15f64.to_radians().sin() * a.distance(e));
+        // A threat on the ring blocks that way round.
+        let on_ring = circle.center + Point::from_angle(120f64.to_radians()) * ring;
+        let blocked = KeepOut::new(vec![Circle::new(on_ring, 300.0)], vec![]);
+        assert!(redirect_along_ring(&path, &circle, theta, approach, &blocked).is_none());
     }
 }
 
