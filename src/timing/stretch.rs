@@ -506,6 +506,7 @@ pub fn insert_loiter(
                 .keep_out
                 .circle_clearance(path)
                 .min(TRACKING_MARGIN_M),
+            avoid_margin_m: clearance_before_entry(path, &corridor.avoid).min(ORBIT_ENTRY_MARGIN_M),
             corridor,
         };
         heading
@@ -575,6 +576,9 @@ struct Fit<'a> {
     /// Least clearance from the critical areas, m: [`TRACKING_MARGIN_M`], or the path's own
     /// when that is less.
     margin_m: f64,
+    /// Least clearance from the avoided discs before the last segment (which ends on the
+    /// detection circle), m: [`ORBIT_ENTRY_MARGIN_M`], or the path's own when that is less.
+    avoid_margin_m: f64,
     corridor: &'a Corridor<'a>,
 }
 
@@ -590,8 +594,24 @@ impl Fit<'_> {
             && added <= self.hi + tol
             && self.corridor.admits(looped)
             && self.corridor.keep_out.circle_clearance(looped) >= self.margin_m - 1e-6
+            && clearance_before_entry(looped, &self.corridor.avoid) >= self.avoid_margin_m - 1e-6
             && flyable_radius_leaving(looped, None) >= self.keep_radius
     }
+}
+
+/// Least clearance of `path` from the discs `avoid`, m, up to its last segment (the one that
+/// ends on the detection circle, at the entry point) or, for one segment, at its start.
+fn clearance_before_entry(path: &Polyline, avoid: &[Circle]) -> f64 {
+    let head = &path.points[..path.points.len().saturating_sub(1).max(1)];
+    let before = Polyline::new(head.to_vec());
+    avoid
+        .iter()
+        .map(|c| {
+            before
+                .clearance(c)
+                .min(head[0].distance(c.center) - c.radius)
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Where [`orbit_from_start`] may put its circle's centre: the angle from straight behind
@@ -740,10 +760,18 @@ fn start_orbit_path(
     Some(Polyline::new(points))
 }
 
-/// The whole orbit lies in the area, outside the avoided discs, and [`TRACKING_MARGIN_M`]
-/// from every keep-out region (an orbit is flown near the minimum radius, where the
-/// tracking law drifts outwards: a campaign orbit without the margin was flown 12 m into a
-/// critical area).
+/// How far a loiter orbit keeps outside the detection circle (an avoided disc), m: the
+/// tracking error of a flown orbit is a few metres [found by the campaign: mixed-3051's orbit,
+/// 1.6 m outside the circle, was crossed in flight 44 s before TOT*]. Less than the keep-out
+/// [`TRACKING_MARGIN_M`]: crossing the circle early costs time, not safety, and with 20 m
+/// mixed-1073's orbit no longer fitted at 1.2 R_min and the one at R_min drifted 34 m (an
+/// arrival 1.9 s early).
+const ORBIT_ENTRY_MARGIN_M: f64 = 5.0;
+
+/// The whole orbit lies in the area, [`TRACKING_MARGIN_M`] from every keep-out region (an
+/// orbit is flown near the minimum radius, where the tracking law drifts outwards: a campaign
+/// orbit without the margin was flown 12 m into a critical area) and
+/// [`ORBIT_ENTRY_MARGIN_M`] outside every avoided disc.
 fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
     let (c, r) = (orbit.center, orbit.radius);
     let kept = r + TRACKING_MARGIN_M;
@@ -759,7 +787,7 @@ fn orbit_clear(orbit: &Circle, corridor: &Corridor) -> bool {
         && corridor
             .avoid
             .iter()
-            .all(|k| c.distance(k.center) >= r + k.radius)
+            .all(|k| c.distance(k.center) >= r + k.radius + ORBIT_ENTRY_MARGIN_M)
         && corridor
             .keep_out
             .polygons()

@@ -158,7 +158,8 @@ fn fly(s: &coplan::Scenario, p: &coplan::plan::Plan, tally: &mut Tally) {
 }
 
 /// Every pop-up named in a breach of `sim`'s status was first detected from inside its
-/// critical area (from the detection event's range and the scenario's radius alone).
+/// critical area (from the detection event's range and the scenario's radius alone), or was
+/// never within any vehicle's sensor range before a track entered it ([`unseen_when_entered`]).
 fn seen_from_inside(s: &coplan::Scenario, sim: &coplan::sim::Simulation) -> bool {
     let status = sim.status.to_string();
     let breached: Vec<&str> = status
@@ -178,7 +179,43 @@ fn seen_from_inside(s: &coplan::Scenario, sim: &coplan::sim::Simulation) -> bool
                 _ => None,
             });
             first.is_some_and(|r| r < s.threats()[k].critical_radius_m)
+                || unseen_when_entered(s, sim, k)
         })
+}
+
+/// Pop-up `k` was entered by some track before any vehicle could sense it: from its
+/// appearance until the first track sample inside its critical area, no detection event names
+/// it and every track keeps more than its own vehicle's sensor range (less one sample's
+/// flight, so a pass between samples is not missed) from its centre. Only a critical radius
+/// wider than the sensor range allows it (cluttered-3390: 1381 m against 1059 m).
+fn unseen_when_entered(s: &coplan::Scenario, sim: &coplan::sim::Simulation, k: usize) -> bool {
+    let threat = &s.threats()[k];
+    let c = threat.center_m;
+    let after = |t: f64| t >= threat.appears_s;
+    let entered = sim
+        .flights
+        .iter()
+        .filter_map(|f| {
+            f.t_s
+                .iter()
+                .zip(&f.xy_m)
+                .find(|&(&t, p)| after(t) && p.distance(c) < threat.critical_radius_m)
+                .map(|(&t, _)| t)
+        })
+        .fold(f64::INFINITY, f64::min);
+    let detected = sim.events.iter().any(|e| {
+        e.t_s < entered
+            && matches!(e.kind, coplan::sim::EventKind::PopupDetected { threat, .. } if threat.0 == k)
+    });
+    let sensed = sim.flights.iter().any(|f| {
+        let v = &s.vehicles()[f.vehicle.0];
+        let reach = v.sensor_range_m - v.speed_mps.max * sim.dt_s;
+        f.t_s
+            .iter()
+            .zip(&f.xy_m)
+            .any(|(&t, p)| after(t) && t < entered && p.distance(c) <= reach)
+    });
+    entered.is_finite() && !detected && !sensed
 }
 
 fn assert_clean(t: &Tally) {
@@ -388,5 +425,58 @@ fn voronoi_plans_the_campaign_scenarios_it_failed() {
         assert!(field.ok(), "{}: {}", s.name(), field.status());
         let voronoi = plan(&s, Method::Voronoi);
         assert!(voronoi.ok(), "{}: {}", s.name(), voronoi.status());
+    }
+}
+
+#[test]
+fn a_pop_up_wider_than_the_sensor_range_is_an_unavoidable_breach_and_a_late_one_is_not() {
+    // Found by the campaign on seeds 3000..3400. cluttered-3390: P29's critical radius
+    // (1381 m) exceeds U4's sensor range (1059 m); U4 passed 1258 m from its centre, inside
+    // the critical area and never within sensor range, so no vehicle could have seen it: the
+    // campaign counts that breach as unavoidable. mixed-3202: U1 detected P27 1059 m from its
+    // centre, 428 m outside its critical area, so that breach is not excused (it stays open:
+    // P27 closes the gap to R5, whose critical area U1 was skirting 44 m away, and no turn
+    // at U1's 494 m radius clears both; the scanning route hooks back into P27).
+    let unseen = generate(Family::Cluttered, 3390);
+    let p = plan(&unseen, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&unseen, &p);
+    assert!(
+        sim.status.to_string().contains("critical area of P29"),
+        "{}",
+        sim.status
+    );
+    let k = unseen
+        .threats()
+        .iter()
+        .position(|t| t.id.0 == "P29")
+        .unwrap();
+    assert!(unseen_when_entered(&unseen, &sim, k));
+    assert!(seen_from_inside(&unseen, &sim));
+    let late = generate(Family::Mixed, 3202);
+    let p = plan(&late, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&late, &p);
+    assert!(
+        sim.status.to_string().contains("critical area of P27"),
+        "{}",
+        sim.status
+    );
+    assert!(!seen_from_inside(&late, &sim), "{}", sim.status);
+}
+
+#[test]
+fn a_plan_whose_loiter_grazes_the_detection_circle_is_not_reported_ok() {
+    // Found by the campaign on seeds 3000..3400 (mixed-3051, Voronoi): U2, 50 m outside its
+    // detection circle between it and a threat, was planned an orbit 1.6 m outside the
+    // circle, crossed it in flight and arrived 44 s before TOT*. A plan that reports ok must
+    // fly ok; with the orbit's tracking margin there is no such orbit, and timing says so.
+    let s = generate(Family::Mixed, 3051);
+    let p = plan(&s, Method::Voronoi);
+    if p.ok() {
+        let sim = coplan::sim::simulate(&s, &p);
+        assert!(sim.status.is_ok(), "{}", sim.status);
+    } else {
+        assert!(p.status().to_string().contains("U2"), "{}", p.status());
     }
 }

@@ -156,6 +156,15 @@ pub fn new_paths(input: &Input, wanted: Wanted) -> Vec<(Polyline, Replanner)> {
     found
 }
 
+/// The same offers, path for path, for every member.
+fn same_offers(a: &[Vec<Offer>], b: &[Vec<Offer>]) -> bool {
+    let same = |x: &Offer, y: &Offer| x.how == y.how && x.path.points == y.path.points;
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(x, y)| x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same(p, q)))
+}
+
 /// `path`, a gated replanned path, refined by convex programs when `[planner.refine]` is
 /// enabled ([`refine_replanned`]): the refined path when it passes the same gate and is still
 /// flyable when the seed was, else `path`.
@@ -371,6 +380,10 @@ impl Sim<'_> {
         let mut offers = filter_all(self, &raw, false);
         let target = self.teams[k].target;
         let mut matched = self.rematch_team(&members, target, &offers);
+        // The offer sets timed so far (each failed): timing the same set again would fail the
+        // same way [mixed-3356: the flyable-first filter kept the first set, and timing it
+        // again cost 4 of one replanning's 12 s of stretch programs].
+        let mut tried = vec![offers.clone()];
         // When timing finds no common time, the narrower sets (`team` scope) and then the same
         // sets filtered with flyability before the danger area are tried.
         for attempt in 0..2 {
@@ -388,6 +401,10 @@ impl Sim<'_> {
                 0 => continue,
                 _ => filter_all(self, &raw, true),
             };
+            if tried.iter().any(|t| same_offers(t, &other)) {
+                continue;
+            }
+            tried.push(other.clone());
             if other.iter().all(|o| !o.is_empty()) {
                 let timed = self.rematch_team(&members, target, &other);
                 if timed.is_ok() {
