@@ -257,6 +257,25 @@ impl Sim<'_> {
         (first.1 < self.scenario.threats()[k].critical_radius_m).then_some(first)
     }
 
+    /// The vehicle whose track entered the critical area of pop-up `k` (after it appeared)
+    /// when no vehicle ever detected it: a critical radius wider than the sensor range lets a
+    /// vehicle in unwarned (cluttered-3390: 1381 m against 1059 m).
+    fn entered_unseen(&self, k: ThreatIx) -> Option<VehicleIx> {
+        let detected = self
+            .events
+            .iter()
+            .any(|e| matches!(e.kind, EventKind::PopupDetected { threat, .. } if threat == k));
+        let threat = &self.scenario.threats()[k];
+        let inside = |f: &&Flight| {
+            f.t_s.iter().zip(&f.xy_m).any(|(&t, p)| {
+                t >= threat.appears_s && p.distance(threat.center_m) < threat.critical_radius_m
+            })
+        };
+        (!detected)
+            .then(|| self.flights.iter().find(inside).map(|f| f.vehicle))
+            .flatten()
+    }
+
     /// Why vehicle `v` has not arrived, in words: the reason it was sent home, else that it
     /// was still flying when the simulation stopped.
     fn missing_reason(&self, v: VehicleIx) -> String {
@@ -354,6 +373,15 @@ impl Sim<'_> {
                         self.vehicle(v).id,
                         threat.critical_radius_m
                     ))
+                    .or_else(|| self.entered_unseen(ThreatIx(k)).map(|v| format!(
+                        " ({} was never detected: {} entered its {:.0} m critical radius \
+                         without coming within its {:.0} m sensor range: no path could have \
+                         avoided it)",
+                        threat.id,
+                        self.vehicle(v).id,
+                        threat.critical_radius_m,
+                        self.vehicle(v).sensor_range_m
+                    )))
                     .unwrap_or_default()
             ));
         }

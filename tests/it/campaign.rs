@@ -453,6 +453,8 @@ fn a_pop_up_wider_than_the_sensor_range_is_an_unavoidable_breach_and_a_late_one_
         .unwrap();
     assert!(unseen_when_entered(&unseen, &sim, k));
     assert!(seen_from_inside(&unseen, &sim));
+    // The simulator says so too (its status is what the campaign's explanation check reads).
+    assert!(crate::twin::every_problem_explained(&sim), "{}", sim.status);
     let late = generate(Family::Mixed, 3202);
     let p = plan(&late, Method::Voronoi);
     assert!(p.ok(), "{}", p.status());
@@ -463,6 +465,11 @@ fn a_pop_up_wider_than_the_sensor_range_is_an_unavoidable_breach_and_a_late_one_
         sim.status
     );
     assert!(!seen_from_inside(&late, &sim), "{}", sim.status);
+    assert!(
+        !crate::twin::every_problem_explained(&sim),
+        "{}",
+        sim.status
+    );
 }
 
 #[test]
