@@ -118,12 +118,14 @@ pub fn redirect(
 }
 
 /// How far before the new entry angle [`redirect_along_ring`] leaves the ring for its straight
-/// leg in, rad, in the order tried: a chord from the ring (at twice the circle's radius, the
-/// default approach) crosses the circle at 60°–80° from its tangent with these leads.
+/// leg in, rad, in the order tried (30°, 45°, 20°, 60°). From a ring at twice the circle's
+/// radius R (the default approach) the chords of 20°, 30° and 45° cross the circle at 52°, 36°
+/// and 16° from its tangent and the 60° one grazes it; from a ring at 5R the 60° one crosses
+/// at 19°, from one at 1.25R only the 20° one is steep enough (22°).
 const RING_LEADS_RAD: [f64; 4] = [0.52, 0.79, 0.35, 1.05];
 
-/// Longest step of the polyline that follows the ring, rad (its chords stay within
-/// ρ·(1 − cos 5°) = 0.4 % of the ring's radius ρ of the ring).
+/// Longest step of the polyline that follows the ring, rad: its chords stay within
+/// ρ·(1 − cos 5°), 0.4 % of the ring's radius ρ, inside the ring.
 const RING_STEP_RAD: f64 = 0.175;
 
 /// [`redirect`] for an entry that no straight leg from the approach ring reaches (a path that

@@ -616,10 +616,13 @@ fn the_objectives_suite_manifest_loads_with_one_configuration_per_objective() {
 fn a_team_too_crowded_to_spread_is_capped_and_the_assignment_solved_again() {
     // The objectives suite's teams-25-2 under min-max arrival: 13 members for T1, whose
     // entry points could not be spread 20° apart, failed the plan; the assignment is now
-    // solved again with the team capped until the timing stage can spread it.
+    // solved again with the team capped until the timing stage can spread it. (Since
+    // redirections may follow the approach ring, 13 entries 20° apart can be reached there;
+    // at 30° apart no circle holds 13, so the cap is still what makes the plan.)
     let s = generate_sized(Family::Teams, Some(25), 2).unwrap();
     let mut file = s.file().clone();
     file.planner.assign.objective = coplan::scenario::Objective::MinmaxArrival;
+    file.planner.timing.entry_separation_deg = 30.0;
     let s = coplan::Scenario::new(file, s.name()).unwrap();
     let p = plan(&s, Method::Voronoi);
     assert!(p.ok(), "{}", p.status());
