@@ -13,7 +13,7 @@ use crate::timing::{TeamStatus, coordinate};
 use std::time::Instant;
 
 /// One path offered to a team member in flight, and the replanner that made it.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Offer {
     /// From the member's position to its target, m.
     pub path: Polyline,

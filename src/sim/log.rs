@@ -246,25 +246,27 @@ impl Sim<'_> {
     /// the pop-up's critical radius (it appeared on the vehicle, or its critical radius
     /// exceeds the sensor range).
     fn seen_from_inside(&self, k: ThreatIx) -> Option<(VehicleIx, f64)> {
-        let first = self.events.iter().find_map(|e| match e.kind {
+        let first = self.first_detection(k)?;
+        (first.1 < self.scenario.threats()[k].critical_radius_m).then_some(first)
+    }
+
+    /// The first detection of pop-up `k`: the vehicle and its range, m.
+    fn first_detection(&self, k: ThreatIx) -> Option<(VehicleIx, f64)> {
+        self.events.iter().find_map(|e| match e.kind {
             EventKind::PopupDetected {
                 vehicle,
                 threat,
                 range_m,
             } if threat == k => Some((vehicle, range_m)),
             _ => None,
-        })?;
-        (first.1 < self.scenario.threats()[k].critical_radius_m).then_some(first)
+        })
     }
 
     /// The vehicle whose track entered the critical area of pop-up `k` (after it appeared)
     /// when no vehicle ever detected it: a critical radius wider than the sensor range lets a
     /// vehicle in unwarned (cluttered-3390: 1381 m against 1059 m).
     fn entered_unseen(&self, k: ThreatIx) -> Option<VehicleIx> {
-        let detected = self
-            .events
-            .iter()
-            .any(|e| matches!(e.kind, EventKind::PopupDetected { threat, .. } if threat == k));
+        let detected = self.first_detection(k).is_some();
         let threat = &self.scenario.threats()[k];
         let inside = |f: &&Flight| {
             f.t_s.iter().zip(&f.xy_m).any(|(&t, p)| {

@@ -4,8 +4,8 @@
 //! as the fallback), and the turn-radius check.
 //!
 //! Entry points: [`coordinate`] (the plan's timing stage), [`tot_star`],
-//! [`coordination_cost`], [`spread_angles`], [`redirect`], [`redirect_along_ring`], [`stretch`], [`insert_loiter`],
-//! [`flyable_radius`].
+//! [`coordination_cost`], [`spread_angles`], [`redirect`], [`redirect_along_ring`],
+//! [`stretch`], [`insert_loiter`], [`flyable_radius`].
 
 mod coordination;
 mod entry;

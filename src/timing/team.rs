@@ -612,8 +612,9 @@ const PINNED: f64 = 1e6;
 /// redirected). A member whose redirected approach is blocked (by a keep-out, the area or
 /// the circle itself) is pinned near its natural entry and the others are spread around it;
 /// when that leaves a member blocked still, redirections may follow the approach ring
-/// ([`redirect_along_ring`]). `Err(None)` when the circle cannot hold the team at the configured separation,
-/// `Err(Some(k))` when member `k`'s approach is blocked even when pinned.
+/// ([`redirect_along_ring`]). `Err(None)` when the circle cannot hold the team at the
+/// configured separation, `Err(Some(k))` when member `k`'s approach is blocked even when
+/// pinned and along the ring.
 fn spread_members(
     chosen: &[&Polyline],
     vs: &[&Vehicle],

@@ -156,15 +156,6 @@ pub fn new_paths(input: &Input, wanted: Wanted) -> Vec<(Polyline, Replanner)> {
     found
 }
 
-/// The same offers, path for path, for every member.
-fn same_offers(a: &[Vec<Offer>], b: &[Vec<Offer>]) -> bool {
-    let same = |x: &Offer, y: &Offer| x.how == y.how && x.path.points == y.path.points;
-    a.len() == b.len()
-        && a.iter()
-            .zip(b)
-            .all(|(x, y)| x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same(p, q)))
-}
-
 /// `path`, a gated replanned path, refined by convex programs when `[planner.refine]` is
 /// enabled ([`refine_replanned`]): the refined path when it passes the same gate and is still
 /// flyable when the seed was, else `path`.
@@ -401,7 +392,7 @@ impl Sim<'_> {
                 0 => continue,
                 _ => filter_all(self, &raw, true),
             };
-            if tried.iter().any(|t| same_offers(t, &other)) {
+            if tried.contains(&other) {
                 continue;
             }
             tried.push(other.clone());
