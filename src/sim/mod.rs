@@ -240,7 +240,8 @@ impl<'a> Sim<'a> {
         // The corner at the entry point stays sharp: its fillet would cross the detection
         // circle before the entry point, and the vehicle would arrive early.
         let keep_out = self.world.known_keep_out().with_circles(circle);
-        let reference = Reference::clear_of(path, r_min, &keep_out);
+        let heading = self.flights[v].pose.heading;
+        let reference = Reference::clear_of(path, r_min, &keep_out, Some(heading));
         let entry_s = circle
             .and_then(|c| reference.polyline().first_entry(&c))
             .map_or(reference.length(), |(_, s)| s);

@@ -30,13 +30,24 @@ impl Reference {
     /// `path` with each corner rounded by a fillet of radius `radius_m` (smaller where the
     /// adjacent segments cannot hold it: at most half of each is used).
     pub fn new(path: &Polyline, radius_m: f64) -> Self {
-        Self::clear_of(path, radius_m, &KeepOut::default())
+        Self::clear_of(path, radius_m, &KeepOut::default(), None)
     }
 
     /// Like [`Reference::new`], but a fillet that would cut into `keep_out` (a fillet lies
     /// inside its corner, where the obstacle a path bends around usually is) is halved until
-    /// it does not, down to the sharp corner.
-    pub fn clear_of(path: &Polyline, radius_m: f64, keep_out: &KeepOut) -> Self {
+    /// it does not, down to the sharp corner. With the vehicle's `heading` (rad) at the
+    /// path's start, the straight piece from the start to the first fillet carries the
+    /// curvature that turns the heading onto it over its length: a departure turn's first
+    /// chord leaves 5° off the heading, and a reference straight there let the law turn at
+    /// under half its rate, fall outside the turn and never catch up while the turn went on
+    /// at the minimum radius [cluttered-3708: 25 m outwards over a 204° turn, 4 m into a
+    /// critical area the path cleared by 21 m].
+    pub fn clear_of(
+        path: &Polyline,
+        radius_m: f64,
+        keep_out: &KeepOut,
+        heading: Option<f64>,
+    ) -> Self {
         let p = &path.points;
         let mut out = Builder::default();
         if p.len() < 2 {
@@ -53,10 +64,24 @@ impl Reference {
         let half_tan = corner_half_tangents(p);
         let share = |j: usize, at: usize| corner_share(p, &half_tan, j, at);
         let mut cursor = p[0];
+        // The curvature of the first straight piece (to `to`, along `u`), 1/m.
+        let lead_in = |to: Point, u: Point| {
+            let d = p[0].distance(to);
+            let kappa = heading.filter(|_| d > 1e-9).map_or(0.0, |h| {
+                let from = Point::from_angle(h);
+                from.cross(u).atan2(from.dot(u)) / d
+            });
+            if kappa.abs() * radius_m <= 1.0 + 1e-6 {
+                kappa
+            } else {
+                0.0
+            }
+        };
         for i in 1..p.len() {
             let u_in = dir(p[i - 1], p[i]);
+            let kappa = |to: Point| if i == 1 { lead_in(to, u_in) } else { 0.0 };
             if i + 1 == p.len() {
-                out.line(cursor, p[i], u_in);
+                out.line(cursor, p[i], u_in, kappa(p[i]));
                 break;
             }
             let u_out = dir(p[i], p[i + 1]);
@@ -79,7 +104,7 @@ impl Reference {
             }
             let a = p[i] - u_in * tangent;
             let b = p[i] + u_out * tangent;
-            out.line(cursor, a, u_in);
+            out.line(cursor, a, u_in, kappa(a));
             out.arc(a, u_in, turn, tangent / half_tan);
             cursor = b;
         }
@@ -122,12 +147,13 @@ impl Builder {
         self.r.push((p, heading, curvature));
     }
 
-    /// Samples a straight piece every ARC_STEP_M (so progress search stays local).
-    fn line(&mut self, a: Point, b: Point, u: Point) {
+    /// Samples a straight piece every ARC_STEP_M (so progress search stays local), with the
+    /// curvature `kappa` (1/m) the law is to fly it with (0 but for a lead-in turn).
+    fn line(&mut self, a: Point, b: Point, u: Point, kappa: f64) {
         let heading = u.y.atan2(u.x);
         let n = ((a.distance(b) / ARC_STEP_M).ceil() as usize).max(1);
         for k in 0..=n {
-            self.push(a + (b - a) * (k as f64 / n as f64), heading, 0.0);
+            self.push(a + (b - a) * (k as f64 / n as f64), heading, kappa);
         }
     }
 
@@ -200,7 +226,13 @@ pub fn turn_rate(
 /// curvature at sample `k`'s segment.
 pub fn errors(pose: Pose, reference: &Reference, k: usize) -> (f64, f64, f64) {
     let n = reference.points.len();
-    let (i, j) = if k + 1 < n {
+    let q = &reference.points;
+    // The segment the pose is on: sample k's own, or the one into k while the pose has not
+    // reached k (progress picks the nearest sample, up to half a sample ahead; reading the
+    // next segment's curvature there dropped a fillet's curvature to the 0 of the short
+    // straight after it, every 10° of a departure turn, and the vehicle drifted outwards).
+    let behind = k > 0 && k + 1 < n && (pose.at - q[k]).dot(q[k + 1] - q[k]) < 0.0;
+    let (i, j) = if k + 1 < n && !behind {
         (k, k + 1)
     } else {
         (k.saturating_sub(1), k)
