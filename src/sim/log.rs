@@ -265,9 +265,14 @@ impl Sim<'_> {
     /// The vehicle whose track entered the critical area of pop-up `k` (after it appeared)
     /// when no vehicle ever detected it: a critical radius wider than the sensor range lets a
     /// vehicle in unwarned (cluttered-3390: 1381 m against 1059 m).
+    /// A known threat is never one of these: it was on the map from the start [mixed-3424:
+    /// a breach of a known disc was explained as unavoidable].
     fn entered_unseen(&self, k: ThreatIx) -> Option<VehicleIx> {
         let detected = self.first_detection(k).is_some();
         let threat = &self.scenario.threats()[k];
+        if threat.known {
+            return None;
+        }
         let inside = |f: &&Flight| {
             f.t_s.iter().zip(&f.xy_m).any(|(&t, p)| {
                 t >= threat.appears_s && p.distance(threat.center_m) < threat.critical_radius_m

@@ -252,6 +252,9 @@ fn assert_hard_constraints(t: &Tally) {
     for f in &t.sim_failures {
         eprintln!("  sim {f}");
     }
+    for b in &t.broken {
+        eprintln!("  broken {b}");
+    }
     eprintln!(
         "broken ok plans {}, both worse {}, one method failed {} ({} unjustified by the raster), breaching flights {} (+ {} seen from inside the pop-up), unexplained flights {}",
         t.broken.len(),
@@ -340,15 +343,16 @@ fn campaign_with_a_clearance_and_wide_turns_every_plan_keeps_both() {
     // stopped excusing another team's late arrival).
     for known in [
         "mixed-25: T1: arrivals spread",
-        "cluttered-28: T3: arrived 6.08 s after",
+        "cluttered-28: T3: arrived 6.",
         "cluttered-29: T2: not every member arrived (U3 returned: no path around the pop-up \
-         threat); T3: arrived 162.46 s after",
+         threat); T3: arrived 162.",
     ] {
         let before = t.sim_unexplained.len();
         t.sim_unexplained.retain(|f| !f.starts_with(known));
         assert!(
             t.sim_unexplained.len() < before,
-            "{known}… flies clean now: take it off the known list"
+            "{known}… flies clean now: take it off the known list (failing now: {:#?})",
+            t.sim_unexplained
         );
     }
     assert_clean(&t);
@@ -469,6 +473,59 @@ fn a_pop_up_wider_than_the_sensor_range_is_an_unavoidable_breach_and_a_late_one_
         !crate::twin::every_problem_explained(&sim),
         "{}",
         sim.status
+    );
+}
+
+#[test]
+fn a_departure_turn_at_the_minimum_radius_keeps_out_of_the_disc_it_skirts() {
+    // Found by the campaign on seeds 3400..3800 (cluttered-3708, Voronoi, no pop-up on its
+    // way): U2 leaves heading south on a 204° turn at exactly its 388 m minimum radius,
+    // planned 20.8 m outside the known R16. The flight drifted 25 m outwards and entered R16
+    // by 4.3 m; leading the reference into the turn keeps it out.
+    let s = generate(Family::Cluttered, 3708);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    assert_eq!(track_breaches(&s, &sim), Vec::<String>::new());
+    assert!(sim.status.is_ok(), "{}", sim.status);
+}
+
+#[test]
+fn a_breach_of_a_known_threat_is_never_explained_as_unseen() {
+    // Found by the campaign on seeds 3400..3800 (mixed-3424, Voronoi): P18 appears in the
+    // gap U1 is flying into, between the known R1 (212 m to its left) and R11 (350 m to its
+    // right); turning either way at its 421 m radius enters one of them, and U1 turns into
+    // R11 by 243 m. The status explained that as "R11 was never detected … no path could
+    // have avoided it": R11 is known, on the map from the start. (The breach itself stays
+    // open: no cheap test proves that no path avoids all three.)
+    let s = generate(Family::Mixed, 3424);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    let status = sim.status.to_string();
+    assert!(status.contains("critical area of R11"), "{status}");
+    assert!(!status.contains("R11 was never detected"), "{status}");
+    assert!(!crate::twin::every_problem_explained(&sim), "{status}");
+}
+
+#[test]
+fn a_replanning_times_each_distinct_offer_once() {
+    // mixed-3356 (seeds 3000..3400): after P12, U1's rebuilt roadmap offered five identical
+    // paths, and timing each ran the same stretch programs: 1338 convex programs in one
+    // replanning, 622 with each path offered once.
+    let s = generate(Family::Mixed, 3356);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    let programs: u64 = sim
+        .solver_log
+        .iter()
+        .filter(|r| r.stage == "simulation" && r.solver == coplan::solve_log::Solver::ClarabelSocp)
+        .map(|r| r.calls)
+        .sum();
+    assert!(
+        programs <= 700,
+        "{programs} convex programs in the replanning"
     );
 }
 

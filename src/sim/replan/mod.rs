@@ -291,7 +291,7 @@ impl Sim<'_> {
         if !hit {
             offers.insert(0, self.kept(v));
         }
-        offers
+        distinct(offers)
     }
 
     /// `offers` of member `v` filtered, each filter applying only when some offer passes it.
@@ -441,4 +441,18 @@ impl Sim<'_> {
             path,
         )
     }
+}
+
+/// `offers` with every path that an earlier offer already has left out (the first offer of a
+/// path keeps its replanner). The rebuilt roadmap's k paths can coincide once eased from the
+/// vehicle's position, and timing a path again repeats its stretch programs [mixed-3356: five
+/// of seven offers were one path, and timing them took 6 of a replanning's 11 s].
+fn distinct(offers: Vec<Offer>) -> Vec<Offer> {
+    let mut kept: Vec<Offer> = Vec::with_capacity(offers.len());
+    for o in offers {
+        if kept.iter().all(|k| k.path != o.path) {
+            kept.push(o);
+        }
+    }
+    kept
 }
