@@ -476,16 +476,22 @@ fn a_pop_up_wider_than_the_sensor_range_is_an_unavoidable_breach_and_a_late_one_
     );
 }
 
+/// The campaign scenario of `family` and `seed`, its Voronoi plan (which must be ok) flown.
+fn flown_voronoi(family: Family, seed: u64) -> (Scenario, coplan::sim::Simulation) {
+    let s = generate(family, seed);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}: {}", s.name(), p.status());
+    let sim = coplan::sim::simulate(&s, &p);
+    (s, sim)
+}
+
 #[test]
 fn a_departure_turn_at_the_minimum_radius_keeps_out_of_the_disc_it_skirts() {
     // Found by the campaign on seeds 3400..3800 (cluttered-3708, Voronoi, no pop-up on its
     // way): U2 leaves heading south on a 204° turn at exactly its 388 m minimum radius,
     // planned 20.8 m outside the known R16. The flight drifted 25 m outwards and entered R16
     // by 4.3 m; leading the reference into the turn keeps it out.
-    let s = generate(Family::Cluttered, 3708);
-    let p = plan(&s, Method::Voronoi);
-    assert!(p.ok(), "{}", p.status());
-    let sim = coplan::sim::simulate(&s, &p);
+    let (s, sim) = flown_voronoi(Family::Cluttered, 3708);
     assert_eq!(track_breaches(&s, &sim), Vec::<String>::new());
     assert!(sim.status.is_ok(), "{}", sim.status);
 }
@@ -498,10 +504,7 @@ fn a_breach_of_a_known_threat_is_never_explained_as_unseen() {
     // R11 by 243 m. The status explained that as "R11 was never detected … no path could
     // have avoided it": R11 is known, on the map from the start. (The breach itself stays
     // open: no cheap test proves that no path avoids all three.)
-    let s = generate(Family::Mixed, 3424);
-    let p = plan(&s, Method::Voronoi);
-    assert!(p.ok(), "{}", p.status());
-    let sim = coplan::sim::simulate(&s, &p);
+    let (_, sim) = flown_voronoi(Family::Mixed, 3424);
     let status = sim.status.to_string();
     assert!(status.contains("critical area of R11"), "{status}");
     assert!(!status.contains("R11 was never detected"), "{status}");
@@ -513,10 +516,7 @@ fn a_replanning_times_each_distinct_offer_once() {
     // mixed-3356 (seeds 3000..3400): after P12, U1's rebuilt roadmap offered five identical
     // paths, and timing each ran the same stretch programs: 1338 convex programs in one
     // replanning, 622 with each path offered once.
-    let s = generate(Family::Mixed, 3356);
-    let p = plan(&s, Method::Voronoi);
-    assert!(p.ok(), "{}", p.status());
-    let sim = coplan::sim::simulate(&s, &p);
+    let (_, sim) = flown_voronoi(Family::Mixed, 3356);
     let programs: u64 = sim
         .solver_log
         .iter()
