@@ -523,8 +523,9 @@ fn a_replanning_times_each_distinct_offer_once() {
         .filter(|r| r.stage == "simulation" && r.solver == coplan::solve_log::Solver::ClarabelSocp)
         .map(|r| r.calls)
         .sum();
+    // The replanning does time its offers (else this test would prove nothing).
     assert!(
-        programs <= 700,
+        (100..=700).contains(&programs),
         "{programs} convex programs in the replanning"
     );
 }
