@@ -224,6 +224,32 @@ fn polygon_boundary_distance_closed_form() {
 }
 
 #[test]
+fn a_path_entering_at_a_vertex_on_the_circle_enters_there() {
+    // teams-3687 (campaign seeds 3400..3800): U1's leg ends on T2's detection circle (the
+    // entry point, computed on it) and goes on to the target. The circle's quadratic put
+    // both crossings an ulp outside [0, 1], so the first entry was missed, the whole 11.8 km
+    // path was timed as the section to the entry, and the plan said ok with U1 due 26 s
+    // after it would arrive.
+    let circle = Circle::new(Point::new(5986.0, 14324.0), 2027.0);
+    let entry = Point::new(6752.5578649207855, 12447.535761137962);
+    let path = Polyline::new(vec![
+        Point::new(1897.1871051398134, 4736.842131677556),
+        entry,
+        circle.center,
+    ]);
+    let (at, flown) = path
+        .first_entry(&circle)
+        .expect("the path enters the circle");
+    assert!(at.distance(entry) < 1e-6, "{at:?}");
+    let leg = path.points[0].distance(entry);
+    assert!(
+        (flown - leg).abs() < 1e-6,
+        "{flown} m flown, the leg is {leg} m"
+    );
+    assert_eq!(path.split_at_entry(&circle).0.points.last(), Some(&at));
+}
+
+#[test]
 fn polyline_length_and_first_entry() {
     let path = Polyline::new(vec![
         Point::new(0.0, 0.0),
