@@ -97,10 +97,20 @@ pub fn angle_on(circle: &Circle, p: Point) -> f64 {
     d.y.atan2(d.x)
 }
 
-/// Smallest angle at which a redirected leg may cross the detection circle, rad: a leg that
-/// grazes it is crossed early by a few metres of tracking error (teams-1067: a tangent leg,
-/// 1.05 s early).
+/// Smallest angle at which a redirected leg, or the leg in after a loiter from the start,
+/// may cross the detection circle, rad: a leg that grazes it is crossed early by a few metres
+/// of tracking error (teams-1067: a tangent leg, 1.05 s early; mixed-3301: a loiter from a
+/// start 12 m outside the circle came back in at 1.4°, 3 m off the path, 72 m and 1.1 s
+/// early).
 const MIN_CROSSING_RAD: f64 = 15.0 * std::f64::consts::PI / 180.0;
+
+/// Whether the leg from `from` to `entry` (a point of `circle`) crosses into it at
+/// [`MIN_CROSSING_RAD`] or more.
+pub(super) fn crosses_steeply(from: Point, entry: Point, circle: &Circle) -> bool {
+    let leg = entry - from;
+    let inward = (circle.center - entry) * (1.0 / circle.radius.max(1e-9));
+    leg.dot(inward) >= MIN_CROSSING_RAD.sin() * leg.norm()
+}
 
 /// `path` redirected to enter `circle` at angle `theta`: it is followed until it first comes
 /// within `approach_m` of the circle, then flies straight to the new entry point and on to the
@@ -213,9 +223,7 @@ impl<'a> Approach<'a> {
         let new = Polyline::new(pts);
         let (first, _) = new.first_entry(circle)?;
         let clear = keep_out.path_is_clear(&Polyline::new(legs));
-        let leg = self.entry - from;
-        let inward = (circle.center - self.entry) * (1.0 / circle.radius.max(1e-9));
-        let steep = leg.dot(inward) >= MIN_CROSSING_RAD.sin() * leg.norm();
+        let steep = crosses_steeply(from, self.entry, circle);
         let at_entry = first.distance(self.entry) <= 1e-6 * circle.radius.max(1.0);
         (at_entry && clear && steep).then_some(new)
     }

@@ -19,6 +19,7 @@
 //! seed gets a small sine detour on whichever side is clear. Iteration stops on the true
 //! length. Coordinates are scaled by L* so the solver sees numbers of order one.
 
+use super::entry::crosses_steeply;
 pub use crate::convex::Corridor;
 use crate::convex::{
     self, Coord, Frame, Lin, Quadratic, Rows, add_box_rows, add_fixed_point_rows,
@@ -595,8 +596,21 @@ impl Fit<'_> {
             && self.corridor.admits(looped)
             && self.corridor.keep_out.circle_clearance(looped) >= self.margin_m - 1e-6
             && clearance_before_entry(looped, &self.corridor.avoid) >= self.avoid_margin_m - 1e-6
+            && enters_steeply(looped, &self.corridor.avoid)
             && flyable_radius_leaving(looped, None) >= self.keep_radius
     }
+}
+
+/// Whether the last segment of `path` crosses each disc of `avoid` that it ends on (the
+/// detection circle, at the entry point) steeply enough ([`crosses_steeply`]).
+fn enters_steeply(path: &Polyline, avoid: &[Circle]) -> bool {
+    let [.., from, entry] = path.points.as_slice() else {
+        return true;
+    };
+    avoid
+        .iter()
+        .filter(|c| (entry.distance(c.center) - c.radius).abs() <= 1e-6 * c.radius.max(1.0))
+        .all(|c| crosses_steeply(*from, *entry, c))
 }
 
 /// Least clearance of `path` from the discs `avoid`, m, up to its last segment (the one that

@@ -332,17 +332,16 @@ fn campaign_with_a_clearance_and_wide_turns_every_plan_keeps_both() {
             v.min_turn_radius_m = 200.0 + 2.0 * (v.min_turn_radius_m - 200.0);
         }
     });
-    // Open, both field-plan flights (found when this campaign began to fly them): mixed-25
-    // (no pop-up; U2 starts 213 m outside its detection circle on a loiter orbit at R_min,
-    // drifts 64 m outwards, the tracking law having no turn rate left, and arrives 19 s
-    // early; a wider orbit does not fit) and cluttered-28 (U4's only offer around P31, a
-    // chain of masses, needs a 36 m turn once timed; TOT* stays and it arrives 6 s late); and
-    // one Voronoi flight, cluttered-29 (U2, alone for T3 after P33, is offered only roadmap
+    // Open: a field-plan flight (found when this campaign began to fly them), cluttered-28
+    // (U4's only offer around P31, a chain of masses, needs a 36 m turn once timed; TOT*
+    // stays and it arrives 6 s late); and one Voronoi flight, cluttered-29 (U2, alone for T3 after P33, is offered only roadmap
     // paths it cannot turn onto from where it is; timing finds no common time at any relaxed
     // radius, TOT* stays and it arrives 162 s late; found when one team's returned member
-    // stopped excusing another team's late arrival).
+    // stopped excusing another team's late arrival). Once open, now a regression: mixed-25
+    // (no pop-up; U2 starts 213 m outside its detection circle on a loiter orbit at R_min,
+    // drifted 64 m outwards and arrived 19 s early; clean since the law reads the curvature
+    // of the segment it is on and a loiter from the start crosses in steeply).
     for known in [
-        "mixed-25: T1: arrivals spread",
         "cluttered-28: T3: arrived 6.",
         "cluttered-29: T2: not every member arrived (U3 returned: no path around the pop-up \
          threat); T3: arrived 162.",
@@ -493,6 +492,30 @@ fn a_departure_turn_at_the_minimum_radius_keeps_out_of_the_disc_it_skirts() {
     // by 4.3 m; leading the reference into the turn keeps it out.
     let (s, sim) = flown_voronoi(Family::Cluttered, 3708);
     assert_eq!(track_breaches(&s, &sim), Vec::<String>::new());
+    assert!(sim.status.is_ok(), "{}", sim.status);
+}
+
+#[test]
+fn a_plan_entering_at_a_vertex_on_the_circle_is_timed_to_that_entry() {
+    // Found by the campaign on seeds 3400..3800 (teams-3687, Voronoi): U1's leg ends exactly
+    // on T2's detection circle, and the entry was missed to round-off (geom's
+    // `a_path_entering_at_a_vertex_on_the_circle_enters_there`): the plan said ok, the twin
+    // found U1 arriving at 127.2 s against TOT* 153.6 s.
+    let s = generate(Family::Teams, 3687);
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let json: serde_json::Value = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
+    assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
+}
+
+#[test]
+fn a_loiter_from_the_start_comes_back_in_steeply_enough_to_arrive_on_time() {
+    // Found by the campaign on seeds 3000..3400 (mixed-3301, Voronoi): U1 starts 12 m
+    // outside its detection circle; its loiter orbit from the start came back in at 1.4°,
+    // and 3 m of tracking error crossed the circle 72 m early: arrivals 1.2 s apart (1.85 s
+    // before the law led into its turns). A loiter from the start now crosses in at 15° or
+    // more, as redirected legs do.
+    let (_, sim) = flown_voronoi(Family::Mixed, 3301);
     assert!(sim.status.is_ok(), "{}", sim.status);
 }
 

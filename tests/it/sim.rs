@@ -729,24 +729,15 @@ fn with_the_paper_popup_model_random_popups_are_estimated_and_flown_around() {
     // The same scenarios with `popup_model = "paper"`: the team keeps flying for estimate_s
     // while it samples the radar, then plans with the estimated radii. Every replanning
     // still reaches every member; at least 50 are flown clean.
-    let (clean, mut failed) = random_team_popups(PopupModel::Paper);
+    let (clean, failed) = random_team_popups(PopupModel::Paper);
     assert!(clean >= 50, "only {clean} clean team replannings");
     // Once failed, now a regression: teams-5103 (U3, alone for T2, arrived 5.2 s after
     // TOT*: its only offer out of the danger area, a chain of masses, needed a 40 m turn once
     // timed).
-    // Open: teams-5095 (U1 and U2 for T3, replanned at 27.5 s; U1's offer can be flown at 332
-    // m against its 465 m minimum, timing takes it at the escape's relaxed radius, and the
-    // flight, rounding its corners at 465 m, arrives 6.3 s before U2). It appeared when the
-    // reference began to lead into departure turns (cluttered-3708): the tracks before the
-    // pop-up moved by metres and the replanning picked other paths. The same kind as
-    // cluttered-28 in campaign.rs.
-    let known = "teams-5095: T3: arrivals spread";
-    let before = failed.len();
-    failed.retain(|f| !f.starts_with(known));
-    assert!(
-        failed.len() < before,
-        "{known}… flies clean now: take it off"
-    );
+    // And teams-5095: after the reference began to lead into departure turns, the tracks
+    // before the pop-up moved by metres, the replanning picked other paths and U1 arrived
+    // 6.3 s before U2 (TOT* 235.1 s); clean again since the entry at a vertex on the circle
+    // is found and a loiter from the start crosses in steeply.
     assert!(failed.is_empty(), "{failed:#?}");
 }
 
