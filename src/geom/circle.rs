@@ -21,6 +21,12 @@ impl Circle {
         p.distance(self.center) < self.radius
     }
 
+    /// `p` lies on the circle to within `rel` of its radius (of 1 m for a smaller circle):
+    /// a point computed on it, up to round-off.
+    pub fn on_boundary(&self, p: Point, rel: f64) -> bool {
+        (p.distance(self.center) - self.radius).abs() <= rel * self.radius.max(1.0)
+    }
+
     /// Signed clearance of segment `a`–`b` from the disc, m: distance from the centre to the
     /// segment minus the radius (negative when the segment enters the disc).
     pub fn segment_clearance(&self, a: Point, b: Point) -> f64 {

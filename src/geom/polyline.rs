@@ -127,12 +127,11 @@ impl Polyline {
         // segment goes inside is an entry, though the quadratic's roots can both fall an ulp
         // outside [0, 1] there [teams-3687: the entry missed, the whole path timed as the
         // section to it, the vehicle due 26 s after it would arrive].
-        let on_circle = |p: Point| {
-            (p.distance(circle.center) - circle.radius).abs() <= 1e-9 * circle.radius.max(1.0)
-        };
         let mut flown = 0.0;
         for (a, b) in self.segments() {
-            if circle.contains(a) || (on_circle(a) && circle.contains(a + (b - a) * 0.5)) {
+            if circle.contains(a)
+                || (circle.on_boundary(a, 1e-9) && circle.contains(a + (b - a) * 0.5))
+            {
                 return Some((a, flown));
             }
             if let Some(&t) = circle.segment_crossings(a, b).first() {

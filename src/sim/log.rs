@@ -268,11 +268,11 @@ impl Sim<'_> {
     /// A known threat is never one of these: it was on the map from the start [mixed-3424:
     /// a breach of a known disc was explained as unavoidable].
     fn entered_unseen(&self, k: ThreatIx) -> Option<VehicleIx> {
-        let detected = self.first_detection(k).is_some();
         let threat = &self.scenario.threats()[k];
         if threat.known {
             return None;
         }
+        let detected = self.first_detection(k).is_some();
         let inside = |f: &&Flight| {
             f.t_s.iter().zip(&f.xy_m).any(|(&t, p)| {
                 t >= threat.appears_s && p.distance(threat.center_m) < threat.critical_radius_m

@@ -609,7 +609,7 @@ fn enters_steeply(path: &Polyline, avoid: &[Circle]) -> bool {
     };
     avoid
         .iter()
-        .filter(|c| (entry.distance(c.center) - c.radius).abs() <= 1e-6 * c.radius.max(1.0))
+        .filter(|c| c.on_boundary(*entry, 1e-6))
         .all(|c| crosses_steeply(*from, *entry, c))
 }
 
