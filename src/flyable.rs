@@ -106,6 +106,21 @@ pub fn depart_as_flown(
         .unwrap_or_else(|| turned(1.0))
 }
 
+/// `path` without the departure turn [`depart_as_flown`] put at its start: the start joined
+/// straight to the vertex the turn's leg aims at; `None` when it begins with no turn. (A path
+/// changed after its first few metres, as a redirected approach is, is begun with a whole
+/// new turn from this.)
+pub fn without_departure(v: &Vehicle, path: &Polyline) -> Option<Polyline> {
+    let turn_m = departure_of(v, path);
+    if turn_m <= 0.0 {
+        return None;
+    }
+    let rest = path.slice(turn_m, f64::INFINITY);
+    let mut points = vec![*path.points.first()?];
+    points.extend_from_slice(rest.points.get(1..)?);
+    (points.len() >= 2).then(|| Polyline::new(points))
+}
+
 /// Length of the departure turn [`depart_as_flown`] put at the start of `path`, m (0: none).
 pub fn departure_of(v: &Vehicle, path: &Polyline) -> f64 {
     v.heading_deg.map_or(0.0, |h| {

@@ -8,7 +8,7 @@ use super::entry::{angle_on, redirect, redirect_along_ring, spread_angles_weight
 use super::stretch::{Corridor, StretchSettings, insert_loiter, loiter_turn_m, stretch};
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
-use crate::flyable::{depart_as_flown, departure_of};
+use crate::flyable::{depart_as_flown, departure_of, without_departure};
 use crate::gate::{Hazards, TURN_MARGIN, check_path, clear_as, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, fillet, flyable_radius_leaving};
 use crate::scenario::{
@@ -644,22 +644,46 @@ fn spread_members(
                 if angle_gap(a, b) <= 1e-9 {
                     return Ok(((*path).clone(), false));
                 }
+                let v = vs[k];
                 let admits = clear_as(hazards, path);
                 let approaches = APPROACH_FACTORS.map(|f| opts.approach_m * f);
+                // Each redirection from the path as it is, then from the path without its
+                // departure turn: a turn point inside the turn keeps only its first chords
+                // and leaves a corner no turn radius can fly (mixed-3569: 3 m against 360 m),
+                // where a whole new turn towards the new leg can be flown.
+                let sources: Vec<Polyline> = std::iter::once((*path).clone())
+                    .chain(without_departure(v, path))
+                    .collect();
                 // Straight legs in first, then (once allowed) along the approach ring.
-                let straight = approaches
-                    .iter()
-                    .filter_map(|&d| redirect(path, circle, b, d, keep_out));
-                let ring = approaches
-                    .iter()
-                    .filter(|_| along_ring)
-                    .filter_map(|&d| redirect_along_ring(path, circle, b, d, keep_out));
-                straight
+                let straight = sources.iter().flat_map(|src| {
+                    approaches
+                        .iter()
+                        .filter_map(move |&d| redirect(src, circle, b, d, keep_out))
+                });
+                let ring = sources.iter().flat_map(|src| {
+                    approaches
+                        .iter()
+                        .filter(|_| along_ring)
+                        .filter_map(move |&d| redirect_along_ring(src, circle, b, d, keep_out))
+                });
+                let mut admitted = straight
                     .chain(ring)
-                    .find(|p| admits(p))
+                    .filter(|p| admits(p))
                     // A redirection that cuts into the departure turn begins it again.
-                    .map(|p| (depart_as_flown(vs[k], &p, &clear_as(hazards, &p)), true))
-                    .ok_or(k)
+                    .map(|p| depart_as_flown(v, &p, &clear_as(hazards, &p)));
+                // The first that can be flown at the turn radius, else the first admitted.
+                let first = admitted.next().ok_or(k)?;
+                let flyable = |p: &Polyline| {
+                    let section = p.split_at_entry(circle).0;
+                    turn_ok(
+                        flyable_radius_leaving(&section, v.heading()),
+                        v.min_turn_radius_m,
+                    )
+                };
+                if flyable(&first) {
+                    return Ok((first, true));
+                }
+                Ok((admitted.find(|p| flyable(p)).unwrap_or(first), true))
             })
             .collect::<Result<Vec<_>, usize>>();
         match placed {

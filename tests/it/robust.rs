@@ -571,6 +571,31 @@ fn a_stretched_section_keeps_the_departure_turn_not_a_start_the_vehicle_cannot_f
 }
 
 #[test]
+fn a_redirection_from_inside_the_departure_turn_begins_a_whole_new_turn() {
+    // Found by the campaign on seeds 3400..3800 (mixed-3569, Voronoi): U5 starts 3.1 km from
+    // T2's detection circle, inside the 3 km approach ring plus its turn, and its entry was
+    // moved to spread it from U1's. The redirection kept the first three chords of U5's
+    // departure turn and then flew straight to the new entry: a 66° corner after 4 m, which
+    // needs a 3 m radius against U5's 360 m, and no method planned T2. Redirected from the
+    // path without its turn, the leg begins with a whole new turn.
+    let s = generate(Family::Mixed, 3569);
+    assert!(
+        planned_and_flown(&s, Method::Voronoi)
+            .iter()
+            .all(|&d| d <= 1.0)
+    );
+    // Taking the turn off joins the start straight to the vertex the turn's leg aims at.
+    let v = s.vehicles().iter().find(|v| v.id.0 == "U5").unwrap();
+    let far = v.start_m + Point::new(0.0, 4000.0);
+    let straight = Polyline::new(vec![v.start_m, far]);
+    let turned = coplan::flyable::depart_as_flown(v, &straight, &|_| true);
+    assert!(turned.points.len() > 3, "heading 342° turns towards north");
+    let back = coplan::flyable::without_departure(v, &turned).expect("a turn to take off");
+    assert_eq!(back.points, straight.points);
+    assert_eq!(coplan::flyable::without_departure(v, &straight), None);
+}
+
+#[test]
 fn a_short_stretch_after_a_departure_turn_is_found_not_given_up() {
     // Found by the campaign (mixed-8): with the departure turn pinned, the stretch nudged
     // its fixed points within the solver's tolerance and the turn fell 0.4 m below the
