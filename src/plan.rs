@@ -452,12 +452,17 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         return;
     }
     let t0 = Instant::now();
+    let before = out.stages.len();
     let mut problem = AssignProblem::from_candidates(scenario, &out.candidates);
     let mut notes = Vec::new();
     let mut timing_ms = 0.0;
     // Every round's calls (the assignment is solved again when teams are capped).
     let (mut assign_solves, mut timing_solves) = (Vec::new(), Vec::new());
+    // The first attempt that failed before late windows were closed: reported if no later
+    // attempt does better.
+    let mut first_failure: Option<Attempted> = None;
     loop {
+        out.stages.truncate(before);
         let (a, solves) =
             solve_log::in_stage(StageName::Assign.as_str(), || assign(&problem, opts));
         assign_solves.extend(solves);
@@ -483,7 +488,8 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
         out.assignment = Some(a);
         if !ok {
             out.stages.push(assign_stage);
-            return;
+            out.teams = Vec::new();
+            break;
         }
         let ((teams, wall_ms), solves) = solve_log::in_stage(StageName::Timing.as_str(), || {
             coordinate(scenario, &out.candidates, &out.assigned, &chosen)
@@ -513,9 +519,95 @@ fn assign_and_time(scenario: &Scenario, opts: &AssignOptions, out: &mut Plan) {
             notes: Vec::new(),
             solves: solve_log::merge(&timing_solves),
         });
+        let late = (!failed.is_empty() && notes.len() < TEAM_CAPS)
+            .then(|| close_late_windows(scenario, &mut problem, &out.candidates, &teams))
+            .flatten();
         out.teams = teams;
-        return;
+        if let Some(note) = late {
+            first_failure.get_or_insert_with(|| Attempted::of(out, before));
+            notes.push(note);
+            continue;
+        }
+        break;
     }
+    if let Some(first) = first_failure.filter(|_| !out.ok()) {
+        // The attempts after it did no better: its failure is the one to report, with
+        // every call made since filed beside it.
+        let later = attempt_solves(out, "after closing late windows");
+        first.restore(out, before);
+        file_attempt_solves(out, later);
+    }
+}
+
+/// What one assignment-and-timing attempt left in a plan.
+struct Attempted {
+    assigned: Vec<Option<TargetIx>>,
+    assignment: Option<Assignment>,
+    teams: Vec<TimedTeam>,
+    stages: Vec<Stage>,
+}
+
+impl Attempted {
+    /// The attempt in `p`, whose stages from `before` on are its own.
+    fn of(p: &Plan, before: usize) -> Self {
+        Self {
+            assigned: p.assigned.clone(),
+            assignment: p.assignment.clone(),
+            teams: p.teams.clone(),
+            stages: p.stages[before..].to_vec(),
+        }
+    }
+
+    /// Puts it back in `p` in place of the stages from `before` on.
+    fn restore(self, p: &mut Plan, before: usize) {
+        p.assigned = self.assigned;
+        p.assignment = self.assignment;
+        p.teams = self.teams;
+        p.stages.truncate(before);
+        p.stages.extend(self.stages);
+    }
+}
+
+/// Closes in `problem` the arrival windows of every vehicle that timing could not make late
+/// enough for its team (its paths could be neither stretched nor loitered to TOT*, or only
+/// into turns it cannot fly) at the ends its candidates reach unstretched, at minimum speed;
+/// the note saying so, None when no window changed. Like the team caps a fallback, not an
+/// exact cut (one TOT* failing proves nothing about a later one): without it the plan failed
+/// where another assignment times every team (mixed-3790, field: U4 starts 203 m from T3's
+/// detection circle, and no turn keeps it out for the 63 s its team mate needs; the Voronoi
+/// plan sends U4 alone).
+fn close_late_windows(
+    scenario: &Scenario,
+    problem: &mut AssignProblem,
+    candidates: &[Candidate],
+    teams: &[TimedTeam],
+) -> Option<String> {
+    let mut closed = Vec::new();
+    for t in teams {
+        let (TeamStatus::StretchFailed(v) | TeamStatus::TurnRadius(v)) = t.status else {
+            continue;
+        };
+        let vehicle = &scenario.vehicles()[v];
+        let target = &scenario.targets()[t.target];
+        let mut changed = false;
+        for (o, c) in problem.options.iter_mut().zip(candidates) {
+            let unstretched = vehicle.start_s + c.window.latest_s;
+            if o.vehicle == v && o.target == t.target && o.window_s[1] > unstretched {
+                o.window_s[1] = unstretched;
+                changed = true;
+            }
+        }
+        if changed {
+            closed.push(format!("{} at {}", vehicle.id, target.id));
+        }
+    }
+    (!closed.is_empty()).then(|| {
+        format!(
+            "no path could be made late enough for its team; the assignment was solved again \
+             with these arrival windows closed at their unstretched ends: {}",
+            closed.join(", ")
+        )
+    })
 }
 
 /// Caps in `problem` the team of every target whose entry points could not be spread and that

@@ -596,6 +596,36 @@ fn a_redirection_from_inside_the_departure_turn_begins_a_whole_new_turn() {
 }
 
 #[test]
+fn a_vehicle_that_cannot_wait_for_its_team_is_assigned_again() {
+    // Found by the campaign on seeds 3400..3800: the other method planned each one, but this
+    // one's assignment teamed a vehicle that cannot arrive late with one that must (mixed-3790,
+    // field: U4 starts 203 m from T3's detection circle, heading into it, and no turn at its
+    // 326 m radius keeps out for the 63 s its team mate needs), and timing failed the plan.
+    // The assignment is now solved again with such a vehicle's windows closed at their
+    // unstretched ends, and the plan sends it alone.
+    for (family, seed, method) in [
+        (Family::Mixed, 3790, Method::Field),
+        (Family::Mixed, 3417, Method::Voronoi),
+        (Family::Mixed, 3664, Method::Voronoi),
+    ] {
+        let s = generate(family, seed);
+        assert!(planned_and_flown(&s, method).iter().all(|&d| d <= 1.0));
+        let p = plan(&s, method);
+        let assign = p
+            .stages
+            .iter()
+            .find(|st| st.name.as_str() == "assign")
+            .unwrap();
+        assert!(
+            assign.notes.iter().any(|n| n.contains("late enough")),
+            "{}: {:?}",
+            s.name(),
+            assign.notes
+        );
+    }
+}
+
+#[test]
 fn a_short_stretch_after_a_departure_turn_is_found_not_given_up() {
     // Found by the campaign (mixed-8): with the departure turn pinned, the stretch nudged
     // its fixed points within the solver's tolerance and the turn fell 0.4 m below the
