@@ -670,8 +670,10 @@ pub fn assigned_targets(
 const FIELD_REFINEMENTS: usize = 2;
 
 /// The field candidates; when a pair has no path (a gap narrower than the rasterised margin
-/// of a cell), again on a grid of half the cell, up to [`FIELD_REFINEMENTS`] times while that
-/// leaves fewer pairs without a path. Also the refined cell, m, when one was used.
+/// of a cell), again on a grid of half the cell, up to [`FIELD_REFINEMENTS`] times; the grid
+/// that leaves the fewest pairs without a path is kept (the coarsest of equals). A halving
+/// that gains nothing does not stop the next (mixed-3543: gaps of 100–150 m around T1 stay
+/// shut at 100 m cells and open at 50 m). Also the refined cell, m, when one was used.
 fn field_candidates(scenario: &Scenario) -> (FieldCandidates, Option<f64>) {
     let no_path = |f: &FieldCandidates| {
         f.pairs
@@ -694,11 +696,10 @@ fn field_candidates(scenario: &Scenario) -> (FieldCandidates, Option<f64>) {
             break;
         };
         let f = field::generate(&finer);
-        if no_path(&f) >= no_path(&best) {
-            break;
+        if no_path(&f) < no_path(&best) {
+            best = f;
+            refined = Some(cell);
         }
-        best = f;
-        refined = Some(cell);
     }
     (best, refined)
 }

@@ -532,13 +532,18 @@ fn planned_clean(s: &Scenario, method: Method) -> coplan::plan::Plan {
 /// Plans `s` with `method`, checks it with the twin, flies it and returns the arrival spread
 /// of every team, s.
 fn planned_and_flown(s: &Scenario, method: Method) -> Vec<f64> {
-    let p = planned_clean(s, method);
-    let sim = coplan::sim::simulate(s, &p);
+    arrival_spreads(s, &planned_clean(s, method))
+}
+
+/// Flies `p` (which must fly ok) and returns the arrival spread of every team, s.
+fn arrival_spreads(s: &Scenario, p: &coplan::plan::Plan) -> Vec<f64> {
+    let sim = coplan::sim::simulate(s, p);
     assert!(
         sim.status.is_ok(),
-        "{}: {} {method:?}",
+        "{}: {} {:?}",
         sim.status,
-        s.name()
+        s.name(),
+        p.method
     );
     sim.teams
         .iter()
@@ -609,8 +614,8 @@ fn a_vehicle_that_cannot_wait_for_its_team_is_assigned_again() {
         (Family::Mixed, 3664, Method::Voronoi),
     ] {
         let s = generate(family, seed);
-        assert!(planned_and_flown(&s, method).iter().all(|&d| d <= 1.0));
-        let p = plan(&s, method);
+        let p = planned_clean(&s, method);
+        assert!(arrival_spreads(&s, &p).iter().all(|&d| d <= 1.0));
         let assign = p
             .stages
             .iter()
@@ -736,8 +741,17 @@ fn a_loiter_orbit_keeps_the_tracking_margin_and_is_flown_clear() {
 fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
     // Found by the campaign (cluttered-19, mixed-5): at the 200 m cell the rasterised
     // margins closed the gaps the Voronoi roadmap flew through, the field found no path for
-    // some pairs and gave up; the field stage now halves the cell while that helps.
-    for (family, seed) in [(Family::Cluttered, 19), (Family::Mixed, 5)] {
+    // some pairs and gave up; the field stage now halves the cell while that helps. On seeds
+    // 3400..3800, mixed-3543, cluttered-3647 and cluttered-3694: one target's gaps stayed shut
+    // at 100 m and the search stopped there; a halving that gains nothing no longer stops the
+    // next, and 50 m opens them.
+    for (family, seed, cell) in [
+        (Family::Cluttered, 19, 100),
+        (Family::Mixed, 5, 100),
+        (Family::Mixed, 3543, 50),
+        (Family::Cluttered, 3647, 50),
+        (Family::Cluttered, 3694, 50),
+    ] {
         let s = generate(family, seed);
         let p = plan(&s, Method::Field);
         assert!(p.ok(), "{}: {}", s.name(), p.status());
@@ -747,7 +761,10 @@ fn a_gap_narrower_than_the_field_cells_margin_is_planned_on_a_finer_grid() {
             .find(|st| st.name == coplan::plan::StageName::Field)
             .unwrap();
         assert!(
-            field.status.text().contains("grid refined to 100 m"),
+            field
+                .status
+                .text()
+                .contains(&format!("grid refined to {cell} m")),
             "{}",
             field.status
         );
