@@ -342,6 +342,7 @@ fn time_team_on(
         rejected: Vec::new(),
         tot: None,
     };
+    let memo = SectionMemo::default();
     let attempt = Attempt {
         scenario,
         keep_out,
@@ -349,6 +350,7 @@ fn time_team_on(
         vehicles: &vehicles,
         vs: &vs,
         w,
+        memo: &memo,
     };
     // Fall back instead of giving up: a candidate that timing or the gate rejects is dropped
     // from its member's options and the team is timed again, until a plan passes or a member
@@ -452,6 +454,8 @@ struct Attempt<'a> {
     vehicles: &'a [VehicleIx],
     vs: &'a [&'a Vehicle],
     w: f64,
+    /// Sections already timed in this team's attempts.
+    memo: &'a SectionMemo,
 }
 
 impl Attempt<'_> {
@@ -532,7 +536,9 @@ impl Attempt<'_> {
                 redirected,
             };
             let m = solve_log::about(&v.id.0, || {
-                time_member(v, member, tot.tot_s, &circle, &corridor, opts, &radars)
+                time_member(
+                    v, member, tot.tot_s, &circle, &corridor, opts, &radars, self.memo,
+                )
             })
             .map_err(|()| {
                 blame(
@@ -722,6 +728,7 @@ impl TimedMember {
 
 /// Speed and, when needed, stretching of one member's path for `tot_s`; then the turn check
 /// with smoothing at the same length as the repair.
+#[allow(clippy::too_many_arguments)]
 fn time_member(
     v: &Vehicle,
     member: Member,
@@ -730,9 +737,52 @@ fn time_member(
     corridor: &Corridor,
     opts: &TimingOptions,
     radars: &[crate::cost::Radar],
+    memo: &SectionMemo,
 ) -> Result<TimedMember, ()> {
-    let (mut section, rest) = member.path.split_at_entry(circle);
+    let (section, rest) = member.path.split_at_entry(circle);
     let flight = tot_s - v.start_s;
+    let key = SectionKey::of(member.vehicle, &section, flight);
+    let TimedSection {
+        section,
+        used,
+        loiter_reason,
+    } = memo.get_or_time(key, || time_section(v, section, flight, corridor, opts))?;
+    let heading = v.heading();
+    let length_to_entry_m = section.length();
+    let speed_mps = length_to_entry_m / flight;
+    let entry = section.points.last().copied().unwrap_or(v.start_m);
+    let flyable_radius_m = flyable_radius_leaving(&section, heading);
+    let mut points = section.points;
+    points.extend_from_slice(rest.points.get(1..).unwrap_or(&[]));
+    let path = Polyline::new(points);
+    let exposure = spatial_exposure(&path, radars, ExposureRule::Exact) / speed_mps;
+    Ok(TimedMember {
+        vehicle: member.vehicle,
+        candidate: member.candidate,
+        path,
+        entry,
+        length_to_entry_m,
+        speed_mps,
+        arrival_s: v.start_s + length_to_entry_m / speed_mps,
+        exposure,
+        redirected: member.redirected,
+        stretch: used,
+        loiter_reason,
+        flyable_radius_m,
+    })
+}
+
+/// `section` (the path up to the entry point) as `v` flies it to arrive `flight` s after
+/// its departure: corners rounded, then stretched by convex programs or given a loiter orbit
+/// when it is too short, then smoothed when a turn is too tight. Err when it could be
+/// neither stretched nor loitered.
+fn time_section(
+    v: &Vehicle,
+    mut section: Polyline,
+    flight: f64,
+    corridor: &Corridor,
+    opts: &TimingOptions,
+) -> Result<TimedSection, ()> {
     let (v_min, v_max) = (v.speed_mps.min, v.speed_mps.max);
     let heading = v.heading();
     let radius_of = |p: &Polyline| flyable_radius_leaving(p, heading);
@@ -841,26 +891,66 @@ fn time_member(
                 Some("the convex stretch left turns tighter than the minimum radius".into());
         }
     }
-    let length_to_entry_m = section.length();
-    let speed_mps = length_to_entry_m / flight;
-    let entry = section.points.last().copied().unwrap_or(v.start_m);
-    let flyable_radius_m = radius_of(&section);
-    let mut points = section.points;
-    points.extend_from_slice(rest.points.get(1..).unwrap_or(&[]));
-    let path = Polyline::new(points);
-    let exposure = spatial_exposure(&path, radars, ExposureRule::Exact) / speed_mps;
-    Ok(TimedMember {
-        vehicle: member.vehicle,
-        candidate: member.candidate,
-        path,
-        entry,
-        length_to_entry_m,
-        speed_mps,
-        arrival_s: v.start_s + length_to_entry_m / speed_mps,
-        exposure,
-        redirected: member.redirected,
-        stretch: used,
+    Ok(TimedSection {
+        section,
+        used,
         loiter_reason,
-        flyable_radius_m,
     })
+}
+
+/// A section timed by [`time_section`].
+#[derive(Clone)]
+struct TimedSection {
+    section: Polyline,
+    used: StretchUsed,
+    loiter_reason: Option<String>,
+}
+
+/// What [`time_section`] depends on besides the team's corridor and options: the vehicle,
+/// the section's vertices and the flight time, to the bit.
+#[derive(PartialEq, Eq, Hash)]
+struct SectionKey {
+    vehicle: usize,
+    points: Vec<[u64; 2]>,
+    flight: u64,
+}
+
+impl SectionKey {
+    fn of(vehicle: VehicleIx, section: &Polyline, flight: f64) -> Self {
+        Self {
+            vehicle: vehicle.0,
+            points: section
+                .points
+                .iter()
+                .map(|p| [p.x.to_bits(), p.y.to_bits()])
+                .collect(),
+            flight: flight.to_bits(),
+        }
+    }
+}
+
+/// The sections timed within one team's attempts. A team is timed again after each rejected
+/// candidate, and the members' candidates often share the section up to the entry point
+/// (they part after it, or one redirection serves them all): each is timed once
+/// [mixed-3790, field: U4's seven candidates had one redirected section, and its 14 timings
+/// of 36 convex programs each took 9 of the plan's 9.3 s]. The results are the same either
+/// way: timing a section is a function of the key.
+#[derive(Default)]
+struct SectionMemo(
+    std::cell::RefCell<std::collections::HashMap<SectionKey, Result<TimedSection, ()>>>,
+);
+
+impl SectionMemo {
+    fn get_or_time(
+        &self,
+        key: SectionKey,
+        time: impl FnOnce() -> Result<TimedSection, ()>,
+    ) -> Result<TimedSection, ()> {
+        if let Some(done) = self.0.borrow().get(&key) {
+            return done.clone();
+        }
+        let done = time();
+        self.0.borrow_mut().insert(key, done.clone());
+        done
+    }
 }
