@@ -93,6 +93,76 @@ fn sink_solves(c: &mut Criterion) {
         })
     });
     g.finish();
+    green_sink_solves(c, &s);
+}
+
+/// Every sink-at-start field of fleet-24x6 (6 targets × 24 vehicles) by the Green's-function
+/// route the planner takes there (`field::SinkRoute::for_pairs`): the goals' and starts'
+/// Green's functions of the base operator (built inside the timed loop), each pair's
+/// superposition and its check against the pair's own grid. Printed per pair against a fresh
+/// steady solve of the first target, from the same run.
+fn green_sink_solves(c: &mut Criterion, s: &Scenario) {
+    let opts = &s.planner().field;
+    let grids: Vec<Grid> = s.targets().iter().map(|t| field::goal_grid(s, t)).collect();
+    let solvers: Vec<SteadySolver> = grids
+        .iter()
+        .map(|g| SteadySolver::new(g, opts.gamma(g.cell_m)))
+        .collect();
+    let steadies: Vec<field::Field> = grids
+        .iter()
+        .map(|g| field::steady_field(g, opts).0)
+        .collect();
+    let goals: Vec<coplan::geom::Point> = s.targets().iter().map(|t| t.position_m).collect();
+    let grid_refs: Vec<&Grid> = grids.iter().collect();
+    let targets: Vec<field::TargetField> = solvers
+        .iter()
+        .zip(&steadies)
+        .map(|(solver, steady)| field::TargetField { solver, steady })
+        .collect();
+    let pairs = s.targets().len() * s.vehicles().len();
+    let route = field::SinkRoute::for_pairs(s.targets().len(), s.vehicles().len());
+    let all_sinks = || {
+        let sinks = field::SinkSolver::new(route, &grid_refs, &goals, opts);
+        let mut n = 0;
+        for v in s.vehicles() {
+            let (fields, _) = sinks.fields(&targets, v.start_m, opts);
+            n += fields.iter().flatten().count();
+        }
+        n
+    };
+    let (tol, max_iter) = (opts.tolerance, 400);
+    let time = |f: &dyn Fn()| {
+        let t0 = Instant::now();
+        f();
+        t0.elapsed().as_secs_f64()
+    };
+    let fresh = (0..5)
+        .map(|_| time(&|| drop(black_box(solvers[0].solve(&grids[0], None, tol, max_iter)))))
+        .fold(f64::INFINITY, f64::min);
+    let every = (0..3)
+        .map(|_| {
+            time(&|| {
+                black_box(all_sinks());
+            })
+        })
+        .fold(f64::INFINITY, f64::min);
+    println!(
+        "sink fields of fleet-24x6 by route {}: {} of {pairs} pairs in {:.1} ms, {:.2} ms a pair \
+         against {:.2} ms for a fresh steady solve ({:.2} of a fresh solve each; best of 3 and 5)",
+        route.label(),
+        all_sinks(),
+        every * 1e3,
+        every * 1e3 / pairs as f64,
+        fresh * 1e3,
+        every / pairs as f64 / fresh
+    );
+    let mut g = c.benchmark_group("sink_solves");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(pairs as u64));
+    g.bench_function(format!("all {pairs} sink fields, {}", route.label()), |b| {
+        b.iter(|| black_box(all_sinks()))
+    });
+    g.finish();
 }
 
 fn candidates(c: &mut Criterion) {
