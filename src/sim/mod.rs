@@ -254,6 +254,14 @@ impl<'a> Sim<'a> {
     /// danger area, a chain of masses doubling back) is rounded wider in flight, possibly
     /// through what its corner avoided.
     fn flies_clear(&self, v: VehicleIx, path: &Polyline) -> bool {
+        let track = self.dry_track(v, path);
+        let bare = self.world.known_keep_out_bare();
+        track.windows(2).all(|w| !bare.segment_hits(w[0], w[1]))
+    }
+
+    /// The track `v` flies from where it is along `path` ([`track::dry_run`], 5 m steps) up to
+    /// its detection circle, or for 1.5 times the reference's length to it and 10 R_min more.
+    fn dry_track(&self, v: VehicleIx, path: &Polyline) -> Vec<Point> {
         let (reference, entry_s) = self.reference_for(v, path);
         let r_min = self.vehicle(v).min_turn_radius_m;
         let l = self.scenario.file().sim.tracking_length_m;
@@ -261,9 +269,18 @@ impl<'a> Sim<'a> {
         let arrived = |p: Point| circle.is_some_and(|c| c.contains(p));
         let flight_m = 1.5 * entry_s + 10.0 * r_min;
         let pose = self.flights[v].pose;
-        let track = track::dry_run(pose, &reference, l, r_min, flight_m, 5.0, arrived);
-        let bare = self.world.known_keep_out_bare();
-        track.windows(2).all(|w| !bare.segment_hits(w[0], w[1]))
+        track::dry_run(pose, &reference, l, r_min, flight_m, 5.0, arrived)
+    }
+
+    /// Length of the track `v` flies along `path` to its detection circle ([`Self::dry_track`]),
+    /// m; `None` when the track does not reach it.
+    fn track_to_entry_m(&self, v: VehicleIx, path: &Polyline) -> Option<f64> {
+        let track = self.dry_track(v, path);
+        let circle = self.target_circle(v)?;
+        let last = *track.last()?;
+        circle
+            .contains(last)
+            .then(|| track.windows(2).map(|w| w[0].distance(w[1])).sum())
     }
 
     fn target_circle(&self, v: VehicleIx) -> Option<Circle> {

@@ -332,20 +332,21 @@ fn campaign_with_a_clearance_and_wide_turns_every_plan_keeps_both() {
             v.min_turn_radius_m = 200.0 + 2.0 * (v.min_turn_radius_m - 200.0);
         }
     });
-    // Open: a field-plan flight (found when this campaign began to fly them), cluttered-28
-    // (U4's only offer around P31, a chain of masses, needs a 36 m turn once timed; TOT*
-    // stays and it arrives 6 s late); and one Voronoi flight, cluttered-29 (U2, alone for T3 after P33, is offered only roadmap
-    // paths it cannot turn onto from where it is; timing finds no common time at any relaxed
-    // radius, TOT* stays and it arrives 162 s late; found when one team's returned member
-    // stopped excusing another team's late arrival). Once open, now a regression: mixed-25
-    // (no pop-up; U2 starts 213 m outside its detection circle on a loiter orbit at R_min,
-    // drifted 64 m outwards and arrived 19 s early; clean since the law reads the curvature
-    // of the segment it is on and a loiter from the start crosses in steeply).
-    for known in [
-        "cluttered-28: T3: arrived 6.",
-        "cluttered-29: T2: not every member arrived (U3 returned: no path around the pop-up \
-         threat); T3: arrived 162.",
-    ] {
+    // Open: one Voronoi flight, cluttered-29 (U2, alone for T3 after P33, is offered only
+    // roadmap paths it cannot turn onto from where it is; timing finds no common time at any
+    // relaxed radius; found when one team's returned member stopped excusing another team's
+    // late arrival). It arrived 162 s late while TOT* stayed; TOT* now moves to what its
+    // track allows, and it arrives 3.8 s late: the time-to-go law steers by the reference's
+    // length, shorter than the loop the vehicle flies to turn onto it. Once open, now
+    // regressions: mixed-25 (no pop-up; U2 starts 213 m outside its detection circle on a
+    // loiter orbit at R_min, drifted 64 m outwards and arrived 19 s early; clean since the
+    // law reads the curvature of the segment it is on and a loiter from the start crosses in
+    // steeply) and cluttered-28 (field; U4's only offer around P31, a chain of masses, needs
+    // a 36 m turn once timed; TOT* stayed and it arrived 6 s late; clean since TOT* moves to
+    // what the flown track allows).
+    {
+        let known = "cluttered-29: T2: not every member arrived (U3 returned: no path around the \
+                     pop-up threat); T3: arrived 3.";
         let before = t.sim_unexplained.len();
         t.sim_unexplained.retain(|f| !f.starts_with(known));
         assert!(
@@ -540,6 +541,10 @@ fn a_replanning_times_each_distinct_offer_once() {
     // paths, and timing each ran the same stretch programs: 1338 convex programs in one
     // replanning, 622 with each path offered once.
     let (_, sim) = flown_voronoi(Family::Mixed, 3356);
+    // No offer could be timed at R_min, and U1, alone for T1, flew the first: too short for
+    // the old TOT* even at v_min, it arrived 2 s early. TOT* now moves to what its track
+    // allows.
+    assert!(sim.status.is_ok(), "{}", sim.status);
     let programs: u64 = sim
         .solver_log
         .iter()
