@@ -451,8 +451,7 @@ impl Sim<'_> {
             .iter()
             .any(|&m| self.flights[m].phase == Phase::Arrived);
         // With several members flying, TOT* is what keeps them together, and the law of each
-        // steers by it already: it stays [measured: moving it for a team of two split
-        // teams-5094's arrivals by 8.7 s under the paper pop-up model].
+        // steers by it already: it stays (no campaign case asked for more).
         let (&[v], false) = (members, arrived) else {
             return team.tot_s;
         };
