@@ -9,10 +9,8 @@
 
 use crate::candidates::{Candidate, normalise_costs};
 use crate::field::simplify;
-use crate::gate::{Hazards, TURN_MARGIN, check_route, clear_as, turn_ok};
-use crate::geom::{
-    Circle, KeepOut, Polyline, depart, departure_length, flyable_radius, flyable_radius_leaving,
-};
+use crate::gate::{Hazards, TURN_MARGIN, check_route, clear_as, flyable_to_entry, turn_ok};
+use crate::geom::{Circle, KeepOut, Polyline, depart, departure_length, flyable_radius};
 use crate::scenario::{Scenario, Vehicle};
 
 /// Easing tolerances tried, in multiples of the minimum turn radius (the smallest first, so a
@@ -39,11 +37,7 @@ pub fn make_flyable(scenario: &Scenario, candidates: &mut Vec<Candidate>) -> Vec
         };
         let circle = t.detection_circle();
         let path = flown_from_start(v, &c.path, &circle, &keep_out, &hazards);
-        let section = path.split_at_entry(&circle).0;
-        if !turn_ok(
-            flyable_radius_leaving(&section, v.heading()),
-            v.min_turn_radius_m,
-        ) {
+        if !flyable_to_entry(&path, &circle, v.heading(), v.min_turn_radius_m) {
             // No easing rounds it at the turn radius: the candidate goes, not its team.
             changed = true;
             unflyable.push(c.clone());

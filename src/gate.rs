@@ -316,6 +316,21 @@ pub fn turn_ok(radius_m: f64, min_m: f64) -> bool {
     radius_m >= min_m * (1.0 - 1e-6)
 }
 
+/// `path` can be flown at `min_m` up to its first entry into `circle`, leaving in `heading`
+/// (a unit vector; `None`: free): [`turn_ok`] for the section the vehicle flies to its
+/// target (after the entry the attack run is not ours to shape).
+pub fn flyable_to_entry(
+    path: &Polyline,
+    circle: &Circle,
+    heading: Option<Point>,
+    min_m: f64,
+) -> bool {
+    turn_ok(
+        flyable_radius_leaving(&path.split_at_entry(circle).0, heading),
+        min_m,
+    )
+}
+
 /// Checks a planned member path: it starts at vehicle `vehicle`'s start, ends at target
 /// `target`, passes [`check_route`], is flyable at the minimum turn radius up to its first
 /// crossing of the detection circle (from the vehicle's initial heading, when it has one), and `speed_mps` lies in the vehicle's envelope.

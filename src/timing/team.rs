@@ -9,7 +9,7 @@ use super::stretch::{Corridor, StretchSettings, insert_loiter, loiter_turn_m, st
 use crate::candidates::Candidate;
 use crate::cost::{ExposureRule, spatial_exposure};
 use crate::flyable::{depart_as_flown, departure_of, without_departure};
-use crate::gate::{Hazards, TURN_MARGIN, check_path, clear_as, turn_ok};
+use crate::gate::{Hazards, TURN_MARGIN, check_path, clear_as, flyable_to_entry, turn_ok};
 use crate::geom::{Circle, KeepOut, Point, Polyline, fillet, flyable_radius_leaving};
 use crate::scenario::{
     Scenario, StretchMethod, TargetIx, TimingOptions, TotCriterion, Vehicle, VehicleIx,
@@ -679,13 +679,8 @@ fn spread_members(
                     .map(|p| depart_as_flown(v, &p, &clear_as(hazards, &p)));
                 // The first that can be flown at the turn radius, else the first admitted.
                 let first = admitted.next().ok_or(k)?;
-                let flyable = |p: &Polyline| {
-                    let section = p.split_at_entry(circle).0;
-                    turn_ok(
-                        flyable_radius_leaving(&section, v.heading()),
-                        v.min_turn_radius_m,
-                    )
-                };
+                let flyable =
+                    |p: &Polyline| flyable_to_entry(p, circle, v.heading(), v.min_turn_radius_m);
                 if flyable(&first) {
                     return Ok((first, true));
                 }

@@ -16,8 +16,8 @@ use super::track::Pose;
 use super::{Event, EventKind};
 use super::{Phase, Replanner, Sim, Strategies};
 use crate::flyable::ease_corners;
-use crate::gate::{Hazards, check_route, clear_as, turn_ok};
-use crate::geom::{Circle, KeepOut, Point, Polyline, depart, flyable_radius_leaving};
+use crate::gate::{Hazards, check_route, clear_as, flyable_to_entry};
+use crate::geom::{Circle, KeepOut, Point, Polyline, depart};
 use crate::plan::Plan;
 use crate::refine::refine_replanned;
 use crate::scenario::{Method, ReplanScope, ReplanStrategy, Scenario, TargetIx, Threat};
@@ -187,12 +187,7 @@ pub(super) fn flyable_leaving(
     path: &Polyline,
 ) -> bool {
     let heading = Some(Point::from_angle(heading));
-    circle.is_none_or(|c| {
-        turn_ok(
-            flyable_radius_leaving(&path.split_at_entry(&c).0, heading),
-            r_min_m,
-        )
-    })
+    circle.is_none_or(|c| flyable_to_entry(path, &c, heading, r_min_m))
 }
 
 impl Sim<'_> {
