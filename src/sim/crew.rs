@@ -205,7 +205,7 @@ impl Sim<'_> {
             &self.in_flight_vehicles(&state, members, offers, 1.0),
             offers,
         );
-        match timed {
+        let timed = match timed {
             // The timing stage's own changes (stretching, a spread entry point) may sharpen a
             // corner of an offer flyable as it stands: timed once more at a radius the flight
             // rounds wider, the time-to-go law absorbing the difference.
@@ -214,9 +214,74 @@ impl Sim<'_> {
                 offers,
             ),
             timed => timed,
+        };
+        let mut r = timed?;
+        let paths: Vec<Polyline> = r.paths.iter().map(|(p, _)| p.clone()).collect();
+        r.tot_s = self
+            .tot_on_tracks(target, members, &paths, r.tot_s)
+            .ok_or("tracks: flown as tracked, the timed paths cannot meet at one time")?;
+        Ok(r)
+    }
+
+    /// TOT* for `members` flying `paths` to `target` from where they are, `tot` the time they
+    /// were timed for. Each member's speed envelope reaches a window of times along the track
+    /// it flies to its detection circle ([`Self::track_to_entry_m`]: a corner or orbit
+    /// tighter than it can turn is flown wider, so the track can be longer than the path).
+    /// `tot` stays when it lies in every window, when a member of the team has arrived, or
+    /// when a track does not reach its circle; otherwise TOT* moves to the nearest time in
+    /// every window, [`ENVELOPE_MARGIN`] inside each end, and `None` when the windows do not
+    /// meet. [found by the campaigns: mixed-3356, U1 alone for T1 and 6 s from its circle
+    /// when P12 appeared, was offered only paths with corners tighter than R_min; it flew the
+    /// first, too short for the old TOT* even at v_min, and arrived 2 s early. teams-5094
+    /// under the paper pop-up model: U5, not yet departed, was timed at a radius below its
+    /// R_min for an escape corner, and its loiter at that radius, flown wider, made its track
+    /// 0.9 km longer than its path: it could not arrive before 214 s, and U6 not after 206 s.]
+    pub(super) fn tot_on_tracks(
+        &self,
+        target: TargetIx,
+        members: &[VehicleIx],
+        paths: &[Polyline],
+        tot: f64,
+    ) -> Option<f64> {
+        let arrived = self.teams.iter().filter(|t| t.target == target).any(|t| {
+            t.members
+                .iter()
+                .any(|&m| self.flights[m].phase == Phase::Arrived)
+        });
+        if arrived {
+            return Some(tot);
         }
+        let mut windows = Vec::with_capacity(members.len());
+        for (&v, path) in members.iter().zip(paths) {
+            let Some(left) = self.track_to_entry_m(v, path) else {
+                return Some(tot);
+            };
+            let departs = self.t.max(self.vehicle(v).start_s);
+            windows.push((departs, left, self.vehicle(v).speed_mps));
+        }
+        let meet = |margin: f64| {
+            windows.iter().fold(
+                (f64::NEG_INFINITY, f64::INFINITY),
+                |(lo, hi), &(departs, left, speed)| {
+                    let earliest = departs + left / (speed.max * (1.0 - margin));
+                    let latest = departs + left / (speed.min * (1.0 + margin));
+                    (lo.max(earliest), hi.min(latest))
+                },
+            )
+        };
+        let (lo, hi) = meet(0.0);
+        if (lo..=hi).contains(&tot) {
+            return Some(tot);
+        }
+        let (lo, hi) = meet(ENVELOPE_MARGIN);
+        (lo <= hi).then(|| tot.clamp(lo, hi))
     }
 }
+
+/// Share of each end of a member's speed envelope that [`Sim::tot_on_tracks`] keeps in
+/// hand when it moves TOT*: the time-to-go law steers its speed by the reference's length,
+/// not the track's, and needs room to make up the difference.
+const ENVELOPE_MARGIN: f64 = 0.02;
 
 /// Share of the minimum turn radius a team is timed at once more when the timing stage's own
 /// changes to the offers broke the turn radius.

@@ -262,6 +262,26 @@ impl Sim<'_> {
         })
     }
 
+    /// A vehicle whose track was inside the critical area of pop-up `k` after it appeared and
+    /// by the time any vehicle first detected it, and that time, s: no one knew of the area
+    /// before it was in it [mixed-4474: P43 appeared 4.5 m ahead of U3, whose 1001 m sensor
+    /// range could not see its 1283 m critical circle; U12 detected it half a second later].
+    fn entered_before_detection(&self, k: ThreatIx) -> Option<(VehicleIx, f64)> {
+        let threat = &self.scenario.threats()[k];
+        let detected_s = self.events.iter().find_map(|e| match e.kind {
+            EventKind::PopupDetected { threat, .. } if threat == k => Some(e.t_s),
+            _ => None,
+        })?;
+        let inside = |f: &&Flight| {
+            f.t_s.iter().zip(&f.xy_m).any(|(&t, p)| {
+                (threat.appears_s..=detected_s).contains(&t)
+                    && p.distance(threat.center_m) < threat.critical_radius_m
+            })
+        };
+        let f = self.flights.iter().find(inside)?;
+        Some((f.vehicle, detected_s))
+    }
+
     /// The vehicle whose track entered the critical area of pop-up `k` (after it appeared)
     /// when no vehicle ever detected it: a critical radius wider than the sensor range lets a
     /// vehicle in unwarned (cluttered-3390: 1381 m against 1059 m).
@@ -380,6 +400,17 @@ impl Sim<'_> {
                         self.vehicle(v).id,
                         threat.critical_radius_m
                     ))
+                    .or_else(
+                        || self.entered_before_detection(ThreatIx(k)).map(|(v, t_s)| {
+                            format!(
+                                " ({} was first detected at {t_s:.1} s, when {} was already inside \
+                             its {:.0} m critical radius: no path could have avoided it)",
+                                threat.id,
+                                self.vehicle(v).id,
+                                threat.critical_radius_m
+                            )
+                        })
+                    )
                     .or_else(|| self.entered_unseen(ThreatIx(k)).map(|v| format!(
                         " ({} was never detected: {} entered its {:.0} m critical radius \
                          without coming within its {:.0} m sensor range: no path could have \

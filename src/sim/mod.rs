@@ -346,6 +346,19 @@ impl<'a> Sim<'a> {
         }
     }
 
+    /// Records where flying vehicle `v` is now, when it stops flying between two samples:
+    /// its track ends where it turned home or dropped out [mixed-4474: U3, sent home 25 m
+    /// inside a pop-up's critical area, had a track that ended 4.5 m outside it].
+    fn record_last(&mut self, v: VehicleIx) {
+        let t = self.t;
+        let f = &mut self.flights[v];
+        if f.phase == Phase::Flying && f.t_s.last().is_some_and(|&last| last < t) {
+            f.t_s.push(t);
+            f.xy_m.push(f.pose.at);
+            f.cross_track.add(f.path.distance_to(f.pose.at));
+        }
+    }
+
     fn advance(&mut self, h: f64) {
         let l = self.scenario.file().sim.tracking_length_m;
         for v in VehicleIx::all(self.flights.len()) {
@@ -406,6 +419,7 @@ impl<'a> Sim<'a> {
             if self.flights[v].phase != Phase::Flying {
                 continue;
             }
+            self.record_last(v);
             self.flights[v].phase = Phase::DroppedOut;
             self.events.push(Event {
                 t_s: self.t,
@@ -425,6 +439,7 @@ impl<'a> Sim<'a> {
     }
 
     fn send_home(&mut self, v: VehicleIx, reason: &str) {
+        self.record_last(v);
         self.flights[v].phase = Phase::Returned;
         self.events.push(Event {
             t_s: self.t,

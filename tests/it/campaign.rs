@@ -502,11 +502,7 @@ fn a_plan_entering_at_a_vertex_on_the_circle_is_timed_to_that_entry() {
     // on T2's detection circle, and the entry was missed to round-off (geom's
     // `a_path_entering_at_a_vertex_on_the_circle_enters_there`): the plan said ok, the twin
     // found U1 arriving at 127.2 s against TOT* 153.6 s.
-    let s = generate(Family::Teams, 3687);
-    let p = plan(&s, Method::Voronoi);
-    assert!(p.ok(), "{}", p.status());
-    let json: serde_json::Value = serde_json::from_str(&coplan::report::plan_json(&s, &p)).unwrap();
-    assert_eq!(plan_violations(&s, &json), Vec::<String>::new());
+    crate::twin::assert_planned_clean(&generate(Family::Teams, 3687), Method::Voronoi);
 }
 
 #[test]
@@ -518,6 +514,33 @@ fn a_loiter_from_the_start_comes_back_in_steeply_enough_to_arrive_on_time() {
     // more, as redirected legs do.
     let (_, sim) = flown_voronoi(Family::Mixed, 3301);
     assert!(sim.status.is_ok(), "{}", sim.status);
+}
+
+#[test]
+fn a_pop_up_entered_before_anyone_detected_it_is_explained_and_the_track_shows_it() {
+    // Found by the campaign on seeds 4200..4600 (mixed-4474, Voronoi): P43 appears at 29 s
+    // 4.5 m ahead of U3, whose 1001 m sensor range cannot see its 1283 m critical circle;
+    // U12 detects it half a second later, when U3 is 25 m inside, and U3 is sent home. The
+    // breach was reported unexplained, and U3's track ended at its last sample, outside.
+    let (s, sim) = flown_voronoi(Family::Mixed, 4474);
+    let status = sim.status.to_string();
+    assert!(
+        status.contains("P43 was first detected at 29.5 s, when U3 was already inside"),
+        "{status}"
+    );
+    assert!(crate::twin::every_problem_explained(&sim), "{status}");
+    let p43 = s.threats().iter().find(|t| t.id.0 == "P43").unwrap();
+    let u3 = sim
+        .flights
+        .iter()
+        .find(|f| s.vehicles()[f.vehicle].id.0 == "U3")
+        .unwrap();
+    let end = *u3.xy_m.last().unwrap();
+    assert!(
+        end.distance(p43.center_m) < p43.critical_radius_m,
+        "U3's track ends {:.1} m from P43's centre",
+        end.distance(p43.center_m)
+    );
 }
 
 #[test]

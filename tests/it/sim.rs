@@ -729,7 +729,7 @@ fn with_the_paper_popup_model_random_popups_are_estimated_and_flown_around() {
     // The same scenarios with `popup_model = "paper"`: the team keeps flying for estimate_s
     // while it samples the radar, then plans with the estimated radii. Every replanning
     // still reaches every member; at least 50 are flown clean.
-    let (clean, mut failed) = random_team_popups(PopupModel::Paper);
+    let (clean, failed) = random_team_popups(PopupModel::Paper);
     assert!(clean >= 50, "only {clean} clean team replannings");
     // Once failed, now a regression: teams-5103 (U3, alone for T2, arrived 5.2 s after
     // TOT*: its only offer out of the danger area, a chain of masses, needed a 40 m turn once
@@ -738,17 +738,44 @@ fn with_the_paper_popup_model_random_popups_are_estimated_and_flown_around() {
     // before the pop-up moved by metres, the replanning picked other paths and U1 arrived
     // 6.3 s before U2 (TOT* 235.1 s); clean again since the entry at a vertex on the circle
     // is found and a loiter from the start crosses in steeply.
-    // Open: teams-5094, new here since the plans of earlier seeds changed (more plan, so the
-    // test's random stream places this pop-up elsewhere): after P's estimate at 37 s every
-    // team is matched again, and U5 arrives 8.7 s after U6 at T4 (TOT* 205.7 s).
-    let known = "teams-5094: T4: arrivals spread over 8.";
-    let before = failed.len();
-    failed.retain(|f| !f.starts_with(known));
-    assert!(
-        failed.len() < before,
-        "{known}… flies clean now: take it off the known list"
-    );
+    // And teams-5094, its own test below.
     assert!(failed.is_empty(), "{failed:#?}");
+}
+
+#[test]
+fn a_team_timed_at_a_relaxed_radius_is_matched_again_when_its_tracks_cannot_meet() {
+    // teams-5094 with the pop-up the test above gave it (Voronoi, the paper's pop-up model).
+    // After P's estimate at 37 s, U5 (not departed until 58 s) was timed at a radius below
+    // its R_min for an escape corner; its loiter at that radius, flown wider, made its track
+    // 0.9 km longer than its path, and it arrived at T4 8.7 s after U6. A match whose
+    // members' tracks cannot make one time is now a timing failure, and the next offer sets
+    // are tried.
+    let mut file = coplan::generator::generate(coplan::generator::Family::Teams, 5094)
+        .file()
+        .clone();
+    file.threats.push(coplan::scenario::Threat {
+        id: coplan::scenario::ThreatId("P".into()),
+        center_m: Point::new(13428.530193372762, 7705.694523283558),
+        critical_radius_m: 651.0,
+        danger_radius_m: 1127.0,
+        power: 1.0,
+        known: false,
+        appears_s: 0.0,
+    });
+    file.sim.popup_model = PopupModel::Paper;
+    let s = Scenario::new(file, "teams-5094 with P").unwrap();
+    let p = plan(&s, Method::Voronoi);
+    assert!(p.ok(), "{}", p.status());
+    let sim = simulate(&s, &p);
+    let replanned = sim
+        .events
+        .iter()
+        .filter(|e| matches!(e.kind, EventKind::Replanned { .. }))
+        .count();
+    assert!(replanned >= 1, "the pop-up must be replanned around");
+    assert!(sim.status.is_ok(), "{}", sim.status);
+    assert!(simultaneous(&sim), "{}", sim.status);
+    assert!(crate::twin::track_breaches(&s, &sim).is_empty());
 }
 
 /// The random team pop-ups of the two tests above flown with `model`: the team replannings

@@ -80,6 +80,15 @@ pub fn length_to_circle(path: &[P], c: P, r: f64) -> Option<f64> {
     None
 }
 
+/// `s` planned by `method`, asserted OK and clean by [`plan_violations`] on its plan.json.
+pub fn assert_planned_clean(s: &Scenario, method: coplan::scenario::Method) -> coplan::plan::Plan {
+    let p = coplan::plan::plan(s, method);
+    assert!(p.ok(), "{}: {}", s.name(), p.status());
+    let json: Value = serde_json::from_str(&coplan::report::plan_json(s, &p)).unwrap();
+    assert_eq!(plan_violations(s, &json), Vec::<String>::new());
+    p
+}
+
 /// Every hard constraint an OK plan.json breaks: paths start at their vehicle and end at their
 /// target, stay in the area, out of every known critical area and obstacle by `[planner]
 /// clearance_m`, are flyable at the minimum turn radius to the entry point, at a speed in the

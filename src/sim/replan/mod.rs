@@ -331,7 +331,7 @@ impl Sim<'_> {
     /// that put flyability before the danger area. When that fails too, the affected
     /// members fly their first new path; TOT* stays (the status says so when they miss it),
     /// unless one member is left flying, whose TOT* moves as little as its speed envelope
-    /// along its track needs ([`Self::tot_on_track`]). An
+    /// along its track needs ([`Sim::tot_on_tracks`]). An
     /// affected member with no path around the pop-up is sent home. Returns the members
     /// given paths, the replanners used and TOT*, or `None` when none is left flying.
     fn replan_team(
@@ -422,41 +422,19 @@ impl Sim<'_> {
                         used.push(o[0].how);
                     }
                 }
-                let tot = self.tot_on_track(k, &members);
+                let old = self.teams[k].tot_s;
+                let paths: Vec<Polyline> = members
+                    .iter()
+                    .map(|&v| self.flights[v].remaining())
+                    .collect();
+                let tot = self
+                    .tot_on_tracks(target, &members, &paths, old)
+                    .unwrap_or(old);
                 self.teams[k].tot_s = tot;
                 (used, tot)
             }
         };
         Some((members, used, tot))
-    }
-
-    /// TOT* for team `k` when its flying `members` fly paths no timing stage matched (see
-    /// [`Self::replan_team`]). With one member left flying and none arrived, the time nearest
-    /// the team's TOT* that its speed envelope reaches along the track it flies to its
-    /// detection circle ([`Self::track_to_entry_m`]: corners it cannot turn are rounded as
-    /// flown), [`ENVELOPE_MARGIN`] inside each end. Otherwise, or when the track does not
-    /// reach the circle, the team's TOT* as it was. [found by the campaign: mixed-3356, U1
-    /// alone for T1 and 6 s from its circle when P12 appeared, was offered only paths with
-    /// corners tighter than R_min; it flew the first, too short for the old TOT* even at v_min,
-    /// and arrived 2 s early.]
-    fn tot_on_track(&self, k: usize, members: &[VehicleIx]) -> f64 {
-        let team = &self.teams[k];
-        let arrived = team
-            .members
-            .iter()
-            .any(|&m| self.flights[m].phase == Phase::Arrived);
-        // With several members flying, TOT* is what keeps them together, and the law of each
-        // steers by it already: it stays (no campaign case asked for more).
-        let (&[v], false) = (members, arrived) else {
-            return team.tot_s;
-        };
-        let Some(left) = self.track_to_entry_m(v, &self.flights[v].remaining()) else {
-            return team.tot_s;
-        };
-        let speed = self.vehicle(v).speed_mps;
-        let earliest = self.t + left / (speed.max * (1.0 - ENVELOPE_MARGIN));
-        let latest = self.t + left / (speed.min * (1.0 + ENVELOPE_MARGIN));
-        team.tot_s.clamp(earliest, latest.max(earliest))
     }
 
     /// [`flyable_leaving`] for flying vehicle `v` from its current heading to its target.
@@ -470,11 +448,6 @@ impl Sim<'_> {
         )
     }
 }
-
-/// Share of each end of a member's speed envelope that [`Sim::tot_on_track`] keeps in
-/// hand: the time-to-go law steers its speed by the reference's length, not the track's, and
-/// needs room to make up the difference.
-const ENVELOPE_MARGIN: f64 = 0.02;
 
 /// `offers` with every path that an earlier offer already has left out (the first offer of a
 /// path keeps its replanner). The rebuilt roadmap's k paths can coincide once eased from the
