@@ -56,12 +56,28 @@ pub fn depart(
         })
         .collect();
     turns.sort_by(|a, b| a.2.total_cmp(&b.2));
-    let admitted = turns.iter().position(|(arc, j, _)| {
-        let mut leg = arc.clone();
-        leg.push(p[*j]);
-        admits(&Polyline::new(leg))
-    });
-    let chosen = admitted.or((!turns.is_empty()).then_some(0));
+    let admitted: Vec<usize> = (0..turns.len())
+        .filter(|&k| {
+            let (arc, j, _) = &turns[k];
+            let mut leg = arc.clone();
+            leg.push(p[*j]);
+            admits(&Polyline::new(leg))
+        })
+        .collect();
+    // Of the admitted turns, the shortest whose leg meets the path at a corner that can be
+    // flown at `radius_m` [mixed-4558: the shortest admitted leg, 7.5 km, met a vertex 200 m
+    // before the next at 62°, a corner for a 166 m radius against 351 m, and the field's only
+    // candidate was dropped]; else the shortest admitted.
+    let smooth = |&&k: &&usize| {
+        let (arc, j, _) = &turns[k];
+        joins_smoothly(*arc.last().unwrap_or(&start), p, *j, radius_m)
+    };
+    let chosen = admitted
+        .iter()
+        .find(smooth)
+        .or(admitted.first())
+        .copied()
+        .or((!turns.is_empty()).then_some(0));
     chosen
         .map(|k| {
             let (arc, j, _) = turns.swap_remove(k);
@@ -75,6 +91,24 @@ pub fn depart(
                 Polyline::new(arc)
             },
         )
+}
+
+/// The corner at `p[j]` where a leg from `from` meets the rest of `p` can be flown at
+/// `radius_m` by the fillet criterion of [`super::flyable_radius`]: the leg holds the whole
+/// fillet's tangent (the arc before it ends tangent to it), the segment after shares its
+/// length with the corner at `p[j + 1]` in proportion to their demands.
+fn joins_smoothly(from: Point, p: &[Point], j: usize, radius_m: f64) -> bool {
+    let Some(&next) = p.get(j + 1) else {
+        return true;
+    };
+    let mut local = vec![from, p[j], next];
+    local.extend(p.get(j + 2).copied());
+    let half_tan = corner_half_tangents_leaving(&local, None);
+    let fits = |k: usize| {
+        let demand = half_tan[k] + half_tan[k + 1];
+        demand <= 1e-12 || local[k].distance(local[k + 1]) / demand >= radius_m * (1.0 - 1e-6)
+    };
+    fits(0) && fits(1)
 }
 
 /// Length of `path`'s departure turn as [`depart`] builds it for `heading_rad` and

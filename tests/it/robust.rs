@@ -662,6 +662,17 @@ fn a_departure_turn_that_loops_round_is_not_taken_when_a_short_one_exists() {
 }
 
 #[test]
+fn a_departure_leg_meets_the_path_at_a_corner_the_vehicle_can_turn() {
+    // Found by the campaign on seeds 4200..4600 (mixed-4558, field): U1 starts 304 m below
+    // the area's top edge heading 105° and must loop left to its streamline, which runs
+    // south-west. The shortest departure leg clear of the hazards (7.5 km) met the
+    // streamline 200 m before its next vertex at 62°, a corner for a 166 m radius against
+    // U1's 351 m, and the field's only candidate was dropped. The departure now prefers a
+    // leg whose corner can be flown.
+    crate::twin::assert_planned_clean(&generate(Family::Mixed, 4558), Method::Field);
+}
+
+#[test]
 fn a_shallow_approach_to_the_entry_point_does_not_arrive_early() {
     // Found by the campaign (teams-11, mixed-8): the flown reference rounded the corner at
     // the entry point, crossed the detection circle before it and arrived 1.1–1.3 s early;
