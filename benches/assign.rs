@@ -42,6 +42,7 @@ fn instance(vehicles: usize, targets: usize, k: usize) -> AssignProblem {
             priority: 1.0,
             team_min: 2,
             team_max: 4,
+            excluded: Vec::new(),
         })
         .collect();
     AssignProblem {

@@ -611,35 +611,57 @@ fn close_late_windows(
 }
 
 /// Caps in `problem` the team of every target whose entry points could not be spread and that
-/// can lose a member, a quarter smaller (rounded up, at least one member); the note saying
-/// so, None when no team was capped.
+/// can lose a member, a quarter smaller (rounded up, at least one member); a team that cannot
+/// (at its `team_min`) is excluded as a set, so that the assignment must change at least one
+/// of its members: timing spreads a team's entries over its own members' candidates alone, so
+/// that set fails again as a team of its own (larger teams containing it are excluded too,
+/// though they spread to other angles: a fallback, like the caps) [teams-4432, field: T2's
+/// two members come in the same way, and the Voronoi plan sends another vehicle with one of
+/// them]. The note saying so, None when no team changed.
 fn cap_crowded_teams(
     scenario: &Scenario,
     problem: &mut AssignProblem,
     teams: &[TimedTeam],
 ) -> Option<String> {
     let mut capped = Vec::new();
+    let mut excluded = Vec::new();
     for t in teams
         .iter()
         .filter(|t| t.status == TeamStatus::EntryCrowded)
     {
         let target = &mut problem.targets[t.target.0];
+        let id = &scenario.targets()[t.target].id;
         let n = t.vehicles.len() as u32;
         let cap = n.saturating_sub(n.div_ceil(4)).max(target.team_min).max(1);
         if cap < n {
             target.team_max = cap;
-            capped.push(format!(
-                "{} from {n} to {cap}",
-                scenario.targets()[t.target].id
-            ));
+            capped.push(format!("{id} from {n} to {cap}"));
+        } else if n > 1 && !target.excluded.contains(&t.vehicles) {
+            target.excluded.push(t.vehicles.clone());
+            let members: Vec<&str> = t
+                .vehicles
+                .iter()
+                .map(|&v| scenario.vehicles()[v].id.0.as_str())
+                .collect();
+            excluded.push(format!("{} at {id}", members.join(" and ")));
         }
     }
-    (!capped.is_empty()).then(|| {
+    let mut changes = Vec::new();
+    if !capped.is_empty() {
+        changes.push(format!("the teams capped: {}", capped.join(", ")));
+    }
+    if !excluded.is_empty() {
+        changes.push(format!(
+            "these members kept from being teamed again: {}",
+            excluded.join(", ")
+        ));
+    }
+    (!changes.is_empty()).then(|| {
         format!(
             "entry points could not be spread {}° apart; the assignment was solved again with \
-             the teams capped: {}",
+             {}",
             scenario.planner().timing.entry_separation_deg,
-            capped.join(", ")
+            changes.join("; ")
         )
     })
 }

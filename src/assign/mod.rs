@@ -222,6 +222,7 @@ impl AssignProblem {
                 priority: t.priority,
                 team_min: t.team_min,
                 team_max: t.team_max.unwrap_or(n as u32),
+                excluded: Vec::new(),
             })
             .collect();
         Self {

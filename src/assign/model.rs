@@ -50,6 +50,11 @@ pub struct AssignTarget {
     pub team_min: u32,
     /// Largest team.
     pub team_max: u32,
+    /// Member sets the team may not contain together (each: Σ of their options at this
+    /// target ≤ its size − 1). The plan adds one for a team at its `team_min` whose entry
+    /// points timing could not spread (see `plan::cap_crowded_teams`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub excluded: Vec<Vec<VehicleIx>>,
 }
 
 /// The assignment problem in plain data (tests and other tools build it directly).
@@ -225,6 +230,17 @@ fn team_rows(
         slots.push((z, 1.0));
     }
     m.row(format!("slots_t{j}"), slots, Sense::Eq, 0.0);
+    for (k, set) in target.excluded.iter().enumerate() {
+        let row: Vec<(usize, f64)> = members
+            .iter()
+            .filter(|&&i| set.contains(&p.options[i].vehicle))
+            .map(|&i| (x[i], 1.0))
+            .collect();
+        if !row.is_empty() {
+            let rhs = set.len().saturating_sub(1) as f64;
+            m.row(format!("excluded_t{j}_{k}"), row, Sense::Le, rhs);
+        }
+    }
 }
 
 /// Timing compatibility without big-M: the team's time over target is one of the members'

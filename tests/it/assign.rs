@@ -22,13 +22,14 @@ pub fn random_problem_of(
 ) -> AssignProblem {
     let vehicles = 2 + (next() % (max_vehicles - 1)) as usize;
     let n_targets = 1 + (next() % max_targets) as usize;
-    let targets = (0..n_targets)
+    let mut targets: Vec<AssignTarget> = (0..n_targets)
         .map(|_| {
             let team_min = 1 + (next() % 2) as u32;
             AssignTarget {
                 priority: 1.0 + (next() % 3) as f64,
                 team_min,
                 team_max: team_min + (next() % 3) as u32,
+                excluded: Vec::new(),
             }
         })
         .collect();
@@ -46,6 +47,13 @@ pub fn random_problem_of(
                     window_s: [depart + length_m / 80.0, depart + length_m / 50.0],
                 });
             }
+        }
+    }
+    // Every other target keeps U1 and U2 from being teamed there (no draws from `next`, so
+    // the rest of each instance is as before).
+    for (t, target) in targets.iter_mut().enumerate() {
+        if (vehicles + t) % 2 == 0 {
+            target.excluded.push(vec![VehicleIx(0), VehicleIx(1)]);
         }
     }
     AssignProblem {
@@ -91,6 +99,11 @@ pub fn evaluate(p: &AssignProblem, o: &AssignOptions, choice: &[Option<usize>]) 
             continue;
         }
         if n < t.team_min || n > t.team_max {
+            return None;
+        }
+        let teamed =
+            |set: &Vec<VehicleIx>| set.iter().all(|v| members.iter().any(|m| m.vehicle == *v));
+        if t.excluded.iter().any(teamed) {
             return None;
         }
         let (lo, hi) = members.iter().fold((f64::MIN, f64::MAX), |(l, h), m| {
@@ -313,6 +326,7 @@ fn equals_kuhn_munkres_on_200_one_to_one_instances() {
                 priority: 1.0,
                 team_min: 1,
                 team_max: 1,
+                excluded: Vec::new(),
             })
             .collect();
         let p = AssignProblem {
@@ -368,6 +382,7 @@ fn infeasible_instances_are_a_status() {
             priority: 1.0,
             team_min: 4,
             team_max: 5,
+            excluded: Vec::new(),
         }],
         options: (0..3)
             .map(|v| option(v, 0, 10_000.0, 1.0, [125.0, 200.0]))
@@ -384,6 +399,7 @@ fn infeasible_instances_are_a_status() {
             priority: 1.0,
             team_min: 2,
             team_max: 2,
+            excluded: Vec::new(),
         }],
         options: vec![
             option(0, 0, 8000.0, 1.0, [100.0, 120.0]),
@@ -481,6 +497,7 @@ fn symmetric_fleet_ties_give_an_integral_optimum() {
             priority: 1.0,
             team_min: 1,
             team_max: 1,
+            excluded: Vec::new(),
         })
         .collect();
     let p = AssignProblem {

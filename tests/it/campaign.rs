@@ -502,7 +502,7 @@ fn a_plan_entering_at_a_vertex_on_the_circle_is_timed_to_that_entry() {
     // on T2's detection circle, and the entry was missed to round-off (geom's
     // `a_path_entering_at_a_vertex_on_the_circle_enters_there`): the plan said ok, the twin
     // found U1 arriving at 127.2 s against TOT* 153.6 s.
-    crate::twin::assert_planned_clean(&generate(Family::Teams, 3687), Method::Voronoi);
+    crate::twin::planned_clean(&generate(Family::Teams, 3687), Method::Voronoi);
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 use crate::cli::{coplan, tempdir};
 use crate::support::{BASE, assert_single, base_file, issues, report_of};
-use crate::twin::plan_violations;
+use crate::twin::{plan_violations, planned_clean};
 use coplan::generator::{Family, generate};
 use coplan::geom::{Point, Polyline};
 use coplan::plan::plan;
@@ -515,20 +515,6 @@ fn voronoi_flight(s: &Scenario) -> coplan::sim::Simulation {
     coplan::sim::simulate(s, &p)
 }
 
-/// Plans `s` with `method`, which must be OK and pass the twin.
-fn planned_clean(s: &Scenario, method: Method) -> coplan::plan::Plan {
-    let p = plan(s, method);
-    assert!(p.ok(), "{} {method:?}: {}", s.name(), p.status());
-    let json = serde_json::from_str(&coplan::report::plan_json(s, &p)).unwrap();
-    assert_eq!(
-        plan_violations(s, &json),
-        Vec::<String>::new(),
-        "{}",
-        s.name()
-    );
-    p
-}
-
 /// Plans `s` with `method`, checks it with the twin, flies it and returns the arrival spread
 /// of every team, s.
 fn planned_and_flown(s: &Scenario, method: Method) -> Vec<f64> {
@@ -631,6 +617,49 @@ fn a_vehicle_that_cannot_wait_for_its_team_is_assigned_again() {
 }
 
 #[test]
+fn a_team_at_its_minimum_whose_entries_cannot_be_spread_is_assigned_other_members() {
+    // Found by the campaigns: the other method planned each one, but this one's assignment
+    // teamed two vehicles whose candidates all come in the same way, the team was at its
+    // team_min of 2 (no cap helps), and timing failed the plan (teams-4432 on seeds
+    // 4200..4600, field: U1 and U5 at T2; teams-3500 on 3400..3800, Voronoi: U1 and U2 at
+    // T2). The assignment is now solved again with that pair kept apart.
+    for (seed, method, pair) in [
+        (4432, Method::Field, ["U1", "U5"]),
+        (3500, Method::Voronoi, ["U1", "U2"]),
+    ] {
+        let s = generate(Family::Teams, seed);
+        let p = planned_clean(&s, method);
+        let t2 = p
+            .teams
+            .iter()
+            .find(|t| s.targets()[t.target].id.0 == "T2")
+            .unwrap();
+        let ids: Vec<&str> = t2
+            .members
+            .iter()
+            .map(|m| s.vehicles()[m.vehicle].id.0.as_str())
+            .collect();
+        assert!(
+            !pair.iter().all(|v| ids.contains(v)),
+            "{}: T2 is {ids:?}",
+            s.name()
+        );
+        let assign = p
+            .stages
+            .iter()
+            .find(|st| st.name.as_str() == "assign")
+            .unwrap();
+        let wanted = format!("{} and {} at T2", pair[0], pair[1]);
+        assert!(
+            assign.notes.iter().any(|n| n.contains(&wanted)),
+            "{}: {:?}",
+            s.name(),
+            assign.notes
+        );
+    }
+}
+
+#[test]
 fn a_short_stretch_after_a_departure_turn_is_found_not_given_up() {
     // Found by the campaign (mixed-8): with the departure turn pinned, the stretch nudged
     // its fixed points within the solver's tolerance and the turn fell 0.4 m below the
@@ -669,7 +698,7 @@ fn a_departure_leg_meets_the_path_at_a_corner_the_vehicle_can_turn() {
     // streamline 200 m before its next vertex at 62°, a corner for a 166 m radius against
     // U1's 351 m, and the field's only candidate was dropped. The departure now prefers a
     // leg whose corner can be flown.
-    crate::twin::assert_planned_clean(&generate(Family::Mixed, 4558), Method::Field);
+    planned_clean(&generate(Family::Mixed, 4558), Method::Field);
 }
 
 #[test]

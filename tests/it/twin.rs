@@ -81,11 +81,16 @@ pub fn length_to_circle(path: &[P], c: P, r: f64) -> Option<f64> {
 }
 
 /// `s` planned by `method`, asserted OK and clean by [`plan_violations`] on its plan.json.
-pub fn assert_planned_clean(s: &Scenario, method: coplan::scenario::Method) -> coplan::plan::Plan {
+pub fn planned_clean(s: &Scenario, method: coplan::scenario::Method) -> coplan::plan::Plan {
     let p = coplan::plan::plan(s, method);
-    assert!(p.ok(), "{}: {}", s.name(), p.status());
+    assert!(p.ok(), "{} {method:?}: {}", s.name(), p.status());
     let json: Value = serde_json::from_str(&coplan::report::plan_json(s, &p)).unwrap();
-    assert_eq!(plan_violations(s, &json), Vec::<String>::new());
+    assert_eq!(
+        plan_violations(s, &json),
+        Vec::<String>::new(),
+        "{}",
+        s.name()
+    );
     p
 }
 
