@@ -187,8 +187,10 @@ impl Sim<'_> {
     }
 
     /// TOT* of `members` (flying to `target`) matched by the timing stage over `offers`,
-    /// from the current state. A vehicle inside the clearance margin (tracking may put it
-    /// there) cannot keep the margin: its state is then timed without it.
+    /// from the current state, and checked against the tracks the members will fly
+    /// ([`Self::tot_on_tracks`]: moved when a track cannot make it, Err when the tracks
+    /// cannot meet). A vehicle inside the clearance margin (tracking may put it there) cannot
+    /// keep the margin: its state is then timed without it.
     pub(super) fn rematch_team(
         &self,
         members: &[VehicleIx],

@@ -330,8 +330,8 @@ impl Sim<'_> {
     /// over the full sets, the `affected` offers are tried; then (either scope) the offers
     /// that put flyability before the danger area. When that fails too, the affected
     /// members fly their first new path; TOT* stays (the status says so when they miss it),
-    /// unless one member is left flying, whose TOT* moves as little as its speed envelope
-    /// along its track needs ([`Sim::tot_on_tracks`]). An
+    /// unless the members' tracks cannot make it and can meet at another time, the nearest
+    /// of which it moves to ([`Sim::tot_on_tracks`]). An
     /// affected member with no path around the pop-up is sent home. Returns the members
     /// given paths, the replanners used and TOT*, or `None` when none is left flying.
     fn replan_team(
