@@ -6,6 +6,7 @@
 
 use super::{Phase, Replanner, Sim, SimTeam, Strategies};
 use crate::candidates::{Candidate, Source, normalise_costs};
+use crate::cost::TimeWindow;
 use crate::geom::Polyline;
 use crate::scenario::{Method, Scenario, TargetIx, VehicleIx};
 use crate::solve_log;
@@ -265,9 +266,12 @@ impl Sim<'_> {
             windows.iter().fold(
                 (f64::NEG_INFINITY, f64::INFINITY),
                 |(lo, hi), &(departs, left, speed)| {
-                    let earliest = departs + left / (speed.max * (1.0 - margin));
-                    let latest = departs + left / (speed.min * (1.0 + margin));
-                    (lo.max(earliest), hi.min(latest))
+                    let w = TimeWindow::new(
+                        left,
+                        speed.min * (1.0 + margin),
+                        speed.max * (1.0 - margin),
+                    );
+                    (lo.max(departs + w.earliest_s), hi.min(departs + w.latest_s))
                 },
             )
         };
