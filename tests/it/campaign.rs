@@ -529,6 +529,8 @@ fn a_pop_up_entered_before_anyone_detected_it_is_explained_and_the_track_shows_i
         "{status}"
     );
     assert!(crate::twin::every_problem_explained(&sim), "{status}");
+    // The campaign's own check, from the tracks and events alone, finds it unavoidable too.
+    assert!(seen_from_inside(&s, &sim), "{status}");
     let p43 = s.threats().iter().find(|t| t.id.0 == "P43").unwrap();
     let u3 = sim
         .flights
