@@ -49,6 +49,23 @@ fn steady(c: &mut Criterion) {
             &grid,
             |b, grid| b.iter(|| field::steady_field(grid, &s.planner().field)),
         );
+        if grid.len() >= field::HELPER_MIN_CELLS {
+            // The same solve (hierarchy build included) with a helper thread on the second
+            // core: the same bits.
+            let opts = &s.planner().field;
+            let gamma = opts.gamma(grid.cell_m);
+            let max_iter = 200;
+            g.bench_with_input(
+                BenchmarkId::from_parameter(format!("{n}x{n} with a helper thread")),
+                &grid,
+                |b, grid| {
+                    b.iter(|| {
+                        let solver = SteadySolver::new(grid, gamma).with_helper(true);
+                        solver.solve(grid, None, opts.tolerance, max_iter)
+                    })
+                },
+            );
+        }
         let (f, stats) = field::steady_field(&grid, &s.planner().field);
         let check = relative_residual(&grid, &f.u, 0.0);
         println!(

@@ -13,6 +13,18 @@ pub fn cores() -> usize {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
+thread_local! {
+    /// Whether this thread is one of [`on_all_cores`]' workers.
+    static IN_WORKER: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether work on this thread may take a second core for itself: there are at least two,
+/// and this thread is not one of [`on_all_cores`]' workers (which already keep every core
+/// busy: a campaign plans many scenarios at once).
+pub fn core_to_spare() -> bool {
+    cores() >= 2 && !IN_WORKER.with(|w| w.get())
+}
+
 /// A scoped thread's result; a worker panic is a bug, re-raised rather than lost.
 pub fn join<T>(handle: std::thread::ScopedJoinHandle<'_, T>) -> T {
     handle
@@ -33,6 +45,7 @@ pub fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -
         let handles: Vec<_> = (0..threads)
             .map(|_| {
                 scope.spawn(|| {
+                    IN_WORKER.with(|w| w.set(true));
                     let mut mine = Vec::new();
                     loop {
                         let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -53,4 +66,15 @@ pub fn on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -
             r
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_worker_of_on_all_cores_has_a_core_to_spare() {
+        let spare = on_all_cores(&[0; 8], |_| core_to_spare());
+        assert!(spare.iter().all(|&s| !s), "{spare:?}");
+    }
 }

@@ -10,7 +10,7 @@ use super::{
 use crate::candidates::{Candidate, Source, near_duplicate, normalise_costs};
 use crate::cost::Radar;
 use crate::geom::{KeepOut, Point, Polyline};
-use crate::parallel::{cores, join, on_all_cores};
+use crate::parallel::{core_to_spare, cores, join, on_all_cores};
 use crate::progress::{Meter, Task};
 use crate::scenario::{Scenario, Target, TargetId, Vehicle, VehicleId};
 use crate::solve_log;
@@ -128,19 +128,24 @@ pub fn generate(scenario: &Scenario) -> FieldCandidates {
             )
         });
         let t = Instant::now();
+        // Without snapshots the other core has nothing to do until the steady fields are
+        // ready: their solves may take it.
+        let core_idle = snapshot_steps.iter().all(Vec::is_empty) && core_to_spare();
         // One hierarchy per target: its steady field and every vehicle's sink field.
         let solved: Vec<TargetSolve> = grids
             .iter()
             .zip(targets)
             .map(|(grid, target)| {
-                let solver = SteadySolver::new(grid, ctx.opts().gamma(grid.cell_m));
+                let solver =
+                    SteadySolver::new(grid, ctx.opts().gamma(grid.cell_m)).with_helper(core_idle);
                 let (steady, stats) = solve_log::about(&target.id.0, || {
                     steady_field_with(&solver, grid, None, ctx.opts())
                 })
                 .expect("the solver of the grid itself");
                 meter.add(1);
                 TargetSolve {
-                    solver,
+                    // The sink fields run on every core at once: no helper for them.
+                    solver: solver.with_helper(false),
                     steady,
                     stats,
                 }

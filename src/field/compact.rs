@@ -15,8 +15,10 @@
 //! coefficients and stay 0. Every kernel does the arithmetic of the natural-order one in the
 //! same order, so the cycle's result is unchanged bit for bit.
 
+use super::duo::{Duo, Shared, spin_until};
 use super::multigrid::{Level, Real, wavefront};
 use super::wide::wide_kernel;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A level's 5-point operator in red–black order (see the module docs).
 #[derive(Debug, Clone)]
@@ -122,12 +124,7 @@ impl Compact {
     /// Writes a natural-order field of this level into its slots (the outer ring, 0, is
     /// left out: those slots stay 0).
     pub fn pack(&self, natural: &[Real], v: &mut [Real]) {
-        pack_level(self, natural, v);
-    }
-
-    /// Reads this level's slots into a natural-order field (the outer ring is not written).
-    pub fn unpack(&self, v: &[Real], natural: &mut [Real]) {
-        unpack_level(self, v, natural);
+        pack_rows(self, natural, Shared::new(v), 1, self.ny - 1);
     }
 
     /// The first slot of row j in `colour`'s array (row j's slots run to the next row's).
@@ -178,17 +175,30 @@ impl Compact {
     fn relax(&self, b: &[Real], x: &mut [Real], colour: usize, m0: usize, m1: usize, zero: bool) {
         let (lo, hi) = x.split_at_mut(self.half);
         let (cur, other) = if colour == 0 { (lo, &*hi) } else { (hi, &*lo) };
+        let neighbours = (!zero).then(|| self.neighbours(other, colour, m0, m1));
+        self.relax_run(b, &mut cur[m0..m1], neighbours, colour, m0);
+    }
+
+    /// Gauss–Seidel on `cur`, the slots m0.. of `colour`, from their `neighbours` (`None`:
+    /// taken as 0).
+    #[inline(always)]
+    fn relax_run(
+        &self,
+        b: &[Real],
+        cur: &mut [Real],
+        neighbours: Option<Neighbours<'_>>,
+        colour: usize,
+        m0: usize,
+    ) {
         let own = colour * self.half;
-        let mine = own + m0..own + m1;
-        let cur = &mut cur[m0..m1];
+        let mine = own + m0..own + m0 + cur.len();
         let (rhs, inv) = (&b[mine.clone()], &self.inv[mine.clone()]);
-        if zero {
+        let Some(x) = neighbours else {
             for (c, (&r, &d)) in cur.iter_mut().zip(rhs.iter().zip(inv)) {
                 *c = d * r;
             }
             return;
-        }
-        let x = self.neighbours(other, colour, m0, m1);
+        };
         if self.uniform.is_some() {
             // The finest level's arithmetic: rhs + west + east + south + north.
             for s in 0..cur.len() {
@@ -252,30 +262,41 @@ wide_kernel! {
 wide_kernel! {
     /// [`Compact::residual`]: one run over each colour's interior rows.
     fn compact_residual(level: &Compact, b: &[Real], x: &[Real], res: &mut [Real]) {
-        let half = level.half;
         for colour in 0..2 {
             let (m0, m1) = level.interior_rows(colour);
-            let (own, other) = if colour == 0 { (0, half) } else { (half, 0) };
-            let nb = level.neighbours(&x[other..other + half], colour, m0, m1);
-            let mine = own + m0..own + m1;
-            let xc = &x[mine.clone()];
-            if let Some(d) = level.uniform {
-                let (inv, rhs, out) = (&level.inv[mine.clone()], &b[mine.clone()], &mut res[mine]);
-                for s in 0..out.len() {
-                    let v = d * xc[s] - (nb.west[s] + nb.east[s] + nb.south[s] + nb.north[s]);
-                    out[s] = rhs[s] - if inv[s] > 0.0 { v } else { 0.0 };
-                }
-                continue;
-            }
-            let (dg, rhs) = (&level.diag[mine.clone()], &b[mine.clone()]);
-            let (cw, ce) = (&level.west[mine.clone()], &level.east[mine.clone()]);
-            let (cs, cn) = (&level.south[mine.clone()], &level.north[mine.clone()]);
-            let out = &mut res[mine];
+            let own = colour * level.half;
+            level.residual_run(b, x, colour, m0, &mut res[own + m0..own + m1]);
+        }
+    }
+}
+
+impl Compact {
+    /// `out` = (b − A·x) on the slots m0.. of `colour`.
+    #[inline(always)]
+    fn residual_run(&self, b: &[Real], x: &[Real], colour: usize, m0: usize, out: &mut [Real]) {
+        let (half, m1) = (self.half, m0 + out.len());
+        let (own, other) = if colour == 0 { (0, half) } else { (half, 0) };
+        let nb = self.neighbours(&x[other..other + half], colour, m0, m1);
+        let mine = own + m0..own + m1;
+        let (xc, rhs) = (&x[mine.clone()], &b[mine.clone()]);
+        if let Some(d) = self.uniform {
+            let inv = &self.inv[mine];
             for s in 0..out.len() {
-                let ax = dg[s] * xc[s] - cw[s] * nb.west[s] - ce[s] * nb.east[s] - cs[s] * nb.south[s]
-                    - cn[s] * nb.north[s];
-                out[s] = rhs[s] - ax;
+                let v = d * xc[s] - (nb.west[s] + nb.east[s] + nb.south[s] + nb.north[s]);
+                out[s] = rhs[s] - if inv[s] > 0.0 { v } else { 0.0 };
             }
+            return;
+        }
+        let dg = &self.diag[mine.clone()];
+        let (cw, ce) = (&self.west[mine.clone()], &self.east[mine.clone()]);
+        let (cs, cn) = (&self.south[mine.clone()], &self.north[mine]);
+        for s in 0..out.len() {
+            let ax = dg[s] * xc[s]
+                - cw[s] * nb.west[s]
+                - ce[s] * nb.east[s]
+                - cs[s] * nb.south[s]
+                - cn[s] * nb.north[s];
+            out[s] = rhs[s] - ax;
         }
     }
 }
@@ -293,17 +314,16 @@ impl Compact {
 /// Writes a natural-order row of `level` (nx cells) into its slots: the even and the odd
 /// cells each to one run (a deinterleave of pairs, which vectorises).
 #[inline(always)]
-fn pack_row(level: &Compact, j: usize, natural: &[Real], v: &mut [Real]) {
+fn pack_row(level: &Compact, j: usize, natural: &[Real], v: Shared<'_, Real>) {
     let natural = &natural[..level.nx];
-    let (even, odd) = (level.slot(0, j), level.slot(1, j));
-    let pairs = natural.len() / 2;
-    let (e, o) = two_runs_mut(v, even, odd, pairs);
+    // SAFETY: row j's slots, which only this call touches (the callers split by rows).
+    let (e, o) = unsafe { level.row_runs(v, j) };
     for ((pair, e), o) in natural.chunks_exact(2).zip(e.iter_mut()).zip(o.iter_mut()) {
         *e = pair[0];
         *o = pair[1];
     }
     if natural.len() % 2 == 1 {
-        v[even + pairs] = natural[natural.len() - 1];
+        e[natural.len() / 2] = natural[natural.len() - 1];
     }
 }
 
@@ -324,33 +344,46 @@ fn unpack_row(level: &Compact, j: usize, v: &[Real], natural: &mut [Real]) {
     }
 }
 
-/// The runs v[a..a + n] and v[b..b + n], which do not overlap, both mutable.
-fn two_runs_mut(v: &mut [Real], a: usize, b: usize, n: usize) -> (&mut [Real], &mut [Real]) {
-    if a < b {
-        let (lo, hi) = v.split_at_mut(b);
-        (&mut lo[a..a + n], &mut hi[..n])
-    } else {
-        let (lo, hi) = v.split_at_mut(a);
-        (&mut hi[..n], &mut lo[b..b + n])
+impl Compact {
+    /// Row j's slots of its even cells (i = 0, 2, …) and of its odd cells, to write.
+    ///
+    /// # Safety
+    /// No other thread touches row j's slots of `v` while the slices live.
+    #[inline(always)]
+    unsafe fn row_runs<'a>(
+        &self,
+        v: Shared<'a, Real>,
+        j: usize,
+    ) -> (&'a mut [Real], &'a mut [Real]) {
+        let (even, odd) = (self.slot(0, j), self.slot(1, j));
+        // SAFETY: the two runs are disjoint (two colours); the caller owns the row.
+        unsafe {
+            (
+                v.write(even..even + self.nx.div_ceil(2)),
+                v.write(odd..odd + self.nx / 2),
+            )
+        }
     }
 }
 
 wide_kernel! {
-    /// [`Compact::pack`].
-    fn pack_level(level: &Compact, natural: &[Real], v: &mut [Real]) {
+    /// [`Compact::pack`] of rows j0..j1.
+    fn pack_rows(level: &Compact, natural: &[Real], v: Shared<'_, Real>, j0: usize, j1: usize) {
         let nx = level.nx;
-        for j in 1..level.ny - 1 {
+        for j in j0..j1 {
             pack_row(level, j, &natural[j * nx..(j + 1) * nx], v);
         }
     }
 }
 
 wide_kernel! {
-    /// [`Compact::unpack`].
-    fn unpack_level(level: &Compact, v: &[Real], natural: &mut [Real]) {
+    /// [`Compact::unpack`] of rows j0..j1.
+    fn unpack_rows(level: &Compact, v: &[Real], natural: Shared<'_, Real>, j0: usize, j1: usize) {
         let nx = level.nx;
-        for j in 1..level.ny - 1 {
-            unpack_row(level, j, v, &mut natural[j * nx..(j + 1) * nx]);
+        for j in j0..j1 {
+            // SAFETY: row j of `natural`, which only this call writes (split by rows).
+            let row = unsafe { natural.write(j * nx..(j + 1) * nx) };
+            unpack_row(level, j, v, row);
         }
     }
 }
@@ -360,13 +393,13 @@ wide_kernel! {
 /// natural-order kernel (one cell of each pair on the fine ring on the far side of an odd
 /// interior, whose residual is 0); then packed into `coarse_b`.
 #[inline(always)]
-fn restrict_rows(
+fn restrict_row(
     lo: (&[Real], &[Real]),
     up: (&[Real], &[Real]),
     coarse: &Compact,
     cj: usize,
     row: &mut [Real],
-    coarse_b: &mut [Real],
+    coarse_b: Shared<'_, Real>,
 ) {
     let out = &mut row[1..coarse.nx - 1];
     let n = out.len();
@@ -378,33 +411,42 @@ fn restrict_rows(
 }
 
 wide_kernel! {
-    /// coarse_b = Pᵀ·res from a compact level: the cells 2ci − 1 (odd) and 2ci (even) of a
-    /// fine row are each one run of slots.
-    pub fn restrict_compact(fine: &Compact, res: &[Real], coarse: &Compact, coarse_b: &mut [Real]) {
+    /// coarse_b = Pᵀ·res on the coarse rows cj0..cj1, from a compact level: the cells
+    /// 2ci − 1 (odd) and 2ci (even) of a fine row are each one run of slots.
+    fn restrict_rows(
+        fine: &Compact,
+        res: &[Real],
+        coarse: &Compact,
+        coarse_b: Shared<'_, Real>,
+        cj0: usize,
+        cj1: usize,
+    ) {
         let mut row = vec![0.0; coarse.nx];
-        for cj in 1..coarse.ny - 1 {
+        for cj in cj0..cj1 {
             let pairs = |j: usize| (fine.run(res, j, 1), &fine.run(res, j, 0)[1..]);
-            restrict_rows(pairs(2 * cj - 1), pairs(2 * cj), coarse, cj, &mut row, coarse_b);
+            restrict_row(pairs(2 * cj - 1), pairs(2 * cj), coarse, cj, &mut row, coarse_b);
         }
     }
 }
 
 wide_kernel! {
-    /// x += α·P·coarse_x on a compact level's active cells. The slots of colour c in row j
-    /// hold the cells i = i0, i0 + 2, … (i0 = 0 or 1), and cell i takes coarse cell
-    /// (i − 1)/2 + 1 of the coarse row in natural order: slot m0 + s takes cell s + i0 (at
-    /// i = 0, the ring, inv is 0).
-    pub fn prolong_compact(
+    /// x += α·P·coarse_x on a compact level's active cells of rows j0..j1. The slots of
+    /// colour c in row j hold the cells i = i0, i0 + 2, … (i0 = 0 or 1), and cell i takes
+    /// coarse cell (i − 1)/2 + 1 of the coarse row in natural order: slot m0 + s takes cell
+    /// s + i0 (at i = 0, the ring, inv is 0).
+    fn prolong_rows(
         fine: &Compact,
         alpha: Real,
         coarse: &Compact,
         coarse_x: &[Real],
-        x: &mut [Real],
+        x: Shared<'_, Real>,
+        j0: usize,
+        j1: usize,
     ) {
         let mut c = vec![0.0; coarse.nx.max(fine.w / 2 + 3)];
-        for j in 1..fine.ny - 1 {
+        for j in j0..j1 {
             let cj = (j - 1) / 2 + 1;
-            if j % 2 == 1 {
+            if j % 2 == 1 || j == j0 {
                 unpack_row(coarse, cj, coarse_x, &mut c[..coarse.nx]);
             }
             for colour in 0..2 {
@@ -412,11 +454,216 @@ wide_kernel! {
                 let i0 = 2 * m0 + colour - j * (fine.w + 1);
                 let own = colour * fine.half;
                 let (inv, cv) = (&fine.inv[own + m0..own + m1], &c[i0..i0 + m1 - m0]);
-                let x = &mut x[own + m0..own + m1];
+                // SAFETY: row j's slots, which only this call writes (split by rows).
+                let x = unsafe { x.write(own + m0..own + m1) };
                 for s in 0..x.len() {
                     x[s] += if inv[s] > 0.0 { alpha * cv[s] } else { 0.0 };
                 }
             }
         }
+    }
+}
+
+/// The rows of a level (or of the coarse level below it) that part `part` of a split pass
+/// takes: the interior rows below the middle row, or the rest.
+pub(super) fn block(ny: usize, part: usize) -> (usize, usize) {
+    let mid = ny / 2;
+    if part == 0 { (1, mid) } else { (mid, ny - 1) }
+}
+
+/// Passes of a level split between the threads of a [`Duo`] when it has one and the level
+/// is large (`Compact::splits`), else on this thread alone. Every pass writes a cell only in
+/// its own part's rows and does each cell's arithmetic as the single-thread pass does, so the
+/// cycle's result is the same bit for bit either way.
+impl Compact {
+    /// Whether this level's passes are worth splitting: levels relaxed row by row in a
+    /// wavefront (the flat ones are in cache and take microseconds).
+    fn splits<'d>(&self, duo: Option<&'d Duo>) -> Option<&'d Duo> {
+        duo.filter(|_| self.half > FLAT_SLOTS && self.ny >= 8)
+    }
+
+    /// [`Compact::sweeps`], split: each part runs the wavefront over its rows away from the
+    /// middle, and the two rows at the middle wait for each other (see `split_sweeps`).
+    pub fn sweeps_on(
+        &self,
+        duo: Option<&Duo>,
+        b: &[Real],
+        x: &mut [Real],
+        first: usize,
+        count: usize,
+        from_zero: bool,
+    ) {
+        let Some(duo) = self.splits(duo) else {
+            return self.sweeps(b, x, first, count, from_zero);
+        };
+        let x = Shared::new(x);
+        let progress = [AtomicUsize::new(0), AtomicUsize::new(0)];
+        duo.both(&|part| split_sweeps(self, b, x, first, count, from_zero, part, &progress));
+    }
+
+    /// [`Compact::residual`], split.
+    pub fn residual_on(&self, duo: Option<&Duo>, b: &[Real], x: &[Real], res: &mut [Real]) {
+        let Some(duo) = self.splits(duo) else {
+            return self.residual(b, x, res);
+        };
+        let res = Shared::new(res);
+        duo.both(&|part| split_residual(self, b, x, res, part));
+    }
+
+    /// [`Compact::pack`], split.
+    pub fn pack_on(&self, duo: Option<&Duo>, natural: &[Real], v: &mut [Real]) {
+        let v = Shared::new(v);
+        match self.splits(duo) {
+            Some(duo) => duo.both(&|part| {
+                let (j0, j1) = block(self.ny, part);
+                pack_rows(self, natural, v, j0, j1);
+            }),
+            None => pack_rows(self, natural, v, 1, self.ny - 1),
+        }
+    }
+
+    /// [`Compact::unpack`], split.
+    pub fn unpack_on(&self, duo: Option<&Duo>, v: &[Real], natural: &mut [Real]) {
+        let natural = Shared::new(natural);
+        match self.splits(duo) {
+            Some(duo) => duo.both(&|part| {
+                let (j0, j1) = block(self.ny, part);
+                unpack_rows(self, v, natural, j0, j1);
+            }),
+            None => unpack_rows(self, v, natural, 1, self.ny - 1),
+        }
+    }
+}
+
+/// coarse_b = Pᵀ·res (`fine`'s residual restricted to `coarse`), split by coarse rows when
+/// `fine` splits.
+pub fn restrict_on(
+    duo: Option<&Duo>,
+    fine: &Compact,
+    res: &[Real],
+    coarse: &Compact,
+    coarse_b: &mut [Real],
+) {
+    let coarse_b = Shared::new(coarse_b);
+    match fine.splits(duo) {
+        Some(duo) => duo.both(&|part| {
+            let (cj0, cj1) = block(coarse.ny, part);
+            restrict_rows(fine, res, coarse, coarse_b, cj0, cj1);
+        }),
+        None => restrict_rows(fine, res, coarse, coarse_b, 1, coarse.ny - 1),
+    }
+}
+
+/// x += α·P·coarse_x on `fine`, split by fine rows when it splits.
+pub fn prolong_on(
+    duo: Option<&Duo>,
+    fine: &Compact,
+    alpha: Real,
+    coarse: &Compact,
+    coarse_x: &[Real],
+    x: &mut [Real],
+) {
+    let x = Shared::new(x);
+    match fine.splits(duo) {
+        Some(duo) => duo.both(&|part| {
+            let (j0, j1) = block(fine.ny, part);
+            prolong_rows(fine, alpha, coarse, coarse_x, x, j0, j1);
+        }),
+        None => prolong_rows(fine, alpha, coarse, coarse_x, x, 1, fine.ny - 1),
+    }
+}
+
+wide_kernel! {
+    /// Part `part` of [`Compact::residual_on`]: each colour's slots of the part's rows.
+    fn split_residual(level: &Compact, b: &[Real], x: &[Real], res: Shared<'_, Real>, part: usize) {
+        let (j0, j1) = block(level.ny, part);
+        for colour in 0..2 {
+            let (m0, m1) = (level.row_start(colour, j0), level.row_start(colour, j1));
+            let own = colour * level.half;
+            // SAFETY: the parts write disjoint rows of `res`, which nobody reads meanwhile.
+            let out = unsafe { res.write(own + m0..own + m1) };
+            level.residual_run(b, x, colour, m0, out);
+        }
+    }
+}
+
+wide_kernel! {
+    /// Part `part` of [`Compact::sweeps_on`]: the 2·`count` half-sweeps of its rows as one
+    /// wavefront running away from the middle (half-sweep h of the row i rows from the middle
+    /// at front i + h, after half-sweep h − 1 of rows i − 1, i and i + 1, as in the whole
+    /// level's wavefront, whose order within a colour does not change any value). The row at
+    /// the middle (i = 0) reads the other part's middle row: before half-sweep h ≥ 1 it waits
+    /// until the other part has done half-sweep h − 1 of that row, and it says when it has
+    /// done its own. So neither overwrites a colour of its middle row before the other has
+    /// read it, nor reads it before it is written.
+    #[allow(clippy::too_many_arguments)]
+    fn split_sweeps(
+        level: &Compact,
+        b: &[Real],
+        x: Shared<'_, Real>,
+        first: usize,
+        count: usize,
+        from_zero: bool,
+        part: usize,
+        progress: &[AtomicUsize; 2],
+    ) {
+        let (j0, j1) = block(level.ny, part);
+        let (rows, halves) = (j1 - j0, 2 * count);
+        let row = |i: usize| if part == 0 { j1 - 1 - i } else { j0 + i };
+        let (mine, theirs) = (&progress[part], &progress[1 - part]);
+        for front in 0..rows + halves - 1 {
+            for h in 0..halves.min(front + 1) {
+                let i = front - h;
+                if i >= rows {
+                    continue;
+                }
+                if i == 0 && h > 0 {
+                    spin_until(|| theirs.load(Ordering::Acquire) >= h);
+                }
+                let colour = if h % 2 == 0 { first } else { 1 - first };
+                // SAFETY: see the doc comment: this part alone writes its rows, and its middle
+                // row's reads of the other part's are ordered by `progress`.
+                unsafe { level.relax_shared(b, x, colour, row(i), from_zero && h == 0) };
+                if i == 0 {
+                    mine.store(h + 1, Ordering::Release);
+                }
+            }
+        }
+    }
+}
+
+impl Compact {
+    /// [`Compact::relax`] of row j through a shared x.
+    ///
+    /// # Safety
+    /// No other thread touches `colour`'s slots of row j, or writes the other colour's slots
+    /// of rows j − 1, j and j + 1, while it runs (a cell's neighbours lie in those rows of
+    /// the skewed order, the first and last slot's included).
+    #[inline(always)]
+    unsafe fn relax_shared(
+        &self,
+        b: &[Real],
+        x: Shared<'_, Real>,
+        colour: usize,
+        j: usize,
+        zero: bool,
+    ) {
+        let (m0, m1) = (self.row_start(colour, j), self.row_start(colour, j + 1));
+        let (own, other) = (colour * self.half, (1 - colour) * self.half);
+        // SAFETY: as the caller guarantees.
+        let cur = unsafe { x.write(own + m0..own + m1) };
+        let neighbours = (!zero).then(|| {
+            let (n, c, up) = (m1 - m0, colour, self.w / 2);
+            // SAFETY: as the caller guarantees: these runs of the other colour are the
+            // neighbours of row j's slots, all in rows j − 1..=j + 1 (as `neighbours`).
+            let at = |start: usize| unsafe { x.read(other + start..other + start + n) };
+            Neighbours {
+                west: at(m0 + c - 1),
+                east: at(m0 + c),
+                south: at(m0 + c - up - 1),
+                north: at(m0 + c + up),
+            }
+        });
+        self.relax_run(b, cur, neighbours, colour, m0);
     }
 }

@@ -9,6 +9,7 @@
 
 mod candidates;
 mod compact;
+mod duo;
 mod explicit;
 mod grid;
 mod multigrid;
@@ -25,7 +26,8 @@ pub use grid::Grid;
 pub use simplify::simplify;
 pub use sink::{SinkCost, SinkRoute, SinkSolver, TargetField};
 pub use steady::{
-    SolveStats, SteadySolver, componentwise_residual, relative_residual, solve_steady,
+    HELPER_MIN_CELLS, SolveStats, SteadySolver, componentwise_residual, relative_residual,
+    solve_steady,
 };
 pub use trace::{Repulsor, TraceEnd, TraceParams, Tracer, sink_starts};
 

@@ -18,7 +18,8 @@
 //! backward error) and every level is built in it (the Galerkin product); the cycle runs on
 //! the same operators reordered red–black ([`Compact`]), where its kernels vectorise.
 
-use super::compact::{Compact, prolong_compact, restrict_compact};
+use super::compact::{Compact, prolong_on, restrict_on};
+use super::duo::Duo;
 use super::wide::{stencil_slices, wide_kernel};
 
 /// The precision of the cycle: every level's coefficients and vectors. CG itself runs in
@@ -265,6 +266,14 @@ pub fn interior(nx: usize, ny: usize) -> impl Iterator<Item = usize> {
     (1..ny.saturating_sub(1)).flat_map(move |j| (1..nx.saturating_sub(1)).map(move |i| j * nx + i))
 }
 
+/// n zeros, written rather than allocated zeroed: their pages fault in now, on this thread,
+/// not later inside a two-thread solve, where both threads faulting at once contend for the
+/// page tables [measured: on this VM a 250² solve with a helper took 7.2 ms against 6.5 ms
+/// alone with fresh pages, 5.5 ms with pages faulted in first].
+pub fn touched<T: Copy + Default>(n: usize) -> Vec<T> {
+    std::iter::repeat_n(T::default(), n).collect()
+}
+
 fn coarse_dim(n: usize) -> usize {
     (n - 2).div_ceil(2) + 2
 }
@@ -362,11 +371,11 @@ impl Multigrid {
     /// Scratch vectors for one solve.
     pub fn scratch(&self) -> Scratch {
         let vectors = |n: usize| LevelScratch {
-            b: vec![0.0; n],
-            x: vec![0.0; n],
-            res: vec![0.0; n],
-            b2: vec![0.0; n],
-            x2: vec![0.0; n],
+            b: touched(n),
+            x: touched(n),
+            res: touched(n),
+            b2: touched(n),
+            x2: touched(n),
         };
         let n = self.fine.nx * self.fine.ny;
         let top = Compact::len_for(self.fine.nx, self.fine.ny);
@@ -378,8 +387,8 @@ impl Multigrid {
         .chain(self.coarse.iter().map(|c| vectors(c.len())))
         .collect();
         Scratch {
-            natural_b: vec![0.0; n],
-            natural_x: vec![0.0; n],
+            natural_b: touched(n),
+            natural_x: touched(n),
             levels,
         }
     }
@@ -399,14 +408,20 @@ impl Multigrid {
     /// One symmetric W-cycle on the scratch's finest right-hand side, from 0; returns the
     /// approximate solution in natural order. `fine` stands in for the hierarchy's finest
     /// level (see [`Multigrid::solve_level`]), so that the cycle works on the principal
-    /// submatrix of the operator that the solve has.
-    pub fn fine_cycle<'s>(&self, fine: &SolveLevel, scratch: &'s mut Scratch) -> &'s [Real] {
+    /// submatrix of the operator that the solve has. With a `duo`, the large levels' passes
+    /// are split between its two threads (the same values either way).
+    pub fn fine_cycle<'s>(
+        &self,
+        duo: Option<&Duo>,
+        fine: &SolveLevel,
+        scratch: &'s mut Scratch,
+    ) -> &'s [Real] {
         let top = &fine.compact;
         let own = &mut scratch.levels[0];
         let (mut b, mut x) = (std::mem::take(&mut own.b), std::mem::take(&mut own.x));
-        top.pack(&scratch.natural_b, &mut b);
-        self.cycle(top, &mut scratch.levels, 0, &b, &mut x);
-        top.unpack(&x, &mut scratch.natural_x);
+        top.pack_on(duo, &scratch.natural_b, &mut b);
+        self.cycle(duo, top, &mut scratch.levels, 0, &b, &mut x);
+        top.unpack_on(duo, &x, &mut scratch.natural_x);
         let own = &mut scratch.levels[0];
         (own.b, own.x) = (b, x);
         &scratch.natural_x
@@ -425,15 +440,21 @@ impl Multigrid {
     /// approximately for its scratch right-hand side, into its scratch solution:
     /// `COARSE_CYCLES` cycles, each on the residual the last one left. k such cycles make
     /// the operator A⁻¹(I − (I − BA)ᵏ): symmetric, as B is.
-    fn coarse_solve(&self, top: &Compact, scratch: &mut [LevelScratch], l: usize) {
+    fn coarse_solve(
+        &self,
+        duo: Option<&Duo>,
+        top: &Compact,
+        scratch: &mut [LevelScratch],
+        l: usize,
+    ) {
         let own = &mut scratch[0];
         let (b, mut x) = (std::mem::take(&mut own.b), std::mem::take(&mut own.x));
         let (mut b2, mut x2) = (std::mem::take(&mut own.b2), std::mem::take(&mut own.x2));
-        self.cycle(top, scratch, l, &b, &mut x);
+        self.cycle(duo, top, scratch, l, &b, &mut x);
         let level = self.level(top, l).expect("a level of the hierarchy");
         for _ in 1..COARSE_CYCLES {
-            level.residual(&b, &x, &mut b2);
-            self.cycle(top, scratch, l, &b2, &mut x2);
+            level.residual_on(duo, &b, &x, &mut b2);
+            self.cycle(duo, top, scratch, l, &b2, &mut x2);
             x.iter_mut().zip(&x2).for_each(|(x, d)| *x += d);
         }
         let own = &mut scratch[0];
@@ -444,6 +465,7 @@ impl Multigrid {
     /// `scratch[1..]` those below it).
     fn cycle(
         &self,
+        duo: Option<&Duo>,
         top: &Compact,
         scratch: &mut [LevelScratch],
         l: usize,
@@ -458,12 +480,12 @@ impl Multigrid {
             }
             return;
         };
-        level.sweeps(b, x, 0, self.sweeps, true);
+        level.sweeps_on(duo, b, x, 0, self.sweeps, true);
         let (own, below) = scratch.split_at_mut(1);
-        level.residual(b, x, &mut own[0].res);
-        restrict_compact(level, &own[0].res, next, &mut below[0].b);
-        self.coarse_solve(top, below, l + 1);
-        prolong_compact(level, self.over_correction, next, &below[0].x, x);
-        level.sweeps(b, x, 1, self.sweeps, false);
+        level.residual_on(duo, b, x, &mut own[0].res);
+        restrict_on(duo, level, &own[0].res, next, &mut below[0].b);
+        self.coarse_solve(duo, top, below, l + 1);
+        prolong_on(duo, level, self.over_correction, next, &below[0].x, x);
+        level.sweeps_on(duo, b, x, 1, self.sweeps, false);
     }
 }

@@ -3,8 +3,10 @@
 //!
 //! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
 
+use super::compact::block;
+use super::duo::{Duo, Shared};
 use super::grid::Grid;
-use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, SolveLevel, interior};
+use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, SolveLevel, interior, touched};
 use super::wide::stencil_slices;
 use super::wide::wide_kernel;
 use crate::solve_log::{self, Call, Size, Solver, Verdict};
@@ -77,6 +79,12 @@ fn round_reduction(backward_error: f64, tol: f64) -> f64 {
     (tol / backward_error * ROUND_MARGIN).clamp(tol, 1.0)
 }
 
+/// The smallest grid whose solves take a helper thread when offered one
+/// ([`SteadySolver::with_helper`]). [measured, this 2-core VM, paper scenario, steady solve
+/// with / without: 250² 0.85–1.15 (no gain: a job a few tens of microseconds long, the
+/// coarse levels alone), 500² 0.67–0.79, 1000² 0.62–0.70, 2000² 0.56–0.68.]
+pub const HELPER_MIN_CELLS: usize = 400 * 400;
+
 /// Solves for the free cells of `grid` (outer ring fixed) until every cell's equation holds to
 /// relative accuracy `tol` (componentwise backward error); returns the whole field.
 ///
@@ -107,6 +115,11 @@ pub struct SteadySolver {
     /// solve then touches no fresh memory. [measured] A fresh 1000² solve page-faults some
     /// 22 000 times, 0.03–0.2 s on this VM.
     spare: std::sync::Mutex<Vec<CgWork>>,
+    /// Whether each solve splits the cycle's large levels with a helper thread
+    /// ([`SteadySolver::with_helper`]).
+    helper: bool,
+    /// Solves that had the helper (it serves one solve at a time).
+    helped: std::sync::atomic::AtomicUsize,
 }
 
 impl SteadySolver {
@@ -118,7 +131,23 @@ impl SteadySolver {
             mg,
             free,
             spare: std::sync::Mutex::default(),
+            helper: false,
+            helped: std::sync::atomic::AtomicUsize::new(0),
         }
+    }
+
+    /// How many of this solver's solves so far had a helper thread.
+    pub fn helped(&self) -> usize {
+        self.helped.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    /// Each solve of this solver runs a helper thread that takes half the rows of the cycle's
+    /// large levels (the same values as without it: `Multigrid::fine_cycle`). For a caller
+    /// that has a core to spare: the helper spins while it waits.
+    /// Only on grids of at least [`HELPER_MIN_CELLS`].
+    pub fn with_helper(mut self, on: bool) -> Self {
+        self.helper = on && self.free.len() >= HELPER_MIN_CELLS;
+        self
     }
 
     /// Solves `grid` — the solver's grid, or it with more cells held — to componentwise
@@ -232,36 +261,43 @@ impl SteadySolver {
             convergence_factor: 0.0,
         };
         let mut log_reduction = 0.0;
-        let mut x = match start {
+        let mut x: Vec<f64> = match start {
             Some(u) => u
                 .iter()
                 .zip(&live)
                 .map(|(&v, &l)| if l { v } else { 0.0 })
                 .collect(),
-            None => vec![0.0; n],
+            None => touched(n),
         };
         let mut work = self.work(n, grid.nx);
         let mut r = std::mem::take(&mut work.r);
         Self::residual(&fine.natural, &b, &x, &mut r);
-        loop {
-            if b_norm == 0.0 {
-                x.fill(0.0);
-                break; // nothing drives the field: it is 0 everywhere
+        Duo::with(self.helper, |duo| {
+            loop {
+                if duo.is_some() && stats.rounds == 0 {
+                    self.helped
+                        .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                }
+                if b_norm == 0.0 {
+                    x.fill(0.0);
+                    break; // nothing drives the field: it is 0 everywhere
+                }
+                stats.relative_residual = norm(&r) / b_norm;
+                stats.componentwise_residual = settle(&fine.natural, &mut r, &x, &b, tol);
+                if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
+                    break;
+                }
+                stats.rounds += 1;
+                // CG restarted from x on the exact residual of the cells that do not yet meet
+                // `tol`; it updates x and consumes r.
+                let before = norm(&r);
+                let reduction = round_reduction(stats.componentwise_residual, tol);
+                let cg = self.pcg(duo, &fine, &mut r, &mut x, &mut work, reduction, max_iter);
+                stats.iterations += cg;
+                log_reduction += (norm(&r) / before).ln();
+                Self::residual(&fine.natural, &b, &x, &mut r);
             }
-            stats.relative_residual = norm(&r) / b_norm;
-            stats.componentwise_residual = settle(&fine.natural, &mut r, &x, &b, tol);
-            if stats.componentwise_residual <= tol || stats.rounds == MAX_ROUNDS {
-                break;
-            }
-            stats.rounds += 1;
-            // CG restarted from x on the exact residual of the cells that do not yet meet
-            // `tol`; it updates x and consumes r.
-            let before = norm(&r);
-            let reduction = round_reduction(stats.componentwise_residual, tol);
-            stats.iterations += self.pcg(&fine, &mut r, &mut x, &mut work, reduction, max_iter);
-            log_reduction += (norm(&r) / before).ln();
-            Self::residual(&fine.natural, &b, &x, &mut r);
-        }
+        });
         work.r = r;
         self.spare.lock().map(|mut s| s.push(work)).ok();
         if stats.iterations > 0 && log_reduction.is_finite() {
@@ -305,8 +341,10 @@ impl SteadySolver {
     /// products A·p are recomputed in both stencil passes rather than stored, and z is read
     /// from the cycle's own single-precision result (z = scale·x_cycle) rather than copied
     /// out: at 1000² CG's f64 traffic fell from ~150 to ~90 MB an iteration.
+    #[allow(clippy::too_many_arguments)]
     fn pcg(
         &self,
+        duo: Option<&Duo>,
         fine: &SolveLevel,
         r: &mut [f64],
         x: &mut [f64],
@@ -328,22 +366,23 @@ impl SteadySolver {
         // the residual the step before left, which is within a digit or two of the current one.
         let mut scale = power_of_two_above(top);
         to_real(1.0 / scale, r, Multigrid::fine_rhs(&mut w.scratch));
-        let z = self.mg.fine_cycle(fine, &mut w.scratch);
-        let mut rz = dot_scaled(scale, r, z);
+        let blocks = Blocks { duo, nx, ny };
+        let z = self.mg.fine_cycle(duo, fine, &mut w.scratch);
+        let mut rz = blocks.dot_scaled(scale, r, z);
         w.p.fill(0.0);
-        new_direction(0.0, scale, z, &mut w.p);
+        blocks.new_direction(0.0, scale, z, &mut w.p);
         for it in 1..=max_iter {
-            let alpha = rz / p_dot_ap(nx, ny, d, &w.p, &mut w.row);
+            let alpha = rz / blocks.p_dot_ap(d, &w.p, &mut w.row);
             let b = Multigrid::fine_rhs(&mut w.scratch);
-            let (rr, top) = cg_step(nx, ny, d, inv, alpha, 1.0 / scale, &w.p, x, r, b);
+            let (rr, top) = blocks.cg_step(d, inv, alpha, 1.0 / scale, &w.p, x, r, b);
             if rr.sqrt() <= target || !alpha.is_finite() || top == 0.0 {
                 return it;
             }
-            let z = self.mg.fine_cycle(fine, &mut w.scratch);
-            let rz_next = dot_scaled(scale, r, z);
+            let z = self.mg.fine_cycle(duo, fine, &mut w.scratch);
+            let rz_next = blocks.dot_scaled(scale, r, z);
             let beta = rz_next / rz;
             rz = rz_next;
-            new_direction(beta, scale, z, &mut w.p);
+            blocks.new_direction(beta, scale, z, &mut w.p);
             scale = power_of_two_above(top);
         }
         max_iter
@@ -357,7 +396,7 @@ struct CgWork {
     r: Vec<f64>,
     /// The search direction.
     p: Vec<f64>,
-    /// One row of A·p.
+    /// One row of A·p for each block of rows (see [`Blocks`]).
     row: Vec<f64>,
     /// The cycle's vectors.
     scratch: Scratch,
@@ -366,9 +405,9 @@ struct CgWork {
 impl CgWork {
     fn new(n: usize, nx: usize, scratch: Scratch) -> Self {
         Self {
-            r: vec![0.0; n],
-            p: vec![0.0; n],
-            row: vec![0.0; nx],
+            r: touched(n),
+            p: touched(n),
+            row: touched(2 * nx),
             scratch,
         }
     }
@@ -569,22 +608,6 @@ wide_kernel! {
     }
 }
 
-wide_kernel! {
-    /// Σ_k r_k·(scale·z_k): r·M·r from the cycle's result z.
-    fn dot_scaled(scale: f64, r: &[f64], z: &[Real]) -> f64 {
-        let mut acc = [0.0; LANES];
-        lane_dot(&mut acc, r, z, |y| f64::from(y) * scale);
-        lane_sum(acc)
-    }
-}
-
-wide_kernel! {
-    /// p = scale·z + β·p.
-    fn new_direction(beta: f64, scale: f64, z: &[Real], p: &mut [f64]) {
-        p.iter_mut().zip(z).for_each(|(p, &z)| *p = f64::from(z) * scale + beta * *p);
-    }
-}
-
 /// The smallest power of two at or above `v` (> 0): scaling by it is exact.
 fn power_of_two_above(v: f64) -> f64 {
     2f64.powi(v.log2().ceil() as i32)
@@ -641,12 +664,108 @@ wide_kernel! {
     }
 }
 
+/// CG's passes over the finest level in two blocks of rows (`compact::block`: rows
+/// 1..ny/2 and ny/2..ny − 1), a helper taking the second when there is a duo. Each block
+/// sums apart and the two sums are added at the end whoever ran them, so a solve has the
+/// same bits with and without a helper. Every pass writes only its block's rows and reads
+/// only vectors nobody writes during it.
+struct Blocks<'a> {
+    duo: Option<&'a Duo>,
+    nx: usize,
+    ny: usize,
+}
+
+impl Blocks<'_> {
+    /// `f(part, j0, j1)` for both blocks, on both threads with a duo.
+    fn run<R: Send + Sync>(&self, f: impl Fn(usize, usize, usize) -> R + Sync) -> [R; 2] {
+        let on = |part: usize| {
+            let (j0, j1) = block(self.ny, part);
+            f(part, j0, j1)
+        };
+        match self.duo {
+            None => [on(0), on(1)],
+            Some(duo) => {
+                let out = [std::sync::OnceLock::new(), std::sync::OnceLock::new()];
+                duo.both(&|part| {
+                    let _ = out[part].set(on(part));
+                });
+                out.map(|v| v.into_inner().expect("both parts ran"))
+            }
+        }
+    }
+
+    /// Σ_k r_k·(scale·z_k): r·M·r from the cycle's result z.
+    fn dot_scaled(&self, scale: f64, r: &[f64], z: &[Real]) -> f64 {
+        let nx = self.nx;
+        let [a, b] =
+            self.run(|_, j0, j1| dot_scaled(scale, &r[j0 * nx..j1 * nx], &z[j0 * nx..j1 * nx]));
+        a + b
+    }
+
+    /// p = scale·z + β·p (on the interior rows; p stays 0 on the ring rows).
+    fn new_direction(&self, beta: f64, scale: f64, z: &[Real], p: &mut [f64]) {
+        let (nx, p) = (self.nx, Shared::new(p));
+        self.run(|_, j0, j1| {
+            // SAFETY: each block writes its own rows.
+            let p = unsafe { p.write(j0 * nx..j1 * nx) };
+            new_direction(beta, scale, &z[j0 * nx..j1 * nx], p)
+        });
+    }
+
+    /// Σ_k p_k·(A·p)_k on a uniform level of diagonal `d` (`row`: two rows of scratch).
+    fn p_dot_ap(&self, d: f64, p: &[f64], row: &mut [f64]) -> f64 {
+        let (nx, row) = (self.nx, Shared::new(row));
+        let [a, b] = self.run(|part, j0, j1| {
+            // SAFETY: each block has its own row of scratch.
+            let row = unsafe { row.write(part * nx..(part + 1) * nx) };
+            p_dot_ap(nx, d, p, row, j0, j1)
+        });
+        a + b
+    }
+
+    /// The CG step (see [`cg_step`]); returns (‖r‖², max |r|).
+    #[allow(clippy::too_many_arguments)]
+    fn cg_step(
+        &self,
+        d: f64,
+        inv: &[Real],
+        alpha: f64,
+        inv_scale: f64,
+        p: &[f64],
+        x: &mut [f64],
+        r: &mut [f64],
+        b: &mut [Real],
+    ) -> (f64, f64) {
+        let (x, r, b) = (Shared::new(x), Shared::new(r), Shared::new(b));
+        let nx = self.nx;
+        let [(r0, t0), (r1, t1)] =
+            self.run(|_, j0, j1| cg_step(nx, d, inv, alpha, inv_scale, p, x, r, b, j0, j1));
+        (r0 + r1, t0.max(t1))
+    }
+}
+
 wide_kernel! {
-    /// Σ_k p_k·(A·p)_k on a uniform level of diagonal `d` (p is 0 on inactive cells, so
-    /// their rows add 0 and need no mask). `row` is scratch of at least one row.
-    fn p_dot_ap(nx: usize, ny: usize, d: f64, p: &[f64], row: &mut [f64]) -> f64 {
+    /// Σ_k r_k·(scale·z_k).
+    fn dot_scaled(scale: f64, r: &[f64], z: &[Real]) -> f64 {
         let mut acc = [0.0; LANES];
-        for j in 1..ny - 1 {
+        lane_dot(&mut acc, r, z, |y| f64::from(y) * scale);
+        lane_sum(acc)
+    }
+}
+
+wide_kernel! {
+    /// p = scale·z + β·p.
+    fn new_direction(beta: f64, scale: f64, z: &[Real], p: &mut [f64]) {
+        p.iter_mut().zip(z).for_each(|(p, &z)| *p = f64::from(z) * scale + beta * *p);
+    }
+}
+
+wide_kernel! {
+    /// Σ_k p_k·(A·p)_k over rows j0..j1 of a uniform level of diagonal `d` (p is 0 on
+    /// inactive cells, so their rows add 0 and need no mask). `row` is scratch of one row.
+    fn p_dot_ap(nx: usize, d: f64, p: &[f64], row: &mut [f64], j0: usize, j1: usize) -> f64 {
+        let mut acc = [0.0; LANES];
+        for j in j0..j1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
             let [c, w, e, s, n] = stencil_slices(p, nx, k0, k1);
             let ap = &mut row[..k1 - k0];
@@ -660,34 +779,37 @@ wide_kernel! {
 }
 
 wide_kernel! {
-    /// The CG step on a uniform level: x += α·p and r −= α·A·p (A·p 0 on inactive cells),
-    /// writing the cycle's next input b = r·`inv_scale` on the way; returns (‖r‖², max |r|).
+    /// The CG step on rows j0..j1 of a uniform level: x += α·p and r −= α·A·p (A·p 0 on
+    /// inactive cells), writing the cycle's next input b = r·`inv_scale` on the way; returns
+    /// (‖r‖², max |r|) of those rows. The caller owns rows j0..j1 of x, r and b.
     #[allow(clippy::too_many_arguments)]
     fn cg_step(
         nx: usize,
-        ny: usize,
         d: f64,
         inv: &[Real],
         alpha: f64,
         inv_scale: f64,
         p: &[f64],
-        x: &mut [f64],
-        r: &mut [f64],
-        b: &mut [Real],
+        x: Shared<'_, f64>,
+        r: Shared<'_, f64>,
+        b: Shared<'_, Real>,
+        j0: usize,
+        j1: usize,
     ) -> (f64, f64) {
         let (mut acc, mut top) = ([0.0; LANES], [0.0; LANES]);
-        for j in 1..ny - 1 {
+        for j in j0..j1 {
             let (k0, k1) = (j * nx + 1, j * nx + nx - 1);
             let [c, w, e, s, n] = stencil_slices(p, nx, k0, k1);
             let m = &inv[k0..k1];
-            let (x, r) = (&mut x[k0..k1], &mut r[k0..k1]);
+            // SAFETY: row j, which the caller owns.
+            let (x, r, b) = unsafe { (x.write(k0..k1), r.write(k0..k1), b.write(k0..k1)) };
             for i in 0..k1 - k0 {
                 let ap = d * c[i] - (w[i] + e[i] + s[i] + n[i]);
                 x[i] += alpha * c[i];
                 r[i] -= alpha * if m[i] > 0.0 { ap } else { 0.0 };
             }
             // The row is in L1 now: its norm, maximum and scaled copy cost no memory traffic.
-            norm_max_real(&mut acc, &mut top, r, inv_scale, &mut b[k0..k1]);
+            norm_max_real(&mut acc, &mut top, r, inv_scale, b);
         }
         (lane_sum(acc), top.iter().fold(0.0, |m: f64, &t| m.max(t)))
     }

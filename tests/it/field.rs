@@ -859,3 +859,62 @@ fn the_steady_solve_matches_a_dense_direct_solve_on_grids_of_every_shape() {
         }
     }
 }
+
+#[test]
+fn a_solve_with_a_helper_thread_gives_the_same_bits_as_one_alone() {
+    // The helper takes half the rows of every large level's sweeps, residuals and transfers
+    // and half of CG's passes; each cell's arithmetic and every sum's order are those of a
+    // solve alone, so the field must be the same bit for bit: a steady solve, a warm-started
+    // sink solve and a Green's function, on odd and even sides, open and cluttered layouts.
+    use coplan::field::{HELPER_MIN_CELLS, SteadySolver, sink_grid};
+    let layouts = [
+        ("paper at 50 m", {
+            let mut f = Scenario::paper().unwrap().file().clone();
+            f.planner.grid_cell_m = 50.0;
+            Scenario::new(f, "paper 50 m").unwrap()
+        }),
+        (
+            "random discs, 401 cells a side",
+            random_discs(20.05, 30, 7, 50.0),
+        ),
+    ];
+    for (what, s) in layouts {
+        let opts = &s.planner().field;
+        let grid = field::goal_grid(&s, &s.targets()[0]);
+        assert!(grid.len() >= HELPER_MIN_CELLS, "{what}: {}²", grid.nx);
+        let gamma = opts.gamma(grid.cell_m);
+        let alone = SteadySolver::new(&grid, gamma);
+        let helped = SteadySolver::new(&grid, gamma).with_helper(true);
+        // The helper serves one solve at a time: another test may have it, so try again.
+        let with_helper = |solve: &dyn Fn(&SteadySolver) -> Vec<f64>| {
+            for _ in 0..200 {
+                let before = helped.helped();
+                let u = solve(&helped);
+                if helped.helped() > before {
+                    return u;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+            panic!("{what}: the helper thread was never free");
+        };
+        let same = |a: &[f64], b: &[f64], which: &str| {
+            let differ = a
+                .iter()
+                .zip(b)
+                .filter(|(x, y)| x.to_bits() != y.to_bits())
+                .count();
+            assert_eq!(differ, 0, "{what}, {which}: {differ} cells differ");
+        };
+        let steady = |s: &SteadySolver| s.solve(&grid, None, opts.tolerance, 200).unwrap().0;
+        let u = steady(&alone);
+        same(&u, &with_helper(&steady), "steady");
+        let v = s.vehicles()[0].start_m;
+        let sink = sink_grid(&grid, &u, v, opts).expect("a sink cell");
+        let warm = |s: &SteadySolver| s.solve(&sink, Some(&u), opts.tolerance, 200).unwrap().0;
+        same(&warm(&alone), &with_helper(&warm), "sink");
+        let (i, j) = grid.cell_of(v).expect("the start is on the grid");
+        let k = grid.index(i, j);
+        let green = |s: &SteadySolver| s.solve_point(&grid, k, opts.tolerance, 200).unwrap().0;
+        same(&green(&alone), &with_helper(&green), "green");
+    }
+}
