@@ -187,7 +187,7 @@ impl Builder {
 
 /// Samples (every ARC_STEP_M, at least 3) of the arc from `a` leaving along `u`, turning by
 /// `turn` rad on radius `r`.
-fn arc_points(a: Point, u: Point, turn: f64, r: f64) -> Vec<Point> {
+pub(super) fn arc_points(a: Point, u: Point, turn: f64, r: f64) -> Vec<Point> {
     let normal = Point::new(-u.y, u.x) * turn.signum();
     let centre = a + normal * r;
     let start = (a - centre).y.atan2((a - centre).x);

@@ -546,6 +546,30 @@ fn a_pop_up_entered_before_anyone_detected_it_is_explained_and_the_track_shows_i
 }
 
 #[test]
+fn a_member_whose_replanned_paths_all_cut_the_pop_up_turns_away_from_it_first() {
+    // Found by the campaign on seeds 4600..5000 (cluttered-4642, Voronoi): U5 detects P31
+    // 1008 m away, 407 m outside its critical circle and 26° right of its heading. Every
+    // path the rebuilt roadmap offered went right, round the south of P31, and the turn
+    // onto it cut 171 m into the critical area. Offers that first turn away (left) at R_min
+    // pass north of it.
+    let (s, sim) = flown_voronoi(Family::Cluttered, 4642);
+    assert_eq!(track_breaches(&s, &sim), Vec::<String>::new());
+    assert!(sim.status.is_ok(), "{}", sim.status);
+    let p31 = s.threats().iter().find(|t| t.id.0 == "P31").unwrap();
+    let u5 = sim
+        .flights
+        .iter()
+        .find(|f| s.vehicles()[f.vehicle].id.0 == "U5")
+        .unwrap();
+    let north = u5
+        .xy_m
+        .iter()
+        .filter(|p| (p.x - p31.center_m.x).abs() < 200.0)
+        .all(|p| p.y > p31.center_m.y);
+    assert!(north, "U5 passes P31 on its north side");
+}
+
+#[test]
 fn a_breach_of_a_known_threat_is_never_explained_as_unseen() {
     // Found by the campaign on seeds 3400..3800 (mixed-3424, Voronoi): P18 appears in the
     // gap U1 is flying into, between the known R1 (212 m to its left) and R11 (350 m to its

@@ -156,6 +156,62 @@ pub fn new_paths(input: &Input, wanted: Wanted) -> Vec<(Polyline, Replanner)> {
     found
 }
 
+/// Offers that turn away from the pop-up first, for an affected member none of whose offers
+/// flies clear: an arc at R_min from where the vehicle is, to the side away from the
+/// pop-up's centre, then the global method's paths from the arc's end with the arc in front,
+/// each whole offer through the gate. The turns tried grow by 30° up to 150° (a longer turn
+/// runs into whatever lies on that side); the first whose offers include one that `clear`
+/// accepts (the flight's dry run keeps out of every known keep-out) gives them all.
+/// [found by the campaign on seeds 4600..5000: in cluttered-4642 U5 detected P31 1008 m
+/// away, 407 m outside its critical circle and 26° right of its heading; every replanned
+/// path went right, round the south of P31, and the turn onto it cut 171 m into the
+/// critical area; a left turn of 109° would have ended inside R6.]
+fn escape_offers(input: &Input, clear: impl Fn(&Polyline) -> bool) -> Vec<Offer> {
+    let pose = input.pose;
+    let ahead = Point::from_angle(pose.heading);
+    let to_centre = input.popup.center_m - pose.at;
+    // Away from the centre: right when it lies to the left, left otherwise.
+    let away = if ahead.cross(to_centre) > 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    let hazards = Hazards::known(input.world);
+    for degrees in [30.0f64, 60.0, 90.0, 120.0, 150.0] {
+        let turn = away * degrees.to_radians();
+        let arc = super::track::arc_points(pose.at, ahead, turn, input.r_min_m());
+        let (Some(&end), true) = (
+            arc.last(),
+            check_route(&hazards, &Polyline::new(arc.clone())).is_empty(),
+        ) else {
+            continue;
+        };
+        let escaped = Input {
+            pose: Pose {
+                at: end,
+                heading: pose.heading + turn,
+            },
+            rest: Polyline::new(vec![end, input.world.targets()[input.target].position_m]),
+            ..*input
+        };
+        let offers: Vec<Offer> = new_paths(&escaped, Wanted::Global)
+            .into_iter()
+            .filter_map(|(path, how)| {
+                let mut points = arc[..arc.len() - 1].to_vec();
+                points.extend_from_slice(&path.points);
+                let path = Polyline::new(points);
+                check_route(&hazards, &path)
+                    .is_empty()
+                    .then_some(Offer { path, how })
+            })
+            .collect();
+        if offers.iter().any(|o| clear(&o.path)) {
+            return offers;
+        }
+    }
+    Vec::new()
+}
+
 /// `path`, a gated replanned path, refined by convex programs when `[planner.refine]` is
 /// enabled ([`refine_replanned`]): the refined path when it passes the same gate and is still
 /// flyable when the seed was, else `path`.
@@ -283,6 +339,9 @@ impl Sim<'_> {
             .into_iter()
             .map(|(path, how)| Offer { path, how })
             .collect();
+        if hit && !offers.iter().any(|o| self.flies_clear(v, &o.path)) {
+            offers.extend(escape_offers(&input, |p| self.flies_clear(v, p)));
+        }
         if !hit {
             offers.insert(0, self.kept(v));
         }
