@@ -268,8 +268,8 @@ pub fn interior(nx: usize, ny: usize) -> impl Iterator<Item = usize> {
 
 /// n zeros, written rather than allocated zeroed: their pages fault in now, on this thread,
 /// not later inside a two-thread solve, where both threads faulting at once contend for the
-/// page tables [measured: on this VM a 250² solve with a helper took 7.2 ms against 6.5 ms
-/// alone with fresh pages, 5.5 ms with pages faulted in first].
+/// page tables [measured on this VM, medians of 200 solves at 250²: with fresh pages
+/// 7.7–8.1 ms with a helper against 6.6–7.0 alone; faulted in first, 5.5 against 6.5].
 pub fn touched<T: Copy + Default>(n: usize) -> Vec<T> {
     std::iter::repeat_n(T::default(), n).collect()
 }
