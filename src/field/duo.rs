@@ -48,6 +48,19 @@ unsafe impl Sync for Duo {}
 
 static HELPER: OnceLock<&'static Duo> = OnceLock::new();
 
+/// A solve's hold on the helper: when it ends, also by a panic, the helper goes back to
+/// sleep (else it would spin on, a core lost for good).
+struct Session<'a> {
+    duo: &'a Duo,
+    _lock: std::sync::MutexGuard<'a, ()>,
+}
+
+impl Drop for Session<'_> {
+    fn drop(&mut self) {
+        self.duo.active.store(false, Ordering::Release);
+    }
+}
+
 impl Duo {
     /// Runs `f` with the process's helper thread spinning beside it until `f` returns; `f`
     /// gets `None` (and runs alone) with `on` false, when another solve has the helper, or
@@ -57,17 +70,19 @@ impl Duo {
         let Some(duo) = duo else {
             return f(None);
         };
-        let Ok(_session) = duo.session.try_lock() else {
-            return f(None);
+        let lock = match duo.session.try_lock() {
+            Ok(lock) => lock,
+            // A solve that panicked let the helper go on its way out (`Session`'s drop).
+            Err(std::sync::TryLockError::Poisoned(lock)) => lock.into_inner(),
+            Err(std::sync::TryLockError::WouldBlock) => return f(None),
         };
         duo.active.store(true, Ordering::Release);
+        let _session = Session { duo, _lock: lock };
         if let Ok(mut sleeping) = duo.sleeping.lock() {
             *sleeping = false;
             duo.wake.notify_one();
         }
-        let out = f(Some(duo));
-        duo.active.store(false, Ordering::Release);
-        out
+        f(Some(duo))
     }
 
     /// The process's helper, started on first use.
@@ -226,13 +241,56 @@ impl<'a, T> Shared<'a, T> {
 mod tests {
     use super::*;
 
+    /// `f` with the process's helper, waiting while another test holds it.
+    fn with_helper<R>(f: impl Fn(&Duo) -> R) -> R {
+        for _ in 0..1000 {
+            if let Some(out) = Duo::with(true, |duo| duo.map(&f)) {
+                return out;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+        panic!("the helper thread was never free");
+    }
+
+    #[test]
+    fn a_panic_on_the_helper_reaches_the_caller_and_the_helper_serves_on() {
+        with_helper(|duo| {
+            let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                duo.both(&|part| assert!(part == 0, "the helper's part fails"));
+            }));
+            assert!(caught.is_err(), "the helper's panic was lost");
+            let ran = [AtomicBool::new(false), AtomicBool::new(false)];
+            duo.both(&|part| ran[part].store(true, Ordering::Relaxed));
+            assert!(
+                ran.iter().all(|r| r.load(Ordering::Relaxed)),
+                "the helper stopped"
+            );
+        });
+        // The session ended with the panic behind it: the next one gets the helper.
+        with_helper(|_| ());
+        // A panic out of a whole session lets the helper go too, and the next one has it.
+        let escaped = std::panic::catch_unwind(|| with_helper(|_| panic!("a solve fails")));
+        assert!(escaped.is_err());
+        with_helper(|duo| {
+            let ran = [AtomicBool::new(false), AtomicBool::new(false)];
+            duo.both(&|part| ran[part].store(true, Ordering::Relaxed));
+            assert!(
+                ran.iter().all(|r| r.load(Ordering::Relaxed)),
+                "the helper stopped"
+            );
+            assert!(duo.active.load(Ordering::Acquire));
+        });
+    }
+
     #[test]
     fn both_parts_run_every_time_and_the_caller_sees_their_writes() {
         let mut v = vec![0usize; 2000];
-        Duo::with(true, |duo| {
-            let duo = duo.expect("a duo");
+        let v = std::sync::Mutex::new(&mut v);
+        with_helper(|duo| {
+            let mut v = v.lock().expect("one user");
+            v.fill(0);
             for round in 1..=500 {
-                let shared = Shared::new(&mut v);
+                let shared = Shared::new(&mut v[..]);
                 duo.both(&|part| {
                     // SAFETY: the parts write disjoint halves.
                     let mine = unsafe { shared.write(part * 1000..(part + 1) * 1000) };
