@@ -15,7 +15,7 @@
 //! coefficients and stay 0. Every kernel does the arithmetic of the natural-order one in the
 //! same order, so the cycle's result is unchanged bit for bit.
 
-use super::duo::{Duo, Shared, spin_until};
+use super::duo::{Duo, Shared, half, on_halves, spin_until};
 use super::multigrid::{Level, Real, wavefront};
 use super::wide::wide_kernel;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -224,11 +224,6 @@ impl Compact {
         self.sweeps(b, x, 0, 1, false);
         self.sweeps(b, x, 1, 1, false);
     }
-
-    /// res = b − A·x on the interior rows.
-    pub fn residual(&self, b: &[Real], x: &[Real], res: &mut [Real]) {
-        compact_residual(self, b, x, res);
-    }
 }
 
 wide_kernel! {
@@ -256,17 +251,6 @@ wide_kernel! {
             let (m0, m1) = (level.row_start(colour, j), level.row_start(colour, j + 1));
             level.relax(b, x, colour, m0, m1, zero)
         });
-    }
-}
-
-wide_kernel! {
-    /// [`Compact::residual`]: one run over each colour's interior rows.
-    fn compact_residual(level: &Compact, b: &[Real], x: &[Real], res: &mut [Real]) {
-        for colour in 0..2 {
-            let (m0, m1) = level.interior_rows(colour);
-            let own = colour * level.half;
-            level.residual_run(b, x, colour, m0, &mut res[own + m0..own + m1]);
-        }
     }
 }
 
@@ -464,13 +448,6 @@ wide_kernel! {
     }
 }
 
-/// The rows of a level (or of the coarse level below it) that part `part` of a split pass
-/// takes: the interior rows below the middle row, or the rest.
-pub(super) fn block(ny: usize, part: usize) -> (usize, usize) {
-    let mid = ny / 2;
-    if part == 0 { (1, mid) } else { (mid, ny - 1) }
-}
-
 /// Passes of a level split between the threads of a [`Duo`] when it has one and the level
 /// is large (`Compact::splits`), else on this thread alone. Every pass writes a cell only in
 /// its own part's rows and does each cell's arithmetic as the single-thread pass does, so the
@@ -501,37 +478,28 @@ impl Compact {
         duo.both(&|part| split_sweeps(self, b, x, first, count, from_zero, part, &progress));
     }
 
-    /// [`Compact::residual`], split.
+    /// res = b − A·x on the interior rows.
     pub fn residual_on(&self, duo: Option<&Duo>, b: &[Real], x: &[Real], res: &mut [Real]) {
-        let Some(duo) = self.splits(duo) else {
-            return self.residual(b, x, res);
-        };
         let res = Shared::new(res);
-        duo.both(&|part| split_residual(self, b, x, res, part));
+        on_halves(self.splits(duo), self.ny, |_, j0, j1| {
+            residual_rows(self, b, x, res, j0, j1)
+        });
     }
 
-    /// [`Compact::pack`], split.
+    /// Writes a natural-order field of this level into its slots (the outer ring left out).
     pub fn pack_on(&self, duo: Option<&Duo>, natural: &[Real], v: &mut [Real]) {
         let v = Shared::new(v);
-        match self.splits(duo) {
-            Some(duo) => duo.both(&|part| {
-                let (j0, j1) = block(self.ny, part);
-                pack_rows(self, natural, v, j0, j1);
-            }),
-            None => pack_rows(self, natural, v, 1, self.ny - 1),
-        }
+        on_halves(self.splits(duo), self.ny, |_, j0, j1| {
+            pack_rows(self, natural, v, j0, j1)
+        });
     }
 
-    /// [`Compact::unpack`], split.
+    /// Reads this level's slots into a natural-order field (the outer ring is not written).
     pub fn unpack_on(&self, duo: Option<&Duo>, v: &[Real], natural: &mut [Real]) {
         let natural = Shared::new(natural);
-        match self.splits(duo) {
-            Some(duo) => duo.both(&|part| {
-                let (j0, j1) = block(self.ny, part);
-                unpack_rows(self, v, natural, j0, j1);
-            }),
-            None => unpack_rows(self, v, natural, 1, self.ny - 1),
-        }
+        on_halves(self.splits(duo), self.ny, |_, j0, j1| {
+            unpack_rows(self, v, natural, j0, j1)
+        });
     }
 }
 
@@ -545,13 +513,9 @@ pub fn restrict_on(
     coarse_b: &mut [Real],
 ) {
     let coarse_b = Shared::new(coarse_b);
-    match fine.splits(duo) {
-        Some(duo) => duo.both(&|part| {
-            let (cj0, cj1) = block(coarse.ny, part);
-            restrict_rows(fine, res, coarse, coarse_b, cj0, cj1);
-        }),
-        None => restrict_rows(fine, res, coarse, coarse_b, 1, coarse.ny - 1),
-    }
+    on_halves(fine.splits(duo), coarse.ny, |_, cj0, cj1| {
+        restrict_rows(fine, res, coarse, coarse_b, cj0, cj1)
+    });
 }
 
 /// x += α·P·coarse_x on `fine`, split by fine rows when it splits.
@@ -564,23 +528,25 @@ pub fn prolong_on(
     x: &mut [Real],
 ) {
     let x = Shared::new(x);
-    match fine.splits(duo) {
-        Some(duo) => duo.both(&|part| {
-            let (j0, j1) = block(fine.ny, part);
-            prolong_rows(fine, alpha, coarse, coarse_x, x, j0, j1);
-        }),
-        None => prolong_rows(fine, alpha, coarse, coarse_x, x, 1, fine.ny - 1),
-    }
+    on_halves(fine.splits(duo), fine.ny, |_, j0, j1| {
+        prolong_rows(fine, alpha, coarse, coarse_x, x, j0, j1)
+    });
 }
 
 wide_kernel! {
-    /// Part `part` of [`Compact::residual_on`]: each colour's slots of the part's rows.
-    fn split_residual(level: &Compact, b: &[Real], x: &[Real], res: Shared<'_, Real>, part: usize) {
-        let (j0, j1) = block(level.ny, part);
+    /// res = b − A·x on rows j0..j1: each colour's slots of those rows.
+    fn residual_rows(
+        level: &Compact,
+        b: &[Real],
+        x: &[Real],
+        res: Shared<'_, Real>,
+        j0: usize,
+        j1: usize,
+    ) {
         for colour in 0..2 {
             let (m0, m1) = (level.row_start(colour, j0), level.row_start(colour, j1));
             let own = colour * level.half;
-            // SAFETY: the parts write disjoint rows of `res`, which nobody reads meanwhile.
+            // SAFETY: the callers split by rows, and nobody reads `res` meanwhile.
             let out = unsafe { res.write(own + m0..own + m1) };
             level.residual_run(b, x, colour, m0, out);
         }
@@ -607,7 +573,7 @@ wide_kernel! {
         part: usize,
         progress: &[AtomicUsize; 2],
     ) {
-        let (j0, j1) = block(level.ny, part);
+        let (j0, j1) = half(level.ny, part);
         let (rows, halves) = (j1 - j0, 2 * count);
         let row = |i: usize| if part == 0 { j1 - 1 - i } else { j0 + i };
         let (mine, theirs) = (&progress[part], &progress[1 - part]);

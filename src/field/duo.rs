@@ -176,6 +176,36 @@ impl Duo {
     }
 }
 
+/// The interior rows 1..ny − 1 of a grid split in two at its middle row: half `part` (0 or
+/// 1) is rows 1..ny/2 or ny/2..ny − 1.
+pub fn half(ny: usize, part: usize) -> (usize, usize) {
+    let mid = ny / 2;
+    if part == 0 { (1, mid) } else { (mid, ny - 1) }
+}
+
+/// `f(part, j0, j1)` for both halves of an ny-row grid's interior ([`half`]): on both
+/// threads with a duo, else one after the other on this one. Results in the halves' order.
+pub fn on_halves<R: Send + Sync>(
+    duo: Option<&Duo>,
+    ny: usize,
+    f: impl Fn(usize, usize, usize) -> R + Sync,
+) -> [R; 2] {
+    let on = |part: usize| {
+        let (j0, j1) = half(ny, part);
+        f(part, j0, j1)
+    };
+    match duo {
+        None => [on(0), on(1)],
+        Some(duo) => {
+            let out = [OnceLock::new(), OnceLock::new()];
+            duo.both(&|part| {
+                let _ = out[part].set(on(part));
+            });
+            out.map(|v| v.into_inner().expect("both parts ran"))
+        }
+    }
+}
+
 /// Busy-waits until `ready()`, yielding the core now and then so that an oversubscribed
 /// machine still makes progress.
 pub fn spin_until(mut ready: impl FnMut() -> bool) {

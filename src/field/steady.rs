@@ -3,8 +3,7 @@
 //!
 //! For a free cell r with neighbours m: (4 + γ)·u_r − Σ_free u_m = Σ_fixed u_m, γ = g·h²/a.
 
-use super::compact::block;
-use super::duo::{Duo, Shared};
+use super::duo::{Duo, Shared, on_halves};
 use super::grid::Grid;
 use super::multigrid::{FLUSH, Level, Multigrid, Real, Scratch, SolveLevel, interior, touched};
 use super::wide::stencil_slices;
@@ -273,11 +272,11 @@ impl SteadySolver {
         let mut r = std::mem::take(&mut work.r);
         Self::residual(&fine.natural, &b, &x, &mut r);
         Duo::with(self.helper, |duo| {
+            if duo.is_some() {
+                self.helped
+                    .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            }
             loop {
-                if duo.is_some() && stats.rounds == 0 {
-                    self.helped
-                        .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                }
                 if b_norm == 0.0 {
                     x.fill(0.0);
                     break; // nothing drives the field: it is 0 everywhere
@@ -664,7 +663,7 @@ wide_kernel! {
     }
 }
 
-/// CG's passes over the finest level in two blocks of rows (`compact::block`: rows
+/// CG's passes over the finest level in two blocks of rows (`duo::half`: rows
 /// 1..ny/2 and ny/2..ny − 1), a helper taking the second when there is a duo. Each block
 /// sums apart and the two sums are added at the end whoever ran them, so a solve has the
 /// same bits with and without a helper. Every pass writes only its block's rows and reads
@@ -676,36 +675,19 @@ struct Blocks<'a> {
 }
 
 impl Blocks<'_> {
-    /// `f(part, j0, j1)` for both blocks, on both threads with a duo.
-    fn run<R: Send + Sync>(&self, f: impl Fn(usize, usize, usize) -> R + Sync) -> [R; 2] {
-        let on = |part: usize| {
-            let (j0, j1) = block(self.ny, part);
-            f(part, j0, j1)
-        };
-        match self.duo {
-            None => [on(0), on(1)],
-            Some(duo) => {
-                let out = [std::sync::OnceLock::new(), std::sync::OnceLock::new()];
-                duo.both(&|part| {
-                    let _ = out[part].set(on(part));
-                });
-                out.map(|v| v.into_inner().expect("both parts ran"))
-            }
-        }
-    }
-
     /// Σ_k r_k·(scale·z_k): r·M·r from the cycle's result z.
     fn dot_scaled(&self, scale: f64, r: &[f64], z: &[Real]) -> f64 {
         let nx = self.nx;
-        let [a, b] =
-            self.run(|_, j0, j1| dot_scaled(scale, &r[j0 * nx..j1 * nx], &z[j0 * nx..j1 * nx]));
+        let [a, b] = on_halves(self.duo, self.ny, |_, j0, j1| {
+            dot_scaled(scale, &r[j0 * nx..j1 * nx], &z[j0 * nx..j1 * nx])
+        });
         a + b
     }
 
     /// p = scale·z + β·p (on the interior rows; p stays 0 on the ring rows).
     fn new_direction(&self, beta: f64, scale: f64, z: &[Real], p: &mut [f64]) {
         let (nx, p) = (self.nx, Shared::new(p));
-        self.run(|_, j0, j1| {
+        on_halves(self.duo, self.ny, |_, j0, j1| {
             // SAFETY: each block writes its own rows.
             let p = unsafe { p.write(j0 * nx..j1 * nx) };
             new_direction(beta, scale, &z[j0 * nx..j1 * nx], p)
@@ -715,7 +697,7 @@ impl Blocks<'_> {
     /// Σ_k p_k·(A·p)_k on a uniform level of diagonal `d` (`row`: two rows of scratch).
     fn p_dot_ap(&self, d: f64, p: &[f64], row: &mut [f64]) -> f64 {
         let (nx, row) = (self.nx, Shared::new(row));
-        let [a, b] = self.run(|part, j0, j1| {
+        let [a, b] = on_halves(self.duo, self.ny, |part, j0, j1| {
             // SAFETY: each block has its own row of scratch.
             let row = unsafe { row.write(part * nx..(part + 1) * nx) };
             p_dot_ap(nx, d, p, row, j0, j1)
@@ -738,8 +720,9 @@ impl Blocks<'_> {
     ) -> (f64, f64) {
         let (x, r, b) = (Shared::new(x), Shared::new(r), Shared::new(b));
         let nx = self.nx;
-        let [(r0, t0), (r1, t1)] =
-            self.run(|_, j0, j1| cg_step(nx, d, inv, alpha, inv_scale, p, x, r, b, j0, j1));
+        let [(r0, t0), (r1, t1)] = on_halves(self.duo, self.ny, |_, j0, j1| {
+            cg_step(nx, d, inv, alpha, inv_scale, p, x, r, b, j0, j1)
+        });
         (r0 + r1, t0.max(t1))
     }
 }
